@@ -1,0 +1,41 @@
+"""The ``graft`` command: one entry point that hands each sub-command to its side.
+
+``serve`` and ``validate`` are robot-side tools (they run the gate and the simulator in this
+process); the console, ``run``, ``eval`` and ``replay`` are operator-side and reach the robot only
+over MCP. This module is the one place allowed to import both sides, and it imports each lazily so
+that ``graft validate`` never loads the UI and the console never loads the simulator.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Sequence
+
+ROBOT_COMMANDS = {"serve", "validate"}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = list(sys.argv[1:] if argv is None else argv)
+    command = args[0] if args else ""
+    if command in ROBOT_COMMANDS:
+        from robot import cli as robot_cli
+
+        return robot_cli.main(args)
+    if command in ("-h", "--help", "help"):
+        print(USAGE)
+        return 0
+    if command in ("-V", "--version"):
+        from graft import __version__
+
+        print(f"graft {__version__}")
+        return 0
+    print(USAGE, file=sys.stderr)
+    return 2
+
+
+USAGE = """usage: graft <command> [options]
+
+commands:
+  validate FILE...   check behavior-tree files against a robot's contract (the validation gate)
+
+Run 'graft <command> --help' for the options of a command."""
