@@ -40,7 +40,7 @@ def validate_files(files: list[Path], robot: str, world: str | None, as_json: bo
     """Print the gate's verdict per file; exit 0 all valid, 1 any invalid, 2 unusable input."""
     from robot.robots import open_backend
 
-    console = Console(stderr=False, highlight=False)
+    console = Console(highlight=False, soft_wrap=True)
     contract = load_contract(robot)
     backend = open_backend(robot, world)
     try:

@@ -1,0 +1,1 @@
+"""The operator side: console, agent loop and synthesizers. Reaches the robot only over MCP."""
