@@ -12,10 +12,12 @@ hash of that normalized tree, so the runtime executes exactly what was validated
 
 from __future__ import annotations
 
+import gc
 import hashlib
 import json
 import math
-from collections.abc import Collection, Mapping
+from collections.abc import Collection, Iterator, Mapping
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -74,6 +76,24 @@ def did_you_mean(word: str, choices: Collection[str], listed: int = 12) -> str:
     return f"allowed: {shown}" if options else ""
 
 
+@contextmanager
+def _collector_paused() -> Iterator[None]:
+    """Pause the cyclic garbage collector while one bounded submission is examined.
+
+    Parsing allocates a few objects per node that all survive until the verdict. In a process that
+    also holds a simulator's heap, those allocations trigger full collections that walk the whole
+    heap, which made validation superlinear (measured: 9 µs/node at 1,000 nodes, 18 at 10,000).
+    The limits bound the work, and the IR has no reference cycles, so nothing is lost by waiting.
+    """
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
+
+
 class Gate:
     """Checks trees against one contract and one world vocabulary."""
 
@@ -82,6 +102,8 @@ class Gate:
         self.vocabulary = vocabulary_sets(vocabulary)
         self._operator_names = contract.operator_names
         self._permitted = {name for name, spec in contract.operators.items() if spec.permitted}
+        self._permitted_by_kind = {kind: [n for n, s in contract.operators.items() if s.kind == kind and s.permitted]
+                                   for kind in ("composite", "decorator", "condition", "action")}
 
     def validate(self, bt: str | bytes | dict[str, Any], format: str | None = None) -> Verdict:
         """Parse and check a submission; never raises on any input."""
@@ -92,9 +114,10 @@ class Gate:
                               hint=f"formats: {', '.join(sorted(FORMATS))}; this robot reads {self.contract.format}")
             return Verdict(valid=False, errors=[problem], format=fmt)
         try:
-            tree, problems = parser.parse(bt, self.contract.limits)
-            if tree is not None:
-                problems.extend(self._check_tree(tree))
+            with _collector_paused():
+                tree, problems = parser.parse(bt, self.contract.limits)
+                if tree is not None:
+                    problems.extend(self._check_tree(tree))
         except RecursionError:
             tree, problems = None, [Problem(code="limit_exceeded", message="tree nests too deeply to examine",
                                             hint=f"Trees may nest at most {self.contract.limits.max_depth} nodes deep.")]
@@ -132,8 +155,8 @@ class Gate:
     def _operator(self, node: Node, kind: str, problems: list[Problem]) -> str | None:
         """Resolve the node's operator; report unknown, wrong-kind and not-permitted operators."""
         canonical = self._operator_names.get(node.operator)
-        same_kind = [n for n, s in self.contract.operators.items() if s.kind == kind and s.permitted]
         if canonical is None:
+            same_kind = self._permitted_by_kind[kind]
             what = "node type" if kind == "composite" else kind
             choices = same_kind + ["decorator", "condition", "action"] if kind == "composite" else same_kind
             problems.append(Problem(code="unknown_operator", node=node.id, pointer=node.source,
@@ -141,6 +164,7 @@ class Gate:
                                     hint=did_you_mean(node.operator, choices)))
             return None
         spec = self.contract.operators[canonical]
+        same_kind = self._permitted_by_kind[kind]
         if spec.kind != kind:
             problems.append(Problem(code="unknown_operator", node=node.id, pointer=node.source,
                                     message=f"{node.operator!r} is a {spec.kind}, not a {kind}",
