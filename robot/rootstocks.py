@@ -1,9 +1,8 @@
 """Rootstock instantiation: fill a template's slots and hand back an ordinary tree.
 
-Templates are PyTrees JSON trees with placeholders (see ``contracts/<robot>/rootstocks.yaml``):
-``"{{slot}}"`` strings, ``{"$when": "slot", "node": N}`` / ``{"$unless": ...}`` for optional steps
-(``$when`` also takes ``slot == value``), and ``{"$for": "slot", "as": "x", "node": N}`` to repeat a
-branch per list element — so search_pick_selector takes any number of candidate locations.
+Templates are PyTrees JSON trees with placeholders and directives (``robot/formats/template.py``):
+optional steps switched by slots, and a branch repeated per list element — so
+search_pick_selector takes any number of candidate locations.
 
 Slots are checked against their types and the live vocabulary first; the filled tree is then an
 ordinary submission that still goes through the gate like any other.
@@ -11,15 +10,12 @@ ordinary submission that still goes through the gate like any other.
 
 from __future__ import annotations
 
-import re
 from typing import Any
 
 from robot.contract import Contract, RootstockSpec, SlotSpec
+from robot.formats.template import expand
 from robot.gate import did_you_mean, vocabulary_sets
 from robot.problems import Problem
-
-_PLACEHOLDER = re.compile(r"\{\{\s*([A-Za-z_][A-Za-z0-9_]*)\s*\}\}")
-
 
 class RootstockError(ValueError):
     """Slots that do not fit the rootstock; ``problems`` says which and why."""
@@ -90,40 +86,6 @@ def instantiate(contract: Contract, rootstock: str, slots: dict[str, Any], vocab
     filled, problems = check_slots(spec, slots, vocabulary)
     if problems:
         raise RootstockError(problems)
-    expanded = _expand(spec.template, filled)
+    expanded = expand(spec.template, filled)
     assert isinstance(expanded, dict)
     return expanded
-
-
-def _truth(condition: str, slots: dict[str, Any]) -> bool:
-    if "==" in condition:
-        name, _, expected = (part.strip() for part in condition.partition("=="))
-        return str(slots.get(name)) == expected
-    return bool(slots.get(condition.strip()))
-
-
-def _expand(node: Any, slots: dict[str, Any]) -> Any:
-    """Substitute placeholders and expand directives; list items may expand to 0..n items."""
-    if isinstance(node, str):
-        return _PLACEHOLDER.sub(lambda m: str(slots.get(m.group(1), m.group(0))), node)
-    if isinstance(node, list):
-        out: list[Any] = []
-        for item in node:
-            out.extend(_expand_item(item, slots))
-        return out
-    if isinstance(node, dict):
-        return {key: _expand(value, slots) for key, value in node.items()}
-    return node
-
-
-def _expand_item(item: Any, slots: dict[str, Any]) -> list[Any]:
-    if isinstance(item, dict) and "$when" in item:
-        return _expand_item(item["node"], slots) if _truth(item["$when"], slots) else []
-    if isinstance(item, dict) and "$unless" in item:
-        return [] if _truth(item["$unless"], slots) else _expand_item(item["node"], slots)
-    if isinstance(item, dict) and "$for" in item:
-        out: list[Any] = []
-        for value in slots.get(item["$for"], []):
-            out.extend(_expand_item(item["node"], {**slots, item["as"]: value}))
-        return out
-    return [_expand(item, slots)]
