@@ -70,6 +70,7 @@ class SkillSpec(_Model):
     outputs: dict[str, OutputSpec] = Field(default_factory=dict)
     conditions: SkillConditions
     hints: SkillHints = Field(default_factory=SkillHints)
+    summary: list[str] = Field(default_factory=list, description="Plain-words phrasings of one step, most specific first.")
 
     @model_validator(mode="after")
     def _groups_name_params(self) -> SkillSpec:

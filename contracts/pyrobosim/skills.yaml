@@ -5,6 +5,8 @@
 # (room, location, spawn, object, category, hallway). `sources` says where a value may come
 # from: a literal written in the tree, or a blackboard key read when the action starts.
 # Outputs are written to the blackboard only under the keys a tree maps in `outputs`.
+# `summary` lists ways to say one step in plain words, most specific first: the first whose
+# {placeholders} are all given is used (consoles show it before the operator confirms).
 
 common_outputs: &outputs
   status: {type: string, description: "The simulator's execution status name: SUCCESS, PLANNING_FAILURE, EXECUTION_FAILURE, PRECONDITION_FAILURE, CANCELED, ..."}
@@ -17,6 +19,7 @@ common_outputs: &outputs
 
 skills:
   navigate:
+    summary: ["go to {target_loc}", "drive to pose {pose}", "follow a path of {path}"]
     description: >-
       Plan a path to a room, a location or an object spawn (or to a pose, or follow a given path)
       and drive there. Give exactly one of target_loc, pose or path.
@@ -44,6 +47,7 @@ skills:
       phrases: ["go to X", "head over to X", "return to X", "end in X", "come back to X"]
 
   detect:
+    summary: ["look for {object}", "look at what is there"]
     description: >-
       Look at the object spawn the robot stands at and report the objects there. With `object`
       (an instance name or a category), succeed only if a matching object is seen.
@@ -62,6 +66,7 @@ skills:
       phrases: ["search X for Y", "check X for Y", "look for Y in X", "if found"]
 
   pick:
+    summary: ["pick up {object}"]
     description: >-
       Grasp an object at the robot's current spawn. The robot must stand where the object is and
       hold nothing. No prior detect is needed.
@@ -81,6 +86,7 @@ skills:
       phrases: ["pick Y up", "grab Y", "bring me Y", "fetch Y"]
 
   place:
+    summary: ["put it down on {target_loc}", "put it down here"]
     description: >-
       Put the held object down at the object spawn the robot stands at. With `target_loc`, the
       robot must already be there (navigate first); place never drives.
@@ -99,6 +105,7 @@ skills:
       phrases: ["place it on X", "set it on X", "put it in X", "leave it at X", "drop it off at X"]
 
   open:
+    summary: ["open {target_loc}", "open it"]
     description: >-
       Open the furniture the robot stands at (e.g. fridge). Opening an open location succeeds.
       With `target_loc`, the robot must already be there.
@@ -117,6 +124,7 @@ skills:
       phrases: ["open X", "open it first", "open the door of X"]
 
   close:
+    summary: ["close {target_loc}", "close it"]
     description: >-
       Close the furniture the robot stands at. With `target_loc`, the robot must already be there.
       The gripper must be empty.

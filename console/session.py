@@ -1,0 +1,287 @@
+"""One warm MCP session to the robot: connect once, fetch the contract once, reconnect on drop.
+
+By default the console spawns ``graft serve`` over stdio (the embedded robot); it can also reach
+a robot on the network over streamable HTTP with a bearer token. Either way this module is the
+console's only door to the robot.
+
+The MCP client's transports are anyio task groups, which must be entered and left by the same
+task. A Textual app calls the robot from many workers, so one *owner task* holds the connection
+open and every caller just sends requests through it; closing or reconnecting is the owner's job.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import os
+import sys
+import time
+from collections.abc import Awaitable, Callable
+from typing import Any, Literal
+
+import anyio
+import httpx2
+from mcp import Client
+from mcp.client.stdio import StdioServerParameters
+from mcp.client.streamable_http import streamable_http_client
+from mcp.shared.exceptions import MCPError
+from pydantic import BaseModel, Field
+
+from console.contract_view import ContractView
+
+#: Contract tools and what each contributes to the ContractView.
+CONTRACT_TOOLS = ("get_skill_library", "get_bt_operators", "get_rootstocks", "get_world_vocabulary")
+#: Calls that are safe to repeat after a reconnect (they change nothing on the robot).
+IDEMPOTENT_TOOLS = frozenset(CONTRACT_TOOLS) | {"validate_bt", "get_world_state", "get_execution_status",
+                                                "instantiate_rootstock"}
+
+ProgressCallback = Callable[[float, float | None, str | None], Awaitable[None]]
+EventSink = Callable[[str, dict[str, Any]], None]
+
+
+class RobotTarget(BaseModel):
+    """Where the robot server is: a command to spawn (stdio) or a URL (streamable HTTP)."""
+
+    transport: Literal["stdio", "http"] = "stdio"
+    robot: str = "pyrobosim"
+    world: str | None = None
+    rootstocks: bool = True
+    command: list[str] = Field(default_factory=list, description="stdio: the server command (default: graft serve).")
+    url: str | None = Field(default=None, description="http: the server's MCP endpoint, e.g. http://127.0.0.1:8765/mcp")
+    token: str | None = Field(default=None, repr=False, description="http: bearer token (never logged).")
+
+    def server_command(self) -> list[str]:
+        if self.command:
+            return list(self.command)
+        command = [sys.executable, "-m", "graft", "serve", "--robot", self.robot]
+        if self.world:
+            command += ["--world", self.world]
+        if not self.rootstocks:
+            command.append("--no-rootstocks")
+        return command
+
+    def describe(self) -> str:
+        return f"http {self.url}" if self.transport == "http" else f"stdio ({self.robot})"
+
+
+class RobotError(RuntimeError):
+    """The robot answered a tool call with an error (busy, unknown tree id, refused, ...)."""
+
+
+class ConnectionLost(RobotError):
+    """The connection to the robot server dropped and could not be restored."""
+
+
+class RobotSession:
+    """A warm session. Use ``async with RobotSession(target) as robot:`` or start()/close()."""
+
+    def __init__(self, target: RobotTarget | None = None, on_event: EventSink | None = None,
+                 connect_timeout_s: float = 30.0) -> None:
+        self.target = target or RobotTarget()
+        self.on_event = on_event or (lambda kind, data: None)
+        self.connect_timeout_s = connect_timeout_s
+        self.contract: ContractView | None = None
+        self.tools: list[Any] = []
+        self.instructions: str | None = None
+        self.connected = False
+        self._client: Client | None = None
+        self._owner: asyncio.Task[None] | None = None
+        self._ready: asyncio.Event = asyncio.Event()
+        self._stop: asyncio.Event = asyncio.Event()
+        self._drop: asyncio.Event = asyncio.Event()
+        self._failure: BaseException | None = None
+        self._reconnect_lock = asyncio.Lock()
+
+    # --- lifecycle -----------------------------------------------------------------------
+
+    async def __aenter__(self) -> RobotSession:
+        await self.start()
+        return self
+
+    async def __aexit__(self, *exc: object) -> None:
+        await self.close()
+
+    async def start(self) -> ContractView:
+        """Connect and fetch the contract (once; it is cached for the session's life)."""
+        self._owner = asyncio.create_task(self._own_connection(), name="graft-robot-session")
+        await self._wait_ready()
+        if self.contract is None:
+            self.contract = await self.fetch_contract()
+        return self.contract
+
+    async def close(self) -> None:
+        """Leave the session and stop the spawned server (if any)."""
+        self._stop.set()
+        if self._owner is not None:
+            try:
+                await asyncio.wait_for(self._owner, timeout=10)
+            except (asyncio.TimeoutError, Exception):  # noqa: BLE001 - closing must not raise
+                self._owner.cancel()
+        self.connected = False
+
+    async def _wait_ready(self) -> None:
+        ready = asyncio.create_task(self._ready.wait())
+        done, _ = await asyncio.wait({ready, self._owner}, timeout=self.connect_timeout_s,
+                                     return_when=asyncio.FIRST_COMPLETED)
+        if ready not in done:
+            ready.cancel()
+            failure = self._failure or (self._owner.exception() if self._owner and self._owner.done() else None)
+            raise ConnectionLost(f"could not connect to the robot server ({self.target.describe()}): "
+                                 f"{_describe(failure) if failure else 'timed out'}")
+
+    def _make_client(self) -> Client:
+        if self.target.transport == "http":
+            if not self.target.url:
+                raise ValueError("an http robot target needs a url")
+            headers = {"Authorization": f"Bearer {self.target.token}"} if self.target.token else {}
+            http = httpx2.AsyncClient(headers=headers, timeout=httpx2.Timeout(30.0, read=300.0))
+            return Client(streamable_http_client(self.target.url, http_client=http), cache=None)
+        command = self.target.server_command()
+        params = StdioServerParameters(command=command[0], args=command[1:],
+                                       env={"PYTHONUNBUFFERED": "1", **_passthrough_env()})
+        return Client(params, cache=None)
+
+    async def _own_connection(self) -> None:
+        """Hold the connection open; on a drop, connect again until asked to stop."""
+        attempt = 0
+        while not self._stop.is_set():
+            try:
+                async with self._make_client() as client:
+                    self._client = client
+                    self.instructions = client.instructions
+                    self.tools = (await client.list_tools()).tools
+                    self.connected = True
+                    self._drop.clear()
+                    self.on_event("connected" if attempt == 0 else "reconnected",
+                                  {"target": self.target.describe(), "attempt": attempt})
+                    self._ready.set()
+                    attempt += 1
+                    await _first_of(self._stop.wait(), self._drop.wait())
+            except Exception as exc:  # noqa: BLE001 - a failed connection is reported, then retried
+                self._failure = exc
+                if not self._ready.is_set() and attempt == 0:
+                    return  # the first connection failed: start() reports it
+            finally:
+                was_connected, self.connected, self._client = self.connected, False, None
+                if was_connected and not self._stop.is_set():
+                    self.on_event("disconnected", {"target": self.target.describe()})
+            if not self._stop.is_set():
+                self._ready.clear()
+                await asyncio.sleep(0.5)  # do not spin while the server is down
+
+    async def reconnect(self) -> None:
+        """Drop the current connection and wait for the owner task to make a fresh one."""
+        async with self._reconnect_lock:
+            if self.connected:
+                self._mark_dropped()
+            await self._wait_ready()
+
+    def _mark_dropped(self) -> None:
+        self._ready.clear()
+        self._client = None
+        self._drop.set()
+
+    # --- calls ---------------------------------------------------------------------------
+
+    async def call(self, tool: str, arguments: dict[str, Any] | None = None,
+                   progress: ProgressCallback | None = None, timeout_s: float | None = None) -> dict[str, Any]:
+        """Call a robot tool and return its structured result; raise RobotError on a tool error.
+
+        A call that fails because the connection dropped is retried once after reconnecting if
+        it is idempotent (contract, validate, state); anything that moves the robot is not.
+        """
+        try:
+            return await self._call_once(tool, arguments, progress, timeout_s)
+        except ConnectionLost:
+            if tool not in IDEMPOTENT_TOOLS or self._stop.is_set():
+                raise
+            await self.reconnect()
+            return await self._call_once(tool, arguments, progress, timeout_s)
+
+    async def _call_once(self, tool: str, arguments: dict[str, Any] | None, progress: ProgressCallback | None,
+                         timeout_s: float | None) -> dict[str, Any]:
+        if self._client is None:
+            if self._stop.is_set():
+                raise ConnectionLost("the robot session is closed")
+            await self._wait_ready()
+        client = self._client
+        assert client is not None
+        try:
+            result = await client.call_tool(tool, arguments or {}, read_timeout_seconds=timeout_s,
+                                            progress_callback=progress)
+        except (anyio.ClosedResourceError, anyio.BrokenResourceError, anyio.EndOfStream, ConnectionError,
+                httpx2.TransportError) as exc:
+            self._mark_dropped()
+            raise ConnectionLost(f"lost the connection to the robot during {tool}: {_describe(exc)}") from exc
+        except MCPError as exc:
+            if _is_connection_error(exc):
+                self._mark_dropped()
+                raise ConnectionLost(f"lost the connection to the robot during {tool}: {exc}") from exc
+            raise RobotError(f"{tool}: {exc}") from exc
+        text = " ".join(getattr(block, "text", "") for block in result.content).strip()
+        if result.is_error:
+            raise RobotError(text or f"{tool} failed")
+        if isinstance(result.structured_content, dict):
+            return result.structured_content
+        try:
+            parsed = json.loads(text) if text else {}
+        except json.JSONDecodeError:
+            parsed = {"text": text}
+        return parsed if isinstance(parsed, dict) else {"result": parsed}
+
+    async def fetch_contract(self) -> ContractView:
+        """The four contract tools, once; the result is what every synthesizer reads."""
+        started = time.perf_counter()
+        skills, operators, rootstocks, vocabulary = [await self.call(tool) for tool in CONTRACT_TOOLS]
+        view = contract_view_from(skills, operators, rootstocks, vocabulary)
+        self.on_event("contract_fetched", {"robot": view.robot, "skills": sorted(view.skills),
+                                           "operators": sorted(view.operators), "rootstocks": sorted(view.rootstocks),
+                                           "ms": round((time.perf_counter() - started) * 1000, 2)})
+        return view
+
+
+def contract_view_from(skills: dict[str, Any], operators: dict[str, Any], rootstocks: dict[str, Any],
+                       vocabulary: dict[str, Any]) -> ContractView:
+    """Assemble the four contract tool results into one view (each tool wraps its payload)."""
+    return ContractView(
+        robot=str(skills.get("robot") or vocabulary.get("robot") or ""),
+        format=str(operators.get("format") or skills.get("format") or "json"),
+        skills=_payload(skills, "skills"),
+        operators=_payload(operators, "operators"),
+        rootstocks=_payload(rootstocks, "rootstocks") or {},
+        vocabulary={**_payload(vocabulary, "vocabulary"), **({"aliases": vocabulary["aliases"]} if "aliases" in vocabulary else {})},
+    )
+
+
+def _payload(result: dict[str, Any], key: str) -> Any:
+    """A tool's payload: under its own key, or the whole result; a list of named items -> dict."""
+    value = result.get(key, result)
+    if isinstance(value, list):
+        return {item["name"]: item for item in value if isinstance(item, dict) and "name" in item}
+    return value
+
+
+async def _first_of(*awaitables: Awaitable[Any]) -> None:
+    tasks = [asyncio.ensure_future(a) for a in awaitables]
+    try:
+        await asyncio.wait(tasks, return_when=asyncio.FIRST_COMPLETED)
+    finally:
+        for task in tasks:
+            task.cancel()
+
+
+def _is_connection_error(exc: MCPError) -> bool:
+    text = str(exc).lower()
+    return any(word in text for word in ("connection closed", "closed resource", "broken", "terminated"))
+
+
+def _describe(exc: BaseException) -> str:
+    if isinstance(exc, BaseExceptionGroup):
+        return "; ".join(_describe(e) for e in exc.exceptions)
+    return f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
+
+
+def _passthrough_env() -> dict[str, str]:
+    """Environment the spawned server needs (paths), never secrets the console holds."""
+    keep = ("PATH", "HOME", "PYTHONPATH", "VIRTUAL_ENV", "LANG", "LC_ALL", "TMPDIR", "GRAFT_LOG_LEVEL")
+    return {k: v for k, v in os.environ.items() if k in keep}

@@ -1,0 +1,118 @@
+"""A plain-language summary of a tree: what the operator reads before saying Execute.
+
+Generated from the tree itself (parsed into the shared IR), never from the prompt, so it says what
+the robot *will* do, including what the agent got wrong. Each step is phrased from the skill's
+``summary`` templates in the contract; control flow becomes numbered steps, "if that fails,
+instead: ...", "up to N tries", and so on.
+"""
+
+from __future__ import annotations
+
+import string
+from typing import Any
+
+from console.contract_view import ContractView
+from robot.formats import json_spec
+from robot.ir import Action, Composite, Condition, Decorator, Node, Param, Tree
+
+_COMPARISON_WORDS = {"==": "is", "!=": "is not", ">": "is more than", ">=": "is at least", "<": "is less than",
+                     "<=": "is at most", "in": "is one of", "contains": "contains"}
+
+
+def summarize(tree: dict[str, Any] | Tree, contract: ContractView | None = None) -> list[str]:
+    """Numbered lines describing the tree; nested steps are indented by two spaces per level."""
+    if not isinstance(tree, Tree):
+        parsed, _ = json_spec.parse(tree)
+        if parsed is None:
+            return ["(the tree could not be read)"]
+        tree = parsed
+    lines: list[str] = []
+    _describe(tree.root, contract, lines, depth=0, number=None)
+    return lines
+
+
+def summary_text(tree: dict[str, Any] | Tree, contract: ContractView | None = None) -> str:
+    return "\n".join(summarize(tree, contract))
+
+
+def step_phrase(node: Action, contract: ContractView | None) -> str:
+    """One skill step in words, from the contract's templates (first one fully filled)."""
+    values = {name: _value_words(param) for name, param in node.params.items()}
+    skill = contract.skills.get(node.skill) if contract else None
+    for template in (skill.summary if skill else []):
+        fields = {name for _, name, _, _ in string.Formatter().parse(template) if name}
+        if fields <= values.keys():
+            return template.format(**values)
+    args = ", ".join(f"{k}={v}" for k, v in values.items())
+    return f"{node.skill}({args})" if args else node.skill
+
+
+def _value_words(param: Param) -> str:
+    if param.source == "blackboard":
+        default = f", else {param.default}" if param.has_default else ""
+        return f"the place stored as '{param.key}'{default}"
+    value = param.value
+    if isinstance(value, dict) and {"x", "y"} <= value.keys():
+        return f"({value['x']}, {value['y']})"
+    if isinstance(value, list):
+        return f"{len(value)} poses"
+    return str(value)
+
+
+def _describe(node: Node, contract: ContractView | None, lines: list[str], depth: int, number: str | None) -> None:
+    prefix = "  " * depth + (f"{number} " if number else "")
+    if isinstance(node, Action):
+        lines.append(prefix + step_phrase(node, contract))
+    elif isinstance(node, Condition):
+        lines.append(prefix + _condition_words(node))
+    elif isinstance(node, Decorator):
+        _describe_decorator(node, contract, lines, depth, prefix)
+    elif isinstance(node, Composite):
+        _describe_composite(node, contract, lines, depth, prefix)
+
+
+def _condition_words(node: Condition) -> str:
+    if node.comparison == "truthy":
+        return f"check that '{node.key}' is set and not empty"
+    return f"check that '{node.key}' {_COMPARISON_WORDS.get(node.comparison, node.comparison)} {node.value!r}"
+
+
+def _describe_decorator(node: Decorator, contract: ContractView | None, lines: list[str], depth: int, prefix: str) -> None:
+    fields = node.fields
+    header = {
+        "retry": f"try up to {fields.get('num_failures', '?')} times:",
+        "repeat": f"do {fields.get('num_success', '?')} times:",
+        "timeout": f"within {fields.get('duration', '?')} s (otherwise stop and count it as failed):",
+        "inverter": "succeed only if this fails:",
+        "failure_is_success": "try this, and carry on even if it fails:",
+        "success_is_failure": "do this, then count it as failed:",
+    }.get(node.operator, f"{node.operator}:")
+    lines.append(prefix + header)
+    if node.child is not None:
+        _describe(node.child, contract, lines, depth + 1, None)
+
+
+def _describe_composite(node: Composite, contract: ContractView | None, lines: list[str], depth: int, prefix: str) -> None:
+    children = node.children
+    if node.operator == "sequence":
+        if depth == 0 and not prefix.strip():
+            for index, child in enumerate(children, 1):
+                _describe(child, contract, lines, depth, f"{index}.")
+            return
+        lines.append(prefix + "do in order:")
+        for index, child in enumerate(children, 1):
+            _describe(child, contract, lines, depth + 1, f"{index}.")
+    elif node.operator == "selector":
+        lines.append(prefix + "try each in turn until one works:")
+        for index, child in enumerate(children):
+            label = "first" if index == 0 else "if that fails, instead"
+            _describe(child, contract, lines, depth + 1, f"{label}:")
+    elif node.operator == "parallel":
+        policy = "all of" if node.fields.get("policy", "success_on_all") == "success_on_all" else "until one of"
+        lines.append(prefix + f"at the same time, {policy}:")
+        for child in children:
+            _describe(child, contract, lines, depth + 1, "-")
+    else:
+        lines.append(prefix + f"{node.operator}:")
+        for child in children:
+            _describe(child, contract, lines, depth + 1, "-")
