@@ -12,6 +12,7 @@ import sys
 from collections.abc import Sequence
 
 ROBOT_COMMANDS = {"serve", "validate"}
+OPERATOR_COMMANDS = {"run", "eval"}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -21,6 +22,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         from robot import cli as robot_cli
 
         return robot_cli.main(args)
+    if command in OPERATOR_COMMANDS:
+        from console import cli as console_cli
+
+        return console_cli.main(args)
     if command in ("-h", "--help", "help"):
         print(USAGE)
         return 0
@@ -36,6 +41,9 @@ def main(argv: Sequence[str] | None = None) -> int:
 USAGE = """usage: graft <command> [options]
 
 commands:
+  run "PROMPT"       synthesize a tree for a command, confirm, execute, print the result
+  eval SUITE...      measure Valid@1, Success and failures on task suites
+  serve              run the robot-side MCP server (stdio or streamable HTTP)
   validate FILE...   check behavior-tree files against a robot's contract (the validation gate)
 
 Run 'graft <command> --help' for the options of a command."""

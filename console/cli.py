@@ -1,0 +1,250 @@
+"""Operator-side commands: ``graft run`` (headless one-shot) — and the console itself.
+
+``graft run "PROMPT"`` does what the console does, without the screen: synthesize through the
+agent loop, show the tree and what it will do, ask before anything moves (or ``--yes``), execute,
+stream node status, print the result and the world state. Exit codes:
+
+    0  executed and the tree succeeded      3  the agent refused the task
+    1  executed and the tree did not succeed 4  no valid tree within the retries
+    2  usage error / cannot reach the robot  5  the operator declined
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import os
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from rich.console import Console
+from rich.markup import escape
+
+from console.agent.loop import AgentOutcome, run_agent
+from console.render import parse_tree, rich_tree
+from console.session import RobotError, RobotSession, RobotTarget
+from console.summary import summarize
+
+EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_REFUSED, EXIT_NEVER_VALID, EXIT_DECLINED = 0, 1, 2, 3, 4, 5
+SYNTHS = ("offline", "claude", "ollama", "claude-code")
+
+
+def add_robot_options(parser: argparse.ArgumentParser) -> None:
+    """Options that say which robot to talk to, shared by every operator-side command."""
+    parser.add_argument("--robot", default="pyrobosim", help="robot to spawn over stdio (default: pyrobosim)")
+    parser.add_argument("--world", default=None, help="world file for the spawned robot")
+    parser.add_argument("--no-rootstocks", action="store_true", help="hide rootstocks (the paper's B1 configuration)")
+    parser.add_argument("--url", default=None, help="reach a robot server over streamable HTTP instead of spawning one")
+    parser.add_argument("--token-file", type=Path, default=None, help="bearer token file for --url (or set GRAFT_TOKEN)")
+
+
+def target_from(args: argparse.Namespace) -> RobotTarget:
+    if args.url:
+        token = args.token_file.read_text(encoding="utf-8").strip() if args.token_file else os.environ.get("GRAFT_TOKEN")
+        return RobotTarget(transport="http", url=args.url, token=token, robot=args.robot)
+    return RobotTarget(robot=args.robot, world=args.world, rootstocks=not args.no_rootstocks)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="graft", description="Graft operator commands.")
+    commands = parser.add_subparsers(dest="command", required=True)
+    run = commands.add_parser("run", help="synthesize a tree for a command, confirm, execute")
+    run.add_argument("prompt", help="what the robot should do, in your words")
+    run.add_argument("--synth", default=None, choices=SYNTHS, help="synthesizer (default: offline unless a Claude key or Ollama host is set)")
+    run.add_argument("--retries", type=int, default=5, help="repairs after a rejected tree (default 5)")
+    run.add_argument("--yes", action="store_true", help="execute without asking")
+    run.add_argument("--json", action="store_true", help="print one JSON object instead of the live view")
+    run.add_argument("--timeout", type=float, default=None, help="execution wall-clock timeout, seconds")
+    add_robot_options(run)
+    evaluate = commands.add_parser("eval", help="measure Valid@1 and Success on task suites")
+    evaluate.add_argument("suites", nargs="+", type=Path, metavar="SUITE.yaml")
+    evaluate.add_argument("--method", default="m-core", choices=("m-core", "b1", "both"),
+                          help="m-core: rootstocks offered; b1: hidden; both: run both and compare")
+    evaluate.add_argument("--synth", default="offline", choices=SYNTHS)
+    evaluate.add_argument("--retries", type=int, default=5)
+    evaluate.add_argument("--workers", type=int, default=1, help="local worker processes, each with its own robot server")
+    evaluate.add_argument("--bts", type=Path, default=None, help="score the trees in this folder instead of synthesizing")
+    evaluate.add_argument("--json", type=Path, default=None, dest="json_out", metavar="OUT", help="write the JSON record")
+    evaluate.add_argument("--report", type=Path, default=None, metavar="OUT.md", help="write a Markdown report (+ SVG chart)")
+    evaluate.add_argument("--timeout", type=float, default=None, help="per-task execution timeout, seconds")
+    evaluate.add_argument("--robot", default="pyrobosim")
+    evaluate.add_argument("--world", default=None)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    if args.command == "run":
+        return asyncio.run(run_command(args))
+    if args.command == "eval":
+        return eval_command(args)
+    return EXIT_USAGE  # pragma: no cover
+
+
+def eval_command(args: argparse.Namespace) -> int:
+    """Run the suites (per method), print the tables, write the JSON record and the report."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from console.evaluation.harness import EvalConfig, dump_json, evaluate, plan
+    from console.evaluation.report import print_report, write_markdown
+    from console.evaluation.suite import load_suite
+
+    out = Console(highlight=False, soft_wrap=True)
+    try:
+        suites = [load_suite(path) for path in args.suites]
+    except (OSError, ValueError) as exc:
+        out.print(f"[red]cannot load suite:[/] {escape(str(exc))}")
+        return EXIT_USAGE
+    methods = ["m-core", "b1"] if args.method == "both" else [args.method]
+    runs: dict[str, list] = {}
+    records = []
+    for method in methods:
+        config = EvalConfig(method=method, synth=args.synth, retries=args.retries, workers=max(1, args.workers),
+                            robot=args.robot, world=args.world, bts=str(args.bts) if args.bts else None,
+                            timeout_s=args.timeout)
+        total = len(plan(suites, config))
+        columns = (TextColumn(f"[bold]{method}[/]"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                   TextColumn("{task.description}"))
+        with Progress(*columns, console=out, transient=False) as progress:
+            bar = progress.add_task("", total=total)
+
+            def advance(result, bar=bar, progress=progress) -> None:
+                mark = "[green]✓[/]" if result.success else f"[red]✗ {result.failure}[/]"
+                progress.update(bar, advance=1, description=f"{result.id} {mark}")
+
+            try:
+                runs[method] = evaluate(suites, config, on_result=advance)
+            except (RobotError, OSError) as exc:
+                out.print(f"[red]evaluation failed:[/] {escape(str(exc))}")
+                return EXIT_USAGE
+        records.append(dump_json(runs[method], suites, config))
+    print_report(runs, out)
+    if args.json_out:
+        payload = records[0] if len(records) == 1 else {"runs": records}
+        args.json_out.write_text(json.dumps(payload, indent=2), encoding="utf-8")
+        out.print(f"JSON record: {args.json_out}")
+    if args.report:
+        write_markdown(runs, args.report)
+        out.print(f"report: {args.report} (chart {args.report.with_suffix('.svg')})")
+    return EXIT_OK
+
+
+async def run_command(args: argparse.Namespace) -> int:
+    out = Console(stderr=args.json, highlight=False, soft_wrap=True)
+    quiet = args.json
+    record: dict[str, Any] = {"prompt": args.prompt, "synth": None, "outcome": None, "reason": None, "attempts": 0,
+                              "tree": None, "result": None, "world_after": None}
+    try:
+        async with RobotSession(target_from(args), on_event=_event_printer(out, quiet)) as session:
+            from console.agent.backends import default_synth, make_agent
+
+            record["synth"] = synth = args.synth or default_synth()
+            agent = make_agent(synth, session.contract)
+            outcome = await run_agent(session, agent, args.prompt, max_retries=args.retries,
+                                      on_event=_event_printer(out, quiet))
+            record.update(outcome=outcome.kind, reason=outcome.reason, attempts=outcome.attempts, tree=outcome.tree)
+            if outcome.kind != "valid":
+                return _finish_without_tree(out, args, record, outcome)
+            if not quiet:
+                _show_plan(out, outcome, session)
+            if not args.yes and not _confirm(out):
+                record["outcome"] = "declined"
+                return _emit(args, record, EXIT_DECLINED, out, "declined: nothing moved")
+            result = await _execute(out, session, outcome, args, quiet)
+            record["outcome"] = "executed"
+            record["result"] = {k: result.get(k) for k in ("status", "message", "ticks", "runtime_ms")}
+            world = result.get("world_after") or {}
+            record["world_after"] = {"robot_room": world.get("robot_room"), "robot_location": world.get("robot_location"),
+                                     "holding": world.get("held_category")}
+            code = EXIT_OK if result.get("status") == "SUCCESS" else EXIT_FAILED
+            return _emit(args, record, code, out, None)
+    except (RobotError, OSError, ValueError) as exc:
+        record["outcome"] = "error"
+        record["reason"] = str(exc)
+        return _emit(args, record, EXIT_USAGE, out, f"error: {exc}")
+
+
+def _finish_without_tree(out: Console, args: argparse.Namespace, record: dict[str, Any], outcome: AgentOutcome) -> int:
+    if outcome.kind == "refused":
+        return _emit(args, record, EXIT_REFUSED, out, f"refused: {outcome.reason}")
+    record["errors"] = outcome.errors
+    lines = "; ".join(f"{e.get('code')} {e.get('node')}: {e.get('message')}" for e in outcome.errors[:5])
+    return _emit(args, record, EXIT_NEVER_VALID, out, f"no valid tree after {outcome.attempts} attempts: {lines}")
+
+
+def _show_plan(out: Console, outcome: AgentOutcome, session: RobotSession) -> None:
+    tree = parse_tree(outcome.normalized or outcome.tree)
+    if tree is not None:
+        out.print(rich_tree(tree))
+    out.print("[bold]The robot will:[/]")
+    for line in summarize(outcome.normalized or outcome.tree, session.contract):
+        out.print("  " + escape(line))
+    for note in outcome.notes:
+        out.print(f"  [yellow]note:[/] {escape(note)}")
+
+
+def _confirm(out: Console) -> bool:
+    if not sys.stdin.isatty():
+        out.print("[yellow]not a terminal and no --yes: not executing[/]")
+        return False
+    answer = out.input("[bold]Execute on the robot?[/] [y/N] ").strip().lower()
+    return answer in ("y", "yes")
+
+
+async def _execute(out: Console, session: RobotSession, outcome: AgentOutcome, args: argparse.Namespace,
+                   quiet: bool) -> dict[str, Any]:
+    last: dict[str, str] = {}
+
+    async def progress(value: float, total: float | None, message: str | None) -> None:
+        if quiet or not message:
+            return
+        try:
+            snapshot = json.loads(message)
+        except json.JSONDecodeError:
+            return
+        for node, status in (snapshot.get("statuses") or {}).items():
+            if last.get(node) != status and status != "IDLE":
+                out.print(f"  [dim]tick {snapshot.get('tick')}[/] {escape(node)} → {status}")
+            last[node] = status
+
+    arguments: dict[str, Any] = {"tree_id": outcome.tree_id}
+    if args.timeout is not None:
+        arguments["timeout_s"] = args.timeout
+    result = await session.call("execute_bt", arguments, progress=progress)
+    if not quiet:
+        world = result.get("world_after") or {}
+        colour = "green" if result.get("status") == "SUCCESS" else "red"
+        out.print(f"[{colour}]{result.get('status')}[/] {escape(str(result.get('message', '')))} "
+                  f"({result.get('ticks')} ticks, {result.get('runtime_ms')} ms)")
+        out.print(f"robot in {world.get('robot_room')} at {world.get('robot_location')}, "
+                  f"holding {world.get('held_object') or 'nothing'}")
+    return result
+
+
+def _emit(args: argparse.Namespace, record: dict[str, Any], code: int, out: Console, message: str | None) -> int:
+    if args.json:
+        print(json.dumps(record, ensure_ascii=False, default=str))
+    elif message:
+        out.print(escape(message))
+    return code
+
+
+def _event_printer(out: Console, quiet: bool):
+    def show(kind: str, data: dict[str, Any]) -> None:
+        if quiet:
+            return
+        if kind == "attempt_errors":
+            out.print(f"[red]attempt {data['n']}: {len(data['errors'])} error(s)[/]")
+            for error in data["errors"][:8]:
+                out.print(f"    [red]{escape(str(error.get('code')))}[/] {escape(str(error.get('node')))}: "
+                          f"{escape(str(error.get('message')))} [dim]{escape(str(error.get('hint', '')))}[/]")
+        elif kind == "attempt_valid":
+            out.print(f"[green]attempt {data['n']}: valid[/] tree_id {data['tree_id']}")
+        elif kind == "disconnected":
+            out.print("[yellow]robot server disconnected; reconnecting...[/]")
+        elif kind == "reconnected":
+            out.print("[green]reconnected to the robot server[/]")
+    return show

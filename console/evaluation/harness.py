@@ -1,0 +1,273 @@
+"""Run suites through the same path the console uses: MCP session -> agent -> gate -> execution.
+
+Each task starts from a fresh world with its variant applied (``reset_world``), is synthesized by
+the chosen backend (or read from a folder of trees written by anyone, ``--bts``), executed on the
+robot, and scored on the world state after. Tasks run in local worker processes
+(``concurrent.futures``), each holding its own warm robot session and server.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import time
+from collections.abc import Callable, Iterable
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from pathlib import Path
+from typing import Any, Literal
+
+from pydantic import BaseModel, Field
+
+from console.agent.loop import AgentOutcome, Attempt, RobotTools, run_agent
+from console.evaluation.checks import structure_checks, unmet_conditions
+from console.evaluation.suite import Suite, Task
+from console.session import RobotError, RobotSession, RobotTarget
+
+Failure = Literal["never_valid", "runtime_failure", "goal_mismatch", "wrongly_refused", "not_refused"]
+Method = Literal["m-core", "b1"]
+
+
+class EvalConfig(BaseModel):
+    """How to evaluate: which method, which synthesizer, how many retries and workers."""
+
+    method: Method = "m-core"
+    synth: str = "offline"
+    retries: int = 5
+    workers: int = 1
+    robot: str = "pyrobosim"
+    world: str | None = None
+    bts: str | None = Field(default=None, description="folder of trees to score instead of synthesizing")
+    timeout_s: float | None = None
+    server_command: list[str] = Field(default_factory=list)
+
+    def target(self) -> RobotTarget:
+        return RobotTarget(robot=self.robot, world=self.world, rootstocks=self.method == "m-core",
+                           command=list(self.server_command))
+
+
+class TaskResult(BaseModel):
+    """One task's record, as in the JSON report."""
+
+    id: str
+    suite: str
+    archetype: str
+    variation: str | None = None
+    expect: str
+    valid_at_1: bool = False
+    attempts: int = 0
+    refused: bool = False
+    success: bool = False
+    failure: Failure | None = None
+    exec_status: str | None = None
+    ticks: int = 0
+    synthesis_ms: float = 0.0
+    execution_ms: float = 0.0
+    gate_ms: float = 0.0
+    unmet: list[str] = Field(default_factory=list)
+    struct: dict[str, bool] = Field(default_factory=dict)
+    reason: str | None = None
+
+
+class Scored(BaseModel):
+    """A task to run: the suite it belongs to, and its position (for --bts matched by order)."""
+
+    suite: str
+    index: int
+    task: Task
+    timeout_s: float
+    by_order: bool = False
+
+
+def classify(task: Task, outcome_kind: str, exec_status: str | None, unmet: list[str]) -> tuple[bool, Failure | None]:
+    """Success and the failure category, as the paper defines them."""
+    if task.expect == "refusal":
+        return (True, None) if outcome_kind == "refused" else (False, "not_refused")
+    if outcome_kind == "refused":
+        return False, "wrongly_refused"
+    if outcome_kind == "never_valid":
+        return False, "never_valid"
+    if not unmet:
+        return True, None
+    return False, "goal_mismatch" if exec_status == "SUCCESS" else "runtime_failure"
+
+
+class TaskRunner:
+    """One warm robot session that runs tasks one after another."""
+
+    def __init__(self, config: EvalConfig) -> None:
+        self.config = config
+        self.session = RobotSession(config.target())
+        self._vocabulary: dict[str, Any] = {}
+
+    async def start(self) -> None:
+        contract = await self.session.start()
+        self._vocabulary = contract.vocabulary.model_dump()
+
+    async def close(self) -> None:
+        await self.session.close()
+
+    async def run(self, item: Scored) -> TaskResult:
+        task = item.task
+        result = TaskResult(id=task.id, suite=item.suite, archetype=task.archetype, variation=task.variation,
+                            expect=task.expect)
+        try:
+            await self.session.call("reset_world", {"variant": task.world} if task.world else {})
+            outcome = await self._synthesize(item)
+        except RobotError as exc:
+            result.failure, result.reason = ("not_refused" if task.expect == "refusal" else "never_valid"), str(exc)
+            return result
+        result.valid_at_1, result.attempts = outcome.valid_at_1, outcome.attempts
+        result.refused, result.synthesis_ms = outcome.kind == "refused", outcome.synthesis_ms
+        result.gate_ms = sum(a.ms for a in outcome.history)
+        result.reason = outcome.reason
+        world: dict[str, Any] = {}
+        if outcome.kind == "valid":
+            if task.required is not None:
+                result.struct = structure_checks(task.required.static, outcome.normalized or outcome.tree)
+            execution = await self._execute(outcome.tree_id, item.timeout_s)
+            result.exec_status = execution.get("status")
+            result.ticks = int(execution.get("ticks") or 0)
+            result.execution_ms = float(execution.get("runtime_ms") or 0.0)
+            world = execution.get("world_after") or {}
+            if result.exec_status not in ("SUCCESS", None) and execution.get("message"):
+                result.reason = execution.get("message")
+        rooms = set(self._vocabulary.get("rooms", []))
+        result.unmet = unmet_conditions(task.success, world, self._vocabulary.get("spawn_parents", {}), rooms) \
+            if outcome.kind == "valid" else []
+        result.success, result.failure = classify(task, outcome.kind, result.exec_status, result.unmet)
+        return result
+
+    async def _synthesize(self, item: Scored) -> AgentOutcome:
+        if self.config.bts:
+            return await self._submit_file(item)
+        from console.agent.backends import make_agent
+
+        assert self.session.contract is not None
+        agent = make_agent(self.config.synth, self.session.contract)
+        return await run_agent(self.session, agent, item.task.task_prompt, max_retries=self.config.retries)
+
+    async def _submit_file(self, item: Scored) -> AgentOutcome:
+        """Score a tree written by anyone: one submission, no repair (its Valid@1 is its validity)."""
+        path = tree_file_for(Path(self.config.bts or "."), item)
+        if path is None:
+            return AgentOutcome(prompt=item.task.task_prompt, synth="file", kind="refused",
+                                reason="no tree file for this task (a refusal)")
+        tools = RobotTools(self.session, max_attempts=1, on_event=lambda kind, data: None)
+        text = path.read_text(encoding="utf-8", errors="replace")
+        fmt = "xml" if path.suffix.lower() == ".xml" else "json"
+        started = time.perf_counter()
+        attempt: Attempt = await tools.submit(text, fmt)
+        elapsed = round((time.perf_counter() - started) * 1000, 2)
+        common = dict(prompt=item.task.task_prompt, synth=f"file:{path.name}", attempts=1, valid_at_1=attempt.valid,
+                      synthesis_ms=elapsed, history=[attempt], format=fmt)
+        if attempt.valid:
+            return AgentOutcome(kind="valid", tree=attempt.tree, normalized=attempt.normalized,
+                                tree_id=attempt.tree_id, **common)
+        return AgentOutcome(kind="never_valid", tree=attempt.tree, errors=attempt.errors, **common)
+
+    async def _execute(self, tree_id: str | None, timeout_s: float) -> dict[str, Any]:
+        try:
+            return await self.session.call("execute_bt", {"tree_id": tree_id, "timeout_s": timeout_s})
+        except RobotError as exc:
+            return {"status": "ERROR", "message": str(exc)}
+
+
+def tree_file_for(folder: Path, item: Scored) -> Path | None:
+    """A task's tree file: named after its id (task_01.json / .xml), or else the index-th file.
+
+    Order matching applies only to folders where no file is named after a task of the suite, so a
+    missing file in an id-named folder counts as "no tree" (a refusal), not as the next one.
+    """
+    for suffix in (".json", ".xml"):
+        candidate = folder / f"{item.task.id}{suffix}"
+        if candidate.is_file():
+            return candidate
+    if not item.by_order:
+        return None
+    files = sorted(p for p in folder.iterdir() if p.suffix.lower() in (".json", ".xml")) if folder.is_dir() else []
+    return files[item.index] if item.index < len(files) else None
+
+
+def plan(suites: Iterable[Suite], config: EvalConfig) -> list[Scored]:
+    items: list[Scored] = []
+    folder = Path(config.bts) if config.bts else None
+    for suite in suites:
+        timeout = config.timeout_s or suite.runtime.timeout_s
+        by_order = folder is not None and not any(
+            (folder / f"{task.id}{suffix}").is_file() for task in suite.tasks for suffix in (".json", ".xml"))
+        for index, task in enumerate(suite.tasks):
+            items.append(Scored(suite=suite.suite_name, index=index, task=task, timeout_s=timeout, by_order=by_order))
+    return items
+
+
+async def run_serial(items: list[Scored], config: EvalConfig,
+                     on_result: Callable[[TaskResult], None] | None = None) -> list[TaskResult]:
+    runner = TaskRunner(config)
+    await runner.start()
+    results: list[TaskResult] = []
+    try:
+        for item in items:
+            result = await runner.run(item)
+            results.append(result)
+            if on_result:
+                on_result(result)
+    finally:
+        await runner.close()
+    return results
+
+
+# --- worker processes ------------------------------------------------------------------------
+
+_worker: dict[str, Any] = {}
+
+
+def _worker_start(config_json: str) -> None:
+    """Process-pool initializer: one event loop and one warm robot session per worker process."""
+    loop = asyncio.new_event_loop()
+    runner = TaskRunner(EvalConfig.model_validate_json(config_json))
+    loop.run_until_complete(runner.start())
+    _worker.update(loop=loop, runner=runner)
+
+
+def _worker_run(item_json: str) -> str:
+    result = _worker["loop"].run_until_complete(_worker["runner"].run(Scored.model_validate_json(item_json)))
+    return result.model_dump_json()
+
+
+def run_parallel(items: list[Scored], config: EvalConfig,
+                 on_result: Callable[[TaskResult], None] | None = None) -> list[TaskResult]:
+    """Tasks spread over ``config.workers`` processes; results in the suites' task order."""
+    order = {(item.suite, item.task.id): i for i, item in enumerate(items)}
+    results: list[TaskResult] = []
+    with ProcessPoolExecutor(max_workers=config.workers, initializer=_worker_start,
+                             initargs=(config.model_dump_json(),)) as pool:
+        futures = [pool.submit(_worker_run, item.model_dump_json()) for item in items]
+        for future in as_completed(futures):
+            result = TaskResult.model_validate_json(future.result())
+            results.append(result)
+            if on_result:
+                on_result(result)
+    return sorted(results, key=lambda r: order[(r.suite, r.id)])
+
+
+def evaluate(suites: list[Suite], config: EvalConfig,
+             on_result: Callable[[TaskResult], None] | None = None) -> list[TaskResult]:
+    items = plan(suites, config)
+    if config.workers > 1:
+        return run_parallel(items, config, on_result)
+    return asyncio.run(run_serial(items, config, on_result))
+
+
+def dump_json(results: list[TaskResult], suites: list[Suite], config: EvalConfig) -> dict[str, Any]:
+    """The JSON record of a run (keys as the published harness writes them, plus our extras)."""
+    expecting_bt = [r for r in results if r.expect == "bt"]
+    return {
+        "suites": [s.suite_name for s in suites],
+        "method": config.method,
+        "synth": "files" if config.bts else config.synth,
+        "count": len(results),
+        "valid_at_1": round(sum(r.valid_at_1 for r in expecting_bt) / len(expecting_bt), 4) if expecting_bt else None,
+        "success": round(sum(r.success for r in results) / len(results), 4) if results else None,
+        "refused": sum(r.refused for r in results),
+        "tasks": [json.loads(r.model_dump_json()) for r in results],
+    }

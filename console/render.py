@@ -1,0 +1,63 @@
+"""How a tree node reads on one line, shared by the CLI (rich) and the console's tree view."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from rich.text import Text
+from rich.tree import Tree as RichTree
+
+from robot.formats import json_spec
+from robot.ir import Action, Composite, Condition, Decorator, Node, Tree
+
+#: Status -> rich style, the same palette the console's theme variables use.
+STATUS_STYLES = {"IDLE": "dim", "RUNNING": "bold yellow", "SUCCESS": "bold green", "FAILURE": "bold red"}
+STATUS_MARKS = {"IDLE": "·", "RUNNING": "▶", "SUCCESS": "✔", "FAILURE": "✘"}
+
+
+def parse_tree(doc: dict[str, Any] | str) -> Tree | None:
+    """A tree the robot returned (normalized JSON spec) as IR, for display only."""
+    tree, _ = json_spec.parse(doc)
+    return tree
+
+
+def node_label(node: Node) -> str:
+    """'action navigate target_loc=pantry' — type, skill and parameters, as the operator reads them."""
+    if isinstance(node, Action):
+        params = " ".join(f"{k}={_short(p.value if p.source == 'literal' else '{' + str(p.key) + '}')}"
+                          for k, p in node.params.items())
+        name = f" “{node.name}”" if node.name and node.name not in (node.skill,) else ""
+        return f"{node.skill} {params}".rstrip() + name
+    if isinstance(node, Condition):
+        value = "" if node.comparison == "truthy" else f" {node.value!r}"
+        return f"condition {node.key} {node.comparison}{value}"
+    if isinstance(node, Decorator):
+        fields = " ".join(f"{k}={v}" for k, v in node.fields.items())
+        return f"{node.operator} {fields}".rstrip()
+    assert isinstance(node, Composite)
+    fields = " ".join(f"{k}={v}" for k, v in node.fields.items() if k != "memory" or v is False)
+    name = f" “{node.name}”" if node.name else ""
+    return f"{node.operator} {fields}".rstrip() + name
+
+
+def _short(value: Any) -> str:
+    text = str(value)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+def rich_tree(tree: Tree, statuses: dict[str, str] | None = None) -> RichTree:
+    """The tree as a rich renderable, each node marked and coloured by its status."""
+    statuses = statuses or {}
+
+    def label(node: Node) -> Text:
+        status = statuses.get(node.id, "IDLE")
+        return Text.assemble((STATUS_MARKS[status] + " ", STATUS_STYLES[status]), node_label(node),
+                             (f"  {node.id}", "dim"))
+
+    root = RichTree(label(tree.root))
+    stack = [(tree.root, root)]
+    while stack:
+        node, branch = stack.pop()
+        for child in node.children:
+            stack.append((child, branch.add(label(child))))
+    return root
