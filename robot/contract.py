@@ -15,6 +15,8 @@ from typing import Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from robot.limits import Limits
+
 CONTRACTS_DIR = Path(__file__).resolve().parent.parent / "contracts"
 
 ParamType = Literal["string", "number", "integer", "bool", "pose", "path"]
@@ -129,15 +131,6 @@ class RootstockSpec(_Model):
     anti_pattern: str
     slots: dict[str, SlotSpec]
     template: dict[str, Any]
-
-
-class Limits(_Model):
-    """Hard limits of the gate; anything larger is refused before it is examined."""
-
-    max_bytes: int = 1_000_000
-    max_nodes: int = 20_000
-    max_depth: int = 64
-    max_string: int = 256
 
 
 class Contract(_Model):

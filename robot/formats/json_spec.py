@@ -24,7 +24,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from robot.contract import Limits
+from robot.limits import Limits
 from robot.ir import ROOT_ID, Action, Composite, Condition, Decorator, Node, Param, Tree, child_id
 from robot.problems import Problem
 
