@@ -24,6 +24,7 @@ from rich.console import Console
 from rich.markup import escape
 
 from console.agent.loop import AgentOutcome, run_agent
+from console.agent.tooluse import AgentError
 from console.render import parse_tree, rich_tree
 from console.session import RobotError, RobotSession, RobotTarget
 from console.summary import summarize
@@ -76,6 +77,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    if argv and argv[0] in ("tui", "replay"):  # the console and its replay: console/app.py
+        from console.app import cli_main
+
+        return cli_main(list(argv))
     args = build_parser().parse_args(argv)
     if args.command == "run":
         return asyncio.run(run_command(args))
@@ -117,7 +122,7 @@ def eval_command(args: argparse.Namespace) -> int:
 
             try:
                 runs[method] = evaluate(suites, config, on_result=advance)
-            except (RobotError, OSError) as exc:
+            except (RobotError, AgentError, OSError, ValueError) as exc:
                 out.print(f"[red]evaluation failed:[/] {escape(str(exc))}")
                 return EXIT_USAGE
         records.append(dump_json(runs[method], suites, config))
@@ -161,7 +166,7 @@ async def run_command(args: argparse.Namespace) -> int:
                                      "holding": world.get("held_category")}
             code = EXIT_OK if result.get("status") == "SUCCESS" else EXIT_FAILED
             return _emit(args, record, code, out, None)
-    except (RobotError, OSError, ValueError) as exc:
+    except (RobotError, AgentError, OSError, ValueError) as exc:
         record["outcome"] = "error"
         record["reason"] = str(exc)
         return _emit(args, record, EXIT_USAGE, out, f"error: {exc}")

@@ -17,12 +17,12 @@ import os
 import sys
 import time
 from collections.abc import Awaitable, Callable
-from typing import Any, Literal
+from typing import Any, Literal, TextIO
 
 import anyio
 import httpx2
 from mcp import Client
-from mcp.client.stdio import StdioServerParameters
+from mcp.client.stdio import StdioServerParameters, stdio_client
 from mcp.client.streamable_http import streamable_http_client
 from mcp.shared.exceptions import MCPError
 from pydantic import BaseModel, Field
@@ -76,8 +76,11 @@ class RobotSession:
     """A warm session. Use ``async with RobotSession(target) as robot:`` or start()/close()."""
 
     def __init__(self, target: RobotTarget | None = None, on_event: EventSink | None = None,
-                 connect_timeout_s: float = 30.0) -> None:
+                 connect_timeout_s: float = 30.0, errlog: TextIO | None = None) -> None:
         self.target = target or RobotTarget()
+        #: Where a spawned server's stderr goes (a file for the console, so its logging cannot
+        #: write over the screen); None: this process's stderr.
+        self.errlog = errlog
         self.on_event = on_event or (lambda kind, data: None)
         self.connect_timeout_s = connect_timeout_s
         self.contract: ContractView | None = None
@@ -139,6 +142,8 @@ class RobotSession:
         command = self.target.server_command()
         params = StdioServerParameters(command=command[0], args=command[1:],
                                        env={"PYTHONUNBUFFERED": "1", **_passthrough_env()})
+        if self.errlog is not None:
+            return Client(stdio_client(params, errlog=self.errlog), cache=None)
         return Client(params, cache=None)
 
     async def _own_connection(self) -> None:

@@ -71,6 +71,36 @@ def _describe(node: Node, contract: ContractView | None, lines: list[str], depth
         _describe_composite(node, contract, lines, depth, prefix)
 
 
+def _search_places(node: Composite, contract: ContractView | None) -> tuple[list[str], list[str]] | None:
+    """A search selector — branches that go somewhere, then do the same steps — as (places, steps)."""
+    places: list[str] = []
+    shapes: set[tuple[str, ...]] = set()
+    for branch in node.children:
+        if not (isinstance(branch, Composite) and branch.operator == "sequence" and len(branch.children) > 1):
+            return None
+        first = branch.children[0]
+        literals = [p.value for p in first.params.values() if p.source == "literal"] if isinstance(first, Action) else []
+        if len(literals) != 1 or not isinstance(literals[0], str):
+            return None
+        places.append(literals[0])
+        rest = tuple(_flat_phrase(child, contract) for child in branch.children[1:])
+        if None in rest:
+            return None
+        shapes.add((step_phrase(first, contract).replace(literals[0], "{place}"),) + rest)  # type: ignore[operator]
+    if len(shapes) != 1 or len(places) < 2:
+        return None
+    shape = shapes.pop()
+    return places, [shape[0].replace("{place}", "it")] + list(shape[1:])
+
+
+def _flat_phrase(node: Node, contract: ContractView | None) -> str | None:
+    if isinstance(node, Action):
+        return step_phrase(node, contract)
+    if isinstance(node, Condition):
+        return _condition_words(node)
+    return None
+
+
 def _condition_words(node: Condition) -> str:
     if node.comparison == "truthy":
         return f"check that '{node.key}' is set and not empty"
@@ -102,6 +132,11 @@ def _describe_composite(node: Composite, contract: ContractView | None, lines: l
         lines.append(prefix + "do in order:")
         for index, child in enumerate(children, 1):
             _describe(child, contract, lines, depth + 1, f"{index}.")
+    elif node.operator == "selector" and _search_places(node, contract):
+        places, steps = _search_places(node, contract)  # type: ignore[misc]
+        lines.append(prefix + f"search {', then '.join(places)}, stopping at the first where all of this works:")
+        for index, step in enumerate(steps, 1):
+            lines.append("  " * (depth + 1) + f"{index}. {step}")
     elif node.operator == "selector":
         lines.append(prefix + "try each in turn until one works:")
         for index, child in enumerate(children):

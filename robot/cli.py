@@ -26,6 +26,24 @@ def build_parser() -> argparse.ArgumentParser:
     validate.add_argument("--robot", default="pyrobosim", choices=available_robots(), help="whose contract to check against")
     validate.add_argument("--world", default=None, help="world file for the live vocabulary (default: the contract's)")
     validate.add_argument("--json", action="store_true", help="print a JSON list, one object per file")
+    serve = commands.add_parser("serve", help="run the robot's MCP server (stdio or streamable HTTP)",
+                                description="Run the robot-side MCP server: contract tools, validation gate, runtime.")
+    serve.add_argument("--robot", default="pyrobosim", choices=available_robots(), help="which robot to serve")
+    serve.add_argument("--world", default=None, metavar="FILE", help="world file (default: the contract's)")
+    serve.add_argument("--transport", choices=("stdio", "http"), default="stdio",
+                       help="stdio (default; what the console spawns) or streamable HTTP")
+    serve.add_argument("--host", default="127.0.0.1", help="http: address to listen on (default 127.0.0.1)")
+    serve.add_argument("--port", type=int, default=8765, help="http: port (default 8765)")
+    serve.add_argument("--token-file", default=None, metavar="FILE",
+                       help="http: file holding the bearer token (default: $GRAFT_TOKEN)")
+    serve.add_argument("--allow-host", action="append", default=[], metavar="NAME",
+                       help="http: another Host name clients use to reach this server (repeatable)")
+    serve.add_argument("--no-rootstocks", action="store_true", help="hide the rootstocks (the paper's B1 configuration)")
+    serve.add_argument("--max-attempts", type=int, default=None, metavar="N",
+                       help="refuse tree submissions after N per client session")
+    serve.add_argument("--realtime", action="store_true", help="run the simulator in real time (demos)")
+    serve.add_argument("--log-level", default=None, choices=("debug", "info", "warning", "error"),
+                       help="stderr log level (default: $GRAFT_LOG_LEVEL or info)")
     return parser
 
 
@@ -33,7 +51,60 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     if args.command == "validate":
         return validate_files(args.files, robot=args.robot, world=args.world, as_json=args.json)
+    if args.command == "serve":
+        return serve(args)
     return EXIT_UNUSABLE  # pragma: no cover - argparse rejects unknown commands
+
+
+def serve(args: argparse.Namespace) -> int:
+    """``graft serve``: exit 0 after a clean shutdown, 2 when it cannot start as asked."""
+    import logging
+    import os
+
+    level = (args.log_level or os.environ.get("GRAFT_LOG_LEVEL") or "info").upper()
+    logging.basicConfig(level=level if level in ("DEBUG", "INFO", "WARNING", "ERROR") else "INFO", stream=sys.stderr,
+                        format="%(asctime)s %(levelname)s %(name)s: %(message)s", force=True)
+    log = logging.getLogger("graft.server")
+    if args.max_attempts is not None and args.max_attempts < 1:
+        print("graft serve: --max-attempts must be at least 1", file=sys.stderr)
+        return EXIT_UNUSABLE
+    if args.world is not None and not Path(args.world).is_file():
+        print(f"graft serve: no world file {args.world}", file=sys.stderr)
+        return EXIT_UNUSABLE
+    from robot.server.auth import TOKEN_ENV, TokenError, is_loopback, load_token
+
+    token = None
+    if args.transport == "http":
+        try:
+            token = load_token(args.token_file)
+        except TokenError as exc:
+            print(f"graft serve: {exc}", file=sys.stderr)
+            return EXIT_UNUSABLE
+        if token is None:
+            where = "" if is_loopback(args.host) else f" on {args.host}, which is not a loopback address,"
+            print(f"graft serve: refusing to serve HTTP{where} without a bearer token: set {TOKEN_ENV} "
+                  "or pass --token-file FILE", file=sys.stderr)
+            return EXIT_UNUSABLE
+    elif args.token_file:
+        print("graft serve: --token-file applies to --transport http only", file=sys.stderr)
+        return EXIT_UNUSABLE
+    import threading
+
+    from robot.server import create_server
+    from robot.server.transports import run_http, run_stdio
+
+    closed = threading.Event()
+    server = create_server(args.robot, args.world, rootstocks=not args.no_rootstocks,
+                           max_attempts=args.max_attempts, realtime=args.realtime, on_closed=closed.set)
+    if args.transport == "http":
+        assert token is not None
+        log.info("graft serve: streamable HTTP on http://%s:%d/mcp (bearer token required)", args.host, args.port)
+        reason = run_http(server, token, args.host, args.port, args.allow_host, log_level=level)
+    else:
+        log.info("graft serve: stdio, pid %d", os.getpid())
+        reason = run_stdio(server, closed)
+    log.info("graft serve: exiting (%s)", reason)
+    return EXIT_VALID
 
 
 def validate_files(files: list[Path], robot: str, world: str | None, as_json: bool) -> int:

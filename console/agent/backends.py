@@ -1,0 +1,65 @@
+"""The synthesizer registry: one name per backend, an agent for the loop from each.
+
+======================  ==========================================================
+``offline``             the deterministic synthesizer (no model, no network)
+``claude``              Claude over the Anthropic Messages API (ANTHROPIC_API_KEY)
+``ollama``              a local model on an Ollama server (OLLAMA_HOST)
+``claude-code``         the Claude Code CLI in print mode, as the paper ran it
+======================  ==========================================================
+
+Every backend module is imported lazily, so a missing SDK or a module still being written
+breaks only its own backend.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any
+
+from console.agent.loop import Agent, TreeSynthesizerAgent
+from console.agent.tooluse import AgentError
+from console.contract_view import ContractView
+
+SYNTHS = ("offline", "claude", "ollama", "claude-code")
+
+
+def default_synth() -> str:
+    """``claude`` if ANTHROPIC_API_KEY is set, else ``ollama`` if OLLAMA_HOST is set, else ``offline``."""
+    if os.environ.get("ANTHROPIC_API_KEY"):
+        return "claude"
+    if os.environ.get("OLLAMA_HOST"):
+        return "ollama"
+    return "offline"
+
+
+def make_agent(name: str, contract: ContractView | None = None, **options: Any) -> Agent:
+    """An agent for :func:`console.agent.loop.run_agent`.
+
+    ``contract`` is needed by ``offline`` only (tool-using models read the contract through the
+    robot's tools themselves). ``options`` go to the backend's constructor, e.g. ``model=``,
+    ``max_turns=``, ``base_url=`` (claude), ``host=`` (ollama). Raises :class:`AgentError` when
+    a backend cannot run here (no API key, no CLI) and ``ValueError`` for an unknown name.
+    """
+    options = {key: value for key, value in options.items() if value is not None}
+    if name == "offline":
+        if contract is None:
+            raise ValueError("the offline synthesizer needs the robot's contract (session.contract)")
+        from console.agent.offline import OfflineSynthesizer
+
+        return TreeSynthesizerAgent(OfflineSynthesizer(contract, **options))
+    if name == "claude":
+        from console.agent.claude import ClaudeAgent
+
+        return ClaudeAgent(**options)
+    if name == "ollama":
+        from console.agent.ollama import OllamaAgent
+
+        return OllamaAgent(**options)
+    if name == "claude-code":
+        from console.agent.claude_code import ClaudeCodeAgent
+
+        return ClaudeCodeAgent(**options)
+    raise ValueError(f"unknown synthesizer {name!r}; choose one of: {', '.join(SYNTHS)}")
+
+
+__all__ = ["SYNTHS", "AgentError", "default_synth", "make_agent"]

@@ -1,0 +1,137 @@
+"""Running the server: stdio (what the console spawns) and streamable HTTP (a robot on the network).
+
+Both exit cleanly: stdio when stdin closes or on SIGINT/SIGTERM, HTTP on SIGINT/SIGTERM. Either
+way the lifespan's cleanup runs — the running execution is cancelled and the backend shut down —
+before the process ends.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import signal
+import threading
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from typing import Any
+
+import anyio
+from mcp.server.mcpserver import MCPServer
+from mcp.server.transport_security import TransportSecuritySettings
+
+from robot.server.auth import BearerTokenMiddleware, is_loopback
+
+log = logging.getLogger("graft.server")
+
+LOOPBACK_HOSTS = ["127.0.0.1:*", "localhost:*", "[::1]:*"]
+LOOPBACK_ORIGINS = ["http://127.0.0.1:*", "http://localhost:*", "http://[::1]:*"]
+WILDCARD_HOSTS = ("0.0.0.0", "::", "")
+
+
+def run_stdio(server: MCPServer[Any], closed: threading.Event | None = None) -> str:
+    """Serve over stdin/stdout until stdin closes or a signal arrives; returns why it stopped.
+
+    ``closed`` is the event the server's ``on_closed`` sets. After a signal the SDK's stdin reader
+    (a blocking read in a worker thread) cannot be cancelled while the client keeps the pipe
+    open, so once the robot is shut down a watchdog ends the process instead of waiting for EOF.
+    """
+    reason = "stdin closed"
+
+    async def main() -> None:
+        nonlocal reason
+        async with anyio.create_task_group() as tg:
+            async def watch_signals() -> None:
+                nonlocal reason
+                with anyio.open_signal_receiver(signal.SIGINT, signal.SIGTERM) as signals:
+                    async for signum in signals:
+                        reason = f"signal {signal.Signals(signum).name}"
+                        log.info("graft serve: %s, shutting down", reason)
+                        tg.cancel_scope.cancel()
+                        if closed is not None:
+                            threading.Thread(target=_exit_when_closed, args=(closed, reason), daemon=True,
+                                             name="graft-exit-watchdog").start()
+                        return
+
+            tg.start_soon(watch_signals)
+            await server.run_stdio_async()
+            tg.cancel_scope.cancel()
+
+    anyio.run(main)
+    return reason
+
+
+def _exit_when_closed(closed: threading.Event, reason: str, grace_s: float = 0.5) -> None:
+    if not closed.wait(30.0):
+        log.error("graft serve: the robot did not shut down within 30 s of %s", reason)
+    time.sleep(grace_s)  # a normal exit (stdin closed as well) wins this race
+    log.info("graft serve: exiting (%s)", reason)
+    logging.shutdown()
+    os._exit(0 if closed.is_set() else 1)
+
+
+def transport_security(host: str, allowed_hosts: list[str] | None = None) -> TransportSecuritySettings:
+    """DNS-rebinding protection: Host (and Origin) must name this server, else 421 (403).
+
+    Always on for loopback binds (the SDK's default). A specific non-loopback address is allowed
+    as itself; a wildcard bind (0.0.0.0) accepts only the names given with ``--allow-host``, or —
+    without any — turns the check off and relies on the bearer token alone (logged).
+    """
+    hosts = list(LOOPBACK_HOSTS)
+    origins = list(LOOPBACK_ORIGINS)
+    extra = list(allowed_hosts or [])
+    if not is_loopback(host) and host not in WILDCARD_HOSTS:
+        extra.append(host)
+    for name in extra:
+        bracketed = f"[{name}]" if ":" in name and not name.startswith("[") else name
+        hosts += [bracketed, f"{bracketed}:*"]
+        origins += [f"http://{bracketed}:*", f"https://{bracketed}:*", f"http://{bracketed}", f"https://{bracketed}"]
+    if host in WILDCARD_HOSTS and not allowed_hosts:
+        log.warning("listening on all interfaces without --allow-host: the Host header is not checked; "
+                    "the bearer token is the only protection")
+        return TransportSecuritySettings(enable_dns_rebinding_protection=False)
+    return TransportSecuritySettings(enable_dns_rebinding_protection=True, allowed_hosts=hosts, allowed_origins=origins)
+
+
+def http_app(server: MCPServer[Any], token: str, host: str = "127.0.0.1",
+             allowed_hosts: list[str] | None = None, path: str = "/mcp") -> Any:
+    """The streamable-HTTP ASGI app behind the bearer-token check (its lifespan opens the robot)."""
+    app = server.streamable_http_app(streamable_http_path=path, host=host,
+                                     transport_security=transport_security(host, allowed_hosts))
+    return BearerTokenMiddleware(app, token)
+
+
+def run_http(server: MCPServer[Any], token: str, host: str = "127.0.0.1", port: int = 8765,
+             allowed_hosts: list[str] | None = None, log_level: str = "info") -> str:
+    """Serve streamable HTTP at http://host:port/mcp until SIGINT/SIGTERM; returns why it stopped."""
+    import uvicorn
+
+    app = http_app(server, token, host, allowed_hosts)
+    config = uvicorn.Config(app, host=host, port=port, log_level=log_level.lower(), lifespan="on",
+                            timeout_graceful_shutdown=3, log_config=None, server_header=False)
+    uv = uvicorn.Server(config)
+    with _signals_absorbed() as received:
+        uv.run()
+    if uv.started is False and not received:
+        raise OSError(f"could not listen on {host}:{port} (see the log above)")
+    return f"signal {received[-1]}" if received else "stopped"
+
+
+@contextmanager
+def _signals_absorbed() -> Iterator[list[str]]:
+    """uvicorn re-raises the signal that stopped it once it has shut down (so the default
+    handler would kill the process with it); record it instead, so the process exits with 0."""
+    received: list[str] = []
+    if threading.current_thread() is not threading.main_thread():
+        yield received
+        return
+
+    def note(signum: int, _frame: Any) -> None:
+        received.append(signal.Signals(signum).name)
+
+    previous = {sig: signal.signal(sig, note) for sig in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield received
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
