@@ -1,0 +1,306 @@
+"""Plan -> PyTrees JSON tree, from the contract's operators or its rootstocks.
+
+The composer always knows how to build each structure from operators (memory sequences and
+selectors around skill actions). When the contract publishes rootstocks, it also tries each one:
+it fills the slots it can from the plan fragment (a thing, a list of candidate places, a
+destination, a delivery kind; every combination of the boolean slots), expands the template, and
+uses the rootstock only if the result is *the same tree* as the operator-built one (names aside).
+So a rootstock is never used for a job it does not do, and M-Core and B1 trees behave the same;
+the rootstock version carries the robot developer's names and is reported in the notes.
+"""
+
+from __future__ import annotations
+
+import copy
+import itertools
+from dataclasses import dataclass
+from typing import Any
+
+from robot.formats.template import expand
+
+from console.agent.offline.lexicon import Lexicon
+from console.agent.offline.plan import Always, Branch, Deliver, Door, Goto, Item, Search
+from console.contract_view import ContractView, RootstockView
+
+Node = dict[str, Any]
+
+
+@dataclass
+class Errand:
+    """A pick followed by its delivery: the search_pick_deliver shape."""
+
+    search: Search
+    deliver: Deliver
+
+
+Part = Item | Errand
+
+
+# ---------------------------------------------------------------------------- plan rewriting
+
+
+def normalize(items: list[Item]) -> list[Part]:
+    """Merge plan items into the structures the tree is built from: a navigation straight before
+    a search of the same place is part of the search, an "open" straight before it becomes its
+    open step, and a pick followed by a delivery (or by a trip somewhere) is one errand."""
+    parts: list[Part] = []
+    for item in items:
+        if isinstance(item, Branch) and not item.fallback:
+            parts.extend(item.primary)  # a condition with no "otherwise" just gates what follows it
+        elif isinstance(item, Branch):
+            primary = normalize(item.primary)
+            _no_finish(primary)  # a delivery that always succeeds would never let the fallback run
+            parts.append(Branch(primary, normalize(item.fallback)))  # type: ignore[arg-type]
+        elif isinstance(item, Always):
+            parts.append(_always(Always(normalize(item.primary), normalize(item.after))))  # type: ignore[arg-type]
+        else:
+            parts.append(item)
+    parts = _absorb_gotos(parts)
+    parts = _merge_doors(parts)
+    return _errands(parts)
+
+
+def _no_finish(parts: list[Part]) -> None:
+    for part in parts:
+        if isinstance(part, Errand):
+            part.deliver.finish = False
+        elif isinstance(part, Deliver):
+            part.finish = False
+
+
+def _absorb_gotos(parts: list[Part]) -> list[Part]:
+    out: list[Part] = []
+    for part in parts:
+        prev = out[-1] if out else None
+        if isinstance(prev, Goto) and not prev.back:
+            if isinstance(part, Search) and part.candidates[:1] == [prev.place]:
+                out.pop()
+            elif isinstance(part, Door) and part.place == prev.place:
+                out.pop()
+            elif isinstance(part, Goto) and part.place == prev.place:
+                out.pop()
+        out.append(part)
+    return out
+
+
+def _merge_doors(parts: list[Part]) -> list[Part]:
+    out: list[Part] = []
+    for part in parts:
+        prev = out[-1] if out else None
+        if (isinstance(part, Search) and isinstance(prev, Door) and prev.action == "open"
+                and prev.place in part.candidates):
+            out.pop()
+            if prev.place not in part.open_at:
+                part.open_at.append(prev.place)
+        out.append(part)
+    return out
+
+
+def _errands(parts: list[Part]) -> list[Part]:
+    out: list[Part] = []
+    for part in parts:
+        prev = out[-1] if out else None
+        if isinstance(prev, Search) and prev.pick:
+            if isinstance(part, Deliver) and part.mode in ("place", "return") and part.dest:
+                out[-1] = Errand(prev, part)
+                continue
+            if isinstance(part, Goto) and part.place not in prev.candidates:
+                out[-1] = Errand(prev, Deliver("return", part.place, finish=part.back))
+                continue
+        out.append(part)
+    return out
+
+
+def _always(a: Always) -> Part:
+    """"..., either way end up in X" after a lone fetch is the errand's own finish_at_destination."""
+    after = a.after
+    if len(after) == 1 and isinstance(after[0], Goto) and a.primary:
+        head, last = a.primary[:-1], a.primary[-1]
+        if all(isinstance(p, Goto) for p in head):
+            dest = after[0].place
+            if isinstance(last, Search) and last.pick:
+                a.primary = [*head, Errand(last, Deliver("return", dest, finish=True))]
+                a.after = []
+            elif isinstance(last, Errand) and last.deliver.mode == "return" and last.deliver.dest == dest:
+                last.deliver.finish = True
+                a.after = []
+    return a
+
+
+# ---------------------------------------------------------------------------- composer
+
+
+class Composer:
+    """Builds trees with the contract's skill names; fills rootstocks when they fit."""
+
+    def __init__(self, contract: ContractView, lexicon: Lexicon) -> None:
+        self.contract = contract
+        self.lex = lexicon
+        self.rootstocks: dict[str, RootstockView] = dict(sorted(contract.rootstocks.items()))
+        self.used: list[str] = []
+
+    def compose(self, items: list[Item]) -> dict[str, Any]:
+        self.used = []
+        parts = normalize(items)
+        nodes = [self._part(p) for p in parts]
+        nodes = [n for n in nodes if n is not None]
+        return {"root": self._seq("task", nodes)}
+
+    # ------------------------------------------------------------------ parts
+
+    def _part(self, part: Part) -> Node | None:
+        if isinstance(part, Goto):
+            return self._nav(part.place)
+        if isinstance(part, Search):
+            return self._search(part)
+        if isinstance(part, Errand):
+            return self._errand(part)
+        if isinstance(part, Deliver):
+            return self._deliver(part)
+        if isinstance(part, Door):
+            return self._seq(f"{part.action} {part.place}", [self._nav(part.place), self._act(part.action, part.place)])
+        if isinstance(part, Branch):
+            primary = self._list("try", part.primary)
+            if not part.fallback:
+                return primary
+            return self._sel("otherwise", [primary, self._list("otherwise", part.fallback)])
+        if isinstance(part, Always):
+            if not part.after:
+                return self._list("task", part.primary)
+            after = [n for n in (self._part(p) for p in part.after) if n is not None]
+            primary = [n for n in (self._part(p) for p in part.primary) if n is not None]
+            return self._sel("either way", [self._seq("task, then finish", primary + after),
+                                            self._seq("finish anyway", copy.deepcopy(after))])
+        raise TypeError(f"unknown plan part {part!r}")
+
+    def _list(self, name: str, parts: list[Part]) -> Node:
+        nodes = [n for n in (self._part(p) for p in parts) if n is not None]
+        return self._seq(name, nodes)
+
+    def _search(self, s: Search) -> Node:
+        tries = [self._try(s, place) for place in s.candidates]
+        if len(tries) == 1 and s.pick:
+            node = tries[0]
+            node["name"] = f"pick {s.thing} at {s.candidates[0]}"
+            return self._rootstock(node, s, None) or node
+        if len(tries) == 1:
+            return tries[0]
+        node = self._sel(f"search for {s.thing or 'objects'}", tries)
+        return (self._rootstock(node, s, None) or node) if s.pick else node
+
+    def _try(self, s: Search, place: str) -> Node:
+        steps = [self._nav(place)]
+        if place in s.open_at:
+            steps.append(self._act("open", place))
+        if "detect" in self.lex.skills:
+            steps.append(self._thing_act("detect", s.thing, f"detect {s.thing or 'objects'} at {place}"))
+        if s.pick:
+            steps.append(self._thing_act("pick", s.thing, f"pick {s.thing}"))
+        return self._seq(f"try {place}", steps)
+
+    def _errand(self, e: Errand) -> Node:
+        s, d = e.search, e.deliver
+        search = self._sel(f"search for {s.thing}", [self._try(s, p) for p in s.candidates])
+        steps = [search, self._nav(d.dest)]  # type: ignore[arg-type]
+        if d.mode == "place":
+            steps.append(self._act("place", None, f"place {s.thing} at {d.dest}"))
+        children = [self._seq(f"fetch and deliver {s.thing}", steps)]
+        if d.finish:
+            children.append(self._nav(d.dest, f"not found: go to {d.dest}"))  # type: ignore[arg-type]
+        node = self._sel(f"deliver {s.thing}", children)
+        return self._rootstock(node, s, d) or node
+
+    def _deliver(self, d: Deliver) -> Node | None:
+        if d.mode == "here":
+            return self._act("place", None, "put it down here")
+        if d.mode == "none" or d.dest is None:
+            return None
+        if d.mode == "return":
+            return self._nav(d.dest)
+        return self._seq(f"deliver to {d.dest}", [self._nav(d.dest), self._act("place", None, f"place at {d.dest}")])
+
+    # ------------------------------------------------------------------ nodes
+
+    def _nav(self, place: str, name: str | None = None) -> Node:
+        skill = self.lex.skills["navigate"]
+        param = self.lex.target_param.get("navigate", "target_loc")
+        return {"type": "action", "name": name or f"go to {place}", "action": skill, "params": {param: place}}
+
+    def _thing_act(self, role: str, thing: str | None, name: str) -> Node:
+        params = {} if thing is None else {self.lex.target_param[role]: thing}
+        return {"type": "action", "name": name, "action": self.lex.skills[role], "params": params}
+
+    def _act(self, role: str, place: str | None, name: str | None = None) -> Node:
+        return {"type": "action", "name": name or f"{role} {place}", "action": self.lex.skills[role], "params": {}}
+
+    @staticmethod
+    def _seq(name: str, children: list[Node]) -> Node:
+        if len(children) == 1:
+            return children[0]
+        return {"type": "sequence", "name": name, "memory": True, "children": children}
+
+    @staticmethod
+    def _sel(name: str, children: list[Node]) -> Node:
+        return {"type": "selector", "name": name, "memory": True, "children": children}
+
+    # ------------------------------------------------------------------ rootstocks
+
+    def _rootstock(self, node: Node, s: Search, d: Deliver | None) -> Node | None:
+        """The first rootstock whose expansion equals ``node`` (names aside), expanded."""
+        if not self.rootstocks or s.thing is None:
+            return None
+        want = _shape(node)
+        facts = {"thing": s.thing, "candidates": list(s.candidates),
+                 "single": s.candidates[0] if len(s.candidates) == 1 else None,
+                 "destination": d.dest if d is not None else None}
+        for name, rootstock in self.rootstocks.items():
+            root = rootstock.template.get("root")
+            if root is None:
+                continue
+            for slots in _slot_choices(rootstock, facts):
+                expanded = expand(root, slots)
+                if _shape(expanded) == want:
+                    self.used.append(name)
+                    return expanded
+        return None
+
+
+def _slot_choices(rootstock: RootstockView, facts: dict[str, Any]):
+    """Every way to fill the rootstock's slots from the fragment's facts: names by their
+    vocabulary classes, enums and booleans by trying each value."""
+    options: dict[str, list[Any]] = {}
+    for name, slot in rootstock.slots.items():
+        vocab = set(slot.vocabulary)
+        values: list[Any]
+        if slot.type == "bool":
+            default = bool(slot.default)
+            values = [default, not default]
+        elif slot.type == "string_list":
+            values = [facts["candidates"]]
+        elif slot.enum:
+            values = list(slot.enum)
+        elif vocab & {"category", "object"}:
+            values = [facts["thing"]]
+        elif "room" in vocab:
+            values = [facts["destination"]] if facts["destination"] else []
+        elif vocab & {"location", "spawn"}:
+            values = [facts["single"]] if facts["single"] else []
+        else:
+            values = [slot.default] if slot.default is not None else []
+        if not values:
+            if slot.required:
+                return
+            continue
+        options[name] = values
+    names = list(options)
+    for combo in itertools.product(*(options[n] for n in names)):
+        yield dict(zip(names, combo, strict=True))
+
+
+def _shape(node: Any) -> Any:
+    """A tree without its names: what it does, for comparing two trees."""
+    if isinstance(node, dict):
+        return {k: _shape(v) for k, v in node.items() if k != "name"}
+    if isinstance(node, list):
+        return [_shape(v) for v in node]
+    return node

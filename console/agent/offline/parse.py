@@ -1,0 +1,978 @@
+"""Operator command -> clauses: a small parser, not a template matcher.
+
+1. ``tokenize``: lower-case words, contractions expanded, sentences split at . ; ! ? :
+2. ``split_clauses``: a sentence is cut at connectives ("then", "if", "otherwise", "either way",
+   "only if needed", "after", "before", "while", ...) and at "and"/"," when a new verb follows
+   (so "the bread and the butter" stays one noun phrase). Each clause keeps its markers.
+3. ``ClauseParser.parse``: per clause, strip politeness ("could you please"), negation and
+   adverbs, find the verb in the contract-derived lexicon (or recognise a statement such as "I'm in
+   the office" or "the bread is in the pantry"), then read its arguments: a direct object and
+   prepositional phrases, each noun phrase grounded against the vocabulary. Pronouns are resolved
+   in text order ("it" = the last thing mentioned, "there" = the last place).
+
+What a clause *means* for the robot (search, fetch, deliver, fallback) is decided in ``plan.py``.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from rapidfuzz.distance import OSA
+
+from console.agent.offline.grounding import DETERMINERS, Entity, Grounder
+from console.agent.offline.lexicon import (
+    FILLERS,
+    LEAD_INS,
+    OUT_OF_CONTRACT,
+    SEARCH_PLACE_FIRST,
+    Lexicon,
+    VerbSense,
+    lemma_candidates,
+)
+
+
+class Refusal(Exception):
+    """The command asks for something outside the contract; the message says what is missing."""
+
+
+# ---------------------------------------------------------------------------- tokens
+
+_CONTRACTIONS = [
+    (r"\bcan't\b", "can not"), (r"\bcannot\b", "can not"), (r"\bwon't\b", "will not"),
+    (r"\bshan't\b", "shall not"), (r"n't\b", " not"), (r"'m\b", " am"), (r"'re\b", " are"),
+    (r"\blet's\b", "let us"), (r"\b(it|there|that|what|where|here|who)'s\b", r"\1 is"),
+    (r"'s\b", ""), (r"'ll\b", " will"), (r"'ve\b", " have"), (r"'d\b", " would"),
+]
+_TOKEN = re.compile(r"[a-z0-9_]+(?:-[a-z0-9_]+)*|[,.;!?:]")
+SENTENCE_END = frozenset({".", ";", "!", "?", ":"})
+
+
+@dataclass
+class Sentence:
+    tokens: list[str]
+    question: bool = False
+    heading: bool = False
+    """Ended with a colon ("Tidy up: ..."): framing, skipped if it says nothing the robot can do."""
+
+
+def tokenize(text: str) -> list[Sentence]:
+    """Words and commas per sentence; contractions expanded so negation is always "not"."""
+    text = text.lower().replace("\u2019", "'").replace("\u2018", "'")
+    for pattern, repl in _CONTRACTIONS:
+        text = re.sub(pattern, repl, text)
+    text = re.sub(r"\b(go ahead and|go ahead|try and|be sure and|come and|go and)\b", " ", text)
+    sentences: list[Sentence] = []
+    current: list[str] = []
+    for token in _TOKEN.findall(text):
+        if token in SENTENCE_END:
+            if current:
+                sentences.append(Sentence(current, question=token == "?", heading=token == ":"))
+            current = []
+        else:
+            current.append(token)
+    if current:
+        sentences.append(Sentence(current))
+    return sentences
+
+
+# ---------------------------------------------------------------------------- markers
+
+def _phrases(table: dict[str, str]) -> dict[tuple[str, ...], str]:
+    return {tuple(k.split()): v for k, v in table.items()}
+
+
+MARKERS = _phrases({
+    "then": "then", "and then": "then", "after that": "then", "afterwards": "then",
+    "afterward": "then", "next": "then", "subsequently": "then", "later": "then",
+    "finally": "then", "lastly": "then", "at the end": "then", "in the end": "then",
+    "when done": "then", "once done": "then", "when finished": "then", "when you are done": "then",
+    "once you are done": "then", "from there": "then", "after this": "then", "and finally": "then",
+    "and lastly": "then", "to finish": "then", "to end": "then",
+    "if so": "if_so", "if yes": "if_so", "and if so": "if_so", "if it does": "if_so",
+    "if": "if", "in case": "if", "provided": "if", "assuming": "if", "only if": "if", "but only if": "if",
+    "and only if": "if", "if and only if": "if",
+    "before that": "earlier", "but before that": "earlier", "prior to that": "earlier",
+    "before doing that": "earlier", "but before doing that": "earlier", "before you do that": "earlier",
+    "but first": "earlier", "first of all": "earlier",
+    "without": "without", "but without": "without", "and without": "without",
+    "unless": "unless",
+    "otherwise": "otherwise", "else": "otherwise", "or else": "otherwise", "failing that": "otherwise",
+    "if not": "otherwise", "if that fails": "otherwise", "if unsuccessful": "otherwise",
+    "if that does not work": "otherwise", "if no luck": "otherwise", "if not there": "otherwise",
+    "if not found": "otherwise", "when not found": "otherwise", "and if not": "otherwise",
+    "either way": "always", "in any case": "always", "in either case": "always", "regardless": "always",
+    "no matter what": "always", "whatever happens": "always", "in all cases": "always",
+    "whether or not": "always", "even if": "always", "anyway": "always", "anyhow": "always",
+    "no matter whether": "always", "regardless of whether": "always", "regardless of the outcome": "always",
+    "either way": "always", "whatever the outcome": "always", "in every case": "always",
+    "only if needed": "if_needed", "if needed": "if_needed", "only if necessary": "if_needed",
+    "if necessary": "if_needed", "if need be": "if_needed", "as needed": "if_needed",
+    "when needed": "if_needed", "only when needed": "if_needed", "only if required": "if_needed",
+    "if required": "if_needed", "as a fallback": "if_needed", "as a backup": "if_needed",
+    "as a last resort": "if_needed", "only if you have to": "if_needed", "if you have to": "if_needed",
+    "only then": "if_needed", "and only if needed": "if_needed", "only as a fallback": "if_needed",
+    "and only then": "if_needed", "only if it comes to that": "if_needed", "if it comes to that": "if_needed",
+    "after": "after", "once": "after", "as soon as": "after", "when": "after", "having": "after",
+    "only after": "after", "but only after": "after", "not before": "after", "only once": "after",
+    "before": "before", "prior to": "before", "ahead of": "before",
+    "while": "while", "whilst": "while",
+    "and": "and", "but": "and", "so": "and", "and also": "and", "as well": "and", "plus": "and",
+    "or": "or",
+})
+"""Connectives that begin a clause, with the tag the planner reads."""
+MAX_MARKER = max(len(k) for k in MARKERS)
+STRONG = frozenset({"then", "if", "if_so", "unless", "otherwise", "always", "if_needed", "after", "before", "while",
+                    "earlier", "without"})
+"""Tags that always start a new clause; "and"/"or" only do when a verb follows."""
+
+
+def match_marker(tokens: list[str], i: int) -> tuple[str, int] | None:
+    for length in range(min(MAX_MARKER, len(tokens) - i), 0, -1):
+        tag = MARKERS.get(tuple(tokens[i : i + length]))
+        if tag is not None:
+            return tag, length
+    return None
+
+
+@dataclass
+class Chunk:
+    """A clause's tokens and the connective tags in front of it."""
+
+    markers: set[str]
+    tokens: list[str]
+
+
+PREPOSITIONS = _phrases({
+    "to": "to", "into": "to", "onto": "to", "toward": "to", "towards": "to", "over to": "to",
+    "up to": "to", "back to": "to", "down to": "to", "back into": "to", "back onto": "to",
+    "on": "at", "in": "at", "inside": "at", "at": "at", "within": "at", "on top of": "at",
+    "inside of": "at", "in front of": "at", "near": "at", "next to": "at", "by": "at", "beside": "at",
+    "over at": "at", "back in": "at", "back at": "at", "back on": "at", "out at": "at", "upon": "at",
+    "from": "from", "out of": "from", "off of": "from", "off": "from", "from inside": "from",
+    "from within": "from", "from on top of": "from", "away from": "from", "out from": "from",
+    "for": "for", "with": "with", "via": "via", "through": "via", "by way of": "via",
+    "passing through": "via", "past": "via",
+    "except": "except", "but not": "except", "other than": "except", "apart from": "except",
+    "excluding": "except", "except for": "except", "besides": "except", "instead of": "except",
+    "not": "except",
+})
+"""Prepositions and what they mark; "at" covers on/in/at, whose meaning depends on the verb."""
+MAX_PREP = max(len(k) for k in PREPOSITIONS)
+PARTICLES = frozenset({"up", "down", "off", "out", "away", "back", "over", "around", "along", "aside"})
+OPERATOR_WORDS = frozenset({"me", "us", "myself", "ourselves"})
+PRONOUNS = frozenset({"it", "them", "they", "that", "this", "these", "those", "one", "ones", "itself",
+                      "same", "object", "item", "thing", "things"})
+PLURAL_PRONOUNS = frozenset({"them", "they", "those", "these", "both", "all", "each"})
+PLACE_PRONOUNS = frozenset({"there", "here"})
+EVERYWHERE = frozenset({("everywhere",), ("anywhere",), ("all", "over"), ("around",),
+                        ("every", "location"), ("all", "locations"), ("each", "location"),
+                        ("all", "places"), ("every", "place"), ("whole", "house"), ("house",),
+                        ("apartment",), ("whole", "apartment"), ("all", "spots"), ("wherever",),
+                        ("every", "spot"), ("all", "the", "places"), ("all", "the", "locations"),
+                        ("any", "location"), ("possible", "locations"), ("all", "possible", "locations"),
+                        ("every", "possible", "location"), ("each", "place"), ("home",)})
+QUANTIFIERS = frozenset({"all", "every", "each", "both", "entire"})
+NEGATIONS = _phrases({"do not": "not", "does not": "not", "not": "not", "never": "not",
+                      "without": "not", "avoid": "not", "no": "not", "refrain from": "not",
+                      "make sure not to": "not", "be careful not to": "not", "do not ever": "not",
+                      "try not to": "not", "please do not": "not", "you must not": "not",
+                      "you should not": "not", "you can not": "not", "can not": "not", "will not": "not",
+                      "do not bother to": "not", "no need to": "not", "there is no need to": "not"})
+MAX_NEG = max(len(k) for k in NEGATIONS)
+EMPTY_HANDED = [tuple(p.split()) for p in sorted({
+    "empty-handed", "empty handed", "with empty hands", "hands free", "with your hands free",
+    "with an empty gripper", "with the gripper empty", "with nothing in your hand",
+    "with nothing in hand", "with nothing in the gripper", "not holding anything", "holding nothing",
+    "carrying nothing", "not carrying anything", "with nothing", "without holding anything",
+    "without anything in your hand", "without anything in the gripper", "with an empty hand",
+    "with free hands", "free-handed", "unburdened", "with nothing in your gripper",
+    "your gripper empty", "your hands empty", "the gripper empty", "nothing in your hands",
+}, key=lambda p: -len(p.split()))]
+NOOPS = frozenset({("thanks",), ("thank", "you"), ("cheers",), ("that", "is", "all"),
+                   ("that", "is", "it"), ("stay", "there"), ("wait", "there"), ("stay",),
+                   ("remain", "there"), ("stop", "there"), ("stop",), ("be", "done"), ("done",),
+                   ("you", "are", "done"), ("good", "luck"), ("please",), ("stay", "put"),
+                   ("and", "stop"), ("stop", "then"), ("that", "will", "be", "all"),
+                   ("remain", "there", "afterwards"), ("stay", "there", "afterwards"),
+                   ("leave", "it", "at", "that"), ("hurry",), ("quickly",), ("wait", "for", "me"),
+                   ("wait", "for", "me", "there"), ("wait", "here"), ("stay", "here"), ("wait",),
+                   ("wait", "there", "for", "me"), ("stay", "there", "until", "i", "come"),
+                   ("and", "wait"), ("remain", "here"), ("remain",)})
+HOLD_WORDS = frozenset({"with", "holding", "carrying"})
+IN_HAND = [tuple(p.split()) for p in ("in hand", "in your hand", "in your hands", "in the gripper",
+                                      "in your gripper", "in its gripper", "in the hand")]
+AUX_PAIRS = [tuple(p.split()) for p in ("should you", "must you", "will you", "can you", "could you",
+                                         "would you", "do you", "you should", "you must", "you will",
+                                         "you can", "you need to", "you have to")]
+"""Auxiliaries inside a clause ("only after grabbing it *should you* head back")."""
+CLOSED_WORDS = frozenset({"closed", "shut", "locked"})
+ANY_WORDS = frozenset({"anything", "anywhere", "everything", "something", "nothing", "somewhere",
+                       "any", "all"})
+COPULAS = frozenset({"is", "are", "was", "were", "be", "lives", "live", "sits", "sit", "stays",
+                     "rests", "lies", "lie", "belongs", "has", "have", "contains", "contain", "holds",
+                     "should", "might", "may", "could", "must", "will", "can"})
+COPULA_FILLERS = frozenset({"be", "been", "usually", "normally", "probably", "maybe", "always",
+                            "often", "also", "still", "currently", "kept", "stored", "located",
+                            "found", "sitting", "lying", "placed", "put", "left", "waiting",
+                            "supposed", "to", "likely", "typically", "generally", "perhaps",
+                            "possibly", "sometimes", "now", "somewhere", "either", "not"})
+ABSENCE = frozenset({"none", "nothing", "missing", "absent", "unavailable", "fails", "fail",
+                     "failed", "unsuccessful", "empty", "gone", "nowhere", "lacking"})
+
+THING = ("category", "object")
+PLACE = ("room", "location", "spawn")
+SOURCE = ("location", "spawn", "room")
+
+
+# ---------------------------------------------------------------------------- clauses
+
+
+@dataclass
+class Mention:
+    """A grounded noun phrase: one or more vocabulary names, or a reference to the operator or
+    to every place."""
+
+    kind: str
+    """thing | place | operator | everywhere"""
+    names: list[str] = field(default_factory=list)
+    entity_kinds: list[str] = field(default_factory=list)
+    quantifier: bool = False
+    """"all the waste": every instance."""
+    alternatives: bool = False
+    """Joined by "or": any one of them will do."""
+    pronoun: bool = False
+    plural: bool = False
+    """"them", "both": with several picks waiting for a destination, all of them."""
+    text: str = ""
+
+
+@dataclass
+class Clause:
+    """One clause, grounded: its verb (a contract role) and arguments by preposition."""
+
+    text: str
+    sentence: int
+    markers: set[str] = field(default_factory=set)
+    role: str | None = None
+    """A contract role (navigate, detect, pick, place, open, close), or belief / operator_at /
+    noop / empty for statements."""
+    verb: VerbSense | None = None
+    negated: bool = False
+    direct: list[Mention] = field(default_factory=list)
+    args: dict[str, list[Mention]] = field(default_factory=dict)
+    """Preposition tag (to, at, from, for, with, via, except) -> mentions."""
+    recipient: bool = False
+    """"bring *me*", "for me", "to me": the operator receives the thing."""
+    back: bool = False
+    down: bool = False
+    first: bool = False
+    empty_handed: bool = False
+    absence: bool = False
+    """The clause says something is *not* there ("there is no soda", "if it's missing")."""
+    inherited: bool = False
+    """The clause had no verb of its own and repeats the previous one ("then the office")."""
+
+    def mentions(self, *preps: str) -> list[Mention]:
+        out: list[Mention] = []
+        for prep in preps:
+            out.extend(self.direct if prep == "" else self.args.get(prep, []))
+        return out
+
+
+@dataclass
+class Discourse:
+    """What pronouns refer to: the last things and the last place mentioned, in text order."""
+
+    things: list[str] = field(default_factory=list)
+    thing_kinds: list[str] = field(default_factory=list)
+    places: list[str] = field(default_factory=list)
+    operator_at: str | None = None
+
+
+class ClauseParser:
+    """Turns one command into grounded clauses, using a lexicon and a grounder built from the
+    contract. Collects notes (typo corrections) to say back to the operator."""
+
+    def __init__(self, lexicon: Lexicon, grounder: Grounder) -> None:
+        self.lex = lexicon
+        self.grounder = grounder
+        self.notes: list[str] = []
+        self.discourse = Discourse()
+
+    # ------------------------------------------------------------------ entry point
+
+    def parse(self, text: str) -> list[Clause]:
+        sentences = tokenize(text)
+        if not sentences:
+            raise Refusal("the command is empty: say what the robot should do")
+        clauses: list[Clause] = []
+        for number, sentence in enumerate(sentences):
+            last = number == len(sentences) - 1
+            tokens = _existence_question(sentence) if not last else None
+            if tokens is None:
+                _refuse_questions(sentence)
+                tokens = sentence.tokens
+            try:
+                clauses += self._sentence(tokens, number, sentence.question)
+            except Refusal:
+                if not sentence.heading or last:
+                    raise
+                self.notes.append(f"ignored '{' '.join(sentence.tokens)}'")
+        return clauses
+
+    def _sentence(self, tokens: list[str], number: int, question: bool) -> list[Clause]:
+        out: list[Clause] = []
+        previous: Clause | None = None
+        for chunk in self.split_clauses(tokens):
+            if question and not out:
+                chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
+            for clause in self.parse_chunk(chunk, number, previous):
+                out.append(clause)
+                if clause.verb is not None:
+                    previous = clause
+        return out
+
+    # ------------------------------------------------------------------ splitting
+
+    def split_clauses(self, tokens: list[str]) -> list[Chunk]:
+        """Cut a sentence at connectives; "and" and "," only cut when a clause follows them."""
+        chunks: list[Chunk] = []
+        current = Chunk(set(), [])
+        i = 0
+        while i < len(tokens):
+            token = tokens[i]
+            hit = match_marker(tokens, i)
+            if token == "," or (hit and hit[0] in ("and", "or")):
+                j, tags = self._skip_markers(tokens, i)
+                if (tags & STRONG) or self.begins_clause(tokens, j) or self._gapped(current.tokens, tokens, j):
+                    if current.tokens or current.markers:
+                        chunks.append(current)
+                    current = Chunk(tags, [])
+                    i = j
+                    continue
+                current.tokens.append(token)
+                i += 1
+                continue
+            if hit and hit[0] in STRONG:
+                j, tags = self._skip_markers(tokens, i)
+                if current.tokens or current.markers:
+                    chunks.append(current)
+                current = Chunk(tags, [])
+                i = j
+                continue
+            current.tokens.append(token)
+            i += 1
+        if current.tokens:
+            chunks.append(current)
+        elif current.markers and chunks:
+            chunks[-1].markers |= current.markers  # "..., go to the office anyway"
+        return chunks
+
+    def _skip_markers(self, tokens: list[str], i: int) -> tuple[int, set[str]]:
+        tags: set[str] = set()
+        while i < len(tokens):
+            if tokens[i] == ",":
+                i += 1
+                continue
+            hit = match_marker(tokens, i)
+            if hit is None:
+                break
+            tags.add(hit[0])
+            i += hit[1]
+        return i, tags
+
+    def _gapped(self, current: list[str], tokens: list[str], j: int) -> bool:
+        """"Put the bread in the fridge *and the butter in the pantry*": the verb is left out of the
+        second clause. Recognised when the first clause has a verb and a prepositional phrase, and
+        what follows is a thing with its own prepositional phrase (or just a prepositional phrase)."""
+        start = _skip_lead_ins(current, 0)
+        if start >= len(current) or self.lex.match_verb(current, start) is None:
+            return False
+        if not any(_match_prep(current, k) for k in range(start + 1, len(current))):
+            return False
+        k = j
+        if k < len(tokens) and _match_prep(tokens, k) and tokens[k] in ("in", "on", "at", "to", "into", "from", "inside"):
+            return True
+        while k < len(tokens) and tokens[k] in DETERMINERS:
+            k += 1
+        hit = self.grounder._longest(tokens, k) if k < len(tokens) else None
+        if hit is None or not any(e.kind in THING for e in hit[1]):
+            return False
+        k += hit[0]
+        return k < len(tokens) and _match_prep(tokens, k) is not None
+
+    def begins_clause(self, tokens: list[str], i: int) -> bool:
+        """Whether a new clause (a verb, a statement, an out-of-contract request) starts at i."""
+        i = _skip_lead_ins(tokens, i)
+        if i < len(tokens) and (tokens[i] in ("not", "never", "without", "avoid")
+                                or tokens[i : i + 2] == ["do", "not"]):
+            return True
+        if i >= len(tokens):
+            return False
+        if self.grounder.is_name_start(tokens, i):
+            return False
+        if self.lex.match_verb(tokens, i) is not None or _ooc_verb(tokens, i) is not None:
+            return True
+        if self._typo_head(tokens[i]) is not None and not self.grounder.correct(tokens[i]):
+            return True
+        if tokens[i] == "i" or tokens[i : i + 2] in (["there", "is"], ["there", "are"],
+                                                      ["it", "is"], ["they", "are"]):
+            return True
+        return tokens[i] in ("try", "check", "finish", "end", "stay", "wait", "stop")
+
+    # ------------------------------------------------------------------ one clause
+
+    def parse_chunk(self, chunk: Chunk, sentence: int, previous: Clause | None) -> list[Clause]:
+        """One chunk -> one clause, or more when a second verb starts mid-way
+        ("if there is soda in the pantry bring it")."""
+        tokens = _trim_commas(chunk.tokens)
+        clause = Clause(text=" ".join(chunk.tokens), sentence=sentence, markers=set(chunk.markers))
+        clause.first = "first" in tokens or "earlier" in chunk.markers
+        if _is_desire(tokens) and (sense := self._place_sense()) is not None:
+            clause.verb, clause.role = sense, sense.role  # "I want the soda on the table"
+            more = self._arguments(clause, tokens[3 if tokens[1] == "would" else 2 :])
+            return [clause] + (self.parse_chunk(Chunk({"and"}, more), sentence, clause) if more else [])
+        if tokens[:1] == ["you"] and len(tokens) > 2 and tokens[1] in COPULAS and _lemma_in(tokens[2], {"find", "see", "spot"}):
+            return self._belief(clause, tokens[3:], subject=None)  # "you will find it in the fridge"
+        tokens = _drop_phrases(_skip_lead_ins_list(tokens), IN_HAND + AUX_PAIRS)
+        tokens, clause.empty_handed = _extract_empty_handed(tokens)
+        clause.negated, tokens = _strip_negation(tokens)
+        clause.negated |= "without" in chunk.markers
+        tokens = _trim_commas(_skip_lead_ins_list(tokens))
+        if not tokens or tuple(tokens) in NOOPS:
+            clause.role = "empty" if clause.empty_handed else "noop"
+            return [clause]
+        if clause.markers & {"if", "unless", "otherwise", "if_needed"} and (
+                clause.negated or _is_absence(tokens)):
+            clause.absence = True
+        if tokens[0] in HOLD_WORDS or (tokens[0] in ("hold", "holding") and "while" in clause.markers):
+            return self._hold(clause, tokens[1:])
+        if tokens[0] == "i" or self.lex.match_verb(tokens, 0) is None:
+            statement = self._statement(clause, tokens)
+            if statement is not None:
+                return statement
+        rest = self._verb(clause, tokens, previous)
+        more = self._arguments(clause, rest)
+        out = [clause]
+        if more:
+            sub = Chunk({"and"}, more)
+            out += self.parse_chunk(sub, sentence, clause if clause.verb else previous)
+        return out
+
+    def _hold(self, clause: Clause, tokens: list[str]) -> list[Clause]:
+        """"with the bread (in hand)", "holding the bread": the thing must be in the gripper."""
+        clause.role = "hold"
+        more = self._arguments(clause, tokens, default_want=THING)
+        out = [clause]
+        if more:
+            out += self.parse_chunk(Chunk({"and"}, more), clause.sentence, None)
+        return out
+
+    def _verb(self, clause: Clause, tokens: list[str], previous: Clause | None) -> list[str]:
+        """Find the clause's verb; returns the tokens after it."""
+        hit = self.lex.match_verb(tokens, 0)
+        if hit is None:
+            fixed = self._verb_typo(tokens)
+            if fixed is not None:
+                tokens, hit = fixed
+        if hit is not None:
+            sense, length = hit
+            rest = tokens[length:]
+            if sense.role == "navigate" and rest and not self.grounder.is_name_start(rest, 0) and (
+                    self.lex.match_verb(rest, 0) is not None or _ooc_verb(rest, 0) is not None):
+                return self._verb(clause, rest, previous)  # "go check the fridge", "come take it"
+            clause.verb, clause.role = sense, sense.role
+            return rest
+        if tokens[0] in ("try", "attempt", "also") or _lemma_in(tokens[0], {"try"}):
+            tokens = tokens[1:]
+            if tokens and (hit := self.lex.match_verb(tokens, 0)) is not None:
+                clause.verb, clause.role = hit[0], hit[0].role
+                return tokens[hit[1]:]
+        ooc = _ooc_verb(tokens, 0)
+        if ooc is not None and not (ooc[1] == 1 and self.grounder.is_name_start(tokens, 0)):
+            word, _, capability = ooc
+            raise Refusal(f"no skill for {capability} ('{word}'): this robot can only "
+                          f"{self._capabilities()}")
+        if previous is not None and previous.verb is not None:
+            clause.verb, clause.role, clause.inherited = previous.verb, previous.role, True
+            return tokens
+        raise Refusal(f"no skill for '{' '.join(tokens[:3])}': this robot can only {self._capabilities()}")
+
+    def _verb_typo(self, tokens: list[str]) -> tuple[list[str], tuple[VerbSense, int]] | None:
+        """A misspelt verb one edit from a contract verb ("pcik up" -> "pick up"), reported."""
+        head = self._typo_head(tokens[0])
+        if head is None:
+            return None
+        fixed = [head, *tokens[1:]]
+        hit = self.lex.match_verb(fixed, 0)
+        if hit is None:
+            return None
+        self.notes.append(f"read '{tokens[0]}' as '{head}'")
+        return fixed, hit
+
+    def _typo_head(self, word: str) -> str | None:
+        """The one verb (first word of a verb phrase) that ``word`` is an edit or a swap away from."""
+        if len(word) < 4 or not word.isalpha() or self.grounder.known(word) or _ooc_verb([word], 0):
+            return None
+        hits = [h for h in self.lex.verb_heads if abs(len(h) - len(word)) <= 1 and OSA.distance(word, h) <= 1]
+        return hits[0] if len(hits) == 1 else None
+
+    def _place_sense(self) -> VerbSense | None:
+        """The contract verb for putting things down, for statements that mean it."""
+        skill = self.lex.skills.get("place")
+        return next((v for v in self.lex.verbs.values() if v.skill == skill and v.role == "place"), None)
+
+    def _capabilities(self) -> str:
+        return ", ".join(sorted(self.lex.skills.values()))
+
+    # ------------------------------------------------------------------ statements
+
+    def _statement(self, clause: Clause, tokens: list[str]) -> list[Clause] | None:
+        """Clauses that state facts rather than give orders: where the operator is, where a thing
+        is ("the bread is in the pantry", "there is soda in the fridge")."""
+        if tokens[0] == "i" or tokens[:2] == ["we", "are"]:
+            return self._operator_at(clause, tokens)
+        if tokens[0] == "there" and len(tokens) > 1 and tokens[1] in COPULAS:
+            return self._belief(clause, tokens[2:], subject=None)
+        for p in range(1, min(len(tokens), 8)):
+            if tokens[p] in COPULAS and self._looks_like_subject(tokens[:p]):
+                return self._belief(clause, tokens[p + 1 :], subject=tokens[:p])
+        return None
+
+    def _looks_like_subject(self, tokens: list[str]) -> bool:
+        words = [t for t in tokens if t not in DETERMINERS and t not in QUANTIFIERS]
+        if not words:
+            return bool(tokens) and tokens[-1] in PRONOUNS
+        if words in (["it"], ["they"], ["that"], ["this"]):
+            return True
+        if self.lex.match_verb(tokens, 0) is not None:
+            return False
+        return self.grounder.ground(words, THING + PLACE).entity is not None
+
+    def _operator_at(self, clause: Clause, tokens: list[str]) -> list[Clause]:
+        clause.role = "operator_at"
+        rest = tokens[1:]
+        for i, token in enumerate(rest):
+            hit = _match_prep(rest, i)
+            if hit and hit[0] == "at":
+                np, more = self._np_until_verb(rest[i + hit[1] :])
+                mention = self._ground_np(np, PLACE, "place")
+                if mention is not None and mention.kind == "place":
+                    self.discourse.operator_at = mention.names[0]
+                    clause.args["at"] = [mention]
+                out = [clause]
+                if more:
+                    out += self.parse_chunk(Chunk({"and"}, more), clause.sentence, None)
+                return out
+        clause.role = "noop"  # "I want ...", "I think ..." without a place: nothing to record
+        return [clause]
+
+    def _belief(self, clause: Clause, rest: list[str], subject: list[str] | None) -> list[Clause]:
+        """"X is in Y", "Y has X", "there is X in Y": where a thing is believed to be."""
+        clause.role = "belief"
+        if any(t in ("no", "not", "nothing", "none") for t in rest[:3]):
+            clause.absence = True
+        while rest and (rest[0] in COPULA_FILLERS or rest[0] in ("no", "some", "any")):
+            rest = rest[1:]
+        if rest and _lemma_in(rest[0], {"go", "belong"}) and subject is not None and (
+                sense := self._place_sense()) is not None:
+            clause.verb, clause.role = sense, sense.role  # "the soda should go on the table"
+            more = self._arguments(clause, [*subject, *rest[1:]])
+            return [clause] + (self.parse_chunk(Chunk({"and"}, more), clause.sentence, clause) if more else [])
+        if rest and rest[0] in CLOSED_WORDS and subject is not None:
+            place = self._ground_np(_strip_det(subject), SOURCE, "place")
+            clause.role = "closed"
+            clause.args["at"] = [place] if place is not None else []
+            more = [t for t in rest[1:] if t not in ("and", ",")]
+            return [clause] + (self.parse_chunk(Chunk({"and"}, more), clause.sentence, None) if more else [])
+        subject_mention = None
+        if subject is not None:
+            subject_mention = self._ground_np(_strip_det(subject), THING + SOURCE, "thing")
+        more = self._arguments(clause, rest, default_want=THING if subject_mention is None
+                               or subject_mention.kind == "place" else SOURCE)
+        if subject_mention is not None:
+            if subject_mention.kind == "place":
+                clause.args.setdefault("at", []).insert(0, subject_mention)
+            else:
+                clause.direct.insert(0, subject_mention)
+        out = [clause]
+        if more:
+            out += self.parse_chunk(Chunk({"and"}, more), clause.sentence, None)
+        return out
+
+    # ------------------------------------------------------------------ arguments
+
+    def _want(self, clause: Clause, prep: str) -> tuple[tuple[str, ...], str]:
+        """Which vocabulary classes a slot takes, by the verb's role and the preposition."""
+        role = clause.role
+        verb = clause.verb
+        if prep in ("for", "with"):
+            return THING, "thing"
+        if prep == "via":
+            return PLACE, "place"
+        if prep == "except":
+            return SOURCE + THING, "place"
+        if role == "navigate":
+            if prep == "":
+                return (THING + PLACE, "thing") if verb is not None and verb.transfer else (PLACE, "place")
+            return PLACE, "place"
+        if role == "detect":
+            if prep == "":
+                if verb is not None and (verb.text in SEARCH_PLACE_FIRST or verb.contract_verb in SEARCH_PLACE_FIRST):
+                    return SOURCE + THING, "place"
+                return THING + SOURCE, "thing"
+            return SOURCE, "place"
+        if role in ("pick", "place"):
+            if prep == "":
+                return THING, "thing"
+            return (PLACE, "place") if prep == "to" else (SOURCE, "place")
+        if role in ("open", "close"):
+            return SOURCE, "place"
+        return THING + SOURCE, "thing"
+
+    def _arguments(self, clause: Clause, tokens: list[str],
+                   default_want: tuple[str, ...] | None = None) -> list[str]:
+        """Read the direct object and prepositional phrases; returns the tokens of a second clause
+        if another verb starts mid-way."""
+        tokens = _drop_relative(tokens)
+        segments: list[tuple[str, list[str]]] = []
+        prep, current = "", []
+        i = 0
+        while i < len(tokens):
+            token = tokens[i]
+            if token == "," and not current:
+                i += 1
+                continue
+            if self._particle(tokens, i):
+                clause.back |= token == "back"
+                clause.down |= token == "down"
+                i += 1
+                continue
+            hit = _match_prep(tokens, i)
+            if hit is not None and not (hit[0] == "at" and tokens[i] == "by" and i + 1 < len(tokens)
+                                        and tokens[i + 1] == "way"):
+                if current or segments or prep:
+                    segments.append((prep, current))
+                prep, current = hit[0], []
+                clause.back |= tokens[i] == "back"
+                i += hit[1]
+                continue
+            if token in OPERATOR_WORDS and not current and prep in ("", "to", "for"):
+                clause.recipient = True
+                i += 1
+                continue
+            if current and self._verb_starts(tokens, i):
+                segments.append((prep, current))
+                return self._finish(clause, segments, default_want) or tokens[i:]
+            current.append(token)
+            i += 1
+        segments.append((prep, current))
+        self._finish(clause, segments, default_want)
+        return []
+
+    def _particle(self, tokens: list[str], i: int) -> bool:
+        """"pick it *up*", "put it *down*" — but "*off* the table" and "*back to* dining" are
+        prepositional phrases."""
+        if tokens[i] not in PARTICLES:
+            return False
+        hit = _match_prep(tokens, i)
+        if hit is None:
+            return True
+        if hit[1] >= 2:
+            return False
+        nxt = i + 1
+        return not (nxt < len(tokens) and (tokens[nxt] in DETERMINERS or self.grounder.is_name_start(tokens, nxt)))
+
+    def _verb_starts(self, tokens: list[str], i: int) -> bool:
+        if tokens[i - 1] in DETERMINERS or self.grounder.is_name_start(tokens, i):
+            return False
+        return self.lex.match_verb(tokens, i) is not None or _ooc_verb(tokens, i) is not None
+
+    def _finish(self, clause: Clause, segments: list[tuple[str, list[str]]],
+                default_want: tuple[str, ...] | None) -> list[str]:
+        for prep, words in segments:
+            words = [w for w in words if w not in FILLERS or w in ("first",)]
+            words = [w for w in words if w != "first"]
+            if not words:
+                continue
+            want, what = self._want(clause, prep)
+            if default_want is not None and prep == "":
+                want, what = default_want, "thing" if default_want[0] in THING else "place"
+            if prep == "at" and clause.role == "belief":
+                want, what = SOURCE, "place"
+            mentions = self._coordinated(words, want, what)
+            if prep == "" and clause.verb is not None and clause.verb.transfer and clause.role == "navigate" \
+                    and not any(m.kind == "thing" for m in mentions):
+                mentions = self._coordinated(words, PLACE, "place")
+            bucket = clause.direct if prep == "" else clause.args.setdefault(prep, [])
+            bucket.extend(mentions)
+        return []
+
+    def _coordinated(self, words: list[str], want: tuple[str, ...], what: str) -> list[Mention]:
+        """"the bread and the butter", "pantry, fridge or desk" -> one mention each."""
+        parts: list[list[str]] = [[]]
+        alternatives = False
+        i = 0
+        while i < len(words):
+            w = words[i]
+            if w in (",", "and", "or", "plus", "then", "nor") or words[i : i + 3] == ["as", "well", "as"]:
+                alternatives |= w == "or"
+                i += 3 if w == "as" else 1
+                if parts[-1]:
+                    parts.append([])
+                continue
+            parts[-1].append(w)
+            i += 1
+        out: list[Mention] = []
+        for part in parts:
+            if not part:
+                continue
+            mention = self._ground_np(part, want, what)
+            if mention is not None:
+                mention.alternatives = alternatives
+                out.append(mention)
+        return out
+
+    def _np_until_verb(self, tokens: list[str]) -> tuple[list[str], list[str]]:
+        for i in range(1, len(tokens)):
+            if self._verb_starts(tokens, i):
+                return tokens[:i], tokens[i:]
+        return tokens, []
+
+    def _ground_np(self, words: list[str], want: tuple[str, ...], what: str) -> Mention | None:
+        """One noun phrase -> a mention; refuses when it names nothing in this world."""
+        text = " ".join(words)
+        if tuple(words) in EVERYWHERE or tuple(_strip_det(words)) in EVERYWHERE:
+            return Mention("everywhere", text=text)
+        if all(w in ANY_WORDS or w in DETERMINERS or w == "else" for w in words):
+            return Mention("any", text=text)
+        if len(words) > 1 and words[-1] in ANY_WORDS - {"any", "all"}:
+            words = words[:-1]
+        quantifier = any(w in QUANTIFIERS for w in words[:3]) or words[:3] == ["the", "rest", "of"]
+        core = _strip_det(words)
+        if not core:
+            core = [words[-1]] if words and words[-1] in PRONOUNS | PLURAL_PRONOUNS else []
+        if not core:
+            return None
+        if tuple(core) in EVERYWHERE or tuple(words) in EVERYWHERE:
+            return Mention("everywhere", text=text)
+        if core[0] in OPERATOR_WORDS or core in (["where", "i", "am"], ["my", "location"]):
+            return Mention("operator", text=text)
+        if core[0] in PLACE_PRONOUNS and len(core) == 1:
+            return self._place_pronoun(core[0], text)
+        if len(core) > 1 and core[-1] in PLACE_PRONOUNS:
+            core = core[:-1]  # "them there", "the trash there"
+        if core[0] in PRONOUNS | PLURAL_PRONOUNS and all(w in PRONOUNS | PLURAL_PRONOUNS for w in core):
+            mention = self._pronoun(what, text, quantifier and not set(core) & PLURAL_PRONOUNS)
+            mention.plural = bool(set(core) & PLURAL_PRONOUNS)
+            return mention
+        result = self.grounder.ground(core, want)
+        for typed, fixed in result.corrections:
+            note = f"read '{typed}' as '{fixed}'"
+            if note not in self.notes:
+                self.notes.append(note)
+        if result.entity is not None:
+            return self._remember(Mention("place" if result.entity.is_place else "thing",
+                                          [result.entity.name], [result.entity.kind],
+                                          quantifier=quantifier, text=text))
+        if result.wrong_kind is not None:
+            return self._wrong_kind(result.wrong_kind, text, what)
+        kind = "place" if what == "place" else "object"
+        raise Refusal(f"'{text}' is not {'a' if kind == 'place' else 'an'} {kind} in this world "
+                      f"({self._known_names(what)})")
+
+    def _wrong_kind(self, entity: Entity, text: str, what: str) -> Mention:
+        if what == "thing" and entity.is_place:
+            raise Refusal(f"'{text}' is a place ({entity.name}), not an object the robot can handle")
+        if what == "place" and not entity.is_place:
+            raise Refusal(f"'{text}' is an object ({entity.name}), not a place the robot can go to")
+        raise Refusal(f"'{text}' ({entity.name}) does not fit here")
+
+    def _known_names(self, what: str) -> str:
+        v = self.grounder.vocab
+        if what == "place":
+            return "places: " + ", ".join([*v.rooms, *v.locations])
+        return "objects: " + ", ".join(v.categories)
+
+    def _remember(self, mention: Mention) -> Mention:
+        if mention.kind == "thing":
+            self.discourse.things = list(mention.names)
+            self.discourse.thing_kinds = list(mention.entity_kinds)
+        elif mention.kind == "place":
+            self.discourse.places = list(mention.names)
+        return mention
+
+    def _pronoun(self, what: str, text: str, quantifier: bool) -> Mention:
+        if what == "place":
+            if not self.discourse.places:
+                raise Refusal(f"I do not know which place '{text}' means")
+            return Mention("place", list(self.discourse.places), pronoun=True, text=text)
+        if not self.discourse.things:
+            raise Refusal(f"I do not know what '{text}' refers to: name the object")
+        return Mention("thing", list(self.discourse.things), list(self.discourse.thing_kinds),
+                       pronoun=True, quantifier=quantifier, text=text)
+
+    def _place_pronoun(self, word: str, text: str) -> Mention:
+        if word == "here" and self.discourse.operator_at is not None:
+            return Mention("operator", text=text)
+        if word == "here":
+            return Mention("here", text=text)
+        if not self.discourse.places:
+            raise Refusal("I do not know which place 'there' means")
+        return Mention("place", list(self.discourse.places[-1:]), pronoun=True, text=text)
+
+    def remember_operator(self, place: str) -> None:
+        self.discourse.operator_at = place
+
+
+# ---------------------------------------------------------------------------- helpers
+
+
+def _is_desire(tokens: list[str]) -> bool:
+    """"I want the soda on the table" (but not "I want you to ...")."""
+    if tokens[:2] in (["i", "want"], ["i", "need"], ["we", "want"], ["we", "need"]):
+        rest = tokens[2:]
+    elif tokens[:3] in (["i", "would", "like"], ["we", "would", "like"]):
+        rest = tokens[3:]
+    else:
+        return False
+    return bool(rest) and rest[0] not in ("you", "to", "it", "that")
+
+
+def _existence_question(sentence: Sentence) -> list[str] | None:
+    """"Is there waste there?" followed by more instructions is a condition on what follows;
+    the tokens as a statement ("there is waste there"), or None for any other sentence."""
+    t = sentence.tokens
+    if not sentence.question or len(t) < 3:
+        return None
+    if t[0] in ("is", "are") and t[1] == "there":
+        return ["there", t[0], *t[2:]]
+    if t[0] in ("does", "do") and "have" in t[2:5]:
+        k = t.index("have", 2)
+        return [*t[1:k], "has", *t[k + 1 :]]
+    return None
+
+
+def _refuse_questions(sentence: Sentence) -> None:
+    tokens = sentence.tokens
+    joined = " ".join(tokens)
+    if "how many" in joined or "number of" in joined:
+        raise Refusal("no skill for counting: the robot can detect and pick objects but not count "
+                      "or report them")
+    if sentence.question and tokens[0] in ("what", "where", "which", "who", "whom", "whose", "why",
+                                           "how", "is", "are", "does", "do", "did", "was", "were",
+                                           "has", "have"):
+        raise Refusal("no skill for answering questions: the robot acts, it does not speak or report")
+
+
+def _ooc_verb(tokens: list[str], i: int) -> tuple[str, int, str] | None:
+    """An out-of-contract verb at i: (the word(s), length, capability)."""
+    for length in (2, 1):
+        if i + length > len(tokens):
+            continue
+        words = tokens[i : i + length]
+        for base in lemma_candidates(words[0]):
+            key = " ".join([base, *words[1:]])
+            if key in OUT_OF_CONTRACT:
+                return " ".join(words), length, OUT_OF_CONTRACT[key]
+    return None
+
+
+def _lemma_in(word: str, bases: set[str]) -> bool:
+    return any(b in bases for b in lemma_candidates(word))
+
+
+def _skip_lead_ins(tokens: list[str], i: int) -> int:
+    changed = True
+    while changed and i < len(tokens):
+        changed = False
+        for phrase in LEAD_INS:
+            if tuple(tokens[i : i + len(phrase)]) == phrase:
+                i += len(phrase)
+                changed = True
+                break
+    return i
+
+
+def _skip_lead_ins_list(tokens: list[str]) -> list[str]:
+    return tokens[_skip_lead_ins(tokens, 0):]
+
+
+def _strip_negation(tokens: list[str]) -> tuple[bool, list[str]]:
+    """Negation in front of the verb ("do not", "never", "without")."""
+    negated = False
+    for length in range(min(MAX_NEG, len(tokens)), 0, -1):
+        if tuple(tokens[:length]) in NEGATIONS:
+            negated = True
+            tokens = tokens[length:]
+            break
+    return negated, tokens
+
+
+def _is_absence(tokens: list[str]) -> bool:
+    return any(t in ABSENCE or t in ("not", "no", "never") for t in tokens)
+
+
+def _extract_empty_handed(tokens: list[str]) -> tuple[list[str], bool]:
+    for phrase in EMPTY_HANDED:
+        n = len(phrase)
+        for i in range(len(tokens) - n + 1):
+            if tuple(tokens[i : i + n]) == phrase:
+                rest = tokens[:i] + tokens[i + n :]
+                while rest and rest[-1] in ("and", "with", "be", "are", "you", "while"):
+                    rest = rest[:-1]
+                return rest, True
+    return tokens, False
+
+
+def _strip_det(words: list[str]) -> list[str]:
+    i = 0
+    while i < len(words) and (words[i] in DETERMINERS or words[i] in QUANTIFIERS
+                              or words[i] in ("of", "rest", "other", "remaining")):
+        if words[i] in PRONOUNS and i == len(words) - 1:
+            break
+        i += 1
+    return words[i:]
+
+
+def _match_prep(tokens: list[str], i: int) -> tuple[str, int] | None:
+    for length in range(min(MAX_PREP, len(tokens) - i), 0, -1):
+        tag = PREPOSITIONS.get(tuple(tokens[i : i + length]))
+        if tag is not None:
+            return tag, length
+    return None
+
+
+def _drop_phrases(tokens: list[str], phrases: list[tuple[str, ...]]) -> list[str]:
+    out = list(tokens)
+    for phrase in phrases:
+        n = len(phrase)
+        for i in range(len(out) - n, -1, -1):
+            if tuple(out[i : i + n]) == phrase:
+                del out[i : i + n]
+    return out
+
+
+def _trim_commas(tokens: list[str]) -> list[str]:
+    start, end = 0, len(tokens)
+    while start < end and tokens[start] == ",":
+        start += 1
+    while end > start and tokens[end - 1] == ",":
+        end -= 1
+    return tokens[start:end]
+
+
+def _drop_relative(tokens: list[str]) -> list[str]:
+    """"the soda *that is* in the fridge" -> "the soda in the fridge"."""
+    out: list[str] = []
+    i = 0
+    while i < len(tokens):
+        if tokens[i] in ("that", "which", "who") and i + 1 < len(tokens) and tokens[i + 1] in COPULAS and out:
+            i += 2
+            while i < len(tokens) and tokens[i] in COPULA_FILLERS and tokens[i] not in ("to",):
+                i += 1
+            continue
+        out.append(tokens[i])
+        i += 1
+    return out

@@ -1,0 +1,872 @@
+"""Grounded clauses -> a plan: what the robot does, in order, with its fallbacks.
+
+The planner reads clauses in the order things should happen (``order_clauses`` moves "..., but only
+after you have found it" in front and "Before returning, ..." behind) and keeps a little state — what
+the robot holds, where it is, where things are believed to be, where the operator is — so that
+"pick it up" after "search the pantry for bread" becomes one detect-gated search, "return to dining"
+after a pick becomes a delivery, and "if not found, ..." becomes the fallback of the errand before it.
+
+Plan items are plain data; ``compose.py`` turns them into a behavior tree.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from console.agent.offline.grounding import Grounder
+from console.agent.offline.lexicon import Lexicon
+from console.agent.offline.parse import Clause, Mention, Refusal
+
+
+@dataclass
+class Goto:
+    place: str
+    back: bool = False
+    """Coming back ("return to dining"): go there even if the errand before failed."""
+
+
+@dataclass
+class Search:
+    """Find a thing at the first of the candidate places where it is; pick it there if ``pick``."""
+
+    thing: str | None
+    candidates: list[str]
+    open_at: list[str] = field(default_factory=list)
+    pick: bool = False
+    guessed: bool = False
+    """The operator did not say where: every place that can hold objects is searched."""
+
+
+@dataclass
+class Deliver:
+    """After a pick: put the thing down at ``dest`` (place), carry it there (return), or put it
+    down where the robot stands (here)."""
+
+    mode: str
+    dest: str | None = None
+    finish: bool = False
+    """Go to ``dest`` even if the thing was not found."""
+
+
+@dataclass
+class Door:
+    place: str
+    action: str
+    """The role: open or close."""
+
+
+@dataclass
+class Branch:
+    """Try ``primary``; if it fails, run ``fallback`` (a selector)."""
+
+    primary: list[Item]
+    fallback: list[Item] = field(default_factory=list)
+
+
+@dataclass
+class Always:
+    """Run ``primary``, then ``after`` — and ``after`` also when ``primary`` failed."""
+
+    primary: list[Item]
+    after: list[Item] = field(default_factory=list)
+
+
+Item = Goto | Search | Deliver | Door | Branch | Always
+
+GROUP_TAGS = frozenset({"then", "if", "unless", "otherwise", "always", "if_needed", "after", "before"})
+
+
+# ---------------------------------------------------------------------------- ordering
+
+
+def order_clauses(clauses: list[Clause]) -> list[Clause]:
+    """Clauses in the order their actions happen.
+
+    - an "after ..." group that ends its sentence goes to the front of the sentence
+      ("return to dining, but only after you have picked it up");
+    - a "before ..." group that opens its sentence goes behind the rest of it;
+    - a clause saying "first" that is not first goes to the front of its sentence (or of the
+      sentence before, when it stands alone: "Grab the soda. Open the fridge first.").
+    """
+    sentences: list[list[Clause]] = []
+    for clause in clauses:
+        if not sentences or sentences[-1][0].sentence != clause.sentence:
+            sentences.append([])
+        sentences[-1].append(clause)
+    for s in sentences:
+        _move_after_group(s)
+        _move_before_group(s)
+    out: list[list[Clause]] = []
+    for s in sentences:
+        firsts = [c for c in s[1:] if c.first]
+        if firsts:
+            rest = [c for c in s if c not in firsts]
+            s[:] = firsts + rest
+        if len(s) == 1 and s[0].first and out:
+            out.insert(len(out) - 1, s)
+        else:
+            out.append(s)
+    return [c for s in out for c in s]
+
+
+def _group_end(s: list[Clause], start: int) -> int:
+    """End (exclusive) of the group starting at ``start``: it runs over clauses joined by plain
+    "and" and stops at a comma-joined clause or another connective."""
+    end = start + 1
+    while end < len(s) and s[end].markers and s[end].markers <= {"and"}:
+        end += 1
+    return end
+
+
+def _move_after_group(s: list[Clause]) -> None:
+    for i in range(1, len(s)):
+        if "after" in s[i].markers and _group_end(s, i) == len(s):
+            s[:] = s[i:] + s[:i]
+            return
+
+
+def _move_before_group(s: list[Clause]) -> None:
+    if s and "before" in s[0].markers:
+        end = _group_end(s, 0)
+        if end < len(s):
+            s[:] = s[end:] + s[:end]
+
+
+# ---------------------------------------------------------------------------- planner
+
+
+@dataclass
+class _State:
+    holding: str | None = None
+    here: str | None = None
+
+
+class Planner:
+    """Builds plan items from ordered clauses; raises Refusal for what the robot cannot do."""
+
+    def __init__(self, lexicon: Lexicon, grounder: Grounder, notes: list[str]) -> None:
+        self.lex = lexicon
+        self.g = grounder
+        self.vocab = grounder.vocab
+        self.notes = notes
+        self.items: list[Item] = []
+        self.target: list[Item] = self.items
+        self.state = _State()
+        self.beliefs: dict[str, list[str]] = {}
+        self.operator_at: str | None = None
+        self.forbidden: set[str] = set()
+        self.end_empty = False
+        self.branch: Branch | None = None
+        self.branch_parent: list[Item] | None = None
+        self.branch_mode = ""
+        self.branch_state = _State()
+        self.primary_state = _State()
+        self.last_search: Search | None = None
+        self.last_pick_source: str | None = None
+        self.last_thing: str | None = None
+        self.sentence = -1
+        self.pending_negative = False
+        self.pending: list[Search] = []
+        self.closed: set[str] = set()
+        self.avoid: set[str] = set()
+        self.spawn_locations = _spawn_locations(self.vocab.spawn_parents, self.vocab.locations)
+
+    # ------------------------------------------------------------------ driver
+
+    def plan(self, clauses: list[Clause]) -> list[Item]:
+        for clause in clauses:  # where the operator is holds for the whole command
+            if clause.role == "operator_at":
+                self._role_operator_at(clause)
+        for clause in clauses:
+            if clause.sentence != self.sentence:
+                self._new_sentence(clause)
+            self._clause(clause)
+        self._close_branch()
+        self._finish()
+        if not self.items:
+            raise Refusal("I found nothing for the robot to do in that command")
+        return self.items
+
+    def _new_sentence(self, clause: Clause) -> None:
+        self.sentence = clause.sentence
+        if self.branch is None:
+            return
+        negative = bool(clause.markers & {"otherwise", "if_needed", "unless"}) or (
+            "if" in clause.markers and clause.absence)
+        if self.branch_mode == "fallback" and self.branch.fallback:
+            self._close_branch()
+        elif self.branch_mode == "primary" and not negative and "if_so" not in clause.markers:
+            self._close_branch()
+
+    def _clause(self, c: Clause) -> None:
+        if c.empty_handed:
+            self.end_empty = True
+        if "always" in c.markers:
+            self._open_always()
+        negative = bool(c.markers & {"otherwise", "if_needed"}) or (
+            bool(c.markers & {"if", "unless"}) and (c.absence != ("unless" in c.markers)))
+        if self.pending_negative and not negative and c.role not in ("noop", "empty"):
+            negative, self.pending_negative = True, False
+        if negative:
+            if self._negative(c):
+                return
+        elif "if" in c.markers and c.role in ("belief", "detect"):
+            self._condition(c)
+            return
+        handler = getattr(self, f"_role_{c.role}", None)
+        if handler is None:
+            raise Refusal(f"I do not know how to do '{c.text}'")
+        handler(c)
+
+    # ------------------------------------------------------------------ control flow
+
+    def _negative(self, c: Clause) -> bool:
+        """"if not found", "otherwise", "only if needed": a clause that only names more places
+        extends the last search (a selector over more candidates); anything else is the fallback
+        of the errand before it. A marker with no content of its own ("if it is not there,")
+        leaves the decision to the next clause. True if the clause was consumed."""
+        named = [m for m in c.mentions("", "at", "from", "to") if m.kind in ("place", "everywhere") and not m.pronoun]
+        places = self._places(named, c) if c.role == "navigate" else self._sources(named, c)
+        things = self._things([m for m in c.mentions("", "for") if not m.pronoun])
+        s = self.last_search
+        if not places and not things and c.role in ("noop", "belief", "detect", "empty"):
+            self.pending_negative = True
+            if c.empty_handed:
+                self.end_empty = True
+            return True
+        searching = c.role in ("detect", "pick") or (c.inherited and c.role != "navigate") or (
+            c.role == "navigate" and s is not None and not s.pick and not things)
+        if (s is not None and places and searching and c.role != "belief"
+                and (not things or s.thing in (None, things[0]))):
+            self._extend(s, places, things[0] if things else None)
+            if c.role == "pick" and not s.pick:
+                self._role_pick(c)
+            return True
+        if c.role == "belief" and things and places:
+            self._start_branch(Search(things[0], places), mode="fallback")
+            return True
+        self._open_fallback()
+        return False
+
+    def _extend(self, s: Search, places: list[str], thing: str | None) -> None:
+        for p in places:
+            if p not in s.candidates:
+                s.candidates.append(p)
+        if thing is not None and s.thing is None:
+            s.thing = thing
+        s.guessed = False
+        self.state.here = None
+
+    def _condition(self, c: Clause) -> None:
+        """"if there is soda in the pantry": a search that gates what follows; "if found" alone
+        adds nothing (the search before already gates the rest of the sequence)."""
+        things = [m for m in c.mentions("", "for") if m.kind == "thing" and not m.pronoun]
+        places = [m for m in c.mentions("at", "from", "to", "") if m.kind in ("place", "everywhere")
+                  and not m.pronoun]
+        if not things and not places:
+            return
+        thing = self._things(things)[0] if things else self.last_thing
+        where = self._places(places, c) or self._default_places(thing)
+        self._start_branch(Search(thing, where), mode="primary")
+
+    def _start_branch(self, cond: Search, mode: str) -> None:
+        self._close_branch()
+        branch = Branch([cond])
+        self.target.append(branch)
+        self.branch, self.branch_parent = branch, self.target
+        self.branch_state = _State(self.state.holding, self.state.here)
+        self.last_search = cond
+        self.last_thing = cond.thing
+        if mode == "fallback":
+            self.primary_state = _State(self.state.holding, None)
+            self.target, self.branch_mode = branch.fallback, "fallback"
+        else:
+            self.target, self.branch_mode = branch.primary, "primary"
+        self.state.here = cond.candidates[0] if len(cond.candidates) == 1 else None
+
+    def _open_fallback(self) -> None:
+        if self.branch is not None and self.branch_mode == "primary":
+            self.primary_state = self.state
+            self.state = _State(self.branch_state.holding, self.branch_state.here)
+            self.target, self.branch_mode = self.branch.fallback, "fallback"
+            return
+        if self.branch is not None:
+            return  # already collecting the fallback
+        start = _last_errand_start(self.target)
+        primary = self.target[start:]
+        del self.target[start:]
+        branch = Branch(primary)
+        self.target.append(branch)
+        self.branch, self.branch_parent, self.branch_mode = branch, self.target, "fallback"
+        self.primary_state = self.state
+        self.state = _State(None if _picks(primary) else self.state.holding, None)
+        self.target = branch.fallback
+
+    def _close_branch(self) -> None:
+        if self.branch is None:
+            return
+        assert self.branch_parent is not None
+        if self.branch_mode == "primary":
+            fallback_state = self.branch_state
+            primary_state = self.state
+        else:
+            fallback_state, primary_state = self.state, self.primary_state
+        same = primary_state.holding == fallback_state.holding
+        self.state = _State(primary_state.holding if same else "?", None)
+        self.target = self.branch_parent
+        self.branch = self.branch_parent = None
+        self.branch_mode = ""
+
+    def _open_always(self) -> None:
+        self._close_branch()
+        primary = list(self.items)
+        always = Always(primary)
+        self.items[:] = [always]
+        self.target = always.after
+        self.state.here = None
+
+    # ------------------------------------------------------------------ roles
+
+    def _role_noop(self, c: Clause) -> None:
+        return None
+
+    def _role_hold(self, c: Clause) -> None:
+        """"With the snacks from the pantry in hand, ...": get it first if not held yet."""
+        things = self._things([m for m in c.direct if m.kind == "thing"])
+        if things and self.state.holding != things[0]:
+            self._acquire(things[0], self._sources(c.mentions("from", "at"), c))
+
+    def _role_closed(self, c: Clause) -> None:
+        """"The fridge is closed": open it before looking there (unless told not to open)."""
+        for place in self._places(c.mentions("at"), c):
+            self.closed.add(place)
+
+    def _role_empty(self, c: Clause) -> None:
+        self.end_empty = True
+
+    def _role_operator_at(self, c: Clause) -> None:
+        where = self._places(c.mentions("at"), c)
+        if where:
+            self.operator_at = where[0]
+
+    def _role_belief(self, c: Clause) -> None:
+        things = self._things([m for m in c.mentions("", "for") if m.kind == "thing"])
+        places = self._places([m for m in c.mentions("at", "from", "") if m.kind == "place"], c)
+        if not things or not places:
+            return
+        if c.absence:
+            self.notes.append(f"noted that there is no {things[0]} at {', '.join(places)}")
+            return
+        for thing in things:
+            self.beliefs[thing] = places
+            self.last_thing = thing
+            for item in _walk(self.items):  # "..., you will find it in the fridge"
+                if isinstance(item, Search) and item.thing == thing and item.guessed:
+                    item.candidates[:] = places
+                    item.guessed = False
+                    self.notes[:] = [n for n in self.notes if not n.startswith(f"you did not say where to find the {thing},")]
+
+    def _role_navigate(self, c: Clause) -> None:
+        verb = c.verb
+        assert verb is not None
+        back = verb.back or c.back
+        things = self._things([m for m in c.direct if m.kind == "thing"])
+        dests = [m for m in c.mentions("", "to", "at") if m.kind != "thing"]
+        if c.negated:
+            self._forbid_places(self._places(dests, c))
+            return
+        if things and verb.transfer and (dests or c.recipient):
+            sources = [m for m in c.mentions("from") if m.kind != "thing"]
+            self._transfer(c, [m for m in c.direct if m.kind == "thing"], dests, sources)
+            return
+        for m in c.mentions("with"):
+            self._require_hold(self._things([m]))
+        seek = [m for m in c.mentions("for") if m.kind == "thing"]
+        via = self._places(c.mentions("via"), c)
+        for place in via:
+            self._goto(place, back=False)
+        if seek:
+            self._acquire(self._things(seek)[0], self._sources(dests, c))
+            return
+        if c.recipient or any(m.kind == "operator" for m in dests):
+            if self.operator_at is None:
+                self.notes.append("you did not say where you are, so the robot stays where it is")
+                return
+            self._goto(self.operator_at, back=True)
+            return
+        places = self._places(dests, c)
+        if not places:
+            if c.mentions("with") or via:
+                return
+            if any(m.kind == "here" for m in dests):
+                return
+            if back and self.operator_at is not None:
+                self._goto(self.operator_at, back=True)
+            elif back:
+                raise Refusal(f"I do not know where 'back' is in '{c.text}': say which room or place")
+            return
+        for place in places:
+            self._goto(place, back=back)
+
+    def _role_detect(self, c: Clause) -> None:
+        things_m = [m for m in c.mentions("", "for") if m.kind == "thing"]
+        place_m = [m for m in c.mentions("", "at", "from", "to") if m.kind in ("place", "everywhere", "here")]
+        if c.negated:
+            self._forbid_places(self._places(place_m, c))
+            return
+        things = self._things(things_m)
+        thing = things[0] if things else None
+        places = self._sources(place_m, c)
+        self._exclude(c)
+        s = self.last_search
+        if (s is not None and self.target and self.target[-1] is s and not s.pick
+                and (thing is None or s.thing is None or thing == s.thing)):
+            if places:
+                self._extend(s, places, thing)
+                return
+            if s.thing is None and thing is not None:  # "search the pantry ... for bread"
+                s.thing = thing
+                self.last_thing = thing
+                return
+        if thing is None and not places:
+            return  # "... after you have found it": the pick that follows is detect-gated anyway
+        if thing is not None and len(things) > 1:
+            raise Refusal("the robot looks for one object at a time: name one, or say what to do with each")
+        if not places:
+            places = self._default_places(thing)
+        search = Search(thing, places, guessed=not place_m and thing not in self.beliefs
+                        and not self._here_searchable())
+        if search.guessed and thing is not None:
+            self._note_guess(thing, places)
+        self._emit_search(search)
+
+    def _role_pick(self, c: Clause) -> None:
+        if "while" in c.markers:
+            self._require_hold(self._things([m for m in c.direct if m.kind == "thing"]))
+            return
+        if c.negated:
+            self._forbid("pick", c)
+            return
+        thing_m = [m for m in c.direct if m.kind == "thing"]
+        sources = [m for m in c.mentions("from", "at") if m.kind != "thing"]
+        sources += [m for m in c.direct if m.kind in ("place", "everywhere")]
+        dests = [m for m in c.mentions("to") if m.kind != "thing"]
+        if c.recipient:
+            dests.append(Mention("operator"))
+        self._exclude(c)
+        if not thing_m:
+            thing = self._implicit_thing(c)
+            thing_m = [Mention("thing", [thing])]
+        if dests or len(thing_m) > 1 or any(m.quantifier or m.plural for m in thing_m):
+            self._transfer(c, thing_m, dests, sources)
+            return
+        thing = self._things(thing_m)[0]
+        if self.state.holding != thing:
+            self._acquire(thing, self._sources(sources, c))
+
+    def _role_place(self, c: Clause) -> None:
+        if c.negated:
+            self._forbid("place", c)
+            return
+        thing_m = [m for m in c.direct if m.kind == "thing"]
+        dests = [m for m in c.mentions("to", "at") if m.kind != "thing"]
+        sources = [m for m in c.mentions("from") if m.kind != "thing"]
+        if c.recipient and not dests:
+            dests.append(Mention("operator"))
+        if len(thing_m) > 1 or any(m.quantifier for m in thing_m) or (
+                self.pending and any(m.plural for m in thing_m)):
+            self._transfer(c, thing_m, dests, sources)
+            return
+        thing = self._things(thing_m)[0] if thing_m else self.state.holding or self.last_thing
+        if thing is None or thing == "?":
+            raise Refusal(f"I do not know what to put down in '{c.text}': name the object")
+        if self.state.holding != thing:
+            self._acquire(thing, self._sources(sources, c), dest=dests[0] if dests else None)
+        if dests:
+            self._deliver(thing, dests[0], c, placing=True)
+        elif c.back and self.last_pick_source is not None:
+            self._deliver(thing, Mention("place", [self.last_pick_source]), c, placing=True)
+        else:
+            self._place_here(thing)
+
+    def _role_open(self, c: Clause) -> None:
+        self._door(c, "open")
+
+    def _role_close(self, c: Clause) -> None:
+        self._door(c, "close")
+
+    def _door(self, c: Clause, action: str) -> None:
+        if c.negated:
+            self._forbid(action, c)
+            return
+        places = self._places([m for m in c.mentions("", "at") if m.kind in ("place", "here")], c)
+        if not places:
+            place = self.state.here or (self.last_search.candidates[0] if self.last_search else None)
+            if place is None:
+                raise Refusal(f"I do not know what to {action} in '{c.text}': name the place")
+            places = [place]
+        for place in places:
+            if self.state.holding is not None and action in self.lex.needs_empty_gripper:
+                raise Refusal(f"the robot cannot {action} {place} while holding {self.state.holding}: "
+                              f"{self.lex.skills[action]} needs an empty gripper")
+            self.target.append(Door(place, action))
+            self.state.here = place
+
+    # ------------------------------------------------------------------ errands
+
+    def _transfer(self, c: Clause, thing_m: list[Mention], dests: list[Mention],
+                  sources: list[Mention] | None = None) -> None:
+        """Fetch each named thing and deliver it; several things go one after another (the
+        gripper holds one), alternatives ("the bread or the butter") become a fallback."""
+        things: list[str] = []
+        for m in thing_m:
+            names = self._things([m])
+            if m.quantifier:
+                for name in names:
+                    instances = self.g.instances(name) if name in self.vocab.categories else []
+                    things.extend(instances or [name])
+            else:
+                things.extend(names)
+        things = list(dict.fromkeys(things))
+        source_places = self._sources(sources or [], c)
+        if any(m.plural and m.pronoun for m in thing_m) and self._deliver_pending(c, dests):
+            return
+        if not dests and len(things) > 1:
+            if self.state.holding is not None:
+                raise Refusal(f"the robot holds one object at a time: say where to put "
+                              f"{self.state.holding} before it picks {things[0]}")
+            self.pending += [self._search_for(t, source_places) for t in things]
+            return
+        if any(m.alternatives for m in thing_m) and len(things) > 1:
+            branches = [self._errand_items(t, source_places, dests, c) for t in things[:2]]
+            self.target.append(Branch(*branches))
+            self.state = _State("?" if any(_picks(b) and not _delivers(b) for b in branches) else None)
+            return
+        for thing in things:
+            if self.state.holding == thing:
+                self._deliver(thing, dests[0], c, placing=c.role == "place")
+                continue
+            self._acquire(thing, source_places, dest=dests[0] if dests else None)
+            if dests:
+                self._deliver(thing, dests[0], c, placing=c.role == "place")
+
+    def _errand_items(self, thing: str, sources: list[str], dests: list[Mention], c: Clause) -> list[Item]:
+        """The items of one errand, built aside (for one branch of an alternative)."""
+        saved_target, saved_state = self.target, _State(self.state.holding, self.state.here)
+        self.target = []
+        self._acquire(thing, sources, dest=dests[0] if dests else None)
+        if dests:
+            self._deliver(thing, dests[0], c, placing=c.role == "place")
+        items, self.target, self.state = self.target, saved_target, saved_state
+        return items
+
+    def _acquire(self, thing: str, sources: list[str], dest: Mention | None = None) -> None:
+        """Get ``thing`` into the gripper: reuse the search just made for it, search the places the
+        operator named (or believes it is at, or where the robot just went), else search every
+        place that can hold objects."""
+        if "pick" not in self.lex.skills:
+            raise Refusal("no skill for picking up objects")
+        if self.state.holding not in (None, thing) and "pick" in self.lex.needs_empty_gripper:
+            if self._defer(thing, sources):
+                return
+            holding = "something" if self.state.holding == "?" else self.state.holding
+            raise Refusal(f"the robot holds one object at a time and would still hold {holding} "
+                          f"when picking {thing}: say where to put the {holding} first")
+        s = self.last_search
+        if (s is not None and self.target and self.target[-1] is s and not s.pick
+                and s.thing in (None, thing) and (not sources or set(sources) <= set(s.candidates))):
+            s.thing, s.pick = thing, True
+            self._picked(s)
+            return
+        search = self._search_for(thing, sources, dest)
+        self._emit_search(search)
+        self._picked(search)
+
+    def _search_for(self, thing: str, sources: list[str], dest: Mention | None = None) -> Search:
+        """A search that picks ``thing``: where the operator said, else where it was said to be or
+        where the robot just went, else every place that can hold objects (the destination last)."""
+        if sources:
+            return Search(thing, sources, pick=True)
+        if self._here_searchable() and self.target and isinstance(self.target[-1], (Goto, Door)):
+            return Search(thing, [self.state.here], pick=True)  # type: ignore[list-item]
+        if thing in self.beliefs:
+            return Search(thing, list(self.beliefs[thing]), pick=True)
+        dest_place = dest.names[0] if dest is not None and dest.kind == "place" else None
+        places = self._all_places(last=dest_place)
+        self._note_guess(thing, places)
+        return Search(thing, places, pick=True, guessed=True)
+
+    def _defer(self, thing: str, sources: list[str]) -> bool:
+        """"Pick up the bread and the butter (and bring them to the table)": the gripper holds one,
+        so picks with no delivery yet wait until a later clause says where they go."""
+        held = self.target[-1] if self.target else None
+        if not (isinstance(held, Search) and held.pick and held.thing == self.state.holding):
+            return False
+        self.target.pop()
+        self.pending += [held, self._search_for(thing, sources)]
+        self.state.holding = None
+        self.state.here = None
+        return True
+
+    def _deliver_pending(self, c: Clause, dests: list[Mention]) -> bool:
+        """Deliver every deferred pick to ``dests`` ("bring *them* to the table"), one by one."""
+        if not self.pending or not dests:
+            return False
+        pending, self.pending = self.pending, []
+        for search in pending:
+            self._emit_search(search)
+            self._picked(search)
+            self._deliver(search.thing or "it", dests[0], c, placing=c.role == "place")
+        return True
+
+    def _picked(self, s: Search) -> None:
+        self.state.holding = s.thing
+        self.last_thing = s.thing
+        self.state.here = s.candidates[0] if len(s.candidates) == 1 else None
+        self.last_pick_source = self.state.here
+
+    def _emit_search(self, search: Search) -> None:
+        self.target.append(search)
+        self.last_search = search
+        if search.thing is not None:
+            self.last_thing = search.thing
+        self.state.here = search.candidates[0] if len(search.candidates) == 1 else None
+
+    def _deliver(self, thing: str, dest: Mention, c: Clause, placing: bool) -> None:
+        if dest.kind == "operator":
+            if self.operator_at is None:
+                self.notes.append(f"you did not say where you are, so the robot keeps the {thing} "
+                                  "where it finds it")
+                return
+            self.target.append(Deliver("return", self.operator_at, finish=True))
+            self.state.here = self.operator_at
+            return
+        if dest.kind == "here":
+            self._place_here(thing)
+            return
+        names = self._places([dest], c)
+        if not names:
+            return
+        where = names[0]
+        spots = set(self.vocab.spawns) | set(self.spawn_locations)
+        if where not in spots:
+            if placing:
+                self.notes.append(f"{where} has no surface to put the {thing} on, so the robot "
+                                  f"carries it there")
+            self.target.append(Deliver("return", where, finish=c.back or (c.verb is not None and c.verb.back)))
+        elif "place" in self.forbidden:
+            self.target.append(Deliver("return", where))
+        else:
+            if "place" not in self.lex.skills:
+                raise Refusal("no skill for putting objects down")
+            self.target.append(Deliver("place", where))
+            self.state.holding = None
+        self.state.here = where
+
+    def _place_here(self, thing: str) -> None:
+        here = self.state.here
+        spots = set(self.vocab.spawns) | set(self.spawn_locations)
+        if here is not None and here not in spots:
+            raise Refusal(f"the robot would be in {here}, not at a surface, when putting the {thing} "
+                          "down: say where to put it")
+        self.target.append(Deliver("here"))
+        self.state.holding = None
+
+    def _require_hold(self, things: list[str]) -> None:
+        """"while holding the bread", "with the bread": the thing must be in the gripper before
+        the navigation this clause qualifies."""
+        if not things or self.state.holding == things[0]:
+            return
+        last = self.target.pop() if self.target and isinstance(self.target[-1], Goto) else None
+        self._acquire(things[0], [])
+        if last is not None:
+            self.target.append(last)
+            self.state.here = last.place
+
+    def _implicit_thing(self, c: Clause) -> str:
+        if self.last_search is not None and self.last_search.thing is not None:
+            return self.last_search.thing
+        if self.last_thing is not None:
+            return self.last_thing
+        raise Refusal(f"I do not know what to pick up in '{c.text}': name the object")
+
+    def _goto(self, place: str, back: bool) -> None:
+        if "navigate" not in self.lex.skills:
+            raise Refusal("no skill for moving around")
+        self.target.append(Goto(place, back=back))
+        self.state.here = place
+
+    # ------------------------------------------------------------------ constraints
+
+    def _forbid(self, role: str, c: Clause) -> None:
+        self.forbidden.add(role)
+        if role == "place":
+            _carry_instead(self.items)
+            self.notes.append("will not put anything down, as you asked")
+        elif role == "open":
+            _drop_opens(self.items)
+            self.notes.append("will not open anything, as you asked")
+        elif role == "close":
+            self.notes.append("will not close anything, as you asked")
+        elif role == "pick":
+            if _picks(self.items):
+                raise Refusal("the command both asks for and forbids picking something up")
+            self.notes.append("will not pick anything up, as you asked")
+
+    def _forbid_places(self, places: list[str]) -> None:
+        self.avoid |= set(places)
+        for place in places:
+            self.notes.append(f"will not go to {place}, as you asked")
+
+    def _exclude(self, c: Clause) -> None:
+        excluded = self._places([m for m in c.mentions("except") if m.kind == "place"], c)
+        if excluded:
+            self.avoid |= set(excluded)
+
+    def _finish(self) -> None:
+        if self.pending:
+            names = [p.thing for p in self.pending]
+            raise Refusal(f"the robot holds one object at a time: say where to put "
+                          f"{', '.join(n for n in names[:-1] if n)} before it picks {names[-1]}")
+        if self.avoid:
+            _drop_candidates(self.items, self.avoid)
+        if self.closed and "open" not in self.forbidden:
+            for item in _walk(self.items):
+                if isinstance(item, Search):
+                    item.open_at.extend(p for p in item.candidates if p in self.closed and p not in item.open_at)
+        if self.end_empty and self.state.holding is not None:
+            self._place_here(self.state.holding)
+        if "pick" in self.forbidden and _picks(self.items):
+            raise Refusal("the command both asks for and forbids picking something up")
+
+    # ------------------------------------------------------------------ names
+
+    def _things(self, mentions: list[Mention]) -> list[str]:
+        out: list[str] = []
+        for m in mentions:
+            if m.kind == "thing":
+                out.extend(m.names)
+        return out
+
+    def _places(self, mentions: list[Mention], c: Clause) -> list[str]:
+        """Place names of mentions; "everywhere" is every place that can hold objects."""
+        out: list[str] = []
+        for m in mentions:
+            if m.kind == "place":
+                out.extend(m.names)
+            elif m.kind == "everywhere":
+                out.extend(self._all_places())
+            elif m.kind == "operator" and self.operator_at is not None:
+                out.append(self.operator_at)
+            elif m.kind == "here" and self.state.here is not None:
+                out.append(self.state.here)
+        return list(dict.fromkeys(out))
+
+    def _sources(self, mentions: list[Mention], c: Clause) -> list[str]:
+        """Places where a thing is to be looked for. A room qualifying a location is dropped ("the
+        pantry in the kitchen"); a room alone means every place, since the vocabulary does not
+        say which furniture stands in which room."""
+        out = self._places(mentions, c)
+        rooms = [p for p in out if p in self.vocab.rooms]
+        if rooms and len(rooms) < len(out):
+            return [p for p in out if p not in rooms]
+        if rooms:
+            self.notes.append(f"the contract does not say which furniture is in {', '.join(rooms)}, "
+                              "so the robot searches every place that can hold objects")
+            return self._all_places()
+        return out
+
+    def _all_places(self, last: str | None = None) -> list[str]:
+        places = list(self.spawn_locations)
+        if last is not None:
+            loc = self.vocab.spawn_parents.get(last, last)
+            for p in [p for p in places if p in (last, loc)]:
+                places.remove(p)
+                places.append(p)
+        return places
+
+    def _default_places(self, thing: str | None) -> list[str]:
+        if thing is not None and thing in self.beliefs:
+            return list(self.beliefs[thing])
+        if self._here_searchable():
+            return [self.state.here]  # type: ignore[list-item]
+        places = self._all_places()
+        return places
+
+    def _here_searchable(self) -> bool:
+        here = self.state.here
+        return here is not None and (here in self.vocab.spawns or here in self.spawn_locations)
+
+    def _note_guess(self, thing: str, places: list[str]) -> None:
+        self.notes.append(f"you did not say where to find the {thing}, so the robot searches "
+                          f"{', '.join(places)} in turn")
+
+
+# ---------------------------------------------------------------------------- helpers
+
+
+def _spawn_locations(spawn_parents: dict[str, str], locations: list[str]) -> list[str]:
+    """Places that can hold objects, in vocabulary order: each location with a spawn (its spawns by
+    name when it has several, since navigating to the location reaches only one of them)."""
+    by_location: dict[str, list[str]] = {}
+    for spawn, loc in sorted(spawn_parents.items()):
+        by_location.setdefault(loc, []).append(spawn)
+    out: list[str] = []
+    for loc in locations:
+        spawns = by_location.get(loc, [])
+        out.extend([loc] if len(spawns) == 1 else spawns)
+    for loc, spawns in by_location.items():
+        if loc not in locations:
+            out.extend(spawns)
+    return out
+
+
+def _last_errand_start(items: list[Item]) -> int:
+    """Index where the most recent errand (its search and what follows it) begins."""
+    for i in range(len(items) - 1, -1, -1):
+        if isinstance(items[i], (Search, Branch)):
+            return i
+    return 0
+
+
+def _walk(items: list[Item]):
+    for item in items:
+        yield item
+        if isinstance(item, Branch):
+            yield from _walk(item.primary)
+            yield from _walk(item.fallback)
+        elif isinstance(item, Always):
+            yield from _walk(item.primary)
+            yield from _walk(item.after)
+
+
+def _picks(items: list[Item]) -> bool:
+    return any(isinstance(i, Search) and i.pick for i in _walk(items))
+
+
+def _delivers(items: list[Item]) -> bool:
+    return any(isinstance(i, Deliver) and i.mode in ("place", "here") for i in _walk(items))
+
+
+def _carry_instead(items: list[Item]) -> None:
+    for item in _walk(items):
+        if isinstance(item, Deliver) and item.mode in ("place", "here"):
+            item.mode = "return" if item.dest else "none"
+
+
+def _drop_opens(items: list[Item]) -> None:
+    for item in _walk(items):
+        if isinstance(item, Search):
+            item.open_at.clear()
+    for container in [items, *[i.primary for i in _walk(items) if isinstance(i, (Branch, Always))],
+                      *[i.fallback for i in _walk(items) if isinstance(i, Branch)],
+                      *[i.after for i in _walk(items) if isinstance(i, Always)]]:
+        container[:] = [i for i in container if not (isinstance(i, Door) and i.action == "open")]
+
+
+def _drop_candidates(items: list[Item], avoid: set[str]) -> None:
+    for item in _walk(items):
+        if isinstance(item, Search):
+            kept = [p for p in item.candidates if p not in avoid]
+            if kept:
+                item.candidates[:] = kept
