@@ -25,6 +25,7 @@ from rich.markup import escape
 
 from console.agent.loop import AgentOutcome, run_agent
 from console.agent.tooluse import AgentError
+from console.log import SessionLog
 from console.render import parse_tree, rich_tree
 from console.session import RobotError, RobotSession, RobotTarget
 from console.summary import summarize
@@ -59,6 +60,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--yes", action="store_true", help="execute without asking")
     run.add_argument("--json", action="store_true", help="print one JSON object instead of the live view")
     run.add_argument("--timeout", type=float, default=None, help="execution wall-clock timeout, seconds")
+    run.add_argument("--log", type=Path, default=None, help="session log file (default: a new file in the user data dir)")
+    run.add_argument("--no-log", action="store_true", help="do not write a session log")
     add_robot_options(run)
     evaluate = commands.add_parser("eval", help="measure Valid@1 and Success on task suites")
     evaluate.add_argument("suites", nargs="+", type=Path, metavar="SUITE.yaml")
@@ -142,14 +145,26 @@ async def run_command(args: argparse.Namespace) -> int:
     quiet = args.json
     record: dict[str, Any] = {"prompt": args.prompt, "synth": None, "outcome": None, "reason": None, "attempts": 0,
                               "tree": None, "result": None, "world_after": None}
+    log = None if args.no_log else SessionLog(args.log)
+    errlog = _server_errlog(log)
+    show = _event_printer(out, quiet)
+
+    def emit(kind: str, data: dict[str, Any]) -> None:
+        if log is not None:
+            log.append(kind, data)
+        show(kind, data)
+
     try:
-        async with RobotSession(target_from(args), on_event=_event_printer(out, quiet)) as session:
+        target = target_from(args)
+        emit("session_started", {"target": target.describe(), "robot": target.robot, "rootstocks": target.rootstocks,
+                                 "mode": "run"})
+        async with RobotSession(target, on_event=emit, errlog=errlog) as session:
             from console.agent.backends import default_synth, make_agent
 
             record["synth"] = synth = args.synth or default_synth()
+            emit("command", {"prompt": args.prompt, "synth": synth})
             agent = make_agent(synth, session.contract)
-            outcome = await run_agent(session, agent, args.prompt, max_retries=args.retries,
-                                      on_event=_event_printer(out, quiet))
+            outcome = await run_agent(session, agent, args.prompt, max_retries=args.retries, on_event=emit)
             record.update(outcome=outcome.kind, reason=outcome.reason, attempts=outcome.attempts, tree=outcome.tree)
             if outcome.kind != "valid":
                 return _finish_without_tree(out, args, record, outcome)
@@ -157,8 +172,11 @@ async def run_command(args: argparse.Namespace) -> int:
                 _show_plan(out, outcome, session)
             if not args.yes and not _confirm(out):
                 record["outcome"] = "declined"
+                emit("decision", {"decision": "cancel", "tree_id": outcome.tree_id})
                 return _emit(args, record, EXIT_DECLINED, out, "declined: nothing moved")
-            result = await _execute(out, session, outcome, args, quiet)
+            emit("decision", {"decision": "execute", "tree_id": outcome.tree_id, "confirmed_by": "--yes" if args.yes else "operator"})
+            result = await _execute(out, session, outcome, args, quiet, emit)
+            emit("result", {k: v for k, v in result.items() if k != "blackboard"})
             record["outcome"] = "executed"
             record["result"] = {k: result.get(k) for k in ("status", "message", "ticks", "runtime_ms")}
             world = result.get("world_after") or {}
@@ -169,7 +187,12 @@ async def run_command(args: argparse.Namespace) -> int:
     except (RobotError, AgentError, OSError, ValueError) as exc:
         record["outcome"] = "error"
         record["reason"] = str(exc)
+        emit("error", {"message": str(exc)})
         return _emit(args, record, EXIT_USAGE, out, f"error: {exc}")
+    finally:
+        errlog.close()
+        if log is not None:
+            log.close()
 
 
 def _finish_without_tree(out: Console, args: argparse.Namespace, record: dict[str, Any], outcome: AgentOutcome) -> int:
@@ -200,15 +223,18 @@ def _confirm(out: Console) -> bool:
 
 
 async def _execute(out: Console, session: RobotSession, outcome: AgentOutcome, args: argparse.Namespace,
-                   quiet: bool) -> dict[str, Any]:
+                   quiet: bool, emit: Any) -> dict[str, Any]:
     last: dict[str, str] = {}
 
     async def progress(value: float, total: float | None, message: str | None) -> None:
-        if quiet or not message:
+        if not message:
             return
         try:
             snapshot = json.loads(message)
         except json.JSONDecodeError:
+            return
+        emit("tick", snapshot)
+        if quiet:
             return
         for node, status in (snapshot.get("statuses") or {}).items():
             if last.get(node) != status and status != "IDLE":
@@ -227,6 +253,13 @@ async def _execute(out: Console, session: RobotSession, outcome: AgentOutcome, a
         out.print(f"robot in {world.get('robot_room')} at {world.get('robot_location')}, "
                   f"holding {world.get('held_object') or 'nothing'}")
     return result
+
+
+def _server_errlog(log: SessionLog | None):
+    """The spawned server's stderr: a file beside the session log, so its logging stays off the output."""
+    if log is None:
+        return open(os.devnull, "w", encoding="utf-8")  # noqa: SIM115 - the caller closes it
+    return log.path.with_suffix(".server.log").open("a", encoding="utf-8")
 
 
 def _emit(args: argparse.Namespace, record: dict[str, Any], code: int, out: Console, message: str | None) -> int:
