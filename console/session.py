@@ -49,11 +49,12 @@ class RobotTarget(BaseModel):
     command: list[str] = Field(default_factory=list, description="stdio: the server command (default: graft serve).")
     url: str | None = Field(default=None, description="http: the server's MCP endpoint, e.g. http://127.0.0.1:8765/mcp")
     token: str | None = Field(default=None, repr=False, description="http: bearer token (never logged).")
+    server_log_level: str = Field(default="warning", description="stdio: the spawned server's stderr log level.")
 
     def server_command(self) -> list[str]:
         if self.command:
             return list(self.command)
-        command = [sys.executable, "-m", "graft", "serve", "--robot", self.robot]
+        command = [sys.executable, "-m", "graft", "serve", "--robot", self.robot, "--log-level", self.server_log_level]
         if self.world:
             command += ["--world", self.world]
         if not self.rootstocks:
