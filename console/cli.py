@@ -74,6 +74,8 @@ def build_parser() -> argparse.ArgumentParser:
     evaluate.add_argument("--json", type=Path, default=None, dest="json_out", metavar="OUT", help="write the JSON record")
     evaluate.add_argument("--report", type=Path, default=None, metavar="OUT.md", help="write a Markdown report (+ SVG chart)")
     evaluate.add_argument("--timeout", type=float, default=None, help="per-task execution timeout, seconds")
+    evaluate.add_argument("--ray", nargs="?", const="local", default=None, metavar="ADDRESS",
+                          help="run on Ray (optional extra graft[ray]): a cluster ADDRESS, or a local instance")
     evaluate.add_argument("--robot", default="pyrobosim")
     evaluate.add_argument("--world", default=None)
     return parser
@@ -112,7 +114,7 @@ def eval_command(args: argparse.Namespace) -> int:
     for method in methods:
         config = EvalConfig(method=method, synth=args.synth, retries=args.retries, workers=max(1, args.workers),
                             robot=args.robot, world=args.world, bts=str(args.bts) if args.bts else None,
-                            timeout_s=args.timeout)
+                            timeout_s=args.timeout, ray_address=args.ray)
         total = len(plan(suites, config))
         columns = (TextColumn(f"[bold]{method}[/]"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                    TextColumn("{task.description}"))

@@ -147,3 +147,10 @@ def test_graft_eval_command_with_two_workers(trees_dir: Path, tmp_path: Path) ->
     record = json.loads(out.read_text())
     assert {t["id"]: (t["success"], t["failure"]) for t in record["tasks"]} == {k: (v[0], v[1]) for k, v in EXPECTED.items()}
     assert "Failure summary" in done.stdout
+
+
+def test_ray_runs_the_same_tasks_on_a_local_instance(trees_dir: Path) -> None:
+    pytest.importorskip("ray", reason="the optional ray extra is part of the test install")
+    suite = load_suite(DATA / "failure_suite.yaml")
+    results = evaluate([suite], EvalConfig(bts=str(trees_dir), workers=2, ray_address="local"))
+    assert {r.id: (r.success, r.failure) for r in results} == EXPECTED

@@ -39,6 +39,7 @@ class EvalConfig(BaseModel):
     bts: str | None = Field(default=None, description="folder of trees to score instead of synthesizing")
     timeout_s: float | None = None
     server_command: list[str] = Field(default_factory=list)
+    ray_address: str | None = Field(default=None, description="run on Ray: 'local' starts one here, else a cluster address")
 
     def target(self) -> RobotTarget:
         return RobotTarget(robot=self.robot, world=self.world, rootstocks=self.method == "m-core",
@@ -250,9 +251,56 @@ def run_parallel(items: list[Scored], config: EvalConfig,
     return sorted(results, key=lambda r: order[(r.suite, r.id)])
 
 
+class _RayWorker:
+    """A Ray actor: one warm robot session (and server) per actor, tasks run one at a time."""
+
+    def __init__(self, config_json: str) -> None:
+        _worker_start(config_json)
+
+    def run(self, item_json: str) -> str:
+        return _worker_run(item_json)
+
+
+def run_on_ray(items: list[Scored], config: EvalConfig,
+               on_result: Callable[[TaskResult], None] | None = None) -> list[TaskResult]:
+    """The same tasks on a Ray cluster (``pip install graft[ray]``): ``config.workers`` actors.
+
+    Every node that hosts an actor needs this project installed, since each actor spawns its own
+    ``graft serve``; 'local' starts a Ray instance on this machine.
+    """
+    try:
+        import ray
+    except ImportError as exc:  # pragma: no cover - depends on the optional extra
+        raise RobotError("--ray needs the optional extra: pip install 'graft[ray]'") from exc
+    started_here = not ray.is_initialized()
+    if started_here:
+        address = None if config.ray_address in (None, "", "local") else config.ray_address
+        ray.init(address=address, include_dashboard=False, log_to_driver=False, configure_logging=False)
+    try:
+        actor = ray.remote(_RayWorker)
+        actors = [actor.remote(config.model_dump_json()) for _ in range(max(1, config.workers))]
+        pending = [actors[i % len(actors)].run.remote(item.model_dump_json()) for i, item in enumerate(items)]
+        order = {(item.suite, item.task.id): i for i, item in enumerate(items)}
+        results: list[TaskResult] = []
+        while pending:
+            done, pending = ray.wait(pending, num_returns=1)
+            result = TaskResult.model_validate_json(ray.get(done[0]))
+            results.append(result)
+            if on_result:
+                on_result(result)
+        for handle in actors:
+            ray.kill(handle)
+        return sorted(results, key=lambda r: order[(r.suite, r.id)])
+    finally:
+        if started_here:
+            ray.shutdown()
+
+
 def evaluate(suites: list[Suite], config: EvalConfig,
              on_result: Callable[[TaskResult], None] | None = None) -> list[TaskResult]:
     items = plan(suites, config)
+    if config.ray_address is not None:
+        return run_on_ray(items, config, on_result)
     if config.workers > 1:
         return run_parallel(items, config, on_result)
     return asyncio.run(run_serial(items, config, on_result))
