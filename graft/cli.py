@@ -12,12 +12,16 @@ import sys
 from collections.abc import Sequence
 
 ROBOT_COMMANDS = {"serve", "validate"}
-OPERATOR_COMMANDS = {"run", "eval"}
+OPERATOR_COMMANDS = {"run", "eval", "replay", "tui"}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = list(sys.argv[1:] if argv is None else argv)
     command = args[0] if args else ""
+    if not args or (command.startswith("--") and command not in ("--help", "--version")):
+        from console import cli as console_cli  # no command: open the console
+
+        return console_cli.main(["tui", *args])
     if command in ROBOT_COMMANDS:
         from robot import cli as robot_cli
 
@@ -41,6 +45,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 USAGE = """usage: graft <command> [options]
 
 commands:
+  (none)             open the operator console (Textual) on the embedded robot
+  replay FILE        re-play a logged console session (--headless prints it as text)
   run "PROMPT"       synthesize a tree for a command, confirm, execute, print the result
   eval SUITE...      measure Valid@1, Success and failures on task suites
   serve              run the robot-side MCP server (stdio or streamable HTTP)

@@ -22,7 +22,7 @@ from tests.trees import act, cond, deco, pick_from, sel, seq, tree
 
 TOOLS = {"get_skill_library", "get_bt_operators", "get_rootstocks", "get_world_vocabulary", "validate_bt",
          "instantiate_rootstock", "execute_bt", "send_to_robot", "get_execution_status", "cancel_execution",
-         "get_world_state", "reset_world"}
+         "get_world_state", "reset_world", "get_world_geometry"}
 
 PICK_BREAD = tree(pick_from("pantry", "bread"))
 FAR_AND_BACK = tree(deco("repeat", seq(act("navigate", target_loc="dumpster"), act("navigate", target_loc="desk")),
@@ -440,6 +440,15 @@ async def test_get_world_state_reports_the_robot_and_objects(backend: PyRoboSimB
         world = await call(client, "get_world_state")
         assert world["robot_room"] == "dining" and world["held_object"] is None
         assert world["objects"]["bread0"]["location"] == "pantry_storage"
+
+
+async def test_get_world_geometry_outlines_rooms_and_locations(backend: PyRoboSimBackend) -> None:
+    async with Client(create_server(backend=backend)) as client:
+        geometry = await call(client, "get_world_geometry")
+    assert {room["name"] for room in geometry["rooms"]} == {"dining", "kitchen", "office", "trash", "closet"}
+    assert "pantry" in {location["name"] for location in geometry["locations"]}
+    xmin, ymin, xmax, ymax = geometry["bounds"]
+    assert xmin < -3.5 and xmax > 3.5 and ymin < -2.5 and ymax > 2.5
 
 
 async def test_the_server_opens_and_shuts_down_its_own_backend() -> None:

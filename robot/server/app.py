@@ -40,7 +40,7 @@ from robot.server.models import (
     Vocabulary,
 )
 from robot.server.state import ServerSettings, ServerState
-from robot.world import WorldState, WorldVariant
+from robot.world import WorldGeometry, WorldState, WorldVariant
 
 log = logging.getLogger("graft.server")
 
@@ -379,6 +379,12 @@ def _add_runtime_tools(server: MCPServer[ServerState]) -> None:
         object is, which locations are open or closed. For operators and evaluation; an agent
         synthesizing a tree should rely on the vocabulary and on detect, not on this."""
         return _state(ctx).backend.world_state()
+
+    @server.tool(annotations=READ_ONLY)
+    def get_world_geometry(ctx: Context) -> WorldGeometry:
+        """Outlines of the rooms, hallways and locations (metres, world frame) and the map's
+        bounds: enough for an operator's console to draw a small map. Static for a loaded world."""
+        return _state(ctx).backend.geometry()
 
     @server.tool(annotations=ToolAnnotations(destructive_hint=True, idempotent_hint=True, open_world_hint=True))
     async def reset_world(

@@ -1,0 +1,672 @@
+"""The Graft operator console (Textual). ``make_app(...)`` builds it for the CLI and for tests.
+
+Live, the app owns one warm :class:`RobotSession` (the embedded PyRoboSim server over stdio by
+default), runs the agent loop and executions in workers, and turns everything that happens into
+events: ``emit(kind, data)`` appends the event to the session log and hands it to the main
+screen's reducer (``MainScreen.apply``). Replay hands the same reducer the events of a log.
+
+Nothing moves without Execute: a valid tree becomes a *plan* shown in the confirmation modal, and
+only the operator's Execute starts ``execute_bt``.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import os
+import queue
+import threading
+import time
+import tomllib
+from pathlib import Path
+from typing import Any, TextIO
+
+from textual import on, work
+from textual.app import App
+from textual.binding import Binding
+from textual.theme import Theme
+
+from console.agent.loop import Agent, TreeSynthesizerAgent, run_agent
+from console.commands import PROVIDERS
+from console.contract_view import ContractView
+from console.export import EXPORTERS, export_tree
+from console.log import LogEvent, SessionLog
+from console.screens.confirm import ConfirmScreen
+from console.screens.contract import ContractScreen
+from console.screens.edit import EditScreen
+from console.screens.main import MainScreen
+from console.screens.replay import ReplayScreen
+from console.session import RobotError, RobotSession, RobotTarget
+from console.settings import Settings, data_dir, load_history, load_settings, save_history, save_settings
+from console.summary import summarize
+from console.widgets.command_input import CommandInput
+
+THEMES_DIR = Path(__file__).resolve().parent.parent / "themes"
+STYLES = ["styles/app.tcss"]
+
+
+def load_themes(directory: Path = THEMES_DIR) -> list[Theme]:
+    """Every theme defined as data in ``themes/*.toml``."""
+    themes = []
+    for path in sorted(directory.glob("*.toml")):
+        try:
+            data = tomllib.loads(path.read_text(encoding="utf-8"))
+            themes.append(Theme(**data))
+        except (OSError, tomllib.TOMLDecodeError, TypeError, ValueError):
+            continue
+    return themes
+
+
+def target_from_settings(settings: Settings) -> RobotTarget:
+    robot = settings.robot
+    if robot.url:
+        token = None
+        if robot.token_file:
+            token = Path(robot.token_file).expanduser().read_text(encoding="utf-8").strip()
+        return RobotTarget(transport="http", url=robot.url, token=token or os.environ.get("GRAFT_TOKEN"), robot=robot.robot)
+    target = RobotTarget(robot=robot.robot, world=robot.world, rootstocks=robot.rootstocks)
+    if robot.realtime:
+        target = target.model_copy(update={"command": [*target.server_command(), "--realtime"]})
+    return target
+
+
+class GraftApp(App[None]):
+    """The console. Live by default; ``replay`` (a list of logged events) makes it a viewer."""
+
+    TITLE = "Graft"
+    CSS_PATH = STYLES
+    COMMANDS = App.COMMANDS | set(PROVIDERS)
+    BINDINGS = [
+        Binding("ctrl+q", "quit", "Quit", priority=True, id="graft.quit"),
+        Binding("escape", "cancel_run", "Cancel run", id="graft.cancel", priority=True),
+        Binding("f2", "contract", "Contract", id="graft.contract"),
+        Binding("ctrl+r", "reset_world", "Reset world", id="graft.reset_world"),
+        Binding("f3", "export('JSON')", "Export JSON", id="graft.export"),
+        Binding("space", "replay_pause", "Pause", id="graft.replay.pause", priority=True),
+        Binding("n", "replay_step", "Step", id="graft.replay.step", priority=True),
+        Binding("plus,equals_sign", "replay_speed(True)", "Faster", id="graft.replay.faster", priority=True),
+        Binding("minus", "replay_speed(False)", "Slower", id="graft.replay.slower", priority=True),
+    ]
+
+    def __init__(self, settings: Settings | None = None, target: RobotTarget | None = None,
+                 agent: Any = None, synth: str | None = None, replay: list[LogEvent] | None = None,
+                 replay_name: str = "", speed: float = 1.0, log_path: Path | None = None,
+                 write_log: bool = True, remember: bool = True, paused: bool = False) -> None:
+        super().__init__()
+        self.settings = settings or load_settings()
+        self.target = target or target_from_settings(self.settings)
+        self._agent = _as_agent(agent) if agent is not None else None
+        self.synth_name = synth or (self._agent.name if self._agent else self.settings.synth.name) or _default_synth()
+        self.replay_events = replay
+        self.replay_name = replay_name
+        self.speed = speed
+        self.paused = paused
+        self.remember = remember
+        self.live = replay is None
+        self.session: RobotSession | None = None
+        self.session_log: SessionLog | None = None
+        if self.live and write_log:
+            self.session_log = SessionLog(log_path)
+        self.log_path: Path | None = self.session_log.path if self.session_log else None
+        self._log_queue: queue.Queue[tuple[str, dict[str, Any]] | None] | None = None
+        self._log_thread: threading.Thread | None = None
+        if self.session_log is not None:
+            self._log_queue = queue.Queue()
+            self._log_thread = threading.Thread(target=self._write_log, name="graft-session-log", daemon=True)
+            self._log_thread.start()
+        self.main: MainScreen | None = None
+        self.ready = asyncio.Event()
+        self.plan: dict[str, Any] | None = None
+        self.executing = False
+        self.last_world: dict[str, Any] | None = None
+        self.tick_latencies_ms: list[float] = []
+        self.history = load_history(self.settings.history_size) if self.live else []
+        self._errlog: TextIO | None = None
+        self._shutting_down = False
+        self._pending: list[tuple[str, dict[str, Any]]] = []
+        self._screen_ready = False
+        self.started = time.perf_counter()
+        #: The wall clock the event log stamps live events with (tests fix it for snapshots).
+        self.clock = time.time
+        self.heartbeat_s = 2.0
+
+    # --- start-up ------------------------------------------------------------------------
+
+    async def on_mount(self) -> None:
+        for theme in load_themes():
+            self.register_theme(theme)
+        self.theme = self.settings.appearance.theme if self.settings.appearance.theme in self.available_themes else "graft-dark"
+        self.theme_changed_signal.subscribe(self, self._theme_changed)
+        if self.settings.keymap:
+            self.set_keymap(self.settings.keymap)
+        if self.live:
+            self.main = MainScreen(history=self.history)
+            self.emit("session_started", self._session_info())
+            self.connect()  # spawn the robot while the screen is being built (events wait for it)
+            await self.push_screen(self.main)
+            for kind, data in self._pending:
+                self.main.apply(kind, data)
+            self._pending, self._screen_ready = [], True
+        else:
+            self.main = ReplayScreen(self.replay_events or [], speed=self.speed, name=self.replay_name, paused=self.paused)
+            await self.push_screen(self.main)
+            self._screen_ready = True
+
+    def _session_info(self) -> dict[str, Any]:
+        return {"target": self.target.describe(), "robot": self.target.robot, "transport": self.target.transport,
+                "synth": self.synth_name, "rootstocks": self.target.rootstocks, "log": str(self.session_log.path)
+                if self.session_log else None}
+
+    @work(exclusive=True, group="session")
+    async def connect(self) -> None:
+        """Start the warm session: connect, fetch the contract once, the map and the world."""
+        self.ready.clear()
+        if self.target.transport == "stdio" and self._errlog is None:
+            # the spawned server's stderr: beside the session log (as graft run does), never the screen
+            path = self.log_path.with_suffix(".server.log") if self.log_path else data_dir() / "server.log"
+            path.parent.mkdir(parents=True, exist_ok=True)
+            self._errlog = path.open("a", encoding="utf-8")
+        session = RobotSession(self.target, on_event=self._session_event, errlog=self._errlog)
+        try:
+            contract = await session.start()
+        except (RobotError, OSError, ValueError) as exc:
+            self.emit("notice", {"level": "error", "message": f"cannot reach the robot: {exc}"})
+            assert self.main is not None
+            self.main.status.connection = "disconnected"
+            return
+        self.session = session
+        self.emit("contract", {"view": contract.model_dump(mode="json")})
+        self.emit("geometry", {"geometry": await self._geometry()})
+        await self.refresh_world()
+        self.ready.set()
+        self.heartbeat()
+
+    @work(exclusive=True, group="heartbeat")
+    async def heartbeat(self) -> None:
+        """Ask for the world every few seconds while idle: keeps the panel fresh, and a server
+        that dropped is noticed (and reconnected by the session) before the operator needs it."""
+        while True:
+            await asyncio.sleep(self.heartbeat_s)
+            if self.session is None or self.executing or not self.ready.is_set():
+                continue
+            try:
+                self._world(await self.session.call("get_world_state"))
+            except RobotError:
+                continue
+
+    async def _geometry(self) -> dict[str, Any]:
+        session = self.session
+        if session is None or not any(getattr(t, "name", "") == "get_world_geometry" for t in session.tools):
+            return {}
+        try:
+            return await session.call("get_world_geometry")
+        except RobotError:
+            return {}
+
+    async def refresh_world(self) -> dict[str, Any] | None:
+        if self.session is None:
+            return None
+        try:
+            state = await self.session.call("get_world_state")
+        except RobotError as exc:
+            self.emit("notice", {"level": "warning", "message": f"get_world_state: {exc}"})
+            return None
+        self._world(state)
+        return state
+
+    def _world(self, state: dict[str, Any]) -> None:
+        state = state.get("world", state) if isinstance(state, dict) else state
+        if state != self.last_world:
+            self.last_world = state
+            self.emit("world", {"state": state})
+
+    def _session_event(self, kind: str, data: dict[str, Any]) -> None:
+        if not self._shutting_down:
+            self.emit(kind, data)
+
+    # --- the event stream ----------------------------------------------------------------
+
+    def emit(self, kind: str, data: dict[str, Any] | None = None) -> None:
+        """Log one event and apply it to the main screen: the only way the screen changes."""
+        data = data or {}
+        if self._screen_ready and self.main is not None:
+            self.main.apply(kind, data)  # the screen first: a tick must not wait for the disk
+        elif self.live:
+            self._pending.append((kind, data))  # the screen is still being built: in order, later
+        if self._log_queue is not None:
+            self._log_queue.put((kind, data))
+
+    def _write_log(self) -> None:
+        """The log writer thread: appends (and fsyncs) in order, off the event loop, so a slow
+        disk never delays a tick on the screen."""
+        assert self._log_queue is not None and self.session_log is not None
+        while True:
+            item = self._log_queue.get()
+            if item is None:
+                return
+            try:
+                self.session_log.append(*item)
+            except (OSError, ValueError):
+                pass
+
+    @property
+    def contract(self) -> ContractView | None:
+        if self.session is not None and self.session.contract is not None:
+            return self.session.contract
+        return self.main.contract if self.main else None
+
+    # --- a command -----------------------------------------------------------------------
+
+    @on(CommandInput.Command)
+    def _command(self, message: CommandInput.Command) -> None:
+        if not self.live:
+            return
+        if self.session is None or not self.ready.is_set():
+            self.notify("still connecting to the robot…", severity="warning")
+            return
+        if self.executing:
+            self.notify("the robot is executing a tree; esc cancels it", severity="warning")
+            return
+        if self.main is not None and self.main.synthesizing:
+            self.notify("still synthesizing the last command…", severity="warning")
+            return
+        if self.remember and self.main is not None:
+            save_history(self.main.command.history, self.settings.history_size)
+        self.synthesize(message.prompt)
+
+    def make_agent(self) -> Agent:
+        if self._agent is not None:
+            return self._agent
+        assert self.session is not None and self.session.contract is not None
+        from console.agent.backends import make_agent  # the synthesizers (offline, claude, ollama, ...)
+
+        return _as_agent(make_agent(self.synth_name, self.session.contract))
+
+    @work(exclusive=True, group="synthesis")
+    async def synthesize(self, prompt: str) -> None:
+        assert self.session is not None
+        self.plan = None
+        self.emit("command", {"prompt": prompt, "synth": self.synth_name})
+        try:
+            agent = self.make_agent()
+        except Exception as exc:  # noqa: BLE001 - a synthesizer that cannot start is reported, not fatal
+            self.emit("notice", {"level": "error", "message": f"synthesizer {self.synth_name}: {exc}"})
+            self.emit("synthesis_finished", {"kind": "never_valid", "attempts": 0, "reason": str(exc)})
+            return
+        outcome = await run_agent(self.session, agent, prompt, max_retries=self.settings.synth.max_retries,
+                                  on_event=self.emit)
+        if outcome.kind != "valid":
+            return
+        last = outcome.history[-1] if outcome.history else None
+        self.show_plan(outcome.normalized or outcome.tree, outcome.tree_id, notes=outcome.notes,
+                       warnings=last.warnings if last else [], attempts=outcome.attempts)
+
+    def show_plan(self, tree: Any, tree_id: str | None, notes: list[str] | None = None,
+                  warnings: list[dict[str, Any]] | None = None, attempts: int | None = None) -> None:
+        self.plan = {"tree": tree, "tree_id": tree_id, "summary": summarize(tree, self.contract),
+                     "notes": list(notes or []), "warnings": list(warnings or []), "synth": self.synth_name,
+                     "attempts": attempts}
+        self.emit("plan", self.plan)
+
+    def decide(self, choice: str) -> None:
+        """The operator's answer to the confirmation modal."""
+        if self.plan is None:
+            return
+        self.emit("decision", {"choice": choice, "tree_id": self.plan.get("tree_id")})
+        if choice == "execute":
+            self.execute(self.plan)
+        elif choice == "edit":
+            self.push_screen(EditScreen(self.plan["tree"], self.validate_edit), callback=self._edited)
+
+    async def validate_edit(self, tree: Any) -> dict[str, Any]:
+        """An edited tree goes through the gate like any attempt (it is counted and logged)."""
+        assert self.session is not None
+        n = len(self.main.attempts.attempts) + 1 if self.main else 1
+        fmt = self.contract.format if self.contract else "json"
+        self.emit("attempt_submitted", {"n": n, "tool": "validate_bt", "tree": tree, "format": fmt, "by": "operator"})
+        try:
+            verdict = await self.session.call("validate_bt", {"bt": tree, "format": fmt})
+        except RobotError as exc:
+            verdict = {"valid": False, "errors": [{"code": "error", "node": "root", "message": str(exc)}]}
+        if verdict.get("valid"):
+            self.emit("attempt_valid", {"n": n, "tree_id": verdict.get("tree_id"), "warnings": verdict.get("warnings", [])})
+        else:
+            self.emit("attempt_errors", {"n": n, "errors": verdict.get("errors", [])})
+        verdict["n"] = n
+        return verdict
+
+    def _edited(self, verdict: dict[str, Any] | None) -> None:
+        assert self.plan is not None
+        if verdict is None:  # back without a new tree: the old plan stands
+            self.show_plan(self.plan["tree"], self.plan["tree_id"], self.plan["notes"], self.plan["warnings"],
+                           self.plan.get("attempts"))
+            return
+        self.show_plan(verdict.get("tree") or self.plan["tree"], verdict.get("tree_id"),
+                       notes=["edited by the operator"], warnings=verdict.get("warnings", []), attempts=verdict.get("n"))
+
+    # --- execution -----------------------------------------------------------------------
+
+    @work(exclusive=True, group="execute")
+    async def execute(self, plan: dict[str, Any]) -> None:
+        assert self.session is not None
+        self.executing = True
+        self.emit("execution_started", {"tree_id": plan.get("tree_id")})
+        before = self.last_world
+        poller = asyncio.create_task(self._poll_world())
+        arguments: dict[str, Any] = {"tree_id": plan.get("tree_id")}
+        if self.settings.execution.timeout_s is not None:
+            arguments["timeout_s"] = self.settings.execution.timeout_s
+        try:
+            result = await self.session.call("execute_bt", arguments, progress=self._progress)
+        except RobotError as exc:
+            result = {"status": "ERROR", "message": str(exc), "ticks": 0, "runtime_ms": 0}
+        finally:
+            poller.cancel()
+            self.executing = False
+        after = result.get("world_after")
+        if after:
+            self._world(after)
+        self.emit("execution_finished", {
+            "status": result.get("status"), "message": result.get("message", ""), "ticks": result.get("ticks"),
+            "runtime_ms": result.get("runtime_ms"), "statuses": result.get("statuses") or {},
+            "world_before": result.get("world_before") or before, "world_after": after,
+            "execution_id": result.get("execution_id")})
+        if not after:
+            await self.refresh_world()
+
+    async def _progress(self, value: float, total: float | None, message: str | None) -> None:
+        """An MCP progress notification: one tick snapshot, straight into the tree view."""
+        if not message:
+            return
+        started = time.perf_counter()
+        try:
+            snapshot = json.loads(message)
+        except json.JSONDecodeError:
+            return
+        self.emit("tick", {"tick": snapshot.get("tick"), "elapsed_ms": snapshot.get("elapsed_ms"),
+                           "statuses": snapshot.get("statuses") or {}, "full": snapshot.get("full", False),
+                           "blackboard": snapshot.get("blackboard") or {}})
+        self.tick_latencies_ms.append((time.perf_counter() - started) * 1000)
+
+    async def _poll_world(self) -> None:
+        period = 1.0 / self.settings.execution.world_poll_hz
+        while True:
+            await asyncio.sleep(period)
+            if self.session is None:
+                continue
+            try:
+                self._world(await self.session.call("get_world_state"))
+            except RobotError:
+                continue
+
+    def action_cancel_run(self) -> None:
+        if self.executing:
+            self.cancel_run()
+
+    def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
+        if action == "cancel_run":
+            return self.executing
+        if action.startswith("replay_"):
+            return self._replay_screen() is not None
+        if action in ("reset_world", "export"):
+            return self.live and self._replay_screen() is None
+        return True
+
+    @work(exclusive=True, group="cancel")
+    async def cancel_run(self) -> None:
+        if self.session is None:
+            return
+        self.emit("cancel_requested", {})
+        try:
+            report = await self.session.call("cancel_execution")
+        except RobotError as exc:
+            self.emit("notice", {"level": "error", "message": f"cancel_execution: {exc}"})
+            return
+        self.emit("notice", {"level": "warning", "message": f"cancel: {report.get('message', '')}"})
+
+    # --- palette commands ------------------------------------------------------------------
+
+    def action_reset_world(self) -> None:
+        if self.live:
+            self.reset_world()
+
+    @work(exclusive=True, group="robot")
+    async def reset_world(self) -> None:
+        if self.session is None or self.executing:
+            self.notify("cannot reset the world now", severity="warning")
+            return
+        try:
+            report = await self.session.call("reset_world")
+        except RobotError as exc:
+            self.emit("notice", {"level": "error", "message": f"reset_world: {exc}"})
+            return
+        state = report.get("world") or {}
+        self.last_world = state
+        self.emit("world_reset", {"state": state, "message": report.get("message", "")})
+
+    def toggle_rootstocks(self) -> None:
+        if not self.live:
+            return
+        self.settings.robot.rootstocks = not self.settings.robot.rootstocks
+        self._remember("robot", "rootstocks", self.settings.robot.rootstocks)
+        if self.target.transport == "stdio":
+            self.target = target_from_settings(self.settings)
+        self.emit("rootstocks_changed", {"rootstocks": self.settings.robot.rootstocks})
+        self.restart_session()
+
+    def reconnect(self) -> None:
+        if self.live:
+            self.restart_session()
+
+    @work(exclusive=True, group="session-restart")
+    async def restart_session(self) -> None:
+        old, self.session = self.session, None
+        self.ready.clear()
+        if old is not None:
+            self._shutting_down = True
+            await old.close()
+            self._shutting_down = False
+        self.emit("session_started", self._session_info())
+        self.connect()
+
+    def set_synth(self, name: str) -> None:
+        self.synth_name = name
+        self._agent = None
+        self.settings.synth.name = name
+        self._remember("synth", "name", name)
+        self.emit("synth_changed", {"synth": name})
+
+    def set_theme(self, name: str) -> None:
+        self.theme = name
+
+    def _theme_changed(self, theme: Theme) -> None:
+        self.settings.appearance.theme = theme.name
+        self._remember("appearance", "theme", theme.name)
+        for screen in self.screen_stack:
+            if isinstance(screen, MainScreen):
+                screen.bt.refresh_labels()
+                screen.attempts._render_all()
+                screen.world._render_text()
+                screen.world.query_one("#map").refresh()
+
+    def _remember(self, section: str, field: str, value: Any) -> None:
+        """Write one choice to the config file, leaving everything else in it as it was (so a
+        command-line option or an env override of this run is not saved by accident)."""
+        if not self.remember:
+            return
+        try:
+            stored = load_settings(environ={})
+            setattr(getattr(stored, section), field, value)
+            save_settings(stored)
+        except (OSError, ValueError) as exc:
+            self.notify(f"could not save settings: {exc}", severity="warning")
+
+    def action_contract(self) -> None:
+        if isinstance(self.screen, ContractScreen):
+            self.screen.dismiss(None)
+            return
+        if isinstance(self.screen, (ConfirmScreen, EditScreen)):
+            return
+        screen = self._replay_screen() or self.main
+        self.push_screen(ContractScreen(self.contract if self.live else (screen.contract if screen else None)))
+
+    def action_export(self, format: str = "JSON") -> None:
+        self.export(format)
+
+    def export(self, format: str) -> None:
+        main = self.main
+        tree = (self.plan or {}).get("tree") or (main.bt.doc if main else None)
+        if tree is None:
+            self.notify("no tree to export yet", severity="warning")
+            return
+        tree_id = str((self.plan or {}).get("tree_id") or "draft")[:12]
+        path = export_tree(tree, format, data_dir() / "exports", f"tree-{tree_id}")
+        self.emit("exported", {"format": format, "path": str(path)})
+        self.notify(f"exported {EXPORTERS[format].name} to {path}")
+
+    def open_replay(self, path: Path) -> None:
+        from console.replay import load
+
+        events = load(path)
+        if not events:
+            self.notify(f"{path.name} holds no events", severity="warning")
+            return
+        self.push_screen(ReplayScreen(events, speed=self.speed or 1.0, name=path.name))
+
+    def _replay_screen(self) -> ReplayScreen | None:
+        return next((s for s in reversed(self.screen_stack) if isinstance(s, ReplayScreen)), None)
+
+    def action_replay_pause(self) -> None:
+        screen = self._replay_screen()
+        if screen:
+            screen.toggle_pause()
+
+    def action_replay_step(self) -> None:
+        screen = self._replay_screen()
+        if screen:
+            screen.step()
+
+    def action_replay_speed(self, faster: bool) -> None:
+        screen = self._replay_screen()
+        if screen:
+            screen.change_speed(faster)
+
+    # --- shutdown ------------------------------------------------------------------------
+
+    async def action_quit(self) -> None:
+        await self.shutdown()
+        self.exit()
+
+    async def shutdown(self) -> None:
+        if self._shutting_down and self.session is None:
+            return
+        self._shutting_down = True
+        session, self.session = self.session, None
+        if session is not None:
+            if self.executing:
+                try:
+                    await asyncio.wait_for(session.call("cancel_execution"), timeout=5)
+                except (RobotError, asyncio.TimeoutError):
+                    pass
+            await session.close()
+        if self.session_log is not None and self._log_queue is not None and self._log_thread is not None:
+            self._log_queue.put(("session_ended", {}))
+            self._log_queue.put(None)
+            await asyncio.to_thread(self._log_thread.join, 10)
+            self.session_log.close()
+            self.session_log = None
+            self._log_queue = None
+        if self._errlog is not None:
+            self._errlog.close()
+            self._errlog = None
+
+    async def on_unmount(self) -> None:
+        await self.shutdown()
+
+
+def _as_agent(agent: Any) -> Agent:
+    """An Agent as is; a tree synthesizer (synthesize(prompt, feedback)) wrapped for the loop."""
+    if hasattr(agent, "run"):
+        return agent
+    if hasattr(agent, "synthesize"):
+        return TreeSynthesizerAgent(agent)
+    raise TypeError(f"not an agent or a tree synthesizer: {agent!r}")
+
+
+def _default_synth() -> str:
+    try:
+        from console.agent.backends import default_synth
+    except ImportError:
+        return "offline"
+    return default_synth()
+
+
+def make_app(*, settings: Settings | None = None, target: RobotTarget | None = None, agent: Any = None,
+             synth: str | None = None, replay: Path | list[LogEvent] | None = None, speed: float = 1.0,
+             log_path: Path | None = None, write_log: bool = True, remember: bool = True,
+             paused: bool = False) -> GraftApp:
+    """The console, as the CLI and the tests build it.
+
+    ``agent``: an Agent or a TreeSynthesizer to use instead of the configured synthesizer (tests).
+    ``replay``: a session log (path or events) to replay instead of talking to a robot.
+    ``remember``: False keeps the settings and history files untouched.
+    ``paused``: start a replay paused (space plays, n steps).
+    """
+    events: list[LogEvent] | None = None
+    name = ""
+    if isinstance(replay, Path):
+        from console.replay import load
+
+        events, name = load(replay), replay.name
+    elif replay is not None:
+        events, name = list(replay), "events"
+    return GraftApp(settings=settings, target=target, agent=agent, synth=synth, replay=events, replay_name=name,
+                    speed=speed, log_path=log_path, write_log=write_log, remember=remember, paused=paused)
+
+
+def cli_main(argv: list[str]) -> int:
+    """``graft`` (no command: the console) and ``graft replay FILE [--headless] [--speed X]``."""
+    import argparse
+
+    from console.settings import load_settings
+
+    parser = argparse.ArgumentParser(prog="graft", description="The Graft operator console.")
+    sub = parser.add_subparsers(dest="command", required=True)
+    tui = sub.add_parser("tui", help="open the console (the default when graft is run without a command)")
+    tui.add_argument("--synth", default=None, choices=("offline", "claude", "ollama", "claude-code"),
+                     help="synthesizer (default: the config file's, else offline unless a Claude key or Ollama host is set)")
+    tui.add_argument("--robot", default=None, help="robot to spawn over stdio (default: pyrobosim)")
+    tui.add_argument("--world", default=None, help="world file for the spawned robot")
+    tui.add_argument("--no-rootstocks", action="store_true", help="hide rootstocks (B1)")
+    tui.add_argument("--url", default=None, help="reach a robot server over streamable HTTP instead of spawning one")
+    tui.add_argument("--token-file", default=None, help="bearer token file for --url (or set GRAFT_TOKEN)")
+    replay = sub.add_parser("replay", help="re-play a logged console session")
+    replay.add_argument("file", type=Path, nargs="?", default=None, help="session log (default: the latest)")
+    replay.add_argument("--headless", action="store_true", help="print the session as text instead of showing it")
+    replay.add_argument("--speed", type=float, default=None, help="replay speed (1 = as recorded; 0 = at once)")
+    args = parser.parse_args(argv)
+    if args.command == "replay":
+        from console.log import latest_log
+        from console.replay import headless
+
+        path = args.file or latest_log()
+        if path is None or not Path(path).exists():
+            print(f"error: no session log {'at ' + str(path) if path else 'found'}")
+            return 2
+        if args.headless:
+            return headless(Path(path), speed=args.speed)
+        make_app(replay=Path(path), speed=1.0 if args.speed is None else args.speed, write_log=False).run()
+        return 0
+    settings = load_settings()
+    for field, value in (("robot", args.robot), ("world", args.world), ("url", args.url), ("token_file", args.token_file)):
+        if value is not None:
+            setattr(settings.robot, field, value)
+    if args.no_rootstocks:
+        settings.robot.rootstocks = False
+    try:
+        target = target_from_settings(settings)
+    except OSError as exc:
+        print(f"error: {exc}")
+        return 2
+    make_app(settings=settings, target=target, synth=args.synth).run()
+    return 0

@@ -1,0 +1,192 @@
+"""Replay a logged console session: in the console (same views) or headless (as text).
+
+A session log (console/log.py) holds every event the console applied to its screen, in order.
+The console's main screen is a function of that stream (``MainScreen.apply(kind, data)``), so
+replaying = reading the log and feeding the same events to the same ``apply``, with the recorded
+pauses divided by the speed. Replay never talks to a robot.
+
+This module is the text half: what each event says in words (shared with the console's event
+log), the pacing of a replay, and ``graft replay FILE --headless``.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any, TextIO
+
+from console.log import LogEvent, read_events
+
+#: The longest pause replay keeps between two events, in recorded seconds (before the speed):
+#: an operator who looked at the confirm modal for a minute does not make the replay wait a minute.
+MAX_GAP_S = 1.5
+
+#: Events that are bookkeeping, not part of what the operator saw.
+QUIET_KINDS = frozenset({"world", "geometry", "contract", "tool_call"})
+
+
+def load(path: Path) -> list[LogEvent]:
+    """Every whole event of a log file (a torn last line ends it)."""
+    return list(read_events(Path(path)))
+
+
+def gaps(events: list[LogEvent], speed: float = 1.0, max_gap_s: float = MAX_GAP_S) -> list[float]:
+    """Seconds to wait before each event: the recorded gap, capped, divided by the speed."""
+    speed = speed if speed > 0 else 1.0
+    out: list[float] = []
+    previous: float | None = None
+    for event in events:
+        gap = 0.0 if previous is None else max(0.0, min(event.t - previous, max_gap_s))
+        out.append(gap / speed)
+        previous = event.t
+    return out
+
+
+def describe_event(kind: str, data: dict[str, Any]) -> str | None:
+    """One line for the event log (None: nothing to say)."""
+    d = data
+    if kind == "session_started":
+        return f"session: {d.get('target')} · synthesizer {d.get('synth')} · {'M-Core' if d.get('rootstocks', True) else 'B1'}"
+    if kind == "connected":
+        return f"connected to the robot ({d.get('target')})"
+    if kind == "disconnected":
+        return f"the robot server dropped ({d.get('target')}); reconnecting…"
+    if kind == "reconnected":
+        return f"reconnected to the robot ({d.get('target')})"
+    if kind == "contract_fetched":
+        return (f"contract: {d.get('robot')}: {len(d.get('skills') or [])} skills, {len(d.get('operators') or [])} operators, "
+                f"{len(d.get('rootstocks') or [])} rootstocks")
+    if kind == "geometry":
+        return None if d.get("geometry") else "no map: the robot publishes no world geometry"
+    if kind == "command":
+        return f"» {d.get('prompt')}"
+    if kind == "synthesis_started":
+        return f"synthesizing with {d.get('synth')} (up to {d.get('max_attempts')} attempts)"
+    if kind == "attempt_submitted":
+        who = "operator's edit" if d.get("by") == "operator" else f"attempt {d.get('n')}"
+        return f"{who}: submitted to the gate ({d.get('tool', 'validate_bt')})"
+    if kind == "attempt_errors":
+        errors = d.get("errors") or []
+        first = errors[0] if errors else {}
+        more = f" (+{len(errors) - 1} more)" if len(errors) > 1 else ""
+        return (f"attempt {d.get('n')}: rejected, {len(errors)} error{'s' if len(errors) != 1 else ''}: "
+                f"{first.get('code')} {first.get('node')}: {first.get('message')}{more}")
+    if kind == "attempt_valid":
+        return f"attempt {d.get('n')}: valid, tree_id {str(d.get('tree_id'))[:12]}"
+    if kind == "synthesis_finished":
+        if d.get("kind") == "valid":
+            return f"synthesis done: valid after {d.get('attempts')} attempt(s)"
+        return f"synthesis done: {d.get('kind')}: {d.get('reason')}"
+    if kind == "plan":
+        return f"plan ready: {len(d.get('summary') or [])} step line(s); waiting for the operator"
+    if kind == "decision":
+        return {"execute": "operator: Execute", "edit": "operator: Edit the tree",
+                "cancel": "operator: Cancel — nothing moved"}.get(str(d.get("choice")), f"operator: {d.get('choice')}")
+    if kind == "execution_started":
+        return f"executing tree {str(d.get('tree_id'))[:12]}…"
+    if kind == "tick":
+        changed = ", ".join(f"{k}={v}" for k, v in (d.get("statuses") or {}).items() if v != "IDLE")
+        return f"tick {d.get('tick')}: {changed}" if changed else None
+    if kind == "cancel_requested":
+        return "cancel requested: stopping the robot"
+    if kind == "execution_finished":
+        return f"result: {d.get('status')}: {d.get('message') or ''} ({d.get('ticks')} ticks, {duration(d.get('runtime_ms'))})"
+    if kind == "world_reset":
+        return "world reset"
+    if kind == "synth_changed":
+        return f"synthesizer: {d.get('synth')}"
+    if kind == "rootstocks_changed":
+        return f"rootstocks {'on (M-Core)' if d.get('rootstocks') else 'off (B1)'}: restarting the robot session"
+    if kind == "exported":
+        return f"exported the tree as {d.get('format')} to {d.get('path')}"
+    if kind == "notice":
+        return str(d.get("message"))
+    if kind == "session_ended":
+        return "session ended"
+    return None
+
+
+def duration(ms: Any) -> str:
+    """12.3 ms, 9.9 s: run times as people read them."""
+    try:
+        value = float(ms)
+    except (TypeError, ValueError):
+        return "?"
+    return f"{value / 1000:.1f} s" if value >= 1000 else f"{value:.0f} ms"
+
+
+def headless(path: Path, out: TextIO | None = None, speed: float | None = None) -> int:
+    """Print a logged session as text (no robot, no screen). Returns an exit code."""
+    import time
+
+    from rich.console import Console
+
+    from console.render import parse_tree, rich_tree
+    from console.widgets.world import world_change, world_lines
+
+    stream = out or sys.stdout
+    console = Console(file=stream, highlight=False, soft_wrap=True, force_terminal=False, width=120)
+    try:
+        events = load(path)
+    except OSError as exc:
+        print(f"error: cannot read {path}: {exc}", file=sys.stderr)
+        return 2
+    if not events:
+        print(f"error: {path} holds no events", file=sys.stderr)
+        return 2
+    waits = gaps(events, speed) if speed else [0.0] * len(events)
+    tree: Any = None
+    statuses: dict[str, str] = {}
+    for event, wait in zip(events, waits):
+        if wait:
+            time.sleep(wait)
+        kind, data = event.kind, event.data
+        line = describe_event(kind, data)
+        if kind == "tick":
+            _merge(statuses, data.get("statuses") or {})
+            continue  # the tree with its final statuses is printed at the end of the execution
+        if line:
+            console.print(f"[dim]{event.seq:>4}[/] {_escape(line)}")
+        if kind == "attempt_errors":
+            for error in (data.get("errors") or [])[1:8]:
+                console.print(f"       {_escape(str(error.get('code')))} {_escape(str(error.get('node')))}: "
+                              f"{_escape(str(error.get('message')))} [dim]{_escape(str(error.get('hint') or ''))}[/]")
+        elif kind == "plan":
+            tree, statuses = data.get("tree"), {}
+            parsed = parse_tree(tree) if tree is not None else None
+            if parsed is not None:
+                console.print(rich_tree(parsed))
+            for step in data.get("summary") or []:
+                console.print("       " + _escape(step))
+            for note in data.get("notes") or []:
+                console.print(f"       [yellow]note:[/] {_escape(note)}")
+        elif kind == "execution_finished":
+            parsed = parse_tree(tree) if tree is not None else None
+            if parsed is not None:
+                console.print(rich_tree(parsed, _merge(statuses, data.get("statuses") or {})))
+            for change in world_change(data.get("world_before"), data.get("world_after")):
+                console.print(f"       changed: {_escape(change)}")
+            for world in world_lines(data.get("world_after")):
+                console.print(f"       {_escape(world)}")
+    return 0
+
+
+def _merge(statuses: dict[str, str], changed: dict[str, str]) -> dict[str, str]:
+    """Apply a tick's statuses, except that a node stopped while RUNNING keeps showing RUNNING
+    (the halt after a cancel resets every node to IDLE; the operator wants to see where it was)."""
+    for node, status in changed.items():
+        if not (status == "IDLE" and statuses.get(node) == "RUNNING"):
+            statuses[node] = status
+    return statuses
+
+
+def _escape(text: str) -> str:
+    from rich.markup import escape
+
+    return escape(text)
+
+
+def events_as_json(events: Iterable[LogEvent]) -> str:
+    return "\n".join(json.dumps(e.model_dump(), ensure_ascii=False, default=str) for e in events)

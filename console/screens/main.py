@@ -1,0 +1,265 @@
+"""The main screen, and its reducer: the screen state is a function of the event stream.
+
+``MainScreen.apply(kind, data)`` is the one place events change what the operator sees. Live, the
+app feeds it events from the robot session, the agent loop and the execution (and logs each one);
+replay feeds it the same events from a session log. Nothing else writes to these widgets, so a
+replayed log reproduces the live screens.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from textual.app import ComposeResult
+from textual.binding import Binding
+from textual.containers import Horizontal, Vertical
+from textual.screen import Screen
+from textual.widgets import Footer
+
+from console.contract_view import ContractView
+from console.replay import duration
+from console.widgets.attempts import AttemptsPanel
+from console.widgets.command_input import CommandInput
+from console.widgets.event_log import EventLog
+from console.widgets.status_line import StatusLine
+from console.widgets.tree_view import BTView
+from console.widgets.world import WorldPanel, world_change
+
+
+class MainScreen(Screen[None]):
+    """Command input, tree, attempts, world, event log, status line and footer."""
+
+    BINDINGS = [
+        Binding("ctrl+t", "focus_tree", "Tree", id="graft.focus_tree"),
+        Binding("ctrl+o", "focus_errors", "Errors", id="graft.focus_errors"),
+        Binding("ctrl+l", "focus_command", "Command", id="graft.focus_command", show=False),
+    ]
+
+    def __init__(self, history: list[str] | None = None, live: bool = True, **kwargs: Any) -> None:
+        super().__init__(**kwargs)
+        self.history = history or []
+        self.live = live
+        self.contract: ContractView | None = None
+        self.plan: dict[str, Any] | None = None
+        self.executing = False
+        self.synthesizing = False
+        self.world_before: dict[str, Any] | None = None
+
+    def compose(self) -> ComposeResult:
+        yield StatusLine(id="status")
+        with Horizontal(id="body"):
+            with Vertical(id="left"):
+                yield BTView(id="tree")
+                yield AttemptsPanel(id="attempts")
+            with Vertical(id="right"):
+                yield WorldPanel(id="world")
+                yield EventLog(id="log")
+        yield CommandInput(history=self.history, id="command", disabled=not self.live)
+        yield Footer()
+
+    def on_mount(self) -> None:
+        if self.live:
+            self.query_one(CommandInput).focus()
+        else:
+            self.query_one(BTView).focus()
+
+    # --- widgets -------------------------------------------------------------------------
+
+    @property
+    def bt(self) -> BTView:
+        return self.query_one(BTView)
+
+    @property
+    def attempts(self) -> AttemptsPanel:
+        return self.query_one(AttemptsPanel)
+
+    @property
+    def world(self) -> WorldPanel:
+        return self.query_one(WorldPanel)
+
+    @property
+    def status(self) -> StatusLine:
+        return self.query_one(StatusLine)
+
+    @property
+    def event_log(self) -> EventLog:
+        return self.query_one(EventLog)
+
+    @property
+    def command(self) -> CommandInput:
+        return self.query_one(CommandInput)
+
+    # --- the reducer ---------------------------------------------------------------------
+
+    def apply(self, kind: str, data: dict[str, Any], t: float | None = None) -> None:
+        """Apply one event to the screen (live or replayed)."""
+        handler = getattr(self, f"_on_{kind}", None)
+        if handler is not None:
+            handler(data)
+        self.event_log.add(kind, data, t)
+
+    def _on_session_started(self, d: dict[str, Any]) -> None:
+        status = self.status
+        status.robot = str(d.get("robot") or status.robot)
+        status.transport = str(d.get("transport") or status.transport)
+        status.synth = str(d.get("synth") or status.synth)
+        status.rootstocks = bool(d.get("rootstocks", True))
+        status.connection = "connecting" if self.live else "replay"
+
+    def _on_connected(self, d: dict[str, Any]) -> None:
+        self.status.connection = "connected" if self.live else "replay (connected)"
+
+    def _on_reconnected(self, d: dict[str, Any]) -> None:
+        self.status.connection = "connected (reconnected)" if self.live else "replay (reconnected)"
+
+    def _on_disconnected(self, d: dict[str, Any]) -> None:
+        self.status.connection = "reconnecting" if self.live else "replay (disconnected)"
+
+    def _on_contract(self, d: dict[str, Any]) -> None:
+        self.contract = ContractView.model_validate(d.get("view") or {})
+        vocabulary = self.contract.vocabulary
+        words = [*vocabulary.rooms, *vocabulary.locations, *vocabulary.objects, *vocabulary.categories,
+                 *vocabulary.spawns, *vocabulary.hallways, *vocabulary.aliases]
+        self.command.set_vocabulary(words)
+        self.status.robot = self.contract.robot or self.status.robot
+        self.status.rootstocks = self.contract.has_rootstocks
+
+    def _on_geometry(self, d: dict[str, Any]) -> None:
+        self.world.set_geometry(d.get("geometry") or {})
+
+    def _on_world(self, d: dict[str, Any]) -> None:
+        self.world.set_state(d.get("state"))
+
+    def _on_world_reset(self, d: dict[str, Any]) -> None:
+        self.world.set_change([])
+        if d.get("state"):
+            self.world.set_state(d["state"])
+
+    def _on_synth_changed(self, d: dict[str, Any]) -> None:
+        self.status.synth = str(d.get("synth"))
+
+    def _on_rootstocks_changed(self, d: dict[str, Any]) -> None:
+        self.status.rootstocks = bool(d.get("rootstocks"))
+
+    def _on_command(self, d: dict[str, Any]) -> None:
+        self.plan = None
+        self.attempts.start(str(d.get("prompt", "")), str(d.get("synth") or self.status.synth))
+        self.bt.show_tree(None)
+        self.world.set_change([])
+
+    def _on_synthesis_started(self, d: dict[str, Any]) -> None:
+        self.synthesizing = True
+        self.status.activity = f"synthesizing ({d.get('synth')})…"
+        if not self.attempts.prompt:
+            self.attempts.start(str(d.get("prompt", "")), str(d.get("synth", "")))
+
+    def _on_attempt_submitted(self, d: dict[str, Any]) -> None:
+        n = int(d.get("n", 0))
+        self.attempts.submitted(n, d.get("tree"), by=str(d.get("by") or "agent"))
+        self.bt.show_tree(d.get("tree"), caption=f"attempt {n}")
+        self.bt.border_subtitle = f"attempt {n}"
+
+    def _on_attempt_errors(self, d: dict[str, Any]) -> None:
+        n = int(d.get("n", 0))
+        errors = list(d.get("errors") or [])
+        self.attempts.rejected(n, errors)
+        self.bt.mark_errors(errors)
+        self.bt.border_subtitle = f"attempt {n}: rejected"
+
+    def _on_attempt_valid(self, d: dict[str, Any]) -> None:
+        n = int(d.get("n", 0))
+        self.attempts.accepted(n, d.get("tree_id"), list(d.get("warnings") or []))
+        self.bt.mark_errors([])
+        self.bt.border_subtitle = f"attempt {n}: valid"
+
+    def _on_synthesis_finished(self, d: dict[str, Any]) -> None:
+        self.synthesizing = False
+        self.status.activity = ""
+        self.attempts.finished(str(d.get("kind")), d.get("reason"))
+
+    def _on_plan(self, d: dict[str, Any]) -> None:
+        from console.screens.confirm import ConfirmScreen
+
+        self.plan = dict(d)
+        if d.get("tree") is not None:
+            self.bt.show_tree(d["tree"], caption="plan")
+            self.bt.border_subtitle = f"tree_id {str(d.get('tree_id'))[:12]}"
+        self.status.activity = "confirm: Execute / Edit / Cancel"
+        if not any(isinstance(s, ConfirmScreen) for s in self.app.screen_stack):
+            self.app.push_screen(ConfirmScreen(self.plan, interactive=self.live), callback=self._decided)
+
+    def _decided(self, choice: str | None) -> None:
+        if self.live and choice:
+            self.app.decide(choice)  # type: ignore[attr-defined]
+
+    def _on_decision(self, d: dict[str, Any]) -> None:
+        from console.screens.confirm import ConfirmScreen
+
+        self.status.activity = ""
+        if isinstance(self.app.screen, ConfirmScreen):
+            self.app.screen.dismiss(None)
+        if d.get("choice") == "edit":
+            self.status.activity = "editing the tree"
+
+    def _on_execution_started(self, d: dict[str, Any]) -> None:
+        self.executing = True
+        self.bt.reset_statuses()
+        self.attempts.set_result("")
+        self.world.set_change([])
+        self.world_before = self.world.state
+        self.status.activity = "executing — esc cancels"
+        self.bt.border_subtitle = "executing"
+
+    def _on_tick(self, d: dict[str, Any]) -> None:
+        self.bt.apply_statuses(d.get("statuses") or {})
+
+    def _on_cancel_requested(self, d: dict[str, Any]) -> None:
+        self.status.activity = "cancelling…"
+
+    def _on_execution_finished(self, d: dict[str, Any]) -> None:
+        self.executing = False
+        self.status.activity = ""
+        if d.get("statuses"):
+            self.bt.apply_statuses(d["statuses"])
+        status = str(d.get("status"))
+        message = f" — {d['message']}" if d.get("message") else ""
+        self.attempts.set_result(f"{status}{message} ({d.get('ticks')} ticks, {duration(d.get('runtime_ms'))})")
+        self.bt.border_subtitle = status
+        after = d.get("world_after")
+        if after:
+            self.world.set_state(after)
+        self.world.set_change(world_change(d.get("world_before") or self.world_before, after))
+
+    # --- snapshots of the state (tests, replay comparison) ---------------------------------
+
+    def state(self) -> dict[str, Any]:
+        """What the screen shows, as plain data: equal for a live session and its replay."""
+        return {"tree": self.bt.lines(), "timeline": self.attempts.timeline(), "errors": self.attempts.error_lines(),
+                "verdict": self.attempts.verdict, "result": self.attempts.result, "world": self.world.lines()}
+
+    # --- actions -------------------------------------------------------------------------
+
+    def action_focus_tree(self) -> None:
+        tree = self.bt
+        if tree.has_focus and self.live:
+            self.command.focus()
+        else:
+            tree.focus()
+
+    def action_focus_errors(self) -> None:
+        self.attempts.query_one("#errors").focus()
+
+    def action_focus_command(self) -> None:
+        if self.live:
+            self.command.focus()
+
+    def on_attempts_panel_error_selected(self, message: AttemptsPanel.ErrorSelected) -> None:
+        tree = self.bt
+        wanted = self.attempts.tree_of(message.attempt)
+        if wanted is not None and wanted is not tree.doc:
+            errors = self.attempts.attempts[message.attempt].errors
+            tree.show_tree(wanted, caption=f"attempt {message.attempt}", errors=errors)
+            tree.border_subtitle = f"attempt {message.attempt}"
+        tree.select_node_id(message.node_id)
+        if message.chosen:
+            tree.focus()

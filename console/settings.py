@@ -1,0 +1,172 @@
+"""The console's settings: nested pydantic models, one TOML file in the user config dir, env overrides.
+
+Where: ``$GRAFT_CONFIG_DIR/config.toml`` if that variable is set (tests), else
+``<user config dir>/graft/config.toml`` (platformdirs). A missing or unreadable file means the
+defaults. Any field can be overridden from the environment as ``GRAFT_<SECTION>__<FIELD>``, e.g.
+``GRAFT_APPEARANCE__THEME=graft-light`` or ``GRAFT_ROBOT__ROOTSTOCKS=false``; overrides are not
+written back. The console saves the file when the operator changes something it remembers (the
+theme, the synthesizer, rootstocks on/off).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tomllib
+from pathlib import Path
+from typing import Any
+
+import tomli_w
+from platformdirs import user_config_dir, user_data_dir
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+ENV_PREFIX = "GRAFT_"
+
+
+class _Section(BaseModel):
+    model_config = ConfigDict(extra="ignore", validate_assignment=True, use_attribute_docstrings=True)
+
+
+class AppearanceSettings(_Section):
+    theme: str = "graft-dark"
+    """Theme name: graft-dark, graft-light (themes/*.toml), or any built-in Textual theme."""
+    show_node_ids: bool = True
+    """Show each node's id (its path, e.g. root/0/2) after its label in the tree view."""
+
+
+class RobotSettings(_Section):
+    robot: str = "pyrobosim"
+    """Robot to spawn over stdio (the embedded default)."""
+    world: str | None = None
+    """World file for the spawned robot (None: the robot's default world)."""
+    rootstocks: bool = True
+    """Publish rootstocks (M-Core); False starts the server with --no-rootstocks (B1)."""
+    realtime: bool = True
+    """Run the spawned simulator in real time, so a run can be watched (and cancelled); False
+    runs it as fast as it can (tests, benchmarks)."""
+    url: str | None = None
+    """Reach a robot over streamable HTTP at this MCP endpoint instead of spawning one."""
+    token_file: str | None = None
+    """Bearer token file for `url` (or set GRAFT_TOKEN)."""
+
+
+class SynthSettings(_Section):
+    name: str | None = None
+    """Synthesizer: offline, claude, ollama, claude-code; None picks the default (offline unless a
+    Claude key or an Ollama host is configured)."""
+    max_retries: int = Field(default=5, ge=0, le=20)
+    """Repairs allowed after a rejected tree."""
+
+
+class ExecutionSettings(_Section):
+    world_poll_hz: float = Field(default=5.0, gt=0, le=30)
+    """How often the world panel asks for the world state while a tree runs."""
+    timeout_s: float | None = None
+    """Wall-clock limit for one execution (None: the robot's default)."""
+
+
+class Settings(_Section):
+    """Everything the console remembers between sessions."""
+
+    appearance: AppearanceSettings = Field(default_factory=AppearanceSettings)
+    robot: RobotSettings = Field(default_factory=RobotSettings)
+    synth: SynthSettings = Field(default_factory=SynthSettings)
+    execution: ExecutionSettings = Field(default_factory=ExecutionSettings)
+    keymap: dict[str, str] = Field(default_factory=dict)
+    """Binding id -> keys, e.g. {"graft.cancel" = "ctrl+k"}; see the footer for the ids."""
+    history_size: int = Field(default=200, ge=0)
+    """Commands kept in the input's history (saved in the user data dir)."""
+
+
+def config_dir() -> Path:
+    return Path(os.environ.get("GRAFT_CONFIG_DIR") or user_config_dir("graft", appauthor=False))
+
+
+def config_path() -> Path:
+    return config_dir() / "config.toml"
+
+
+def data_dir() -> Path:
+    return Path(os.environ.get("GRAFT_DATA_DIR") or user_data_dir("graft", appauthor=False))
+
+
+def history_path() -> Path:
+    return data_dir() / "history.txt"
+
+
+def load_settings(path: Path | None = None, environ: dict[str, str] | None = None) -> Settings:
+    """The file's settings (or defaults), then environment overrides on top."""
+    path = path or config_path()
+    raw: dict[str, Any] = {}
+    try:
+        raw = tomllib.loads(path.read_text(encoding="utf-8"))
+    except (OSError, tomllib.TOMLDecodeError):
+        raw = {}
+    try:
+        settings = Settings.model_validate(raw)
+    except ValidationError:
+        settings = Settings()
+    return apply_env(settings, os.environ if environ is None else environ)
+
+
+def apply_env(settings: Settings, environ: dict[str, str] | Any) -> Settings:
+    """Apply GRAFT_<SECTION>__<FIELD> variables; a value that does not fit is ignored."""
+    data = settings.model_dump()
+    changed = False
+    for key, value in environ.items():
+        if not key.startswith(ENV_PREFIX) or "__" not in key:
+            continue
+        section, _, field = key[len(ENV_PREFIX):].lower().partition("__")
+        if section in data and isinstance(data[section], dict) and field in data[section]:
+            data[section][field] = _env_value(value)
+            changed = True
+    if not changed:
+        return settings
+    try:
+        return Settings.model_validate(data)
+    except ValidationError:
+        return settings
+
+
+def _env_value(value: str) -> Any:
+    lowered = value.strip().lower()
+    if lowered in ("", "none", "null"):
+        return None
+    try:
+        return json.loads(lowered if lowered in ("true", "false") else value)
+    except json.JSONDecodeError:
+        return value
+
+
+def save_settings(settings: Settings, path: Path | None = None) -> Path:
+    """Write the settings as TOML (None values are left out, so they stay defaults)."""
+    path = path or config_path()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    data = _drop_none(settings.model_dump())
+    path.write_text(tomli_w.dumps(data), encoding="utf-8")
+    return path
+
+
+def _drop_none(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {k: _drop_none(v) for k, v in value.items() if v is not None}
+    return value
+
+
+def load_history(limit: int) -> list[str]:
+    try:
+        lines = history_path().read_text(encoding="utf-8").splitlines()
+    except OSError:
+        return []
+    return [line for line in lines if line.strip()][-limit:] if limit else []
+
+
+def save_history(history: list[str], limit: int) -> None:
+    if not limit:
+        return
+    path = history_path()
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text("\n".join(history[-limit:]) + "\n", encoding="utf-8")
+    except OSError:
+        pass

@@ -1,0 +1,45 @@
+"""The status line: robot server, transport, synthesizer, M-Core/B1, connection state."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from rich.text import Text
+from textual.reactive import reactive
+from textual.widgets import Static
+
+
+class StatusLine(Static):
+    """One line at the top of the main screen."""
+
+    robot: reactive[str] = reactive("pyrobosim")
+    transport: reactive[str] = reactive("stdio")
+    synth: reactive[str] = reactive("…")
+    rootstocks: reactive[bool] = reactive(True)
+    connection: reactive[str] = reactive("connecting")
+    activity: reactive[str] = reactive("")
+    mode: reactive[str] = reactive("live")
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__("", **kwargs)
+
+    def render(self) -> Text:
+        theme = self.app.current_theme
+        colour = {"connected": theme.success, "connecting": theme.warning, "reconnecting": theme.warning,
+                  "disconnected": theme.error, "replay": theme.secondary}.get(self.connection.split(" ")[0], theme.warning)
+        parts: list[tuple[str, str]] = [
+            ("graft  ", f"bold {theme.accent}"),
+            (f"robot {self.robot}", "bold"),
+            (f" · {self.transport}", ""),
+            (f" · synth {self.synth}", ""),
+            (" · ", ""),
+            ("M-Core" if self.rootstocks else "B1", f"bold {theme.primary}"),
+            (" · ● ", f"bold {colour}"),
+            (self.connection, str(colour)),
+        ]
+        if self.activity:
+            parts.append((f"  │ {self.activity}", f"bold {theme.warning}"))
+        return Text.assemble(*parts, no_wrap=True, overflow="ellipsis")
+
+    def plain(self) -> str:
+        return self.render().plain

@@ -1,0 +1,212 @@
+"""The world panel: where the robot is, what it holds, the objects per location, open/closed
+places, and a small braille map (rooms, hallways, locations, the robot's pose) that moves as the
+robot moves. Everything comes from the robot's get_world_state / get_world_geometry over MCP.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from rich.text import Text
+from textual.app import ComposeResult
+from textual.containers import Vertical
+from textual.reactive import reactive
+from textual.widget import Widget
+from textual.widgets import Static
+
+from console.widgets.braille import BrailleCanvas, inside
+
+
+def world_lines(state: dict[str, Any] | None) -> list[str]:
+    """The world state in plain words (also what headless replay prints)."""
+    if not state:
+        return ["world: not known yet"]
+    pose = state.get("robot_pose") or {}
+    where = " · ".join(str(p) for p in (state.get("robot_room") or "a hallway", state.get("robot_location")) if p)
+    lines = [f"robot: {where}  (x {pose.get('x', 0):.2f}, y {pose.get('y', 0):.2f})"]
+    held = state.get("held_object")
+    lines.append(f"holding: {held} ({state.get('held_category')})" if held else "holding: nothing")
+    by_place: dict[str, list[str]] = {}
+    for name, obj in sorted((state.get("objects") or {}).items()):
+        if obj.get("location"):
+            by_place.setdefault(str(obj["location"]), []).append(name)
+    for place, names in sorted(by_place.items()):
+        lines.append(f"  {place}: {', '.join(names)}")
+    if state.get("open_locations"):
+        lines.append("open: " + ", ".join(state["open_locations"]))
+    if state.get("closed_locations"):
+        lines.append("closed: " + ", ".join(state["closed_locations"]))
+    if state.get("closed_hallways"):
+        lines.append("closed hallways: " + ", ".join(state["closed_hallways"]))
+    return lines
+
+
+def world_change(before: dict[str, Any] | None, after: dict[str, Any] | None) -> list[str]:
+    """What an execution changed, in words: robot place, held object, objects moved, doors."""
+    if not before or not after:
+        return []
+    out: list[str] = []
+
+    def place(state: dict[str, Any]) -> str:
+        return "/".join(str(p) for p in (state.get("robot_room") or "hallway", state.get("robot_location")) if p)
+
+    if place(before) != place(after):
+        out.append(f"robot {place(before)} → {place(after)}")
+    if before.get("held_object") != after.get("held_object"):
+        out.append(f"holding {before.get('held_object') or 'nothing'} → {after.get('held_object') or 'nothing'}")
+    objects_before, objects_after = before.get("objects") or {}, after.get("objects") or {}
+    for name in sorted(set(objects_before) | set(objects_after)):
+        a, b = objects_before.get(name) or {}, objects_after.get(name) or {}
+        if a.get("location") != b.get("location") and name not in (after.get("held_object"), before.get("held_object")):
+            out.append(f"{name} {a.get('location') or 'gone'} → {b.get('location') or 'gone'}")
+    for key, word in (("open_locations", "opened"), ("closed_locations", "closed")):
+        new = sorted(set(after.get(key) or []) - set(before.get(key) or []))
+        if new:
+            out.append(f"{word} {', '.join(new)}")
+    return out
+
+
+class WorldMap(Widget):
+    """Rooms, hallways and locations drawn on a braille canvas, with the robot on top."""
+
+    DEFAULT_CSS = "WorldMap { height: 12; }"
+
+    geometry: reactive[dict[str, Any] | None] = reactive(None, layout=False)
+    state: reactive[dict[str, Any] | None] = reactive(None, layout=False)
+
+    def render(self) -> Text:
+        size = self.content_size
+        return self.draw(size.width, size.height)
+
+    def draw(self, columns: int, rows: int) -> Text:
+        geometry = self.geometry
+        if not geometry or not geometry.get("rooms"):
+            return Text("(no map: the robot publishes no geometry)" if geometry == {} else "(map: waiting for the robot)",
+                        style="dim italic")
+        theme = self.app.current_theme
+        canvas = BrailleCanvas(columns, rows)
+        xmin, ymin, xmax, ymax = _bounds(geometry)
+        span_x, span_y = max(xmax - xmin, 1e-6), max(ymax - ymin, 1e-6)
+        scale = min((canvas.width - 2) / span_x, (canvas.height - 2) / span_y)
+        off_x = (canvas.width - span_x * scale) / 2
+        off_y = (canvas.height - span_y * scale) / 2
+
+        def to_dots(x: float, y: float) -> tuple[float, float]:
+            return off_x + (x - xmin) * scale, canvas.height - (off_y + (y - ymin) * scale) - 1
+
+        state = self.state or {}
+        here = {state.get("robot_location"), _parent_location(state, geometry)}
+        rooms = [[to_dots(x, y) for x, y in room["polygon"]] for room in geometry.get("rooms") or []]
+
+        def in_a_room(x: float, y: float) -> bool:
+            return any(inside(x, y, room) for room in rooms)
+
+        for hallway in geometry.get("hallways") or []:  # only the stretches between rooms
+            canvas.polygon([to_dots(x, y) for x, y in hallway["polygon"]], style=f"{theme.secondary} dim", layer=0,
+                           skip=in_a_room)
+        for room in geometry.get("rooms") or []:
+            canvas.polygon([to_dots(x, y) for x, y in room["polygon"]], style=str(theme.secondary), layer=1)
+        for location in geometry.get("locations") or []:
+            style = f"bold {theme.accent}" if location["name"] in here else str(theme.primary)
+            canvas.polygon([to_dots(x, y) for x, y in location["polygon"]], style=style, layer=2)
+        for room in geometry.get("rooms") or []:
+            points = room["polygon"]
+            if not points:
+                continue
+            cx = sum(p[0] for p in points) / len(points)
+            cy = sum(p[1] for p in points) / len(points)
+            dx, dy = to_dots(cx, cy)
+            label = str(room["name"])[: max(3, int((max(p[0] for p in points) - min(p[0] for p in points)) * scale / 2) - 1)]
+            row, column = int(dy // 4), int(dx // 2) - len(label) // 2
+            canvas.text(column, max(0, row - 1), label, style=f"dim {theme.foreground}")
+        pose = state.get("robot_pose")
+        if pose:
+            rx, ry = to_dots(float(pose.get("x", 0)), float(pose.get("y", 0)))
+            robot_style = f"bold {theme.accent}"
+            canvas.disc(rx, ry, max(2.0, 0.3 * scale), style=robot_style, layer=5)
+            yaw = float(pose.get("yaw", 0))
+            length = max(3.0, 0.6 * scale)
+            canvas.line(rx, ry, rx + math.cos(yaw) * length, ry - math.sin(yaw) * length, style=robot_style, layer=5)
+        return canvas.render()
+
+
+def _bounds(geometry: dict[str, Any]) -> tuple[float, float, float, float]:
+    bounds = geometry.get("bounds")
+    if bounds and (bounds[2] - bounds[0]) > 0 and (bounds[3] - bounds[1]) > 0:
+        return tuple(float(b) for b in bounds)  # type: ignore[return-value]
+    points = [p for key in ("rooms", "hallways", "locations") for shape in geometry.get(key) or [] for p in shape["polygon"]]
+    if not points:
+        return 0.0, 0.0, 1.0, 1.0
+    xs, ys = [p[0] for p in points], [p[1] for p in points]
+    return min(xs), min(ys), max(xs), max(ys)
+
+
+def _parent_location(state: dict[str, Any], geometry: dict[str, Any]) -> str | None:
+    """The location a spawn name (pantry_storage) belongs to, by prefix, for highlighting."""
+    spot = state.get("robot_location")
+    if not spot:
+        return None
+    names = sorted((loc["name"] for loc in geometry.get("locations") or []), key=len, reverse=True)
+    return next((name for name in names if str(spot).startswith(name)), None)
+
+
+class WorldPanel(Vertical):
+    """The map above, the world in words below, and what the last execution changed."""
+
+    BORDER_TITLE = "world"
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__(**kwargs)
+        self.state: dict[str, Any] | None = None
+        self.geometry: dict[str, Any] | None = None
+        self.change: list[str] = []
+
+    def compose(self) -> ComposeResult:
+        yield WorldMap(id="map")
+        yield Static("", id="world-text")
+
+    def on_mount(self) -> None:
+        self._render_text()
+
+    def set_geometry(self, geometry: dict[str, Any] | None) -> None:
+        self.geometry = geometry
+        world_map = self.query_one(WorldMap)
+        world_map.geometry = geometry
+        world_map.display = bool(geometry and geometry.get("rooms"))
+
+    def set_state(self, state: dict[str, Any] | None) -> None:
+        if state == self.state:
+            return
+        self.state = state
+        self.query_one(WorldMap).state = state
+        self._render_text()
+
+    def set_change(self, change: list[str]) -> None:
+        self.change = change
+        self._render_text()
+
+    def lines(self) -> list[str]:
+        out = world_lines(self.state)
+        if self.change:
+            out.append("last run: " + "; ".join(self.change))
+        return out
+
+    def _render_text(self) -> None:
+        if not self.is_mounted:
+            return
+        theme = self.app.current_theme
+        text = Text()
+        for index, line in enumerate(world_lines(self.state)):
+            if index:
+                text.append("\n")
+            key, sep, rest = line.partition(": ")
+            if sep and not line.startswith("  "):
+                text.append(key + sep, style=f"bold {theme.primary}")
+                text.append(rest, style=f"bold {theme.accent}" if key == "holding" and rest != "nothing" else "")
+            else:
+                text.append(line)
+        if self.change:
+            text.append("\nlast run: ", style=f"bold {theme.primary}")
+            text.append("; ".join(self.change), style=str(theme.success))
+        self.query_one("#world-text", Static).update(text)
