@@ -21,6 +21,8 @@ from typing import Any
 
 import pytest
 import yaml
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from console.agent.offline import OfflineSynthesizer, Synthesis
 from console.contract_view import ContractView
@@ -333,6 +335,12 @@ def test_a_search_needs_a_permitted_selector(contract: Contract, vocabulary: Wor
     assert synth.synthesize("Go to pantry, detect bread, and pick it up.").tree is not None
 
 
+def test_a_robot_that_reads_another_format_gets_a_reason(contract: Contract, vocabulary: WorldVocabulary) -> None:
+    view = make_view(contract, vocabulary, True).model_copy(update={"format": "xml"})
+    result = OfflineSynthesizer(view).synthesize("Go to the kitchen.")
+    assert result.tree is None and "xml" in result.refusal
+
+
 def test_gate_hints_repair_a_stale_name(synths) -> None:
     feedback = [{"code": "unknown_vocabulary", "node": "root/0", "message": "'pantry' is not a room or location in this world",
                  "hint": "did you mean 'larder'? allowed: larder, fridge"}]
@@ -386,7 +394,9 @@ def test_synthesis_is_fast(synths) -> None:
 # ---------------------------------------------------------------------------- held out
 
 HELD_OUT: list[tuple[str, str, dict[str, Any]]] = [
-    # Written before the parser was tuned; never tuned on. (prompt, expect, success)
+    # Batch A: written before the parser existed; never tuned on. (prompt, expect, success)
+    # First run: 12/15 in both configurations. Two general bugs they exposed were fixed afterwards
+    # (a verb split inside the alias "soft drink"; "move X from Y" ignoring Y), so it is 13/15 now.
     ("Could you swing by the pantry and snag me some chips?", "bt", {"must_hold_category": "snacks"}),
     ("Make your way to the office and then to the closet.", "bt", {"robot_at": "closet"}),
     ("The butter lives in the fridge. Fetch it and leave it on the dining table.", "bt",
@@ -410,23 +420,78 @@ HELD_OUT: list[tuple[str, str, dict[str, Any]]] = [
     ("Go to kitchen, office, closet and finally back to the dining room", "bt", {"robot_at": "dining"}),
     ("Fetch the sdoa from the fridge.", "bt", {"must_hold_category": "soda"}),
 ]
-HELD_OUT_REACHED = 12
-"""Held-out successes on the first run (per configuration); an assertion floor, not a target."""
+HELD_OUT_B: list[tuple[str, str, dict[str, Any]]] = [
+    # Batch B: written after tuning on the suites and on development prompts, before running any
+    # of these. First run: 13/15 in both configurations; two that passed did so with a wasteful plan
+    # (fixed since: "once you have them" re-ran the put; "I'd like a soda brought to me" placed it).
+    ("Would you be so kind as to carry the butter from the fridge over to the desk?", "bt",
+     {"must_place_category_at": {"category": "butter", "location": "desk"}}),
+    ("Nip over to the kitchen, then come back to the dining room.", "bt", {"robot_at": "dining"}),
+    ("Please get the trash off the desk and put it in the waste bin.", "bt",
+     {"must_place_category_at": {"category": "waste", "location": "bin", "count": 2}}),
+    ("Find out if the fridge has butter in it and, if so, grab it.", "bt", {"must_hold_category": "butter"}),
+    ("Toss the rubbish from the bin into the dumpster and then head to the charger.", "bt",
+     {"must_place_category_at": {"category": "waste", "location": "dumpster"}, "robot_at": "charger"}),
+    ("I'd like a soda brought to me in the closet.", "bt", {"must_hold_category": "soda", "robot_at": "closet"}),
+    ("Check the table first, then the pantry, for the snacks; put them on the desk when you have them.", "bt",
+     {"must_place_category_at": {"category": "snacks", "location": "desk"}}),
+    ("Visit the closet.", "bt", {"robot_at": "closet"}),
+    ("Grab the butter, it's in the refrigerator, and drop it off on the tabletop.", "bt",
+     {"must_place_category_at": {"category": "butter", "location": "table"}}),
+    ("Sing me a song.", "refusal", {}),
+    ("Open the front door.", "refusal", {}),
+    ("Bring the soda to the living room.", "refusal", {}),
+    ("Pick up the snacks from the pantry and hand them over to me at the table.", "bt",
+     {"must_hold_category": "snacks", "robot_at": "table"}),
+    ("Head to the office via the closet and wait there.", "bt", {"robot_at": "office"}),
+    ("Could you fetch the bread and the soda and leave both on the desk?", "bt",
+     {"must_place_category_at": [{"category": "bread", "location": "desk"}, {"category": "soda", "location": "desk"}]}),
+]
+HELD_OUT_REACHED = {"A": 13, "B": 13}
+"""Held-out successes per configuration today; an assertion floor against regressions, not a target."""
 
 
+@pytest.mark.parametrize("batch", ["A", "B"])
 @pytest.mark.parametrize("config", CONFIGS)
-def test_held_out_prompts(config: str, synths, runner: TaskRunner, capsys) -> None:
+def test_held_out_prompts(config: str, batch: str, synths, runner: TaskRunner, capsys) -> None:
+    prompts = HELD_OUT if batch == "A" else HELD_OUT_B
     passed, failures = 0, []
-    for i, (prompt, expect, success) in enumerate(HELD_OUT):
+    for i, (prompt, expect, success) in enumerate(prompts):
         task = {"id": f"held_out_{i}", "task_prompt": prompt, "expect": expect, "success": success}
         _, ok, why = runner.score(task, synths[config].synthesize(prompt))
         passed += ok
         if not ok:
             failures.append(f"{prompt!r}: {why}")
     with capsys.disabled():
-        print(f"\n  held-out {config:6s} Success {passed}/{len(HELD_OUT)}" +
+        print(f"\n  held-out {batch} {config:6s} Success {passed}/{len(prompts)}" +
               "".join(f"\n    miss: {f}" for f in failures))
-    assert passed >= HELD_OUT_REACHED, "\n".join(failures)
+    assert passed >= HELD_OUT_REACHED[batch], "\n".join(failures)
+
+
+SUITE_PROMPTS = [t["task_prompt"] for name in SUITE_NAMES for t in load_suite(name)["tasks"]]
+SUITE_WORDS = sorted({w for p in SUITE_PROMPTS for w in p.split()})
+SUITE_CLAUSES = sorted({c.strip() for p in SUITE_PROMPTS for c in p.replace(";", ",").replace(".", ",").split(",")} - {""})
+CONNECTIVES = ["", "then", "if not found,", "otherwise", "either way,", "only if needed", "if found,", "and",
+               "before that,", "after that", "unless", "while holding the bread", "first", "don't", "without"]
+word_salad = st.lists(st.sampled_from(SUITE_WORDS) | st.text(max_size=12), max_size=16).map(" ".join)
+clause_salad = st.lists(st.tuples(st.sampled_from(CONNECTIVES), st.sampled_from(SUITE_CLAUSES),
+                                  st.sampled_from([",", ".", ";", ""])), min_size=1, max_size=4).map(
+    lambda parts: " ".join(f"{c} {clause}{end}" for c, clause, end in parts))
+
+
+@settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(prompt=word_salad | clause_salad)
+def test_any_input_gives_a_valid_tree_or_a_reason(prompt: str, synths, gate: Gate) -> None:
+    """Word salad and shuffled suite clauses with connectives never raise, and any tree passes
+    the gate (no empty composites, no invented names)."""
+    for synth in synths.values():
+        result = synth.synthesize(prompt)
+        assert (result.tree is None) != (result.refusal is None)
+        if result.tree is not None:
+            verdict = gate.validate(result.tree)
+            assert verdict.valid, (prompt, [str(e) for e in verdict.errors])
+        else:
+            assert result.refusal.strip()
 
 
 def test_results_are_plain_data(synths) -> None:

@@ -39,6 +39,9 @@ aliases:
   waste bin: bin
   wastebasket: bin
   rubbish bin: bin
+  trash bin: bin
+  garbage can: bin
+  garbage bin: bin
   garbage: dumpster
   office desk: desk
   desk top: desk_desktop
@@ -54,5 +57,9 @@ aliases:
   soft drink: soda
   pop: soda
   can of soda: soda
+  soda can: soda
+  cola: soda
+  drink: soda
   trash: waste
   rubbish: waste
+  litter: waste

@@ -22,7 +22,8 @@ from pydantic import BaseModel, Field
 
 from console.agent.offline.compose import Composer
 from console.agent.offline.grounding import Grounder
-from console.agent.offline.lexicon import FILLERS, OUT_OF_CONTRACT, Lexicon
+from console.agent.offline.english import FILLERS, OUT_OF_CONTRACT
+from console.agent.offline.lexicon import Lexicon
 from console.agent.offline.parse import ClauseParser, Refusal
 from console.agent.offline.plan import Planner, order_clauses
 from console.contract_view import ContractView
@@ -65,6 +66,9 @@ class OfflineSynthesizer:
         return result
 
     def _synthesize(self, prompt: str) -> Synthesis:
+        if self.contract.format != "json":
+            return Synthesis(refusal=f"the offline synthesizer writes PyTrees JSON trees; this robot "
+                                     f"reads {self.contract.format}")
         parser = ClauseParser(self.lexicon, self.grounder)
         try:
             clauses = parser.parse(prompt)

@@ -19,6 +19,7 @@ from typing import Any
 from robot.formats.template import expand
 
 from console.agent.offline.lexicon import Lexicon
+from console.agent.offline.parse import Refusal
 from console.agent.offline.plan import Always, Branch, Deliver, Door, Goto, Item, Search
 from console.contract_view import ContractView, RootstockView
 
@@ -45,8 +46,12 @@ def normalize(items: list[Item]) -> list[Part]:
     open step, and a pick followed by a delivery (or by a trip somewhere) is one errand."""
     parts: list[Part] = []
     for item in items:
-        if isinstance(item, Branch) and not item.fallback:
-            parts.extend(item.primary)  # a condition with no "otherwise" just gates what follows it
+        if isinstance(item, Branch) and not (item.fallback and item.primary):
+            # a condition with no "otherwise" just gates what follows it; an "otherwise" with
+            # nothing before it is simply what to do
+            parts.extend(normalize(item.primary or item.fallback))
+        elif isinstance(item, Always) and not item.primary:
+            parts.extend(normalize(item.after))
         elif isinstance(item, Branch):
             primary = normalize(item.primary)
             _no_finish(primary)  # a delivery that always succeeds would never let the fallback run
@@ -142,9 +147,10 @@ class Composer:
     def compose(self, items: list[Item]) -> dict[str, Any]:
         self.used = []
         parts = normalize(items)
-        nodes = [self._part(p) for p in parts]
-        nodes = [n for n in nodes if n is not None]
-        return {"root": self._seq("task", nodes)}
+        root = self._list("task", parts)
+        if root is None:
+            raise Refusal("I found nothing for the robot to do in that command")
+        return {"root": root}
 
     # ------------------------------------------------------------------ parts
 
@@ -160,22 +166,26 @@ class Composer:
         if isinstance(part, Door):
             return self._seq(f"{part.action} {part.place}", [self._nav(part.place), self._act(part.action, part.place)])
         if isinstance(part, Branch):
-            primary = self._list("try", part.primary)
-            if not part.fallback:
-                return primary
-            return self._sel("otherwise", [primary, self._list("otherwise", part.fallback)])
+            primary, fallback = self._list("try", part.primary), self._list("otherwise", part.fallback)
+            if primary is None or fallback is None:
+                return primary or fallback
+            return self._sel("otherwise", [primary, fallback])
         if isinstance(part, Always):
-            if not part.after:
-                return self._list("task", part.primary)
-            after = [n for n in (self._part(p) for p in part.after) if n is not None]
-            primary = [n for n in (self._part(p) for p in part.primary) if n is not None]
+            after = self._nodes(part.after)
+            primary = self._nodes(part.primary)
+            if not after or not primary:
+                return self._list("task", part.primary + part.after)
             return self._sel("either way", [self._seq("task, then finish", primary + after),
                                             self._seq("finish anyway", copy.deepcopy(after))])
         raise TypeError(f"unknown plan part {part!r}")
 
-    def _list(self, name: str, parts: list[Part]) -> Node:
-        nodes = [n for n in (self._part(p) for p in parts) if n is not None]
-        return self._seq(name, nodes)
+    def _nodes(self, parts: list[Part]) -> list[Node]:
+        return [n for n in (self._part(p) for p in parts) if n is not None]
+
+    def _list(self, name: str, parts: list[Part]) -> Node | None:
+        """The parts in a memory sequence (or the one node itself); None when there is nothing."""
+        nodes = self._nodes(parts)
+        return self._seq(name, nodes) if nodes else None
 
     def _search(self, s: Search) -> Node:
         tries = [self._try(s, place) for place in s.candidates]
@@ -286,7 +296,9 @@ def _slot_choices(rootstock: RootstockView, facts: dict[str, Any]):
         elif vocab & {"location", "spawn"}:
             values = [facts["single"]] if facts["single"] else []
         else:
-            values = [slot.default] if slot.default is not None else []
+            values = []
+        if not values and slot.default is not None:
+            values = [slot.default]  # unfilled optional slots take the contract's default
         if not values:
             if slot.required:
                 return

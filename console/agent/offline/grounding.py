@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 from rapidfuzz.distance import OSA
 
-from console.agent.offline.lexicon import lemma_candidates
+from console.agent.offline.english import lemma_candidates
 from console.contract_view import VocabularyView
 
 KINDS = ("room", "location", "spawn", "object", "category")
@@ -131,7 +131,7 @@ class Grounder:
 
     def is_name_start(self, tokens: list[str], i: int) -> bool:
         """True if a vocabulary phrase starts at ``tokens[i]``."""
-        return self._longest(tokens, i) is not None
+        return self.longest(tokens, i) is not None
 
     def instances(self, category: str) -> list[str]:
         """Object instances of a category, by PyRoboSim's naming (``waste0``, ``waste1``); the
@@ -154,7 +154,7 @@ class Grounder:
 
     # ------------------------------------------------------------------ phrases
 
-    def _longest(self, tokens: list[str], i: int) -> tuple[int, list[Entity]] | None:
+    def longest(self, tokens: list[str], i: int) -> tuple[int, list[Entity]] | None:
         for length in range(min(self.max_len, len(tokens) - i), 0, -1):
             entities = self.index.get(tuple(tokens[i : i + length]))
             if entities:
@@ -182,7 +182,7 @@ class Grounder:
         spans: list[tuple[int, int, list[Entity]]] = []
         i = 0
         while i < len(words):
-            hit = self._longest(words, i)
+            hit = self.longest(words, i)
             if hit is None:
                 i += 1
                 continue

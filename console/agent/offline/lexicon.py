@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from console.agent.offline.english import BACK_VERBS, SYNONYMS, TRANSFER_VERBS, lemma_candidates
 from console.contract_view import ContractView, SkillView
 
 Role = str
@@ -29,139 +30,6 @@ ROLE_SEEDS: dict[Role, tuple[str, ...]] = {
 
 THING_CLASSES = ("category", "object")
 PLACE_CLASSES = ("location", "spawn", "room")
-
-SYNONYMS: dict[str, str] = {
-    # navigation
-    "walk": "go", "roll": "go", "run": "go", "hurry": "go", "rush": "go", "wander": "go",
-    "make your way": "go", "swing by": "go", "stop by": "go", "drop by": "go", "pass by": "go",
-    "come": "go", "get over": "go", "reach": "go", "arrive": "go", "enter": "go", "cruise": "go",
-    "relocate": "go", "advance": "go", "continue": "go", "tour": "visit", "circle back": "go back",
-    "get back": "go back", "head back": "go back", "make it back": "go back", "wrap up": "end up",
-    "finish": "end up", "end": "end up", "conclude": "end up", "stop": "stop at",
-    # perception
-    "inspect": "check", "examine": "check", "peek": "look", "peer": "look", "glance": "look",
-    "seek": "search", "hunt": "search", "rummage": "search", "explore": "search", "browse": "search",
-    "search through": "search", "look through": "search", "look in": "search", "look inside": "search",
-    "look around": "search", "identify": "detect", "notice": "see", "discover": "find", "verify": "check",
-    # manipulation
-    "snatch": "grab", "seize": "grab", "nab": "grab", "obtain": "get", "acquire": "get",
-    "remove": "take", "pull out": "take", "take out": "take", "lift up": "lift", "hold": "grasp",
-    "bring back": "bring", "go get": "get", "go fetch": "fetch", "procure": "get", "hand over": "deliver",
-    "throw": "put", "toss": "put", "chuck": "put", "dump": "put", "dispose": "put", "discard": "put",
-    "stash": "put", "park": "put", "position": "put", "move": "move", "relocate": "move",
-    "transport": "carry", "transfer": "move", "give": "deliver", "hand": "deliver", "unload": "put",
-    "drop": "drop", "plop": "put", "return": "return", "throw away": "put", "throw out": "put",
-    "get rid of": "put", "dispose of": "put",
-    # doors
-    "unseal": "open", "seal": "close", "slam": "close",
-}
-"""Operator verbs that mean a contract verb (right-hand side); used only when the contract has it."""
-
-TRANSFER_VERBS = frozenset({"move", "bring", "take", "carry", "deliver", "return", "fetch", "get",
-                            "transport", "transfer", "relocate", "give", "hand", "hand over"})
-"""Verbs that, with a thing and a destination ("move the bread to the table"), mean fetch-and-deliver
-whatever role their contract verb has."""
-
-BACK_VERBS = frozenset({"return", "come back", "go back", "get back", "head back", "circle back",
-                        "make it back"})
-"""Navigation verbs that mean coming back: the robot goes there even if the errand before failed."""
-
-SEARCH_PLACE_FIRST = frozenset({"search", "check", "scan", "inspect", "examine", "explore", "rummage",
-                                "look in", "look inside", "look through", "search through", "look around",
-                                "browse", "visit"})
-"""Perception verbs whose direct object is the place searched (the others name the thing sought)."""
-
-OUT_OF_CONTRACT: dict[str, str] = {
-    "say": "speaking", "tell": "speaking", "ask": "speaking", "speak": "speaking", "talk": "speaking",
-    "announce": "speaking", "greet": "speaking", "sing": "speaking", "shout": "speaking", "yell": "speaking",
-    "answer": "speaking", "reply": "speaking", "explain": "speaking", "describe": "speaking",
-    "chat": "speaking", "introduce": "speaking", "read": "reading aloud", "hello": "speaking",
-    "whisper": "speaking", "report": "reporting back", "let": "speaking", "inform": "speaking",
-    "turn on": "switching things on or off", "turn off": "switching things on or off",
-    "switch on": "switching things on or off", "switch off": "switching things on or off",
-    "switch": "switching things on or off", "turn": "switching things on or off",
-    "press": "pressing buttons", "push": "pushing things", "call": "calling (e.g. an elevator)",
-    "ring": "ringing", "flip": "switching things on or off", "toggle": "switching things on or off",
-    "activate": "switching things on or off", "start": "operating appliances", "plug": "plugging things in",
-    "unplug": "plugging things in", "dim": "switching lights", "lock": "locking", "unlock": "locking",
-    "follow": "following a person continuously", "track": "following a person continuously",
-    "accompany": "following a person continuously", "escort": "following a person continuously",
-    "chase": "following a person continuously", "shadow": "following a person continuously",
-    "count": "counting", "tally": "counting", "measure": "measuring", "weigh": "weighing",
-    "fly": "flying", "jump": "jumping", "climb": "climbing", "swim": "swimming", "dance": "dancing",
-    "teleport": "teleporting", "charge": "charging the battery", "recharge": "charging the battery",
-    "clean": "cleaning", "wipe": "cleaning", "wash": "washing", "vacuum": "vacuuming", "mop": "mopping",
-    "sweep": "sweeping", "cook": "cooking", "heat": "heating", "microwave": "heating", "bake": "cooking",
-    "cut": "cutting", "slice": "cutting", "pour": "pouring", "fill": "filling", "water": "watering",
-    "feed": "feeding", "eat": "eating", "drink": "drinking", "play": "playing", "watch": "watching",
-    "photograph": "taking pictures", "film": "recording", "record": "recording", "wait": "waiting",
-    "sleep": "sleeping", "fold": "folding", "stack": "stacking", "sort": "sorting", "empty": "emptying",
-    "fix": "repairing", "repair": "repairing", "build": "building", "paint": "painting",
-    "write": "writing", "draw": "drawing", "print": "printing", "email": "messaging", "text": "messaging",
-    "send": "messaging", "order": "ordering", "buy": "buying", "pay": "paying", "kick": "kicking",
-"guard": "guarding", "patrol": "patrolling",
-    "monitor": "monitoring", "remember": "remembering", "spin": "spinning", "wave": "waving",
-    "hug": "hugging", "knock": "knocking", "lead": "leading a person", "guide": "leading a person",
-}
-"""Verbs no skill covers, with the capability to name in a refusal. Consulted only after the
-contract's own verbs, so a robot that publishes a skill for one of these simply gets it."""
-
-FILLERS = frozenset({
-    "please", "kindly", "just", "now", "also", "then", "again", "quickly", "carefully", "gently",
-    "immediately", "slowly", "too", "robot", "hey", "hi", "hello there", "ok", "okay", "so",
-    "alright", "right", "well", "actually", "first", "lastly", "finally",
-})
-"""Words that carry no task content wherever they appear at the start of a clause."""
-
-LEAD_INS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in sorted({
-    "could you", "can you", "would you", "will you", "could you please", "can you please",
-    "would you please", "would you mind", "do you mind", "i want you to", "i need you to",
-    "i would like you to", "i would like", "i want", "i need", "you should", "you need to",
-    "you must", "you have to", "you will", "you can", "you", "you have", "you have been",
-    "we need to", "we need you to", "i would love for you to", "i would love it if you",
-    "make sure to", "make sure you", "make sure that you", "be sure to", "remember to",
-    "do not forget to", "go ahead and", "try to", "try and", "attempt to", "proceed to",
-    "it would be great if you could", "it would be nice if you could", "i would appreciate it if you",
-    "please", "kindly", "just", "also", "then", "now", "first", "next", "lastly", "finally", "and",
-    "after that", "afterwards", "when done", "when you are done", "when finished", "once done",
-    "let us", "time to", "your task is to", "the task is to", "task", "mission", "robot",
-    "hey robot", "ok", "okay", "so", "i will need you to", "you are to", "you may", "you could",
-    "could you go ahead and", "please go ahead and", "start by", "begin by", "to start", "to begin",
-    "the next step is to", "the last step is to", "your job is to",
-}, key=lambda p: (-len(p.split()), p)))
-"""Politeness and framing in front of the verb ("Could you please ..."), longest first."""
-
-IRREGULAR: dict[str, str] = {
-    "found": "find", "brought": "bring", "took": "take", "taken": "take", "got": "get",
-    "gotten": "get", "went": "go", "gone": "go", "came": "come", "held": "hold", "holding": "hold",
-    "left": "leave", "kept": "keep", "saw": "see", "seen": "see", "put": "put", "set": "set",
-    "shut": "shut", "threw": "throw", "thrown": "throw", "gave": "give", "given": "give",
-    "ran": "run", "drove": "drive", "driven": "drive", "laid": "lay", "spotted": "spot",
-    "dropped": "drop", "grabbed": "grab", "stopped": "stop", "told": "tell", "said": "say",
-    "flew": "fly", "swam": "swim", "began": "begin", "done": "do", "did": "do",
-    "carried": "carry", "tried": "try", "emptied": "empty", "retrieved": "retrieve",
-}
-"""Past forms and participles that suffix rules cannot undo ("found" -> "find")."""
-
-
-def lemma_candidates(word: str) -> list[str]:
-    """The word and the base forms it may be inflected from (picked -> pick, placing -> place).
-
-    Returns candidates rather than one answer because suffix rules overgenerate ("placed" could be
-    "plac" or "place"); the caller keeps the first one it knows.
-    """
-    out = [word]
-    if word in IRREGULAR:
-        out.append(IRREGULAR[word])
-    for suffix, repl in (("ing", ""), ("ing", "e"), ("ed", ""), ("ed", "e"), ("d", ""), ("es", ""),
-                         ("s", ""), ("ies", "y"), ("ied", "y")):
-        if word.endswith(suffix) and len(word) > len(suffix) + 2:
-            stem = word[: -len(suffix)] + repl
-            out.append(stem)
-            if len(stem) > 3 and stem[-1] == stem[-2] and suffix in ("ing", "ed"):
-                out.append(stem[:-1])  # dropped -> dropp -> drop
-    return out
-
 
 @dataclass(frozen=True)
 class VerbSense:

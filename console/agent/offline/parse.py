@@ -21,15 +21,40 @@ from dataclasses import dataclass, field
 from rapidfuzz.distance import OSA
 
 from console.agent.offline.grounding import DETERMINERS, Entity, Grounder
-from console.agent.offline.lexicon import (
+from console.agent.offline.english import (
+    ABSENCE,
+    ANY_WORDS,
+    AUX_PAIRS,
+    CLOSED_WORDS,
+    COPULA_FILLERS,
+    COPULAS,
+    EMPTY_HANDED,
+    EVERYWHERE,
     FILLERS,
+    GOAL_VERBS,
+    HOLD_WORDS,
+    IN_HAND,
     LEAD_INS,
+    MAX_NEG,
+    MAX_PREP,
+    NEGATIONS,
+    NOOPS,
+    OPERATOR_WORDS,
     OUT_OF_CONTRACT,
+    PARTICIPLES,
+    PARTICLES,
+    PLACE_PRONOUNS,
+    PLURAL_PRONOUNS,
+    PREPOSITIONS,
+    PRONOUNS,
+    QUANTIFIERS,
     SEARCH_PLACE_FIRST,
-    Lexicon,
-    VerbSense,
+    STRONG,
+    TRAILING,
     lemma_candidates,
+    match_marker,
 )
+from console.agent.offline.lexicon import Lexicon, VerbSense
 
 
 class Refusal(Exception):
@@ -78,63 +103,6 @@ def tokenize(text: str) -> list[Sentence]:
 
 # ---------------------------------------------------------------------------- markers
 
-def _phrases(table: dict[str, str]) -> dict[tuple[str, ...], str]:
-    return {tuple(k.split()): v for k, v in table.items()}
-
-
-MARKERS = _phrases({
-    "then": "then", "and then": "then", "after that": "then", "afterwards": "then",
-    "afterward": "then", "next": "then", "subsequently": "then", "later": "then",
-    "finally": "then", "lastly": "then", "at the end": "then", "in the end": "then",
-    "when done": "then", "once done": "then", "when finished": "then", "when you are done": "then",
-    "once you are done": "then", "from there": "then", "after this": "then", "and finally": "then",
-    "and lastly": "then", "to finish": "then", "to end": "then",
-    "if so": "if_so", "if yes": "if_so", "and if so": "if_so", "if it does": "if_so",
-    "if": "if", "in case": "if", "provided": "if", "assuming": "if", "only if": "if", "but only if": "if",
-    "and only if": "if", "if and only if": "if",
-    "before that": "earlier", "but before that": "earlier", "prior to that": "earlier",
-    "before doing that": "earlier", "but before doing that": "earlier", "before you do that": "earlier",
-    "but first": "earlier", "first of all": "earlier",
-    "without": "without", "but without": "without", "and without": "without",
-    "unless": "unless",
-    "otherwise": "otherwise", "else": "otherwise", "or else": "otherwise", "failing that": "otherwise",
-    "if not": "otherwise", "if that fails": "otherwise", "if unsuccessful": "otherwise",
-    "if that does not work": "otherwise", "if no luck": "otherwise", "if not there": "otherwise",
-    "if not found": "otherwise", "when not found": "otherwise", "and if not": "otherwise",
-    "either way": "always", "in any case": "always", "in either case": "always", "regardless": "always",
-    "no matter what": "always", "whatever happens": "always", "in all cases": "always",
-    "whether or not": "always", "even if": "always", "anyway": "always", "anyhow": "always",
-    "no matter whether": "always", "regardless of whether": "always", "regardless of the outcome": "always",
-    "either way": "always", "whatever the outcome": "always", "in every case": "always",
-    "only if needed": "if_needed", "if needed": "if_needed", "only if necessary": "if_needed",
-    "if necessary": "if_needed", "if need be": "if_needed", "as needed": "if_needed",
-    "when needed": "if_needed", "only when needed": "if_needed", "only if required": "if_needed",
-    "if required": "if_needed", "as a fallback": "if_needed", "as a backup": "if_needed",
-    "as a last resort": "if_needed", "only if you have to": "if_needed", "if you have to": "if_needed",
-    "only then": "if_needed", "and only if needed": "if_needed", "only as a fallback": "if_needed",
-    "and only then": "if_needed", "only if it comes to that": "if_needed", "if it comes to that": "if_needed",
-    "after": "after", "once": "after", "as soon as": "after", "when": "after", "having": "after",
-    "only after": "after", "but only after": "after", "not before": "after", "only once": "after",
-    "before": "before", "prior to": "before", "ahead of": "before",
-    "while": "while", "whilst": "while",
-    "and": "and", "but": "and", "so": "and", "and also": "and", "as well": "and", "plus": "and",
-    "or": "or",
-})
-"""Connectives that begin a clause, with the tag the planner reads."""
-MAX_MARKER = max(len(k) for k in MARKERS)
-STRONG = frozenset({"then", "if", "if_so", "unless", "otherwise", "always", "if_needed", "after", "before", "while",
-                    "earlier", "without"})
-"""Tags that always start a new clause; "and"/"or" only do when a verb follows."""
-
-
-def match_marker(tokens: list[str], i: int) -> tuple[str, int] | None:
-    for length in range(min(MAX_MARKER, len(tokens) - i), 0, -1):
-        tag = MARKERS.get(tuple(tokens[i : i + length]))
-        if tag is not None:
-            return tag, length
-    return None
-
-
 @dataclass
 class Chunk:
     """A clause's tokens and the connective tags in front of it."""
@@ -142,83 +110,6 @@ class Chunk:
     markers: set[str]
     tokens: list[str]
 
-
-PREPOSITIONS = _phrases({
-    "to": "to", "into": "to", "onto": "to", "toward": "to", "towards": "to", "over to": "to",
-    "up to": "to", "back to": "to", "down to": "to", "back into": "to", "back onto": "to",
-    "on": "at", "in": "at", "inside": "at", "at": "at", "within": "at", "on top of": "at",
-    "inside of": "at", "in front of": "at", "near": "at", "next to": "at", "by": "at", "beside": "at",
-    "over at": "at", "back in": "at", "back at": "at", "back on": "at", "out at": "at", "upon": "at",
-    "from": "from", "out of": "from", "off of": "from", "off": "from", "from inside": "from",
-    "from within": "from", "from on top of": "from", "away from": "from", "out from": "from",
-    "for": "for", "with": "with", "via": "via", "through": "via", "by way of": "via",
-    "passing through": "via", "past": "via",
-    "except": "except", "but not": "except", "other than": "except", "apart from": "except",
-    "excluding": "except", "except for": "except", "besides": "except", "instead of": "except",
-    "not": "except",
-})
-"""Prepositions and what they mark; "at" covers on/in/at, whose meaning depends on the verb."""
-MAX_PREP = max(len(k) for k in PREPOSITIONS)
-PARTICLES = frozenset({"up", "down", "off", "out", "away", "back", "over", "around", "along", "aside"})
-OPERATOR_WORDS = frozenset({"me", "us", "myself", "ourselves"})
-PRONOUNS = frozenset({"it", "them", "they", "that", "this", "these", "those", "one", "ones", "itself",
-                      "same", "object", "item", "thing", "things"})
-PLURAL_PRONOUNS = frozenset({"them", "they", "those", "these", "both", "all", "each"})
-PLACE_PRONOUNS = frozenset({"there", "here"})
-EVERYWHERE = frozenset({("everywhere",), ("anywhere",), ("all", "over"), ("around",),
-                        ("every", "location"), ("all", "locations"), ("each", "location"),
-                        ("all", "places"), ("every", "place"), ("whole", "house"), ("house",),
-                        ("apartment",), ("whole", "apartment"), ("all", "spots"), ("wherever",),
-                        ("every", "spot"), ("all", "the", "places"), ("all", "the", "locations"),
-                        ("any", "location"), ("possible", "locations"), ("all", "possible", "locations"),
-                        ("every", "possible", "location"), ("each", "place"), ("home",)})
-QUANTIFIERS = frozenset({"all", "every", "each", "both", "entire"})
-NEGATIONS = _phrases({"do not": "not", "does not": "not", "not": "not", "never": "not",
-                      "without": "not", "avoid": "not", "no": "not", "refrain from": "not",
-                      "make sure not to": "not", "be careful not to": "not", "do not ever": "not",
-                      "try not to": "not", "please do not": "not", "you must not": "not",
-                      "you should not": "not", "you can not": "not", "can not": "not", "will not": "not",
-                      "do not bother to": "not", "no need to": "not", "there is no need to": "not"})
-MAX_NEG = max(len(k) for k in NEGATIONS)
-EMPTY_HANDED = [tuple(p.split()) for p in sorted({
-    "empty-handed", "empty handed", "with empty hands", "hands free", "with your hands free",
-    "with an empty gripper", "with the gripper empty", "with nothing in your hand",
-    "with nothing in hand", "with nothing in the gripper", "not holding anything", "holding nothing",
-    "carrying nothing", "not carrying anything", "with nothing", "without holding anything",
-    "without anything in your hand", "without anything in the gripper", "with an empty hand",
-    "with free hands", "free-handed", "unburdened", "with nothing in your gripper",
-    "your gripper empty", "your hands empty", "the gripper empty", "nothing in your hands",
-}, key=lambda p: -len(p.split()))]
-NOOPS = frozenset({("thanks",), ("thank", "you"), ("cheers",), ("that", "is", "all"),
-                   ("that", "is", "it"), ("stay", "there"), ("wait", "there"), ("stay",),
-                   ("remain", "there"), ("stop", "there"), ("stop",), ("be", "done"), ("done",),
-                   ("you", "are", "done"), ("good", "luck"), ("please",), ("stay", "put"),
-                   ("and", "stop"), ("stop", "then"), ("that", "will", "be", "all"),
-                   ("remain", "there", "afterwards"), ("stay", "there", "afterwards"),
-                   ("leave", "it", "at", "that"), ("hurry",), ("quickly",), ("wait", "for", "me"),
-                   ("wait", "for", "me", "there"), ("wait", "here"), ("stay", "here"), ("wait",),
-                   ("wait", "there", "for", "me"), ("stay", "there", "until", "i", "come"),
-                   ("and", "wait"), ("remain", "here"), ("remain",)})
-HOLD_WORDS = frozenset({"with", "holding", "carrying"})
-IN_HAND = [tuple(p.split()) for p in ("in hand", "in your hand", "in your hands", "in the gripper",
-                                      "in your gripper", "in its gripper", "in the hand")]
-AUX_PAIRS = [tuple(p.split()) for p in ("should you", "must you", "will you", "can you", "could you",
-                                         "would you", "do you", "you should", "you must", "you will",
-                                         "you can", "you need to", "you have to")]
-"""Auxiliaries inside a clause ("only after grabbing it *should you* head back")."""
-CLOSED_WORDS = frozenset({"closed", "shut", "locked"})
-ANY_WORDS = frozenset({"anything", "anywhere", "everything", "something", "nothing", "somewhere",
-                       "any", "all"})
-COPULAS = frozenset({"is", "are", "was", "were", "be", "lives", "live", "sits", "sit", "stays",
-                     "rests", "lies", "lie", "belongs", "has", "have", "contains", "contain", "holds",
-                     "should", "might", "may", "could", "must", "will", "can"})
-COPULA_FILLERS = frozenset({"be", "been", "usually", "normally", "probably", "maybe", "always",
-                            "often", "also", "still", "currently", "kept", "stored", "located",
-                            "found", "sitting", "lying", "placed", "put", "left", "waiting",
-                            "supposed", "to", "likely", "typically", "generally", "perhaps",
-                            "possibly", "sometimes", "now", "somewhere", "either", "not"})
-ABSENCE = frozenset({"none", "nothing", "missing", "absent", "unavailable", "fails", "fail",
-                     "failed", "unsuccessful", "empty", "gone", "nowhere", "lacking"})
 
 THING = ("category", "object")
 PLACE = ("room", "location", "spawn")
@@ -270,6 +161,10 @@ class Clause:
     empty_handed: bool = False
     absence: bool = False
     """The clause says something is *not* there ("there is no soda", "if it's missing")."""
+    desire: bool = False
+    """"I'd like the soda (on the table)": the operator wants the thing."""
+    goal: bool = False
+    """"Make sure the bread ends up on the table": a state to bring about, not a fact."""
     inherited: bool = False
     """The clause had no verb of its own and repeats the previous one ("then the office")."""
 
@@ -309,23 +204,22 @@ class ClauseParser:
         clauses: list[Clause] = []
         for number, sentence in enumerate(sentences):
             last = number == len(sentences) - 1
-            tokens = _existence_question(sentence) if not last else None
-            if tokens is None:
+            condition = _existence_question(sentence) if not last else None
+            if condition is None:
                 _refuse_questions(sentence)
-                tokens = sentence.tokens
             try:
-                clauses += self._sentence(tokens, number, sentence.question)
+                clauses += self._sentence(condition or sentence.tokens, number, condition is not None)
             except Refusal:
                 if not sentence.heading or last:
                     raise
                 self.notes.append(f"ignored '{' '.join(sentence.tokens)}'")
         return clauses
 
-    def _sentence(self, tokens: list[str], number: int, question: bool) -> list[Clause]:
+    def _sentence(self, tokens: list[str], number: int, condition: bool) -> list[Clause]:
         out: list[Clause] = []
         previous: Clause | None = None
         for chunk in self.split_clauses(tokens):
-            if question and not out:
+            if condition and not out:
                 chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
             for clause in self.parse_chunk(chunk, number, previous):
                 out.append(clause)
@@ -354,7 +248,7 @@ class ClauseParser:
                 current.tokens.append(token)
                 i += 1
                 continue
-            if hit and hit[0] in STRONG:
+            if hit and hit[0] in STRONG and tokens[i : i + 2] != ["next", "to"]:
                 j, tags = self._skip_markers(tokens, i)
                 if current.tokens or current.markers:
                     chunks.append(current)
@@ -396,7 +290,7 @@ class ClauseParser:
             return True
         while k < len(tokens) and tokens[k] in DETERMINERS:
             k += 1
-        hit = self.grounder._longest(tokens, k) if k < len(tokens) else None
+        hit = self.grounder.longest(tokens, k) if k < len(tokens) else None
         if hit is None or not any(e.kind in THING for e in hit[1]):
             return False
         k += hit[0]
@@ -429,17 +323,10 @@ class ClauseParser:
         tokens = _trim_commas(chunk.tokens)
         clause = Clause(text=" ".join(chunk.tokens), sentence=sentence, markers=set(chunk.markers))
         clause.first = "first" in tokens or "earlier" in chunk.markers
-        if _is_desire(tokens) and (sense := self._place_sense()) is not None:
-            clause.verb, clause.role = sense, sense.role  # "I want the soda on the table"
-            more = self._arguments(clause, tokens[3 if tokens[1] == "would" else 2 :])
-            return [clause] + (self.parse_chunk(Chunk({"and"}, more), sentence, clause) if more else [])
-        if tokens[:1] == ["you"] and len(tokens) > 2 and tokens[1] in COPULAS and _lemma_in(tokens[2], {"find", "see", "spot"}):
-            return self._belief(clause, tokens[3:], subject=None)  # "you will find it in the fridge"
-        tokens = _drop_phrases(_skip_lead_ins_list(tokens), IN_HAND + AUX_PAIRS)
-        tokens, clause.empty_handed = _extract_empty_handed(tokens)
-        clause.negated, tokens = _strip_negation(tokens)
-        clause.negated |= "without" in chunk.markers
-        tokens = _trim_commas(_skip_lead_ins_list(tokens))
+        special = self._operator_forms(clause, tokens)
+        if special is not None:
+            return special
+        tokens = self._strip_framing(clause, tokens, negated_by_marker="without" in chunk.markers)
         if not tokens or tuple(tokens) in NOOPS:
             clause.role = "empty" if clause.empty_handed else "noop"
             return [clause]
@@ -454,11 +341,36 @@ class ClauseParser:
                 return statement
         rest = self._verb(clause, tokens, previous)
         more = self._arguments(clause, rest)
-        out = [clause]
-        if more:
-            sub = Chunk({"and"}, more)
-            out += self.parse_chunk(sub, sentence, clause if clause.verb else previous)
-        return out
+        if clause.inherited and _only_pronouns(clause):
+            clause.role = "noop"  # "... when you have them": nothing new to do
+        return [clause] + (self.parse_chunk(Chunk({"and"}, more), sentence, clause if clause.verb else previous)
+                           if more else [])
+
+    def _operator_forms(self, clause: Clause, tokens: list[str]) -> list[Clause] | None:
+        """Ways operators talk about themselves or the robot that read differently from an order:
+        "I want the soda on the table", "... once you have them", "you will find it in the fridge"."""
+        if _is_desire(tokens) and (sense := self._place_sense()) is not None:
+            clause.verb, clause.role, clause.desire = sense, sense.role, True
+            more = self._arguments(clause, tokens[3 if tokens[1] == "would" else 2 :])
+            return [clause] + (self.parse_chunk(Chunk({"and"}, more), clause.sentence, clause) if more else [])
+        held = _possession(tokens)
+        if held is not None:
+            return self._hold(clause, held)
+        if tokens[:1] == ["you"] and len(tokens) > 2 and tokens[1] in COPULAS and _lemma_in(tokens[2], {"find", "see", "spot"}):
+            return self._belief(clause, tokens[3:], subject=None)
+        return None
+
+    def _strip_framing(self, clause: Clause, tokens: list[str], negated_by_marker: bool) -> list[str]:
+        """Remove what frames the task rather than states it — "make sure", politeness, "in hand",
+        "should you", "empty-handed" (kept as a flag) and negation (kept as a flag)."""
+        goal = _strip_goal(tokens)
+        if goal is not None:
+            tokens, clause.goal = goal, True
+        tokens = _drop_phrases(_skip_lead_ins_list(tokens), IN_HAND + AUX_PAIRS)
+        tokens, clause.empty_handed = _extract_empty_handed(tokens)
+        clause.negated, tokens = _strip_negation(tokens)
+        clause.negated |= negated_by_marker
+        return _trim_commas(_skip_lead_ins_list(tokens))
 
     def _hold(self, clause: Clause, tokens: list[str]) -> list[Clause]:
         """"with the bread (in hand)", "holding the bread": the thing must be in the gripper."""
@@ -535,8 +447,9 @@ class ClauseParser:
             return self._operator_at(clause, tokens)
         if tokens[0] == "there" and len(tokens) > 1 and tokens[1] in COPULAS:
             return self._belief(clause, tokens[2:], subject=None)
+        verbs = COPULAS | GOAL_VERBS if clause.goal else COPULAS
         for p in range(1, min(len(tokens), 8)):
-            if tokens[p] in COPULAS and self._looks_like_subject(tokens[:p]):
+            if tokens[p] in verbs and self._looks_like_subject(tokens[:p]):
                 return self._belief(clause, tokens[p + 1 :], subject=tokens[:p])
         return None
 
@@ -573,12 +486,15 @@ class ClauseParser:
         clause.role = "belief"
         if any(t in ("no", "not", "nothing", "none") for t in rest[:3]):
             clause.absence = True
+            rest = [t for t in rest if t not in ("none", "nothing")]  # "if there are none"
         while rest and (rest[0] in COPULA_FILLERS or rest[0] in ("no", "some", "any")):
             rest = rest[1:]
-        if rest and _lemma_in(rest[0], {"go", "belong"}) and subject is not None and (
-                sense := self._place_sense()) is not None:
+        goes = rest and (_lemma_in(rest[0], {"go", "belong", "end", "get", "land"}) or clause.goal)
+        while goes and rest and rest[0] in ("up", "ends", "end", "gets", "get", "goes", "go", "lands", "land", "winds"):
+            rest = rest[1:]
+        if goes and subject is not None and (sense := self._place_sense()) is not None:
             clause.verb, clause.role = sense, sense.role  # "the soda should go on the table"
-            more = self._arguments(clause, [*subject, *rest[1:]])
+            more = self._arguments(clause, [*subject, *rest])
             return [clause] + (self.parse_chunk(Chunk({"and"}, more), clause.sentence, clause) if more else [])
         if rest and rest[0] in CLOSED_WORDS and subject is not None:
             place = self._ground_np(_strip_det(subject), SOURCE, "place")
@@ -661,6 +577,12 @@ class ClauseParser:
             if token in OPERATOR_WORDS and not current and prep in ("", "to", "for"):
                 clause.recipient = True
                 i += 1
+                hit = _match_prep(tokens, i)
+                if hit is not None and hit[0] == "at":  # "to me in the office": where the operator is
+                    if prep or segments:
+                        segments.append((prep, current))
+                    prep, current = "operator_at", []
+                    i += hit[1]
                 continue
             if current and self._verb_starts(tokens, i):
                 segments.append((prep, current))
@@ -670,6 +592,13 @@ class ClauseParser:
         segments.append((prep, current))
         self._finish(clause, segments, default_want)
         return []
+
+    def _inside_name(self, tokens: list[str], i: int) -> bool:
+        for k in range(max(0, i - self.grounder.max_len + 1), i):
+            hit = self.grounder.longest(tokens, k)
+            if hit is not None and k + hit[0] > i:
+                return True
+        return False
 
     def _particle(self, tokens: list[str], i: int) -> bool:
         """"pick it *up*", "put it *down*" — but "*off* the table" and "*back to* dining" are
@@ -687,15 +616,33 @@ class ClauseParser:
     def _verb_starts(self, tokens: list[str], i: int) -> bool:
         if tokens[i - 1] in DETERMINERS or self.grounder.is_name_start(tokens, i):
             return False
+        if self._inside_name(tokens, i):
+            return False  # "a soft *drink*": part of a vocabulary phrase that began earlier
         return self.lex.match_verb(tokens, i) is not None or _ooc_verb(tokens, i) is not None
 
     def _finish(self, clause: Clause, segments: list[tuple[str, list[str]]],
                 default_want: tuple[str, ...] | None) -> list[str]:
+        split: list[tuple[str, list[str]]] = []
+        toward = "to" if clause.verb is not None and clause.verb.transfer else "at"
         for prep, words in segments:
+            while len(words) > 1 and words[-1] in TRAILING:
+                words = words[:-1]
+            if len(words) > 1 and words[-1] in PLACE_PRONOUNS and words[-2] not in ("from", "of"):
+                split += [(prep, words[:-1]), (toward if words[-1] == "there" else "", words[-1:])]
+            else:
+                split.append((prep, words))  # "pick up the trash *there*", "bring it *here*"
+        for prep, words in split:
             words = [w for w in words if w not in FILLERS or w in ("first",)]
             words = [w for w in words if w != "first"]
             if not words:
                 continue
+            if prep == "near":  # "next to the bread on the table": a landmark, not a destination
+                landmark = self.grounder.ground(_strip_det(words), THING + SOURCE)
+                if landmark.entity is not None and not landmark.entity.is_place:
+                    self.notes.append(f"ignored '{' '.join(words)}' as a landmark: the robot places "
+                                      "at a spawn, not next to an object")
+                    continue
+                prep = "at"
             want, what = self._want(clause, prep)
             if default_want is not None and prep == "":
                 want, what = default_want, "thing" if default_want[0] in THING else "place"
@@ -724,6 +671,9 @@ class ClauseParser:
                 continue
             parts[-1].append(w)
             i += 1
+        parts = [p for p in parts if p]
+        if len(parts) > 1 and parts[0][0] in ("both", "either", "neither"):
+            parts[0] = parts[0][1:]  # "both the bread and the snacks" names two things, not instances
         out: list[Mention] = []
         for part in parts:
             if not part:
@@ -745,7 +695,7 @@ class ClauseParser:
         text = " ".join(words)
         if tuple(words) in EVERYWHERE or tuple(_strip_det(words)) in EVERYWHERE:
             return Mention("everywhere", text=text)
-        if all(w in ANY_WORDS or w in DETERMINERS or w == "else" for w in words):
+        if all(w in ANY_WORDS or w in DETERMINERS or w in COPULAS or w == "else" for w in words):
             return Mention("any", text=text)
         if len(words) > 1 and words[-1] in ANY_WORDS - {"any", "all"}:
             words = words[:-1]
@@ -761,6 +711,8 @@ class ClauseParser:
             return Mention("operator", text=text)
         if core[0] in PLACE_PRONOUNS and len(core) == 1:
             return self._place_pronoun(core[0], text)
+        while len(core) > 1 and core[-1] in TRAILING:
+            core = core[:-1]  # "there either", "it too"
         if len(core) > 1 and core[-1] in PLACE_PRONOUNS:
             core = core[:-1]  # "them there", "the trash there"
         if core[0] in PRONOUNS | PLURAL_PRONOUNS and all(w in PRONOUNS | PLURAL_PRONOUNS for w in core):
@@ -779,7 +731,7 @@ class ClauseParser:
         if result.wrong_kind is not None:
             return self._wrong_kind(result.wrong_kind, text, what)
         kind = "place" if what == "place" else "object"
-        raise Refusal(f"'{text}' is not {'a' if kind == 'place' else 'an'} {kind} in this world "
+        raise Refusal(f"'{' '.join(core)}' is not {'a' if kind == 'place' else 'an'} {kind} in this world "
                       f"({self._known_names(what)})")
 
     def _wrong_kind(self, entity: Entity, text: str, what: str) -> Mention:
@@ -822,11 +774,39 @@ class ClauseParser:
             raise Refusal("I do not know which place 'there' means")
         return Mention("place", list(self.discourse.places[-1:]), pronoun=True, text=text)
 
-    def remember_operator(self, place: str) -> None:
-        self.discourse.operator_at = place
-
 
 # ---------------------------------------------------------------------------- helpers
+
+
+def _possession(tokens: list[str]) -> list[str] | None:
+    """"you have them", "you've got the bread", "you are holding it" -> the thing's tokens."""
+    if len(tokens) < 3 or tokens[0] not in ("you", "i"):
+        return None
+    rest = tokens[1:]
+    for lead in (["have", "got"], ["are", "holding"], ["are", "carrying"], ["have"], ["got"], ["hold"]):
+        if rest[: len(lead)] == lead:
+            rest = rest[len(lead) :]
+            break
+    else:
+        return None
+    if not rest or rest[0] in ("to", "been", "not") or rest[0] in PARTICIPLES or rest[0].endswith("ed"):
+        return None  # "you have to ...", "you have found it": not possession
+    return rest
+
+
+def _only_pronouns(c: Clause) -> bool:
+    mentions = [m for ms in [c.direct, *c.args.values()] for m in ms]
+    return bool(mentions) and all(m.pronoun or m.kind == "any" for m in mentions) and not c.recipient
+
+
+def _strip_goal(tokens: list[str]) -> list[str] | None:
+    """"make sure (that) the bread ...", "ensure the bread ..." -> the statement after it."""
+    for lead in (("make", "sure", "that"), ("make", "sure"), ("ensure", "that"), ("ensure",),
+                 ("see", "to", "it", "that")):
+        n = len(lead)
+        if tuple(tokens[:n]) == lead and len(tokens) > n and tokens[n] not in ("to", "you", "not"):
+            return tokens[n:]
+    return None
 
 
 def _is_desire(tokens: list[str]) -> bool:

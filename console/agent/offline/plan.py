@@ -39,8 +39,8 @@ class Search:
 
 @dataclass
 class Deliver:
-    """After a pick: put the thing down at ``dest`` (place), carry it there (return), or put it
-    down where the robot stands (here)."""
+    """After a pick: put the thing down at ``dest`` (place), carry it there (return), put it
+    down where the robot stands (here), or nothing (none: a delivery the operator then forbade)."""
 
     mode: str
     dest: str | None = None
@@ -135,10 +135,18 @@ def _move_before_group(s: list[Clause]) -> None:
 # ---------------------------------------------------------------------------- planner
 
 
+UNKNOWN = "?"
+"""What the robot holds after a branch whose two sides end differently: something, or nothing."""
+
+
 @dataclass
 class _State:
+    """What the planner knows of the robot at the current point of the plan."""
+
     holding: str | None = None
+    """The thing in the gripper, None for nothing, UNKNOWN after a branch."""
     here: str | None = None
+    """Where the robot stands, None when it depends on which candidate had the thing."""
 
 
 class Planner:
@@ -177,6 +185,7 @@ class Planner:
         for clause in clauses:  # where the operator is holds for the whole command
             if clause.role == "operator_at":
                 self._role_operator_at(clause)
+            self._operator_in(clause)
         for clause in clauses:
             if clause.sentence != self.sentence:
                 self._new_sentence(clause)
@@ -195,10 +204,11 @@ class Planner:
             "if" in clause.markers and clause.absence)
         if self.branch_mode == "fallback" and self.branch.fallback:
             self._close_branch()
-        elif self.branch_mode == "primary" and not negative and "if_so" not in clause.markers:
+        elif self.branch_mode == "primary" and not negative and not _confirms(clause):
             self._close_branch()
 
     def _clause(self, c: Clause) -> None:
+        self._operator_in(c)
         if c.empty_handed:
             self.end_empty = True
         if "always" in c.markers:
@@ -229,24 +239,44 @@ class Planner:
         places = self._places(named, c) if c.role == "navigate" else self._sources(named, c)
         things = self._things([m for m in c.mentions("", "for") if not m.pronoun])
         s = self.last_search
+        if s is not None and places and not things and c.role in ("belief", "detect") and s.guessed:
+            self._narrow(s, places)  # "Look for the bread. If it is not in the pantry, ..."
+            self.pending_negative = True
+            return True
         if not places and not things and c.role in ("noop", "belief", "detect", "empty"):
             self.pending_negative = True
-            if c.empty_handed:
-                self.end_empty = True
             return True
-        searching = c.role in ("detect", "pick") or (c.inherited and c.role != "navigate") or (
-            c.role == "navigate" and s is not None and not s.pick and not things)
-        if (s is not None and places and searching and c.role != "belief"
-                and (not things or s.thing in (None, things[0]))):
+        if s is not None and places and self._extends_search(c, s, places, things):
             self._extend(s, places, things[0] if things else None)
             if c.role == "pick" and not s.pick:
                 self._role_pick(c)
             return True
         if c.role == "belief" and things and places:
-            self._start_branch(Search(things[0], places), mode="fallback")
+            self._start_branch(Search(things[0], places), mode="fallback")  # "if there is no soda in X"
             return True
         self._open_fallback()
         return False
+
+    def _extends_search(self, c: Clause, s: Search, places: list[str], things: list[str]) -> bool:
+        """Whether a fallback clause just names more places to search for the same thing: "try the
+        fridge", "then in the fridge", "go to the desk" (a searchable place, not "go back to X")."""
+        if c.role == "belief" or (things and s.thing not in (None, things[0])):
+            return False
+        if c.role in ("detect", "pick") or (c.inherited and c.role != "navigate"):
+            return True
+        spots = set(self.vocab.spawns) | set(self.spawn_locations)
+        return (c.role == "navigate" and not s.pick and not things and not c.back
+                and c.verb is not None and not c.verb.back and set(places) <= spots)
+
+    def _narrow(self, s: Search, places: list[str]) -> None:
+        """A guessed search-everywhere becomes a search of the places the operator names."""
+        s.candidates[:] = places
+        s.guessed = False
+        self._forget_guess(s.thing)
+
+    def _forget_guess(self, thing: str | None) -> None:
+        prefix = f"you did not say where to find the {thing},"
+        self.notes[:] = [n for n in self.notes if not n.startswith(prefix)]
 
     def _extend(self, s: Search, places: list[str], thing: str | None) -> None:
         for p in places:
@@ -312,7 +342,7 @@ class Planner:
         else:
             fallback_state, primary_state = self.state, self.primary_state
         same = primary_state.holding == fallback_state.holding
-        self.state = _State(primary_state.holding if same else "?", None)
+        self.state = _State(primary_state.holding if same else UNKNOWN, None)
         self.target = self.branch_parent
         self.branch = self.branch_parent = None
         self.branch_mode = ""
@@ -362,9 +392,12 @@ class Planner:
             self.last_thing = thing
             for item in _walk(self.items):  # "..., you will find it in the fridge"
                 if isinstance(item, Search) and item.thing == thing and item.guessed:
-                    item.candidates[:] = places
-                    item.guessed = False
-                    self.notes[:] = [n for n in self.notes if not n.startswith(f"you did not say where to find the {thing},")]
+                    self._narrow(item, places)
+
+    def _operator_in(self, c: Clause) -> None:
+        where = self._places(c.mentions("operator_at"), c)
+        if where:
+            self.operator_at = where[0]
 
     def _role_navigate(self, c: Clause) -> None:
         verb = c.verb
@@ -379,8 +412,8 @@ class Planner:
             sources = [m for m in c.mentions("from") if m.kind != "thing"]
             self._transfer(c, [m for m in c.direct if m.kind == "thing"], dests, sources)
             return
-        for m in c.mentions("with"):
-            self._require_hold(self._things([m]))
+        for m in c.mentions("with"):  # "come back with the bread (from the pantry)"
+            self._require_hold(self._things([m]), self._sources(c.mentions("from"), c), before_last=False)
         seek = [m for m in c.mentions("for") if m.kind == "thing"]
         via = self._places(c.mentions("via"), c)
         for place in via:
@@ -403,7 +436,8 @@ class Planner:
             if back and self.operator_at is not None:
                 self._goto(self.operator_at, back=True)
             elif back:
-                raise Refusal(f"I do not know where 'back' is in '{c.text}': say which room or place")
+                self.notes.append(f"ignored '{c.text}': the contract does not say where the robot "
+                                  "started, so name the place to come back to")
             return
         for place in places:
             self._goto(place, back=back)
@@ -451,6 +485,7 @@ class Planner:
         sources = [m for m in c.mentions("from", "at") if m.kind != "thing"]
         sources += [m for m in c.direct if m.kind in ("place", "everywhere")]
         dests = [m for m in c.mentions("to") if m.kind != "thing"]
+        dests += [m for m in c.direct if m.kind in ("here", "operator")]  # "bring it here"
         if c.recipient:
             dests.append(Mention("operator"))
         self._exclude(c)
@@ -470,15 +505,20 @@ class Planner:
             return
         thing_m = [m for m in c.direct if m.kind == "thing"]
         dests = [m for m in c.mentions("to", "at") if m.kind != "thing"]
+        dests += [m for m in c.direct if m.kind in ("here", "operator")]
         sources = [m for m in c.mentions("from") if m.kind != "thing"]
-        if c.recipient and not dests:
-            dests.append(Mention("operator"))
+        if (c.recipient or c.desire) and not dests:
+            dests.append(Mention("operator"))  # "give me the soda", "I'd like a soda"
         if len(thing_m) > 1 or any(m.quantifier for m in thing_m) or (
-                self.pending and any(m.plural for m in thing_m)):
+                self.pending and any(m.pronoun for m in thing_m)):
             self._transfer(c, thing_m, dests, sources)
             return
         thing = self._things(thing_m)[0] if thing_m else self.state.holding or self.last_thing
-        if thing is None or thing == "?":
+        if c.verb is not None and c.verb.text == "leave" and thing not in (self.state.holding, None) and (
+                not dests or all(m.pronoun or m.kind == "here" for m in dests)):
+            self.notes.append(f"leaving the {thing} alone")  # "but leave the snacks there"
+            return
+        if thing is None or thing == UNKNOWN:
             raise Refusal(f"I do not know what to put down in '{c.text}': name the object")
         if self.state.holding != thing:
             self._acquire(thing, self._sources(sources, c), dest=dests[0] if dests else None)
@@ -529,8 +569,8 @@ class Planner:
                 things.extend(names)
         things = list(dict.fromkeys(things))
         source_places = self._sources(sources or [], c)
-        if any(m.plural and m.pronoun for m in thing_m) and self._deliver_pending(c, dests):
-            return
+        if any(m.pronoun for m in thing_m) and self._deliver_pending(c, dests):
+            return  # "collect all the trash and put it in the bin"
         if not dests and len(things) > 1:
             if self.state.holding is not None:
                 raise Refusal(f"the robot holds one object at a time: say where to put "
@@ -540,11 +580,12 @@ class Planner:
         if any(m.alternatives for m in thing_m) and len(things) > 1:
             branches = [self._errand_items(t, source_places, dests, c) for t in things[:2]]
             self.target.append(Branch(*branches))
-            self.state = _State("?" if any(_picks(b) and not _delivers(b) for b in branches) else None)
+            self.state = _State(UNKNOWN if any(_picks(b) and not _delivers(b) for b in branches) else None)
             return
         for thing in things:
             if self.state.holding == thing:
-                self._deliver(thing, dests[0], c, placing=c.role == "place")
+                if dests:
+                    self._deliver(thing, dests[0], c, placing=c.role == "place")
                 continue
             self._acquire(thing, source_places, dest=dests[0] if dests else None)
             if dests:
@@ -569,7 +610,7 @@ class Planner:
         if self.state.holding not in (None, thing) and "pick" in self.lex.needs_empty_gripper:
             if self._defer(thing, sources):
                 return
-            holding = "something" if self.state.holding == "?" else self.state.holding
+            holding = "something" if self.state.holding == UNKNOWN else self.state.holding
             raise Refusal(f"the robot holds one object at a time and would still hold {holding} "
                           f"when picking {thing}: say where to put the {holding} first")
         s = self.last_search
@@ -638,12 +679,19 @@ class Planner:
                 self.notes.append(f"you did not say where you are, so the robot keeps the {thing} "
                                   "where it finds it")
                 return
-            self.target.append(Deliver("return", self.operator_at, finish=True))
+            if self.state.here != self.operator_at:  # already brought there by an earlier clause
+                self.target.append(Deliver("return", self.operator_at, finish=True))
             self.state.here = self.operator_at
             return
         if dest.kind == "here":
-            self._place_here(thing)
-            return
+            if placing or self.operator_at is None:
+                if placing:
+                    self._place_here(thing)
+                else:
+                    self.notes.append(f"you did not say where 'here' is, so the robot keeps the {thing}")
+                return
+            dest = Mention("operator")
+            return self._deliver(thing, dest, c, placing)
         names = self._places([dest], c)
         if not names:
             return
@@ -661,6 +709,7 @@ class Planner:
                 raise Refusal("no skill for putting objects down")
             self.target.append(Deliver("place", where))
             self.state.holding = None
+            self.beliefs[thing] = [where]  # it is there now, if anything asks for it again
         self.state.here = where
 
     def _place_here(self, thing: str) -> None:
@@ -672,13 +721,14 @@ class Planner:
         self.target.append(Deliver("here"))
         self.state.holding = None
 
-    def _require_hold(self, things: list[str]) -> None:
+    def _require_hold(self, things: list[str], sources: list[str] | None = None,
+                      before_last: bool = True) -> None:
         """"while holding the bread", "with the bread": the thing must be in the gripper before
         the navigation this clause qualifies."""
         if not things or self.state.holding == things[0]:
             return
-        last = self.target.pop() if self.target and isinstance(self.target[-1], Goto) else None
-        self._acquire(things[0], [])
+        last = self.target.pop() if before_last and self.target and isinstance(self.target[-1], Goto) else None
+        self._acquire(things[0], sources or [])
         if last is not None:
             self.target.append(last)
             self.state.here = last.place
@@ -803,6 +853,14 @@ class Planner:
 
 
 # ---------------------------------------------------------------------------- helpers
+
+
+def _confirms(c: Clause) -> bool:
+    """"If so, ...", "If it is, ...", "If found, ...": continues the condition before it."""
+    if "if_so" in c.markers:
+        return True
+    named = [m for m in c.mentions("", "at", "for", "from") if not m.pronoun]
+    return "if" in c.markers and not c.absence and not named
 
 
 def _spawn_locations(spawn_parents: dict[str, str], locations: list[str]) -> list[str]:
