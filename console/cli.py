@@ -47,7 +47,10 @@ def target_from(args: argparse.Namespace) -> RobotTarget:
     if args.url:
         token = args.token_file.read_text(encoding="utf-8").strip() if args.token_file else os.environ.get("GRAFT_TOKEN")
         return RobotTarget(transport="http", url=args.url, token=token, robot=args.robot)
-    return RobotTarget(robot=args.robot, world=args.world, rootstocks=not args.no_rootstocks)
+    target = RobotTarget(robot=args.robot, world=args.world, rootstocks=not args.no_rootstocks)
+    if getattr(args, "realtime", False):  # the spawned robot runs its simulator in real time
+        target = target.model_copy(update={"command": [*target.server_command(), "--realtime"]})
+    return target
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -62,6 +65,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--timeout", type=float, default=None, help="execution wall-clock timeout, seconds")
     run.add_argument("--log", type=Path, default=None, help="session log file (default: a new file in the user data dir)")
     run.add_argument("--no-log", action="store_true", help="do not write a session log")
+    run.add_argument("--realtime", action="store_true", help="run the spawned robot's simulator in real time (demos)")
     add_robot_options(run)
     evaluate = commands.add_parser("eval", help="measure Valid@1 and Success on task suites")
     evaluate.add_argument("suites", nargs="+", type=Path, metavar="SUITE.yaml")

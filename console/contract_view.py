@@ -75,6 +75,8 @@ class VocabularyView(_View):
     openable: list[str] = Field(default_factory=list)
     spawn_parents: dict[str, str] = Field(default_factory=dict)
     aliases: dict[str, str] = Field(default_factory=dict)
+    waypoints: list[str] = Field(default_factory=list)
+    detection_classes: list[str] = Field(default_factory=list)
 
 
 class ContractView(_View):

@@ -124,6 +124,10 @@ def _describe_decorator(node: Decorator, contract: ContractView | None, lines: l
 
 def _describe_composite(node: Composite, contract: ContractView | None, lines: list[str], depth: int, prefix: str) -> None:
     children = node.children
+    if len(children) == 1 and node.operator in ("sequence", "selector"):
+        # one child: the composite changes nothing the operator needs to read
+        _describe(children[0], contract, lines, depth, prefix.strip() or None)
+        return
     if node.operator == "sequence":
         if depth == 0 and not prefix.strip():
             for index, child in enumerate(children, 1):

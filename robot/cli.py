@@ -22,10 +22,12 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="graft", description="Graft robot-side commands.")
     commands = parser.add_subparsers(dest="command", required=True)
     validate = commands.add_parser("validate", help="check behavior-tree files against the robot's contract")
-    validate.add_argument("files", nargs="+", type=Path, metavar="FILE", help="tree files (.json or .xml)")
+    validate.add_argument("files", nargs="*", type=Path, metavar="FILE", help="tree files (.json or .xml)")
     validate.add_argument("--robot", default="pyrobosim", choices=available_robots(), help="whose contract to check against")
     validate.add_argument("--world", default=None, help="world file for the live vocabulary (default: the contract's)")
     validate.add_argument("--json", action="store_true", help="print a JSON list, one object per file")
+    validate.add_argument("--tree-nodes-model", action="store_true",
+                          help="print the robot's skills as a BT.CPP/Groot2 <TreeNodesModel> (XML) and exit")
     serve = commands.add_parser("serve", help="run the robot's MCP server (stdio or streamable HTTP)",
                                 description="Run the robot-side MCP server: contract tools, validation gate, runtime.")
     serve.add_argument("--robot", default="pyrobosim", choices=available_robots(), help="which robot to serve")
@@ -50,6 +52,14 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     if args.command == "validate":
+        if args.tree_nodes_model:
+            from robot.formats.btcpp_xml import tree_nodes_model
+
+            sys.stdout.write(tree_nodes_model(load_contract(args.robot)))
+            return EXIT_VALID
+        if not args.files:
+            print("graft validate: give tree files (or --tree-nodes-model)", file=sys.stderr)
+            return EXIT_UNUSABLE
         return validate_files(args.files, robot=args.robot, world=args.world, as_json=args.json)
     if args.command == "serve":
         return serve(args)

@@ -21,8 +21,8 @@ CONTRACTS_DIR = Path(__file__).resolve().parent.parent / "contracts"
 
 ParamType = Literal["string", "number", "integer", "bool", "pose", "path"]
 FieldType = Literal["bool", "integer", "number", "string", "any"]
-SlotType = Literal["string", "bool", "string_list"]
-VocabClass = Literal["room", "location", "spawn", "object", "category", "hallway"]
+SlotType = Literal["string", "bool", "string_list", "integer", "number"]
+VocabClass = Literal["room", "location", "spawn", "object", "category", "hallway", "waypoint", "detection_class"]
 ValueSource = Literal["literal", "blackboard"]
 OperatorKind = Literal["composite", "decorator", "condition", "action"]
 
@@ -39,6 +39,10 @@ class ParamSpec(_Model):
     description: str = ""
     vocabulary: list[VocabClass] = Field(default_factory=list)
     sources: list[ValueSource] = Field(default_factory=lambda: ["literal", "blackboard"])
+    enum: list[Any] | None = Field(default=None, description="The only values allowed (bad_value otherwise).")
+    minimum: float | None = Field(default=None, description="Smallest number allowed (safety bounds: speeds, distances).")
+    maximum: float | None = Field(default=None, description="Largest number allowed.")
+    default: Any = Field(default=None, description="What the skill uses when the parameter is omitted (documentation).")
 
 
 class OutputSpec(_Model):
@@ -73,6 +77,8 @@ class SkillSpec(_Model):
     conditions: SkillConditions
     hints: SkillHints = Field(default_factory=SkillHints)
     summary: list[str] = Field(default_factory=list, description="Plain-words phrasings of one step, most specific first.")
+    node_type: Literal["action", "condition"] = Field(
+        default="action", description="BT.CPP node category (an XML TreeNodesModel lists conditions apart).")
 
     @model_validator(mode="after")
     def _groups_name_params(self) -> SkillSpec:
@@ -120,6 +126,8 @@ class SlotSpec(_Model):
     vocabulary: list[VocabClass] = Field(default_factory=list)
     enum: list[str] | None = None
     min_items: int = 0
+    minimum: float | None = None
+    maximum: float | None = None
     description: str = ""
 
 

@@ -30,7 +30,8 @@ from robot.problems import Problem
 
 #: World-vocabulary classes and the attribute of a vocabulary object that lists them.
 VOCABULARY_CLASSES = {"room": "rooms", "location": "locations", "spawn": "spawns", "object": "objects",
-                      "category": "categories", "hallway": "hallways"}
+                      "category": "categories", "hallway": "hallways", "waypoint": "waypoints",
+                      "detection_class": "detection_classes"}
 COMPARISONS = ("==", "!=", ">", ">=", "<", "<=", "in", "contains", "truthy")
 NUMERIC_COMPARISONS = frozenset({">", ">=", "<", "<="})
 
@@ -116,6 +117,11 @@ class Gate:
         try:
             with _collector_paused():
                 tree, problems = parser.parse(bt, self.contract.limits)
+                binder = getattr(parser, "bind", None)
+                if tree is not None and binder is not None:
+                    # Contract-dependent normalization a format needs before the checks (BT.CPP
+                    # XML: port strings converted by the declared type, output ports split off).
+                    problems.extend(binder(tree, self.contract))
                 if tree is not None:
                     problems.extend(self._check_tree(tree))
         except RecursionError:
@@ -133,9 +139,10 @@ class Gate:
         problems: list[Problem] = []
         written: set[str] = set(tree.blackboard)
         reads: list[tuple[Node, str]] = []
+        word = "port" if tree.format == "xml" else "parameter"
         for node in tree.walk():
             if isinstance(node, Action):
-                self._check_action(node, problems)
+                self._check_action(node, problems, word)
                 written.update(node.outputs.values())
                 reads.extend((node, p.key) for p in node.params.values() if p.source == "blackboard" and p.key)
             elif isinstance(node, Condition):
@@ -155,6 +162,11 @@ class Gate:
     def _operator(self, node: Node, kind: str, problems: list[Problem]) -> str | None:
         """Resolve the node's operator; report unknown, wrong-kind and not-permitted operators."""
         canonical = self._operator_names.get(node.operator)
+        if canonical is None and kind in ("composite", "decorator") and node.operator in self.contract.skills:
+            problems.append(Problem(code="bad_structure", node=node.id, pointer=node.source,
+                                    message=f"{node.operator!r} is a skill, a leaf: it cannot have children",
+                                    hint="Put the children in a control node (a sequence) next to it."))
+            return None
         if canonical is None:
             same_kind = self._permitted_by_kind[kind]
             what = "node type" if kind == "composite" else kind
@@ -210,13 +222,13 @@ class Gate:
             spec = specs.get(name)
             if spec is None:
                 hint = did_you_mean(name, specs) if specs else f"{node.operator} takes no settings"
-                problems.append(Problem(code="unknown_field", node=node.id, pointer=f"{node.source}/{name}",
+                problems.append(Problem(code="unknown_field", node=node.id, pointer=_at(node, f"/{name}"),
                                         message=f"{node.operator} has no setting {name[:40]!r}", hint=hint))
                 continue
             problem = _field_problem(name, value, spec)
             if problem:
                 code, message, hint = problem
-                problems.append(Problem(code=code, node=node.id, pointer=f"{node.source}/{name}", message=message, hint=hint))
+                problems.append(Problem(code=code, node=node.id, pointer=_at(node, f"/{name}"), message=message, hint=hint))
                 continue
             out[name] = value
         for name, spec in specs.items():
@@ -235,59 +247,60 @@ class Gate:
         if not node.comparison:
             return  # reported by the parser
         if node.comparison not in COMPARISONS:
-            problems.append(Problem(code="bad_value", node=node.id, pointer=f"{node.source}/operator",
+            problems.append(Problem(code="bad_value", node=node.id, pointer=_at(node, "/operator"),
                                     message=f"{node.comparison[:40]!r} is not a comparison",
                                     hint=did_you_mean(node.comparison, COMPARISONS)))
         elif node.comparison in NUMERIC_COMPARISONS and not _is_number(node.value):
-            problems.append(Problem(code="bad_type", node=node.id, pointer=f"{node.source}/value",
+            problems.append(Problem(code="bad_type", node=node.id, pointer=_at(node, "/value"),
                                     message=f"'{node.comparison}' compares numbers, value is {_type_name(node.value)}",
                                     hint="Give a number, or use == / in / contains."))
         elif node.comparison == "in" and not isinstance(node.value, list | str):
-            problems.append(Problem(code="bad_type", node=node.id, pointer=f"{node.source}/value",
+            problems.append(Problem(code="bad_type", node=node.id, pointer=_at(node, "/value"),
                                     message=f"'in' needs a list or string value, got {_type_name(node.value)}",
                                     hint='e.g. "operator": "in", "value": ["bread", "butter"]'))
 
-    def _check_action(self, node: Action, problems: list[Problem]) -> None:
+    def _check_action(self, node: Action, problems: list[Problem], word: str = "parameter") -> None:
         if self._operator(node, "action", problems) is None:
             return
         skill = self.contract.skills.get(node.skill)
         if skill is None:
             if node.skill:
-                problems.append(Problem(code="unknown_skill", node=node.id, pointer=f"{node.source}/action",
+                problems.append(Problem(code="unknown_skill", node=node.id, pointer=_at(node, "/action"),
                                         message=f"{node.skill[:60]!r} is not a skill of this robot",
                                         hint=did_you_mean(node.skill, self.contract.skills)))
             return
         for name, param in node.params.items():
             spec = skill.params.get(name)
             if spec is None:
-                hint = did_you_mean(name, skill.params) if skill.params else f"{node.skill} takes no parameters"
-                problems.append(Problem(code="unknown_param", node=node.id, pointer=f"{node.source}/params/{name}",
-                                        message=f"{node.skill} has no parameter {name[:40]!r}", hint=hint))
+                hint = did_you_mean(name, skill.params) if skill.params else f"{node.skill} takes no {word}s"
+                problems.append(Problem(code="unknown_param", node=node.id, pointer=_at(node, f"/params/{name}"),
+                                        message=f"{node.skill} has no {word} {name[:40]!r}", hint=hint))
                 continue
-            self._check_param(node, name, param, spec, problems)
+            self._check_param(node, name, param, spec, problems, word)
         for name, spec in skill.params.items():
             if spec.required and name not in node.params:
-                problems.append(Problem(code="missing_param", node=node.id, pointer=f"{node.source}/params",
-                                        message=f"{node.skill} needs parameter {name!r}",
+                problems.append(Problem(code="missing_param", node=node.id, pointer=_at(node, "/params"),
+                                        message=f"{node.skill} needs {word} {name!r}",
                                         hint=spec.description or f"type {spec.type}"))
         for group in skill.exactly_one_of:
             present = [name for name in group if name in node.params]
             if not present:
-                problems.append(Problem(code="missing_param", node=node.id, pointer=f"{node.source}/params",
+                problems.append(Problem(code="missing_param", node=node.id, pointer=_at(node, "/params"),
                                         message=f"{node.skill} needs one of {', '.join(group)}",
                                         hint=skill.params[group[0]].description))
             elif len(present) > 1:
-                problems.append(Problem(code="conflicting_params", node=node.id, pointer=f"{node.source}/params",
+                problems.append(Problem(code="conflicting_params", node=node.id, pointer=_at(node, "/params"),
                                         message=f"{node.skill} takes only one of {', '.join(group)}, got {', '.join(present)}",
                                         hint=f"keep one of {', '.join(present)}"))
         for output in node.outputs:
             if output not in skill.outputs:
-                problems.append(Problem(code="unknown_output", node=node.id, pointer=f"{node.source}/outputs/{output}",
+                problems.append(Problem(code="unknown_output", node=node.id, pointer=_at(node, f"/outputs/{output}"),
                                         message=f"{node.skill} writes no output {output[:40]!r}",
                                         hint=did_you_mean(output, skill.outputs)))
 
-    def _check_param(self, node: Action, name: str, param: Param, spec: ParamSpec, problems: list[Problem]) -> None:
-        pointer = f"{node.source}/params/{name}"
+    def _check_param(self, node: Action, name: str, param: Param, spec: ParamSpec, problems: list[Problem],
+                     word: str = "parameter") -> None:
+        pointer = _at(node, f"/params/{name}")
         if param.source == "blackboard":
             if "blackboard" not in spec.sources:
                 problems.append(Problem(code="bad_source", node=node.id, pointer=pointer,
@@ -305,6 +318,11 @@ class Gate:
                                     message=f"{node.skill}.{name} must be a {spec.type}: {type_problem}",
                                     hint=spec.description))
             return
+        bound = _bound_problem(value, spec)
+        if bound:
+            problems.append(Problem(code="bad_value", node=node.id, pointer=pointer,
+                                    message=f"{node.skill}.{name} {bound}", hint=spec.description))
+            return
         if spec.vocabulary and isinstance(value, str):
             allowed: set[str] = set()
             for cls in spec.vocabulary:
@@ -319,11 +337,33 @@ class Gate:
 # --- value checks ------------------------------------------------------------------------
 
 
+def _at(node: Node, suffix: str) -> str:
+    """Where a problem is: a JSON pointer below the node, or the node's line in XML."""
+    return node.source if node.source.startswith("line ") else f"{node.source}{suffix}"
+
+
+def _bound_problem(value: Any, spec: ParamSpec) -> str:
+    """Why a well-typed value is outside the parameter's enum or range ('' when it is not)."""
+    if spec.enum is not None and value not in spec.enum:
+        return f"must be one of {', '.join(map(str, spec.enum))}, got {str(value)[:40]!r}"
+    if _is_number(value) and (spec.minimum is not None and value < spec.minimum
+                              or spec.maximum is not None and value > spec.maximum):
+        return f"is {value}, outside [{spec.minimum}, {spec.maximum}]"
+    return ""
+
+
 def _is_number(value: Any) -> bool:
-    return isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
+    if not isinstance(value, int | float) or isinstance(value, bool):
+        return False
+    try:
+        return math.isfinite(value)
+    except OverflowError:  # an integer beyond any float (JSON allows 4,300 digits)
+        return False
 
 
 def _type_name(value: Any) -> str:
+    if isinstance(value, str):
+        return f"str {value[:30]!r}"
     return "null" if value is None else type(value).__name__
 
 

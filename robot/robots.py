@@ -11,4 +11,8 @@ def open_backend(robot: str, world: str | None = None, realtime: bool = False) -
         from robot.backends.pyrobosim import PyRoboSimBackend
 
         return PyRoboSimBackend(world_file=world, realtime=realtime)
+    if robot == "panther":
+        from robot.backends.panther import PantherBackend
+
+        return PantherBackend(world_file=world, realtime=realtime)
     raise ValueError(f"no backend for robot {robot!r}")

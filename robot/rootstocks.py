@@ -51,12 +51,14 @@ def check_slots(spec: RootstockSpec, slots: dict[str, Any], vocabulary: Any) -> 
 
 
 def _empty(slot: SlotSpec) -> Any:
-    return {"bool": False, "string_list": [], "string": ""}[slot.type]
+    return {"bool": False, "string_list": [], "string": "", "integer": 0, "number": 0.0}[slot.type]
 
 
 def _slot_problem(name: str, value: Any, slot: SlotSpec, vocab: dict[str, frozenset[str]]) -> Problem | None:
     if slot.type == "bool":
         return None if isinstance(value, bool) else Problem(code="bad_type", node=name, message=f"slot {name!r} must be a bool")
+    if slot.type in ("integer", "number"):
+        return _number_slot_problem(name, value, slot)
     values = value if slot.type == "string_list" else [value]
     if slot.type == "string_list" and (not isinstance(value, list) or len(value) < slot.min_items):
         return Problem(code="bad_type", node=name,
@@ -74,6 +76,16 @@ def _slot_problem(name: str, value: Any, slot: SlotSpec, vocab: dict[str, frozen
             return Problem(code="unknown_vocabulary", node=name,
                            message=f"{item!r} is not a {' or '.join(slot.vocabulary)} in this world",
                            hint=did_you_mean(item, allowed))
+    return None
+
+
+def _number_slot_problem(name: str, value: Any, slot: SlotSpec) -> Problem | None:
+    if isinstance(value, bool) or not isinstance(value, int | float) or (slot.type == "integer" and not isinstance(value, int)):
+        return Problem(code="bad_type", node=name, message=f"slot {name!r} must be an {slot.type}" if slot.type == "integer"
+                       else f"slot {name!r} must be a number", hint=slot.description)
+    if slot.minimum is not None and value < slot.minimum or slot.maximum is not None and value > slot.maximum:
+        return Problem(code="bad_value", node=name, message=f"slot {name!r}={value} is outside [{slot.minimum}, {slot.maximum}]",
+                       hint=slot.description)
     return None
 
 

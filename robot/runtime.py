@@ -2,8 +2,12 @@
 
 Skill leaves start the backend's action and return RUNNING until it ends (``update()`` never
 blocks); halting a running leaf (a selector pre-empting it, a timeout, a cancel) cancels the robot
-action. Composites, memory, parallel policies and decorators are py_trees' own, built from the
-table :data:`BUILDERS` — one row per contract operator.
+action. Composites and decorators are built from the table :data:`BUILDERS` — one row per contract
+operator: the PyTrees JSON operators are py_trees' own, the BT.CPP v4 ones (``Sequence``,
+``ReactiveFallback``, ``RetryUntilSuccessful``...) are the BT.CPP semantics of ``robot.btcpp``.
+
+Before every tick the backend's ``before_tick()`` runs (a lockstep simulator advances its clock
+there), and a backend may end an episode (``episode_over()``: a simulated time horizon).
 
 An :class:`Execution` ticks at a configurable rate (sleeping only until the next tick *or* until a
 running skill ends, whichever is first, so a fast simulator is not slowed down by the tick
@@ -18,12 +22,14 @@ import operator as op
 import threading
 import time
 from collections.abc import Callable, Iterator
+from dataclasses import dataclass
 from typing import Any, Literal
 
 import py_trees
 from py_trees.common import Status
 from pydantic import BaseModel, Field
 
+from robot import btcpp
 from robot.backends.base import RobotBackend, SkillHandle
 from robot.ir import Action, Composite, Condition, Decorator, Node, Param, Tree
 from robot.world import SkillOutcome, WorldState
@@ -60,6 +66,15 @@ class ExecutionResult(BaseModel):
 # --- blackboard ----------------------------------------------------------------------------
 
 
+#: py_trees reads a '.' in a key as attribute access (``key.attr``), but the gate's key syntax
+#: allows dots, so they are stored as this lookalike (gate-valid keys are ASCII, so it cannot clash).
+_DOT = "\u2024"
+
+
+def _stored(key: str) -> str:
+    return key.replace(".", _DOT)
+
+
 class Blackboard:
     """One execution's view of the py_trees blackboard.
 
@@ -74,25 +89,24 @@ class Blackboard:
             self.set(key, value)
         self._seen: dict[str, Any] = dict(self.items())
 
-    def _register(self, key: str) -> None:
+    def _register(self, key: str) -> str:
+        key = _stored(key)
         if not self._client.is_registered(key=key):
             self._client.register_key(key=key, access=py_trees.common.Access.WRITE)
+        return key
 
     def set(self, key: str, value: Any) -> None:
-        self._register(key)
-        self._client.set(key, value)
+        self._client.set(self._register(key), value)
 
     def exists(self, key: str) -> bool:
-        self._register(key)
-        return self._client.exists(key)
+        return self._client.exists(self._register(key))
 
     def get(self, key: str) -> Any:
-        self._register(key)
-        return self._client.get(key)
+        return self._client.get(self._register(key))
 
     def items(self) -> Iterator[tuple[str, Any]]:
         for key, value in py_trees.blackboard.Blackboard.storage.items():
-            yield key.lstrip("/"), value
+            yield key.lstrip("/").replace(_DOT, "."), value
 
     def changes(self) -> dict[str, Any]:
         """Keys whose value changed since the last call."""
@@ -115,6 +129,8 @@ class SkillBehaviour(py_trees.behaviour.Behaviour):
         self.blackboard = blackboard
         self.on_outcome = on_outcome
         self.handle: SkillHandle | None = None
+        self.stuck = False
+        """True once a cancel gave up on this action (a wedged robot driver)."""
 
     def _resolve(self, param: Param) -> Any:
         if param.source == "literal":
@@ -128,6 +144,7 @@ class SkillBehaviour(py_trees.behaviour.Behaviour):
 
     def initialise(self) -> None:
         self.handle = None
+        self.stuck = False
         try:
             params = {name: self._resolve(param) for name, param in self.node.params.items()}
         except KeyError as missing:
@@ -149,8 +166,12 @@ class SkillBehaviour(py_trees.behaviour.Behaviour):
 
     def terminate(self, new_status: Status) -> None:
         if new_status == Status.INVALID and self.handle is not None and not self.handle.done():
+            if self.stuck:
+                return  # cancelled once already and the robot did not stop: do not block again
             self.handle.cancel()
-            self.feedback_message = "halted: robot action cancelled"
+            self.stuck = not self.handle.done()
+            self.feedback_message = ("halted, but the robot action did not stop (the robot is not responding)"
+                                     if self.stuck else "halted: robot action cancelled")
 
     def wait(self, timeout: float) -> None:
         """Block until this skill ends or ``timeout`` passes (used between ticks)."""
@@ -196,7 +217,15 @@ class ConditionBehaviour(py_trees.behaviour.Behaviour):
 
 # --- composites and decorators: one row per contract operator --------------------------------
 
-Builder = Callable[[Node, list[py_trees.behaviour.Behaviour]], py_trees.behaviour.Behaviour]
+@dataclass(frozen=True)
+class BuildContext:
+    """What a builder may need besides the node and its children."""
+
+    clock: Callable[[], float] = time.monotonic
+    """The robot's clock in seconds (a simulator's simulated time): Timeout and Delay read it."""
+
+
+Builder = Callable[[Node, list[py_trees.behaviour.Behaviour], BuildContext], py_trees.behaviour.Behaviour]
 
 
 def _parallel_policy(fields: dict[str, Any]) -> py_trees.common.ParallelPolicy.Base:
@@ -210,15 +239,18 @@ def _label(node: Node) -> str:
 
 
 BUILDERS: dict[str, Builder] = {
-    "sequence": lambda n, c: py_trees.composites.Sequence(_label(n), memory=n.fields.get("memory", True), children=c),
-    "selector": lambda n, c: py_trees.composites.Selector(_label(n), memory=n.fields.get("memory", True), children=c),
-    "parallel": lambda n, c: py_trees.composites.Parallel(_label(n), policy=_parallel_policy(n.fields), children=c),
-    "inverter": lambda n, c: py_trees.decorators.Inverter(_label(n), child=c[0]),
-    "retry": lambda n, c: py_trees.decorators.Retry(_label(n), child=c[0], num_failures=n.fields["num_failures"]),
-    "repeat": lambda n, c: py_trees.decorators.Repeat(_label(n), child=c[0], num_success=n.fields["num_success"]),
-    "timeout": lambda n, c: py_trees.decorators.Timeout(_label(n), child=c[0], duration=float(n.fields["duration"])),
-    "failure_is_success": lambda n, c: py_trees.decorators.FailureIsSuccess(_label(n), child=c[0]),
-    "success_is_failure": lambda n, c: py_trees.decorators.SuccessIsFailure(_label(n), child=c[0]),
+    # PyTrees JSON spec (py_trees' own composites and decorators)
+    "sequence": lambda n, c, _: py_trees.composites.Sequence(_label(n), memory=n.fields.get("memory", True), children=c),
+    "selector": lambda n, c, _: py_trees.composites.Selector(_label(n), memory=n.fields.get("memory", True), children=c),
+    "parallel": lambda n, c, _: py_trees.composites.Parallel(_label(n), policy=_parallel_policy(n.fields), children=c),
+    "inverter": lambda n, c, _: py_trees.decorators.Inverter(_label(n), child=c[0]),
+    "retry": lambda n, c, _: py_trees.decorators.Retry(_label(n), child=c[0], num_failures=n.fields["num_failures"]),
+    "repeat": lambda n, c, _: py_trees.decorators.Repeat(_label(n), child=c[0], num_success=n.fields["num_success"]),
+    "timeout": lambda n, c, _: py_trees.decorators.Timeout(_label(n), child=c[0], duration=float(n.fields["duration"])),
+    "failure_is_success": lambda n, c, _: py_trees.decorators.FailureIsSuccess(_label(n), child=c[0]),
+    "success_is_failure": lambda n, c, _: py_trees.decorators.SuccessIsFailure(_label(n), child=c[0]),
+    # BehaviorTree.CPP v4 (robot.btcpp: BT.CPP's own tick and halt rules, one row each)
+    **btcpp.BUILDERS,
 }
 
 
@@ -238,6 +270,7 @@ def build(tree: Tree, backend: RobotBackend, blackboard: Blackboard,
           on_outcome: Callable[[Action, SkillOutcome], None]) -> BuiltTree:
     """IR -> py_trees. The tree must have passed the gate (operators canonical, fields filled)."""
     ids: dict[str, py_trees.behaviour.Behaviour] = {}
+    context = BuildContext(clock=backend.clock)
 
     def visit(node: Node) -> py_trees.behaviour.Behaviour:
         behaviour: py_trees.behaviour.Behaviour
@@ -247,7 +280,7 @@ def build(tree: Tree, backend: RobotBackend, blackboard: Blackboard,
             behaviour = ConditionBehaviour(node, blackboard)
         else:
             assert isinstance(node, Composite | Decorator)
-            behaviour = BUILDERS[node.operator](node, [visit(child) for child in node.children])
+            behaviour = BUILDERS[node.operator](node, [visit(child) for child in node.children], context)
         ids[node.id] = behaviour
         return behaviour
 
@@ -274,6 +307,7 @@ class Execution:
         self._cancel = threading.Event()
         self._errors: list[str] = []
         self._last_failure = ""
+        self._episode_end = ""
         self.tick = 0
         self.last_snapshot: Snapshot | None = None
 
@@ -306,8 +340,17 @@ class Execution:
         except Exception as exc:  # noqa: BLE001 - the robot must survive its own bugs too
             result.status, result.message = "ERROR", f"{type(exc).__name__}: {exc}"
         finally:
-            if built is not None and built.root.status == Status.RUNNING:
-                _halt(built)
+            if built is not None:
+                if built.root.status == Status.RUNNING:
+                    _halt(built)
+                # A tick that raised half-way leaves the nodes above a started skill without a
+                # RUNNING status, so halting from the root would not reach it: stop every action.
+                for skill in built.skills:
+                    skill.terminate(Status.INVALID)
+                stuck = [f"{s.node.id} {s.node.skill}" for s in built.skills if s.stuck]
+                if stuck:
+                    result.message = (f"{result.message}; the robot did not stop: {', '.join(stuck)} is not "
+                                      "responding to its cancel (the robot stays busy until it returns)")
             try:
                 result.world_after = self.backend.world_state()
             except Exception as exc:  # noqa: BLE001
@@ -326,6 +369,7 @@ class Execution:
                 self._record(built, blackboard, started, trace, on_tick)
                 return "CANCELLED"
             next_tick = time.perf_counter() + self.period
+            self.backend.before_tick()
             built.root.tick_once()
             self.tick += 1
             self._record(built, blackboard, started, trace, on_tick)
@@ -336,6 +380,12 @@ class Execution:
                 return "SUCCESS"
             if built.root.status == Status.FAILURE:
                 return "FAILURE"
+            ended = self.backend.episode_over()
+            if ended:
+                _halt(built)
+                self._record(built, blackboard, started, trace, on_tick)
+                self._episode_end = ended
+                return "TIMEOUT"
             if time.perf_counter() >= deadline:
                 _halt(built)
                 self._record(built, blackboard, started, trace, on_tick)
@@ -343,7 +393,10 @@ class Execution:
             self._wait(built, min(next_tick, deadline))
 
     def _wait(self, built: BuiltTree, until: float) -> None:
-        """Sleep until the next tick is due, waking early when a running skill ends or on cancel."""
+        """Sleep until the next tick is due, waking early when a running skill ends or on cancel.
+        A lockstep simulator only moves when ticked, so there is nothing to wait for."""
+        if self.backend.lockstep:
+            return
         running = [s for s in built.skills if s.status == Status.RUNNING]
         remaining = until - time.perf_counter()
         if remaining <= 0:
@@ -367,7 +420,7 @@ class Execution:
         if status == "ERROR":
             return "; ".join(self._errors)
         if status == "TIMEOUT":
-            return f"wall-clock timeout after {self.timeout_s:g} s"
+            return self._episode_end or f"wall-clock timeout after {self.timeout_s:g} s"
         if status == "CANCELLED":
             return "cancelled; the robot action was stopped"
         if status == "FAILURE":

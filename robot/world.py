@@ -12,7 +12,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-VocabularyClass = Literal["room", "location", "spawn", "object", "category", "hallway"]
+VocabularyClass = Literal["room", "location", "spawn", "object", "category", "hallway", "waypoint", "detection_class"]
 """The classes of world names a contract parameter may draw from (see ``robot/contract.py``)."""
 
 SKILL_STATUSES = (
@@ -60,6 +60,10 @@ class WorldVocabulary(_Model):
     spawn_parents: dict[str, str] = Field(default_factory=dict)
     """Spawn name -> its location name (``pantry_storage`` -> ``pantry``); static furniture
     structure, not object placement, so ``place(target_loc="pantry")`` can be checked."""
+    waypoints: list[str] = Field(default_factory=list)
+    """Named navigation goals of a mobile base (Nav2-style), e.g. ``kitchen_entrance``."""
+    detection_classes: list[str] = Field(default_factory=list)
+    """Classes the robot's detector reports, e.g. ``person``."""
 
     def names(self, vocab_class: VocabularyClass) -> list[str]:
         """The names of one vocabulary class, as named in contract parameter specs."""
@@ -70,6 +74,8 @@ class WorldVocabulary(_Model):
             "object": self.objects,
             "category": self.categories,
             "hallway": self.hallways,
+            "waypoint": self.waypoints,
+            "detection_class": self.detection_classes,
         }
         return field[vocab_class]
 
@@ -89,10 +95,16 @@ class WorldVariant(_Model):
     """Locations (or hallways) to close."""
     fail: dict[str, int] = Field(default_factory=dict)
     """Skill name -> how many of its next invocations fail with EXECUTION_FAILURE."""
+    scenario: str | None = None
+    """A scripted scenario of the backend's world (who appears where and when, which goals are
+    blocked), by name; backends without scenarios refuse one."""
+    fail_goals: dict[str, int] = Field(default_factory=dict)
+    """Navigation goal -> how many of the next attempts to reach it fail (a mobile base's blocked
+    corridor); backends without named goals refuse this."""
 
     def is_empty(self) -> bool:
         """True if applying this variant changes nothing."""
-        return not (self.remove or self.move or self.close or self.fail)
+        return not (self.remove or self.move or self.close or self.fail or self.scenario or self.fail_goals)
 
 
 class Pose2D(_Model):
@@ -111,6 +123,71 @@ class ObjectState(_Model):
     """Spawn name the object rests on, or None while it is held."""
     room: str | None = None
     """Room the object is in (the robot's room while held)."""
+
+
+class Sighting(_Model):
+    """One tracked thing of a scenario (a person, a chair): how long it was there and faced."""
+
+    detection_class: str
+    present_s: float = 0.0
+    """Simulated seconds it was in the world."""
+    seen_s: float = 0.0
+    """Seconds it was in the world after the robot first detected it."""
+    faced_s: float = 0.0
+    """Of those, seconds the robot faced it (bearing within the facing tolerance, in range)."""
+    first_seen_s: float | None = None
+    """Simulated time of the robot's first detection of it."""
+    left: bool = False
+    """Whether it has left the world."""
+
+
+class BaseEvent(_Model):
+    """One thing that happened to a mobile base, at simulated time ``t``."""
+
+    t: float
+    event: str
+    """nav_start, arrived, nav_failed, nav_halted, skill_start, seen, lost, appeared, left."""
+    what: str = ""
+
+
+class MobileBaseState(_Model):
+    """What a navigation-and-perception robot (the Panther) did: enough to score reactive tasks.
+
+    Times are simulated seconds from the last reset; distances metres. Lists are in the order
+    things happened.
+    """
+
+    sim_time: float = 0.0
+    home: str | None = None
+    """The waypoint the robot calls home (where it starts)."""
+    current_waypoint: str | None = None
+    """The waypoint the robot stands at (within the goal tolerance), or None."""
+    last_waypoint: str | None = None
+    """The last waypoint a Navigate reached."""
+    visited: list[str] = Field(default_factory=list)
+    """Every Navigate goal reached, in order (a goal reached twice appears twice)."""
+    nav_attempts: dict[str, int] = Field(default_factory=dict)
+    """Goal -> Navigate invocations towards it."""
+    nav_failures: dict[str, int] = Field(default_factory=dict)
+    """Goal -> Navigate invocations that failed (not counting ones halted by the tree)."""
+    skill_counts: dict[str, int] = Field(default_factory=dict)
+    """Skill -> invocations started."""
+    distance_m: float = 0.0
+    """Distance driven (forward or backward)."""
+    rotation_rad: float = 0.0
+    """Total absolute rotation."""
+    last_motion_s: float | None = None
+    """When the robot last moved or turned."""
+    first_seen: dict[str, float] = Field(default_factory=dict)
+    """Detection class -> simulated time of its first detection."""
+    distance_at_first_seen: dict[str, float] = Field(default_factory=dict)
+    """Detection class -> distance driven before its first detection."""
+    motion_while_seen_m: dict[str, float] = Field(default_factory=dict)
+    """Detection class -> distance driven while that class was detected."""
+    sightings: dict[str, Sighting] = Field(default_factory=dict)
+    """Scenario actor id -> how long it was present, seen and faced."""
+    events: list[BaseEvent] = Field(default_factory=list)
+    """What happened, in order (bounded)."""
 
 
 class WorldState(_Model):
@@ -134,6 +211,8 @@ class WorldState(_Model):
     closed_locations: list[str] = Field(default_factory=list)
     closed_hallways: list[str] = Field(default_factory=list)
     """Hallways can be closed too (it changes which routes exist)."""
+    mobile_base: MobileBaseState | None = None
+    """A navigation-and-perception robot's record (None for a manipulator world)."""
 
 
 class SkillOutcome(_Model):

@@ -39,5 +39,5 @@ def test_broken_contract_is_refused_at_load(tmp_path: Path) -> None:
 
 
 def test_unknown_robot_is_a_clear_error() -> None:
-    with pytest.raises(FileNotFoundError, match="known: pyrobosim"):
+    with pytest.raises(FileNotFoundError, match="known: .*pyrobosim"):
         load_contract("r2d2")

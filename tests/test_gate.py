@@ -315,7 +315,7 @@ def test_limit_string_length(gate: Gate) -> None:
 
 @pytest.mark.parametrize(
     "junk",
-    ["\u0000", "\ud800", "\u202e\u0301\u200b", "🤖" * 50, "ﾟ･✿ヾ╲(｡◕‿◕｡)╱✿･ﾟ", "../../etc/passwd", "'; DROP TABLE trees; --"],
+    ["\u0000", "\u202e\u0301\u200b", "🤖" * 50, "ﾟ･✿ヾ╲(｡◕‿◕｡)╱✿･ﾟ", "../../etc/passwd", "'; DROP TABLE trees; --"],
 )
 def test_unicode_junk_gets_clear_errors(gate: Gate, junk: str) -> None:
     verdict = gate.validate(tree(seq(act(junk), act("navigate", target_loc=junk), {"type": junk}, cond(junk, "==", 1))))
@@ -323,6 +323,16 @@ def test_unicode_junk_gets_clear_errors(gate: Gate, junk: str) -> None:
     assert {p.code for p in verdict.errors} >= {"unknown_skill", "unknown_vocabulary", "unknown_operator"}
     for problem in verdict.errors:
         assert problem.message and len(problem.message) < 400
+
+
+def test_a_lone_surrogate_is_not_text(gate: Gate) -> None:
+    """A lone UTF-16 surrogate (\\ud800 in JSON) cannot be encoded, so no answer quoting it could
+    be sent back: it is refused as a syntax problem, whether it arrives raw, escaped, or in an object."""
+    doc = tree(seq(act("\ud800"), act("navigate", target_loc="pantry", name="a\udfffb")))
+    for submission in (doc, json.dumps(doc), json.dumps(doc, ensure_ascii=False)):
+        verdict = gate.validate(submission)
+        assert [p.code for p in verdict.errors] == ["syntax"] and "Unicode" in verdict.errors[0].message
+    assert gate.validate(json.dumps(tree(act("navigate", target_loc="pantry", name="\ud83e\udd16")))).valid  # a pair is fine
 
 
 def test_huge_numbers_and_nonfinite(gate: Gate) -> None:

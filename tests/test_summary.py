@@ -44,3 +44,8 @@ def test_fallbacks_decorators_and_conditions(view) -> None:
 
 def test_without_a_contract_steps_fall_back_to_skill_calls() -> None:
     assert summarize(tree(act("navigate", target_loc="fridge"))) == ["navigate(target_loc=fridge)"]
+
+
+def test_a_composite_with_one_child_reads_as_that_child(view) -> None:
+    doc = tree(sel(seq(act("navigate", target_loc="pantry"), act("detect", object="bread"))))
+    assert summarize(doc, view) == ["1. go to pantry", "2. look for bread"]

@@ -177,7 +177,8 @@ class TreeSynthesizerAgent:
             notes = list(getattr(synthesis, "notes", []) or [])
             if synthesis.tree is None:
                 return AgentReply(text=synthesis.refusal or "no tree", refused=True, notes=notes)
-            attempt = await tools.submit(synthesis.tree, tools.contract.format)
+            fmt = getattr(synthesis, "format", None) or tools.contract.format
+            attempt = await tools.submit(synthesis.tree, fmt)
             if attempt.valid:
                 return AgentReply(text="valid tree", notes=notes)
             if feedback == attempt.errors:

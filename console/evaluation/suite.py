@@ -23,14 +23,44 @@ class PlaceCheck(BaseModel):
     count: int = 1
 
 
+class GiveUpCheck(BaseModel):
+    """Exactly ``attempts`` navigation attempts to ``goal``, every one failed (then the tree gave up)."""
+
+    model_config = ConfigDict(extra="forbid")
+    goal: str
+    attempts: int
+
+
 class SuccessSpec(BaseModel):
-    """What must hold in the world after execution; every given condition must hold."""
+    """What must hold in the world after execution; every given condition must hold.
+
+    The first four keys read a manipulator's world (objects, the held object, the robot's place).
+    The others read a mobile base's record (``mobile_base`` of the world state: the Panther) —
+    waypoints reached, detections, facing, recoveries; a class name such as ``person`` is a
+    detection class.
+    """
 
     model_config = ConfigDict(extra="allow")
     must_hold_category: str | None = None
     must_place_category_at: list[PlaceCheck] = Field(default_factory=list)
     robot_at: str | None = None
     not_holding: bool = False
+    visited_in_order: list[str] = Field(default_factory=list, description="Waypoints reached in this order (others may come between).")
+    not_visited: list[str] = Field(default_factory=list, description="Waypoints never reached.")
+    ended_at: str | None = Field(default=None, description="The waypoint the robot stands at in the end.")
+    returned_home: bool = Field(default=False, description="The robot ends at its home waypoint.")
+    detected: list[str] = Field(default_factory=list, description="Classes detected at least once.")
+    faced_person: bool = Field(default=False, description="Some person was faced for most of the time after being seen.")
+    faced_every_person: bool = Field(default=False, description="Every person who appeared was faced so.")
+    greeted_every_person: bool = Field(default=False, description="Every person who appeared was faced for a moment (1 s).")
+    stopped_after_detection: str | None = Field(default=None, description="No motion at all after the class was first seen.")
+    held_position_after_detection: str | None = Field(default=None, description="No driving after the class was first seen (turning allowed).")
+    paused_while_detected: str | None = Field(default=None, description="Hardly any driving while the class was in view.")
+    waited_for_detection: str | None = Field(default=None, description="No driving before the class was first seen.")
+    gave_up_after_retries: GiveUpCheck | None = None
+    min_counts: dict[str, int] = Field(default_factory=dict, description="Skill -> at least this many invocations.")
+    max_counts: dict[str, int] = Field(default_factory=dict, description="Skill -> at most this many invocations.")
+    min_distance_m: float | None = Field(default=None, description="Driven at least this far in all.")
 
     @field_validator("must_place_category_at", mode="before")
     @classmethod

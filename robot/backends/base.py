@@ -8,7 +8,9 @@ common case of wrapping a blocking robot call in a worker thread.
 
 from __future__ import annotations
 
+import logging
 import threading
+import time
 from abc import ABC, abstractmethod
 from collections.abc import Callable
 from types import TracebackType
@@ -21,6 +23,8 @@ from robot.world import (
     WorldVariant,
     WorldVocabulary,
 )
+
+log = logging.getLogger("graft.robot")
 
 
 class SkillHandle(ABC):
@@ -37,7 +41,12 @@ class SkillHandle(ABC):
     @abstractmethod
     def cancel(self) -> None:
         """Stop the robot action. When this returns, nothing of it is still running, and an
-        invocation that had not ended reports status CANCELED. A no-op once done."""
+        invocation that had not ended reports status CANCELED. A no-op once done.
+
+        The one exception is a wedged robot (a driver call that never returns and ignores the
+        cancel): a handle may then give up after a bounded wait, stay not ``done()``, and log it,
+        so that whoever cancelled is not blocked forever; the backend must keep refusing new
+        skills as busy while that action lives."""
 
     @abstractmethod
     def wait(self, timeout: float | None = None) -> SkillOutcome | None:
@@ -78,6 +87,9 @@ class ThreadSkillHandle(SkillHandle):
 
     poll_s = 0.005
     """How often cancel re-raises the interrupt while waiting for the worker to exit."""
+    cancel_timeout_s = 5.0
+    """How long cancel waits for a worker that ignores the cancel (a wedged driver) before it
+    gives up; the handle then stays not done, so a backend keeps reporting the robot busy."""
 
     def __init__(
         self,
@@ -120,7 +132,12 @@ class ThreadSkillHandle(SkillHandle):
         if self._done_event.is_set():
             return
         self._cancel_event.set()
+        deadline = time.monotonic() + self.cancel_timeout_s
         while self._thread.is_alive():
+            if time.monotonic() > deadline:
+                log.error("skill %s did not stop within %g s of its cancel: the robot driver is not responding; "
+                          "the robot stays busy until it returns", self.skill, self.cancel_timeout_s)
+                return
             if self._interrupt is not None:
                 self._interrupt()
             self._thread.join(self.poll_s)
@@ -148,6 +165,23 @@ class RobotBackend(ABC):
     """Short backend name, e.g. ``pyrobosim``."""
     skills: tuple[str, ...] = ()
     """Skill names this backend executes; anything else ends with INVALID_ACTION."""
+    lockstep: bool = False
+    """True for a simulator whose world moves only in :meth:`before_tick`: the runtime then ticks
+    as fast as it can instead of sleeping between ticks (nothing would happen while it slept)."""
+
+    def before_tick(self) -> None:
+        """Called by the runtime once before every tree tick. A lockstep simulator advances its
+        clock by one step here; a real robot or a free-running simulator does nothing."""
+
+    def clock(self) -> float:
+        """The robot's time in seconds (monotonic): what Timeout and Delay nodes measure.
+        A simulator returns its simulated time."""
+        return time.monotonic()
+
+    def episode_over(self) -> str | None:
+        """Why the current episode has ended (e.g. a simulator's time horizon), or None. The
+        runtime then halts the tree and reports TIMEOUT with this reason."""
+        return None
 
     @abstractmethod
     def vocabulary(self) -> WorldVocabulary:

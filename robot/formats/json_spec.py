@@ -22,6 +22,7 @@ problem, including absurd sizes and depths, comes back as a :class:`~robot.probl
 from __future__ import annotations
 
 import json
+import re
 from typing import Any
 
 from robot.limits import Limits
@@ -37,6 +38,11 @@ STRUCTURAL_KEYS = {
     "action": frozenset({"type", "action", "params", "outputs"}),
 }
 COMPOSITE_TYPES = frozenset({"sequence", "selector", "fallback", "parallel"})
+#: How deep values (parameters, condition values, blackboard entries) may nest inside a tree of
+#: the deepest allowed shape; with it a whole document stays well inside what answers can carry.
+VALUE_DEPTH = 32
+#: A JSON escape of a UTF-16 surrogate: the only way JSON text can smuggle in a lone one.
+_SURROGATE_ESCAPE = re.compile(r"\\u[dD][89a-fA-F]")
 
 
 class _Budget:
@@ -51,7 +57,22 @@ class _Budget:
 def loads(bt: str | bytes | dict[str, Any], limits: Limits) -> tuple[Any, list[Problem]]:
     """Text (or an already-decoded object) -> Python object, within the size limits."""
     if isinstance(bt, dict):
-        return bt, []
+        # An object is examined exactly as its JSON text would be (byte limit included), and
+        # whatever JSON cannot carry (integers beyond its digit limit, cycles, sets) is refused here.
+        if _nests_deeper(bt, _max_nesting(limits)):
+            return None, [_nests_too_deep(limits)]
+        if _least_size(bt, limits.max_bytes) > limits.max_bytes:
+            return None, [Problem(code="limit_exceeded", message=f"tree is more than the {limits.max_bytes:,} bytes allowed",
+                                  hint="Submit a smaller tree; use rootstocks or loops (repeat/retry) instead of copies.")]
+        try:
+            bt = json.dumps(bt, ensure_ascii=False, separators=(",", ":"))
+        except RecursionError:
+            return None, [_too_deep(limits)]
+        except (ValueError, TypeError) as exc:
+            too_large = isinstance(exc, ValueError) and "Circular" not in str(exc)
+            return None, [Problem(code="limit_exceeded" if too_large else "syntax",
+                                  message=f"not a JSON document: {str(exc)[:120]}",
+                                  hint="Submit JSON text or an object of JSON values of ordinary size.")]
     if isinstance(bt, bytes):
         if len(bt) > limits.max_bytes:
             return None, [_too_big(len(bt), limits)]
@@ -63,14 +84,27 @@ def loads(bt: str | bytes | dict[str, Any], limits: Limits) -> tuple[Any, list[P
     if not isinstance(bt, str):
         return None, [Problem(code="syntax", message=f"expected JSON text or an object, got {type(bt).__name__}",
                               hint='Submit {"root": {...}}.')]
+    if len(bt) > limits.max_bytes:  # every character is at least one byte: no need to encode it
+        return None, [_too_big(len(bt), limits)]
     size = len(bt.encode("utf-8", errors="surrogatepass")) if len(bt) * 4 > limits.max_bytes else len(bt)
     if size > limits.max_bytes:
         return None, [_too_big(size, limits)]
+    if not bt.isascii():
+        try:
+            bt.encode("utf-8")
+        except UnicodeEncodeError as exc:
+            return None, [_not_unicode(f"character {exc.start}")]
     try:
-        return json.loads(bt), []
+        doc = json.loads(bt)
+        if isinstance(doc, dict | list) and _nests_deeper(doc, _max_nesting(limits)):
+            return None, [_nests_too_deep(limits)]
+        if _SURROGATE_ESCAPE.search(bt):
+            where = _lone_surrogate(doc)
+            if where is not None:
+                return None, [_not_unicode(where)]
+        return doc, []
     except RecursionError:
-        return None, [Problem(code="limit_exceeded", message="JSON nesting is far deeper than any tree allowed",
-                              hint=f"Trees may nest at most {limits.max_depth} nodes deep.")]
+        return None, [_too_deep(limits)]
     except json.JSONDecodeError as exc:
         return None, [Problem(code="syntax", pointer=f"line {exc.lineno} column {exc.colno}",
                               message=f"not valid JSON: {exc.msg} (line {exc.lineno}, column {exc.colno})",
@@ -78,6 +112,94 @@ def loads(bt: str | bytes | dict[str, Any], limits: Limits) -> tuple[Any, list[P
     except ValueError as exc:  # e.g. integer strings longer than Python's digit limit
         return None, [Problem(code="limit_exceeded", message=f"JSON value too large: {exc}",
                               hint="Numbers and strings must be of ordinary size.")]
+
+
+def _max_nesting(limits: Limits) -> int:
+    """JSON levels a tree may use: two per node (a node and its children list) plus a value."""
+    return 2 * limits.max_depth + VALUE_DEPTH
+
+
+def _nests_too_deep(limits: Limits) -> Problem:
+    return Problem(code="limit_exceeded",
+                   message=f"tree nests deeper than {limits.max_depth} nodes, or a value deeper than {VALUE_DEPTH} "
+                           f"levels (JSON nesting over {_max_nesting(limits)})",
+                   hint="Flatten the tree (sequences take any number of children) and keep values simple.")
+
+
+def _nests_deeper(doc: dict[str, Any] | list[Any], cap: int) -> bool:
+    """True if objects and arrays nest more than ``cap`` levels (iterative; containers only)."""
+    stack: list[tuple[Any, int]] = [(doc, 1)]
+    while stack:
+        item, depth = stack.pop()
+        if depth > cap:
+            return True
+        for child in item.values() if isinstance(item, dict) else item:
+            if isinstance(child, dict | list):
+                stack.append((child, depth + 1))
+    return False
+
+
+def _least_size(doc: Any, cap: int) -> int:
+    """A lower bound of the object's JSON size in bytes, counted only until it passes ``cap``, so
+    that an enormous object is refused without serializing it."""
+    total, stack = 0, [doc]
+    while stack and total <= cap:
+        item = stack.pop()
+        if isinstance(item, str):
+            total += len(item) + 2
+        elif isinstance(item, dict):
+            total += 2 + len(item)
+            stack.extend(item.keys())
+            stack.extend(item.values())
+        elif isinstance(item, list):
+            total += 2 + len(item)
+            stack.extend(item)
+        else:
+            total += 1
+    return total
+
+
+def _too_deep(limits: Limits) -> Problem:
+    return Problem(code="limit_exceeded", message="JSON nesting is far deeper than any tree allowed",
+                   hint=f"Trees may nest at most {limits.max_depth} nodes deep.")
+
+
+def _not_unicode(where: str) -> Problem:
+    # A lone surrogate is not text: it cannot be encoded, so no answer quoting it could be sent.
+    return Problem(code="syntax", pointer=where if where.startswith("/") else "",
+                   message=f"not valid Unicode text: a lone UTF-16 surrogate at {where or 'the top level'}",
+                   hint="Submit UTF-8 text; \\uD800-\\uDFFF escapes must come in high-low pairs.")
+
+
+def _lone_surrogate(doc: Any) -> str | None:
+    """JSON pointer of the first key or string holding a lone surrogate (None: all text is valid).
+
+    Iterative, since a decoded document may be nested far deeper than any tree allowed.
+    """
+    stack: list[tuple[Any, str]] = [(doc, "")]
+    while stack:
+        item, pointer = stack.pop()
+        if isinstance(item, str):
+            if not _encodable(item):
+                return pointer or "/"
+        elif isinstance(item, dict):
+            for key in item:
+                if isinstance(key, str) and not _encodable(key):
+                    return f"a key in {pointer or '/'}"
+            stack.extend((value, f"{pointer}/{_escape(str(key))}") for key, value in item.items())
+        elif isinstance(item, list):
+            stack.extend((value, f"{pointer}/{index}") for index, value in enumerate(item))
+    return None
+
+
+def _encodable(text: str) -> bool:
+    if text.isascii():
+        return True
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:
+        return False
+    return True
 
 
 def _too_big(size: int, limits: Limits) -> Problem:

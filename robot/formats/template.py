@@ -4,7 +4,9 @@ Pure data transformation, shared by the robot (which instantiates rootstocks aft
 slots against the contract, ``robot.rootstocks``) and by any agent that fills a published template
 itself. Syntax:
 
-    "{{slot}}"                                  a string with the slot's value substituted
+    "{{slot}}"                                  a string with the slot's value substituted; a string
+                                                that is exactly one placeholder becomes the value
+                                                itself (so integer and number slots stay numbers)
     {"$when": "slot", "node": N}                N only when the slot is true or non-empty
     {"$when": "slot == value", "node": N}       N only when the slot equals value
     {"$unless": "slot", "node": N}              N only when the slot is false or empty
@@ -22,6 +24,9 @@ _PLACEHOLDER = re.compile(r"\{\{\s*([A-Za-z_][A-Za-z0-9_]*)\s*\}\}")
 def expand(template: Any, slots: dict[str, Any]) -> Any:
     """The template with every placeholder substituted and every directive expanded."""
     if isinstance(template, str):
+        whole = _PLACEHOLDER.fullmatch(template)
+        if whole and whole.group(1) in slots and not isinstance(slots[whole.group(1)], str):
+            return slots[whole.group(1)]
         return _PLACEHOLDER.sub(lambda m: str(slots.get(m.group(1), m.group(0))), template)
     if isinstance(template, list):
         out: list[Any] = []

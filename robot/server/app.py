@@ -21,7 +21,7 @@ from pydantic import Field
 
 from robot.backends.base import RobotBackend
 from robot.contract import Contract, load_contract
-from robot.formats import FORMATS, json_spec
+from robot.formats import FORMATS, btcpp_xml, json_spec
 from robot.gate import COMPARISONS, Gate, Verdict
 from robot.ir import Action, Composite, Decorator, Node, Tree
 from robot.rootstocks import RootstockError, instantiate
@@ -36,6 +36,7 @@ from robot.server.models import (
     RootstockTree,
     SendResult,
     SkillLibrary,
+    TreeNodesModel,
     ValidationResult,
     Vocabulary,
 )
@@ -54,8 +55,8 @@ the robot's validation gate accepts it.
 
 1. Learn the robot: get_skill_library (skills and their typed parameters), get_bt_operators (the \
 permitted operators and the tree format), get_rootstocks (BT templates with slots, if offered) and \
-get_world_vocabulary (the names of rooms, locations, spawns, objects and categories you may use). \
-Use only these names; nothing else about the robot or its world is known.
+get_world_vocabulary (the names you may use: rooms, locations, spawns, objects and categories, or \
+waypoints and detection classes). Use only these names; nothing else about the robot or its world is known.
 2. Build a tree in the robot's tree format ("{format}"; see format_guide in get_bt_operators). A \
 rootstock can be filled with instantiate_rootstock.
 3. Submit it: validate_bt is a dry run that returns every problem at once (code, node id, message, \
@@ -77,8 +78,22 @@ FORMAT_GUIDE = (
     '"default": V}, {"pose": {"x": .., "y": .., "yaw": ..}} or {"path": [pose, ...]}. Node ids are '
     'paths from the root: root, root/0, root/0/2.')
 
-BtInput = Annotated[str | dict[str, Any], Field(description="The tree: JSON text or a JSON object (PyTrees JSON spec).")]
-FormatInput = Annotated[str, Field(description=f"Tree format; formats: {', '.join(sorted(FORMATS))}.")]
+XML_FORMAT_GUIDE = (
+    'BehaviorTree.CPP v4 XML: <root BTCPP_format="4" main_tree_to_execute="MainTree"><BehaviorTree '
+    'ID="MainTree"> ONE_NODE </BehaviorTree></root>. A control node is an element named after the operator '
+    'with its children inside (<ReactiveFallback> <CheckDetection class="person"/> <Spin direction="left"/> '
+    '</ReactiveFallback>); a decorator wraps exactly one child and takes its settings as attributes '
+    '(<RetryUntilSuccessful num_attempts="3">...</RetryUntilSuccessful>, <Timeout msec="5000">). A skill '
+    'is a leaf element named after the skill, each parameter an attribute (port): <Navigate goal="elevator"/>; '
+    'numbers as text ("1.5"), {key} reads or writes the blackboard entry key (output ports: '
+    'bearing="{person_bearing}"). name="..." labels any node. One self-contained BehaviorTree: no SubTree, '
+    'no include, no scripts (_skipIf...). Node ids are paths from the root: root, root/0, root/0/2.')
+FORMAT_GUIDES = {"json": FORMAT_GUIDE, "xml": XML_FORMAT_GUIDE}
+
+BtInput = Annotated[str | dict[str, Any], Field(description=(
+    "The tree: text in the robot's format (PyTrees JSON, or BT.CPP v4 XML for an xml robot), or a JSON object."))]
+FormatInput = Annotated[str | None, Field(description=(
+    f"Tree format, one of {', '.join(sorted(FORMATS))}; default: the robot's own (get_skill_library.format)."))]
 SlotsInput = Annotated[dict[str, Any] | None,
                        Field(description='Slot values, e.g. {"object": "bread", "src_loc": "pantry"}.')]
 
@@ -188,7 +203,7 @@ def _fill_cache(state: ServerState) -> None:
                                          format=contract.format, skills=dict(contract.skills))
     state.cache["operators"] = OperatorLibrary(robot=contract.robot, format=contract.format,
                                                operators=contract.permitted_operators(),
-                                               comparisons=list(COMPARISONS), format_guide=FORMAT_GUIDE)
+                                               comparisons=list(COMPARISONS), format_guide=FORMAT_GUIDES[contract.format])
     if settings.rootstocks:
         entries = [RootstockEntry(name=name, **spec.model_dump()) for name, spec in contract.rootstocks.items()]
         state.cache["rootstocks"] = RootstockLibrary(robot=contract.robot, hidden=False, rootstocks=entries,
@@ -200,7 +215,9 @@ def _fill_cache(state: ServerState) -> None:
     state.cache["vocabulary"] = Vocabulary(robot=contract.robot, rooms=v.rooms, locations=v.locations, spawns=v.spawns,
                                            objects=v.objects, categories=v.categories, hallways=v.hallways,
                                            openable=v.openable, spawn_parents=v.spawn_parents,
-                                           aliases=dict(contract.aliases))
+                                           aliases=dict(contract.aliases), waypoints=v.waypoints,
+                                           detection_classes=v.detection_classes)
+    state.cache["tree_nodes_model"] = TreeNodesModel(robot=contract.robot, xml=btcpp_xml.tree_nodes_model(contract))
 
 
 def _add_contract_tools(server: MCPServer[ServerState]) -> None:
@@ -236,12 +253,21 @@ def _add_contract_tools(server: MCPServer[ServerState]) -> None:
         Names only: where an object is now is never published; navigate and detect to find out."""
         return _state(ctx).cache["vocabulary"]
 
+    @server.tool(annotations=READ_ONLY)
+    def get_tree_nodes_model(ctx: Context) -> TreeNodesModel:
+        """The skill library as a BehaviorTree.CPP/Groot2 <TreeNodesModel> (each skill an Action or
+        Condition with typed input_port/output_port entries), so Groot2 can open and edit trees for
+        this robot. The same skills as get_skill_library."""
+        return _state(ctx).cache["tree_nodes_model"]
+
 
 # --- gate ----------------------------------------------------------------------------------
 
 
-def _validate(state: ServerState, bt: str | dict[str, Any], fmt: str, session_key: str) -> tuple[ValidationResult, Verdict]:
+def _validate(state: ServerState, bt: str | dict[str, Any], fmt: str | None, session_key: str) -> tuple[ValidationResult, Verdict]:
     attempt = state.count_attempt(session_key)
+    if fmt is None:
+        fmt = "json" if isinstance(bt, dict) else state.contract.format
     verdict = state.gate.validate(_as_submission(bt), format=fmt)
     result = ValidationResult(valid=verdict.valid, errors=verdict.errors, warnings=verdict.warnings,
                               tree_id=verdict.tree_id, format=verdict.format, attempt=attempt,
@@ -268,7 +294,7 @@ def _as_submission(bt: str | dict[str, Any]) -> str | dict[str, Any]:
 
 def _add_gate_tools(server: MCPServer[ServerState]) -> None:
     @server.tool(annotations=ToolAnnotations(read_only_hint=True, idempotent_hint=False, open_world_hint=False))
-    def validate_bt(bt: BtInput, ctx: Context, format: FormatInput = "json") -> ValidationResult:
+    def validate_bt(bt: BtInput, ctx: Context, format: FormatInput = None) -> ValidationResult:
         """Check a behavior tree against the robot's contract and live vocabulary. A dry run:
         nothing moves. Returns every problem at once (stable code, node id, JSON pointer, message,
         hint such as "did you mean 'pantry'?") or, when valid, the tree_id to pass to execute_bt
@@ -293,6 +319,11 @@ def _add_gate_tools(server: MCPServer[ServerState]) -> None:
         except RootstockError as exc:
             return RootstockTree(rootstock=name, ok=False, problems=exc.problems,
                                  note="Fix the slots and call instantiate_rootstock again.")
+        if state.contract.format == "xml":
+            parsed, _ = json_spec.parse(tree, state.contract.limits)
+            text = btcpp_xml.dumps(parsed) if parsed is not None else None
+            return RootstockTree(rootstock=name, ok=True, tree=tree, text=text,
+                                 note='Submit text with format "xml" (or tree with format "json") to validate_bt or send_to_robot.')
         return RootstockTree(rootstock=name, ok=True, tree=tree, note="Submit this tree with validate_bt or send_to_robot.")
 
 
@@ -336,7 +367,7 @@ def _add_runtime_tools(server: MCPServer[ServerState]) -> None:
     async def send_to_robot(
         bt: BtInput,
         ctx: Context,
-        format: FormatInput = "json",
+        format: FormatInput = None,
         execute: Annotated[bool, Field(description="Execute when valid (false: validate only).")] = True,
         timeout_s: TimeoutInput = None,
     ) -> SendResult:
@@ -432,7 +463,12 @@ def _add_resources(server: MCPServer[ServerState], contract: Contract, settings:
     def operators_resource() -> str:
         return dump(OperatorLibrary(robot=contract.robot, format=contract.format,
                                     operators=contract.permitted_operators(), comparisons=list(COMPARISONS),
-                                    format_guide=FORMAT_GUIDE))
+                                    format_guide=FORMAT_GUIDES[contract.format]))
+
+    @server.resource("graft://contract/tree_nodes_model", name="tree_nodes_model", mime_type="application/xml",
+                     description="The skills as a BT.CPP/Groot2 TreeNodesModel (same as get_tree_nodes_model).")
+    def tree_nodes_model_resource() -> str:
+        return btcpp_xml.tree_nodes_model(contract)
 
     @server.resource("graft://contract/rootstocks", name="rootstocks", mime_type="application/json",
                      description="The rootstocks, or none with a note when hidden (same as get_rootstocks).")

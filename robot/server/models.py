@@ -66,6 +66,8 @@ class Vocabulary(BaseModel):
     openable: list[str]
     spawn_parents: dict[str, str] = Field(description="Spawn -> the location it belongs to.")
     aliases: dict[str, str] = Field(description="Words operators use -> the vocabulary name to write.")
+    waypoints: list[str] = Field(default_factory=list, description="Named navigation goals (mobile bases).")
+    detection_classes: list[str] = Field(default_factory=list, description="Classes the robot's detector reports.")
 
 
 class ValidationResult(BaseModel):
@@ -141,5 +143,15 @@ class RootstockTree(BaseModel):
     rootstock: str
     ok: bool
     tree: dict[str, Any] | None = None
+    text: str | None = Field(default=None, description="The same tree in the robot's own format (BT.CPP XML for an "
+                                                        "xml robot): submit it with that format.")
     problems: list[Problem] = Field(default_factory=list)
     note: str = ""
+
+
+class TreeNodesModel(BaseModel):
+    """The skill library as a BT.CPP/Groot2 <TreeNodesModel>, so Groot2 can open this robot's trees."""
+
+    robot: str
+    format: str = "xml"
+    xml: str = Field(description="<root BTCPP_format=\"4\"><TreeNodesModel>...</TreeNodesModel></root>")

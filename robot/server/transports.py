@@ -57,8 +57,24 @@ def run_stdio(server: MCPServer[Any], closed: threading.Event | None = None) -> 
             await server.run_stdio_async()
             tg.cancel_scope.cancel()
 
-    anyio.run(main)
+    try:
+        anyio.run(main)
+    except BaseException as exc:  # noqa: BLE001 - re-raised unless it is only the client's dead pipe
+        if not _only_client_gone(exc):
+            raise
+        # The client died (e.g. SIGKILL) and a write to its stdout pipe failed; the lifespan has
+        # already halted the execution and shut the robot down, so this is an ordinary exit.
+        reason = "the client went away: its pipe closed"
     return reason
+
+
+def _only_client_gone(exc: BaseException) -> bool:
+    """True for a broken/reset pipe, or an exception group holding nothing else."""
+    if isinstance(exc, BrokenPipeError | ConnectionResetError):
+        return True
+    if isinstance(exc, BaseExceptionGroup):
+        return all(_only_client_gone(inner) for inner in exc.exceptions)
+    return False
 
 
 def _exit_when_closed(closed: threading.Event, reason: str, grace_s: float = 0.5) -> None:

@@ -26,6 +26,7 @@ from console.agent.offline.english import FILLERS, OUT_OF_CONTRACT
 from console.agent.offline.lexicon import Lexicon
 from console.agent.offline.parse import ClauseParser, Refusal
 from console.agent.offline.plan import Planner, order_clauses
+from console.agent.offline.reactive import ReactiveSynthesizer, is_btcpp
 from console.contract_view import ContractView
 
 __all__ = ["OfflineSynthesizer", "Refusal", "Synthesis"]
@@ -42,6 +43,8 @@ class Synthesis(BaseModel):
     """Said back to the operator: typo readings, guesses, rootstocks used."""
     rootstock: str | None = None
     """The (first) rootstock that was filled, if any."""
+    format: str = "json"
+    """The format of ``tree``: a JSON spec (for BT.CPP robots, with BT.CPP operator names)."""
 
 
 class OfflineSynthesizer:
@@ -56,6 +59,7 @@ class OfflineSynthesizer:
             w for phrase in OUT_OF_CONTRACT for w in phrase.split())
         self.grounder = Grounder(contract.vocabulary, protected=protected)
         self.composer = Composer(contract, self.lexicon)
+        self.reactive = ReactiveSynthesizer(contract) if is_btcpp(contract) else None
 
     def synthesize(self, prompt: str, feedback: list[dict[str, Any]] | None = None) -> Synthesis:
         """A tree for ``prompt``; with ``feedback`` (the gate's errors on the previous attempt),
@@ -66,6 +70,12 @@ class OfflineSynthesizer:
         return result
 
     def _synthesize(self, prompt: str) -> Synthesis:
+        if self.reactive is not None:
+            try:
+                tree = self.reactive.synthesize(prompt)
+            except Refusal as refusal:
+                return Synthesis(refusal=str(refusal), notes=_unique(self.reactive.notes))
+            return Synthesis(tree=tree, notes=_unique(self.reactive.notes))
         if self.contract.format != "json":
             return Synthesis(refusal=f"the offline synthesizer writes PyTrees JSON trees; this robot "
                                      f"reads {self.contract.format}")
@@ -110,7 +120,7 @@ class OfflineSynthesizer:
                              notes=result.notes)
         tree = _substitute(result.tree, swaps)
         notes = result.notes + [f"replaced '{a}' with '{b}' as the gate suggested" for a, b in sorted(swaps.items())]
-        return Synthesis(tree=tree, notes=notes, rootstock=result.rootstock)
+        return Synthesis(tree=tree, notes=notes, rootstock=result.rootstock, format=result.format)
 
 
 def _walk(node: dict[str, Any]):

@@ -1,0 +1,2 @@
+description: Nobody around; every waypoint reachable.
+horizon_s: 300
