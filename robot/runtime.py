@@ -261,9 +261,33 @@ class BuiltTree:
         self.root = root
         self.ids = ids
         self.skills = [b for b in ids.values() if isinstance(b, SkillBehaviour)]
+        self._reached: dict[py_trees.behaviour.Behaviour, Status] = {}
+
+    def tick(self) -> None:
+        """One tick, remembering the status each node reached when it was ticked.
+
+        A composite resets a finished child to INVALID in the same tick it moves on (a selector
+        leaving a failed branch), so the status after the tick would hide that the branch failed;
+        the status a node reached while being ticked is what the operator needs to see.
+        """
+        self._reached = {}
+        for behaviour in self.root.tick():
+            self._reached[behaviour] = behaviour.status
+
+    def halt(self) -> None:
+        """Stop every running node; running skill leaves cancel their robot actions."""
+        self._reached = {}
+        self.root.stop(Status.INVALID)
 
     def statuses(self) -> dict[str, NodeStatus]:
-        return {node_id: _STATUS_NAMES[b.status] for node_id, b in self.ids.items()}
+        """Each node's status after the last tick, or the result it reached during it."""
+        out: dict[str, NodeStatus] = {}
+        for node_id, behaviour in self.ids.items():
+            status = behaviour.status
+            if status == Status.INVALID:
+                status = self._reached.get(behaviour, status)
+            out[node_id] = _STATUS_NAMES[status]
+        return out
 
 
 def build(tree: Tree, backend: RobotBackend, blackboard: Blackboard,
@@ -370,7 +394,7 @@ class Execution:
                 return "CANCELLED"
             next_tick = time.perf_counter() + self.period
             self.backend.before_tick()
-            built.root.tick_once()
+            built.tick()
             self.tick += 1
             self._record(built, blackboard, started, trace, on_tick)
             if self._errors:
@@ -429,5 +453,4 @@ class Execution:
 
 
 def _halt(built: BuiltTree) -> None:
-    """Stop every running node; running skill leaves cancel their robot actions."""
-    built.root.stop(Status.INVALID)
+    built.halt()

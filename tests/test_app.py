@@ -407,6 +407,10 @@ def test_tree_view_updates_only_changed_nodes() -> None:
             assert view.apply_statuses({"root": "RUNNING", "root/0": "SUCCESS"}) == 1
             assert view.apply_statuses({"root/0": "SUCCESS"}) == 0
             assert view.lines()[1].startswith("  ✔ navigate")
+            assert view.apply_statuses({"root/0": "IDLE", "root/1": "FAILURE"}) == 1  # a reset keeps the result
+            assert view.lines()[1].startswith("  ✔ navigate")
+            assert view.apply_statuses({"root/1": "IDLE", "root/0": "RUNNING"}) == 1  # until it runs again
+            assert view.lines()[2].startswith("  ✘")
             assert view.select_node_id("root/2/params/object") and view.cursor_node_id() == "root/2"
             await pilot.pause()
 

@@ -210,3 +210,13 @@ def test_simulator_exception_becomes_error(gate) -> None:
     assert result.status == "ERROR"
     assert "camera driver crashed" in result.message
     assert result.world_after is not None and result.world_after.held_object is None
+
+
+def test_a_branch_that_failed_shows_failure_in_the_tick_it_failed(gate, backend) -> None:
+    """The selector resets the failed pantry branch as it moves on; the snapshot still says FAILURE."""
+    result = run(gate, backend, tree(sel(pick_from("pantry", "soda"), pick_from("fridge", "soda"))))
+    assert result.status == "SUCCESS"
+    pantry_branch = [s.statuses["root/0"] for s in result.trace]
+    assert "FAILURE" in pantry_branch
+    assert pantry_branch[-1] in ("IDLE", "FAILURE")
+    assert [s.statuses["root/0/1"] for s in result.trace].count("FAILURE") >= 1  # the detect that found no soda

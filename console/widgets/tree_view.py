@@ -85,6 +85,8 @@ class BTView(Tree[str]):
             before = self.statuses.get(node_id, "IDLE")
             if before == status:
                 continue
+            if status == "IDLE" and before in ("SUCCESS", "FAILURE"):
+                continue  # a parent reset a finished child: keep showing how it ended, until it runs again
             if status == "IDLE" and before in ("RUNNING", "HALTED"):
                 status = "HALTED"  # stopped while running (cancel, timeout, a preempting branch)
                 if before == status:
