@@ -15,6 +15,7 @@ from __future__ import annotations
 import gc
 import hashlib
 import json
+import logging
 import math
 from collections.abc import Collection, Iterator, Mapping
 from contextlib import contextmanager
@@ -33,6 +34,11 @@ VOCABULARY_CLASSES = {"room": "rooms", "location": "locations", "spawn": "spawns
                       "category": "categories", "hallway": "hallways", "waypoint": "waypoints",
                       "detection_class": "detection_classes"}
 COMPARISONS = ("==", "!=", ">", ">=", "<", "<=", "in", "contains", "truthy")
+#: Problems of one severity a verdict lists; beyond it, one problem counts the rest.
+MAX_LISTED = 200
+#: The message of the refusal the gate gives when a parser itself fails (a parser bug, logged).
+PARSER_FAILED = "the parser could not read this submission"
+log = logging.getLogger("graft.gate")
 NUMERIC_COMPARISONS = frozenset({">", ">=", "<", "<="})
 
 
@@ -127,8 +133,13 @@ class Gate:
         except RecursionError:
             tree, problems = None, [Problem(code="limit_exceeded", message="tree nests too deeply to examine",
                                             hint=f"Trees may nest at most {self.contract.limits.max_depth} nodes deep.")]
-        errors = [p for p in problems if p.severity == "error"]
-        warnings = [p for p in problems if p.severity == "warning"]
+        except Exception as exc:  # noqa: BLE001 - a bug in a parser must not become a crash of the robot
+            log.error("the %s parser failed on a submission (a bug to fix): %s: %r", fmt, type(exc).__name__,
+                      str(exc)[:200], exc_info=True)
+            tree, problems = None, [Problem(code="syntax", message=f"{PARSER_FAILED} ({type(exc).__name__})",
+                                            hint="Check the document against the format guide; this robot could not read it.")]
+        errors = _listed([p for p in problems if p.severity == "error"])
+        warnings = _listed([p for p in problems if p.severity == "warning"])
         if errors or tree is None:
             return Verdict(valid=False, errors=errors, warnings=warnings, format=fmt)
         return Verdict(valid=True, warnings=warnings, tree=tree, tree_id=tree_hash(tree), format=fmt)
@@ -332,6 +343,22 @@ class Gate:
                 problems.append(Problem(code="unknown_vocabulary", node=node.id, pointer=pointer,
                                         message=f"{value[:60]!r} is not a {classes} in this world",
                                         hint=did_you_mean(value, allowed)))
+
+
+def _listed(problems: list[Problem]) -> list[Problem]:
+    """At most MAX_LISTED problems of a kind, then one saying how many more there are.
+
+    A 1 MB tree of 20,000 faulty nodes would otherwise be answered with 40,000 problems (a 20 MB
+    validate_bt result, seconds of serialization on the server's event loop); the first few hundred
+    say everything an agent can act on."""
+    if len(problems) <= MAX_LISTED:
+        return problems
+    more = len(problems) - MAX_LISTED
+    codes = ", ".join(sorted({p.code for p in problems[MAX_LISTED:]}))
+    last = problems[0].severity
+    return problems[:MAX_LISTED] + [Problem(code="limit_exceeded", severity=last,
+                                            message=f"{more:,} more {last}s not listed ({codes})",
+                                            hint=f"Fix the {MAX_LISTED} listed above and submit again.")]
 
 
 # --- value checks ------------------------------------------------------------------------

@@ -225,7 +225,7 @@ def _read(data: bytes, limits: Limits) -> tuple[_Element | None, list[Problem]]:
         return None, [Problem(code="syntax", pointer=f"line {line}",
                               message=f"not well-formed XML: {exc.getMessage()} (line {line}, column {column})",
                               hint="Check that every element is closed and attribute values are quoted.")]
-    except (ValueError, RecursionError, UnicodeError) as exc:
+    except (ValueError, RecursionError, UnicodeError, LookupError) as exc:  # LookupError: unknown encoding
         return None, [Problem(code="syntax", message=f"not readable as XML: {exc}",
                               hint="Submit UTF-8 encoded BT.CPP v4 XML.")]
     if handler.problems:
