@@ -79,8 +79,12 @@ class BtControl(py_trees.composites.Composite):
         """BT.CPP's halt(): forget what the node was doing (children are halted by stop())."""
 
 
-class Sequence(BtControl):
-    """BT.CPP ``Sequence``: keeps its place while a child runs; restarts from the first child after a failure."""
+class _InOrder(BtControl):
+    """Children in order, keeping the place while one runs. A child ending ``decisive`` ends the
+    control with that status; when every child ran without it, the control ends ``exhausted``."""
+
+    decisive: Status
+    exhausted: Status
 
     def __init__(self, name: str, children: list[Behaviour]) -> None:
         super().__init__(name, children)
@@ -96,14 +100,24 @@ class Sequence(BtControl):
             if child.status == Status.RUNNING:
                 self.current_child = child
                 return Status.RUNNING
-            if child.status == Status.FAILURE:
-                self.reset_children()
-                self.index = 0
-                return Status.FAILURE
+            if child.status == self.decisive:
+                self.decided()
+                return self.decisive
             self.index += 1
         self.reset_children()
         self.index = 0
-        return Status.SUCCESS
+        return self.exhausted
+
+    def decided(self) -> None:
+        """A decisive child ended the control: start from the first child next time."""
+        self.reset_children()
+        self.index = 0
+
+
+class Sequence(_InOrder):
+    """BT.CPP ``Sequence``: keeps its place while a child runs; restarts from the first child after a failure."""
+
+    decisive, exhausted = Status.FAILURE, Status.SUCCESS
 
 
 class SequenceWithMemory(Sequence):
@@ -113,89 +127,53 @@ class SequenceWithMemory(Sequence):
     def on_halt(self) -> None:
         pass  # BT.CPP keeps current_child_idx_ across a halt
 
+    def decided(self) -> None:
+        for later in self.children[self.index:]:
+            halt(later)
+
+
+class _Reactive(BtControl):
+    """Every tick starts at the first child; a child that runs halts every other child. A child
+    ending ``decisive`` ends the control with that status; otherwise it ends ``exhausted``."""
+
+    decisive: Status
+    exhausted: Status
+
     def step(self) -> Iterator[Behaviour]:
-        while self.index < len(self.children):
-            child = self.children[self.index]
+        for index, child in enumerate(self.children):
             yield from tick_child(child)
             if child.status == Status.RUNNING:
+                for other, sibling in enumerate(self.children):
+                    if other != index:
+                        halt(sibling)
                 self.current_child = child
                 return Status.RUNNING
-            if child.status == Status.FAILURE:
-                for later in self.children[self.index:]:
-                    halt(later)
-                return Status.FAILURE
-            self.index += 1
+            if child.status == self.decisive:
+                self.reset_children()
+                return self.decisive
         self.reset_children()
-        self.index = 0
-        return Status.SUCCESS
+        return self.exhausted
 
 
-class ReactiveSequence(BtControl):
+class ReactiveSequence(_Reactive):
     """BT.CPP ``ReactiveSequence``: every tick starts at the first child; a child that runs halts
     every other child; any failure halts the running child and fails."""
 
-    def step(self) -> Iterator[Behaviour]:
-        for index, child in enumerate(self.children):
-            yield from tick_child(child)
-            if child.status == Status.RUNNING:
-                for other, sibling in enumerate(self.children):
-                    if other != index:
-                        halt(sibling)
-                self.current_child = child
-                return Status.RUNNING
-            if child.status == Status.FAILURE:
-                self.reset_children()
-                return Status.FAILURE
-        self.reset_children()
-        return Status.SUCCESS
+    decisive, exhausted = Status.FAILURE, Status.SUCCESS
 
 
-class Fallback(BtControl):
+class Fallback(_InOrder):
     """BT.CPP ``Fallback``: tries children in order, keeping its place while one runs; succeeds at
     the first success, fails when all failed."""
 
-    def __init__(self, name: str, children: list[Behaviour]) -> None:
-        super().__init__(name, children)
-        self.index = 0
-
-    def on_halt(self) -> None:
-        self.index = 0
-
-    def step(self) -> Iterator[Behaviour]:
-        while self.index < len(self.children):
-            child = self.children[self.index]
-            yield from tick_child(child)
-            if child.status == Status.RUNNING:
-                self.current_child = child
-                return Status.RUNNING
-            if child.status == Status.SUCCESS:
-                self.reset_children()
-                self.index = 0
-                return Status.SUCCESS
-            self.index += 1
-        self.reset_children()
-        self.index = 0
-        return Status.FAILURE
+    decisive, exhausted = Status.SUCCESS, Status.FAILURE
 
 
-class ReactiveFallback(BtControl):
+class ReactiveFallback(_Reactive):
     """BT.CPP ``ReactiveFallback``: every tick starts at the first child; a child that runs halts
     every other child; a success of an earlier child halts the running one and succeeds."""
 
-    def step(self) -> Iterator[Behaviour]:
-        for index, child in enumerate(self.children):
-            yield from tick_child(child)
-            if child.status == Status.RUNNING:
-                for other, sibling in enumerate(self.children):
-                    if other != index:
-                        halt(sibling)
-                self.current_child = child
-                return Status.RUNNING
-            if child.status == Status.SUCCESS:
-                self.reset_children()
-                return Status.SUCCESS
-        self.reset_children()
-        return Status.FAILURE
+    decisive, exhausted = Status.SUCCESS, Status.FAILURE
 
 
 class Parallel(BtControl):
