@@ -353,14 +353,10 @@ def submissions(contract: Contract, vocabulary: Any) -> st.SearchStrategy[str | 
 # --- the invariants ---------------------------------------------------------------------------------
 
 TREE_ID = re.compile(r"[0-9a-f]{16}")
-#: Parser exceptions the gate's safety net turns into a refusal, known and reported to the
-#: format's owner; any other parser exception fails the fuzzers. (Remove an entry once fixed:
-#: tests/test_fuzz_gate.py has a strict xfail for each.)
-KNOWN_PARSER_BUGS = {
-    "LookupError": "robot/formats/btcpp_xml.py: an XML declaration naming an unknown encoding "
-                   "(encoding=\"bogus\") raises LookupError out of expat; _read catches ValueError and "
-                   "UnicodeError, not LookupError",
-}
+#: Parser exceptions the gate's safety net turns into a refusal that are known and reported to the
+#: format's owner (exception name -> what); any other parser exception fails the fuzzers. Empty:
+#: the one found so far (LookupError for an unknown XML encoding) is fixed in btcpp_xml._read.
+KNOWN_PARSER_BUGS: dict[str, str] = {}
 #: CPU seconds the gate may spend on one submission under the byte limit.
 CPU_BOUND_S = 0.5
 

@@ -14,7 +14,6 @@ import os
 import subprocess
 import sys
 from collections.abc import Iterator
-from pathlib import Path
 from typing import Any
 
 import anyio
@@ -148,24 +147,24 @@ async def test_only_ids_this_server_issued_are_executed() -> None:
         backend.shutdown()
 
 
-async def test_an_id_from_before_a_restart_is_refused(tmp_path: Path) -> None:
-    first = start_server(tmp_path)
+async def test_an_id_from_before_a_restart_is_refused() -> None:
+    """The same server object started twice (two lifespans, as after a restart): the second life
+    has its own, empty registry. (tests/test_faults.py does the same with a real process killed
+    and respawned under a console session.)"""
+    backend = PyRoboSimBackend()
     try:
-        async with http_client(first) as client:
+        server = create_server(backend=backend)
+        async with Client(server) as client:
             issued = (await call(client, "validate_bt", bt=PICK_BREAD))["tree_id"]
-    finally:
-        assert first.stop() == 0
-    second = start_server(tmp_path)
-    try:
-        async with http_client(second) as client:
+        async with Client(server) as client:
             refused = error_text(await client.call_tool("execute_bt", {"tree_id": issued}))
             assert "unknown tree_id" in refused
             assert (await call(client, "get_world_state"))["robot_room"] == "dining"
             again = (await call(client, "validate_bt", bt=PICK_BREAD))["tree_id"]
-            assert again == issued  # the same content hash, now issued by this server's gate
+            assert again == issued  # the same content hash, now issued by this life's gate
             assert (await call(client, "execute_bt", tree_id=again))["status"] == "SUCCESS"
     finally:
-        second.stop()
+        backend.shutdown()
 
 
 async def test_racing_clients_get_one_execution_and_busy_errors(realtime_http: HttpServer) -> None:

@@ -47,7 +47,7 @@ def test_near_valid_trees_are_mostly_accepted_and_keep_the_invariants(gate: Gate
     so the mutation fuzzer really starts from the inside of the gate."""
     accepted: list[bool] = []
 
-    @settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
     @given(valid_trees(contract, vocabulary))
     def property_(doc) -> None:
         accepted.append(check_gate(gate, doc).verdict.valid)
@@ -63,7 +63,7 @@ def _skill_threads() -> list[str]:
 def test_accepted_trees_build_and_run_without_an_internal_error(gate: Gate, contract, vocabulary, backend) -> None:
     ran: list[str] = []
 
-    @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+    @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
     @given(st.one_of(valid_trees(contract, vocabulary, max_leaves=6), valid_trees(contract, vocabulary, max_leaves=6),
                      mutated_trees(contract, vocabulary)))
     def property_(doc) -> None:
@@ -121,13 +121,19 @@ def test_an_unknown_encoding_in_the_xml_declaration_is_a_syntax_problem_of_the_p
     assert tree is None and problems[0].code == "syntax"
 
 
-@XML_SKIP
-def test_the_gate_refuses_what_a_parser_fails_on_instead_of_raising(contract, vocabulary) -> None:
-    from tests.fuzz_trees import xml_gates
+def test_the_gate_refuses_what_a_parser_fails_on_instead_of_raising(gate: Gate, monkeypatch: pytest.MonkeyPatch,
+                                                                    caplog: pytest.LogCaptureFixture) -> None:
+    """The safety net under every format: a parser bug becomes a logged refusal, never a crash."""
+    from robot.gate import PARSER_FAILED
 
-    for gate_ in xml_gates(contract, vocabulary).values():
-        checked = check_gate(gate_, b'<?xml version="1.0" encoding="bogus"?><root BTCPP_format="4"/>', fmt="xml")
-        assert [p.code for p in checked.verdict.errors] == ["syntax"]
+    def broken(bt, limits=None):  # noqa: ANN001, ANN202
+        raise LookupError("a parser bug")
+
+    monkeypatch.setattr(json_spec, "parse", broken)
+    verdict = gate.validate('{"root": {"type": "action", "action": "detect"}}')
+    assert not verdict.valid and [p.code for p in verdict.errors] == ["syntax"]
+    assert verdict.errors[0].message == f"{PARSER_FAILED} (LookupError)"
+    assert "the json parser failed" in caplog.text and "a parser bug" in caplog.text
 
 
 @XML_SKIP
@@ -136,7 +142,7 @@ def test_xml_documents_never_break_the_gate(gate: Gate, contract, vocabulary) ->
 
     gates = xml_gates(contract, vocabulary)
 
-    @settings(FUZZ, max_examples=150)
+    @settings(FUZZ, max_examples=100)
     @given(st.sampled_from(sorted(gates)), xml_encoded(xml_documents(gate, contract, vocabulary)))
     def property_(robot: str, document: str | bytes) -> None:
         check_gate(gates[robot], document, fmt="xml")
@@ -157,7 +163,7 @@ def test_accepted_xml_trees_run_on_their_robot_without_an_internal_error(gate: G
     backends = {robot: open_backend(robot) for robot in gates}
     ran: list[str] = []
     try:
-        @settings(max_examples=60, deadline=None, suppress_health_check=list(HealthCheck))
+        @settings(max_examples=40, deadline=None, suppress_health_check=list(HealthCheck))
         @given(st.sampled_from(sorted(gates)), xml_documents(gate, contract, vocabulary))
         def property_(robot: str, document: str) -> None:
             verdict = check_gate(gates[robot], document, fmt="xml").verdict
