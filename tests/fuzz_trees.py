@@ -357,8 +357,11 @@ TREE_ID = re.compile(r"[0-9a-f]{16}")
 #: format's owner (exception name -> what); any other parser exception fails the fuzzers. Empty:
 #: the one found so far (LookupError for an unknown XML encoding) is fixed in btcpp_xml._read.
 KNOWN_PARSER_BUGS: dict[str, str] = {}
-#: CPU seconds the gate may spend on one submission under the byte limit.
-CPU_BOUND_S = 0.5
+#: CPU seconds the gate may spend on one submission under the byte limit. The costliest inputs
+#: (a 540 KB document of 60,000 siblings, a 1 MB tree of 20,000 faulty nodes) take 0.14-0.44 s on
+#: an idle core, but thread CPU time rose to 0.65 s on this 2-core machine under a full parallel
+#: load; the bound keeps a 3x margin over that so it catches superlinear work, not a busy host.
+CPU_BOUND_S = 2.0
 
 
 @dataclass
