@@ -6,7 +6,7 @@ that format is registered (exported trees, mutated, plus the classic XML attacks
 the accepted trees run on the real simulator (no run may end in ERROR; XML trees on the robot whose
 contract reads XML). Prints how many were
 accepted, the rejections by problem code, and the latency distribution (CPU time per submission
-is the bound: < 0.5 s; wall time is shown too). Exits 1 on the first broken invariant, after
+is the bound: tests/fuzz_trees.py CPU_BOUND_S; wall time is shown too). Exits 1 on the first broken invariant, after
 hypothesis has shrunk it to a minimal example.
 
     .venv/bin/python bench/fuzz_gate.py [--cases 10000] [--xml-cases 3000] [--run 300] [--seed N]
