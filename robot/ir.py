@@ -136,10 +136,6 @@ class Tree:
             yield node
             stack.extend(reversed(node.children))
 
-    def index(self) -> dict[str, Node]:
-        """Node id -> node, for status updates and error links."""
-        return {node.id: node for node in self.walk()}
-
     def actions(self) -> list[Action]:
         return [node for node in self.walk() if isinstance(node, Action)]
 
