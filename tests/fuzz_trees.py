@@ -404,8 +404,15 @@ def check_gate(gate: Gate, submission: str | bytes | dict[str, Any], fmt: str | 
     result.model_dump_json()
     if verdict.valid and verdict.tree is not None:
         # The normalized tree the server returns is itself a submission with the same tree_id.
-        again = gate.validate(FORMATS[verdict.format].dumps(verdict.tree), format=verdict.format)
-        assert again.valid and again.tree_id == verdict.tree_id, again.errors
+        # Written compactly: indentation alone can push a deep tree near the limit past it.
+        fmt_out = verdict.format
+        text = (FORMATS[fmt_out].dumps(verdict.tree, indent=None) if fmt_out == "json"
+                else FORMATS[fmt_out].dumps(verdict.tree))
+        again = gate.validate(text, format=fmt_out)
+        if len(text.encode("utf-8", errors="surrogatepass")) > gate.contract.limits.max_bytes:
+            assert [p.code for p in again.errors] == ["limit_exceeded"], again.errors
+        else:
+            assert again.valid and again.tree_id == verdict.tree_id, again.errors
     return Checked(verdict, cpu_s, wall_s)
 
 

@@ -42,6 +42,17 @@ def test_mutated_submissions_never_break_the_gate(gate: Gate, contract, vocabula
     property_()
 
 
+def test_a_deep_wide_tree_under_the_limit_round_trips_although_its_indented_form_would_not(gate: Gate) -> None:
+    """Found by the fuzzer: indentation multiplies a deep tree's size (here 0.4 MB compact, 9.6 MB
+    indented), so the normalized tree is resubmitted compactly and must keep its tree_id."""
+    node: dict = {"type": "sequence", "children": [{"type": "action", "action": "detect", "params": {"object": "bread"}}] * 5000}
+    for _ in range(55):
+        node = {"type": "sequence", "children": [node]}
+    checked = check_gate(gate, {"root": node})
+    assert checked.verdict.valid, checked.verdict.errors
+    assert len(json_spec.dumps(checked.verdict.tree)) > gate.contract.limits.max_bytes
+
+
 def test_near_valid_trees_are_mostly_accepted_and_keep_the_invariants(gate: Gate, contract, vocabulary) -> None:
     """The generator itself is sound: unmutated trees from the contract are valid most of the time,
     so the mutation fuzzer really starts from the inside of the gate."""
