@@ -17,7 +17,21 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from robot.limits import Limits
 
-CONTRACTS_DIR = Path(__file__).resolve().parent.parent / "contracts"
+
+def _contracts_dir() -> Path:
+    """All robots' contracts: ``contracts/`` at the top of the checkout, ``robot/contracts/`` installed.
+
+    Robot developers author the contracts in a top-level data folder, beside the code rather than
+    inside it. A wheel carries that folder inside this package (pyproject.toml maps it there), so an
+    installed ``graft`` finds it next to this module; a checkout or an editable install runs from
+    the source tree, where it is one level up.
+    """
+    here = Path(__file__).resolve().parent
+    installed = here / "contracts"
+    return installed if installed.is_dir() else here.parent / "contracts"
+
+
+CONTRACTS_DIR = _contracts_dir()
 
 ParamType = Literal["string", "number", "integer", "bool", "pose", "path"]
 FieldType = Literal["bool", "integer", "number", "string", "any"]
@@ -172,7 +186,7 @@ class Contract(_Model):
 
 
 def available_robots() -> list[str]:
-    """Robots with a contract folder in this checkout."""
+    """Robots with a contract folder in ``CONTRACTS_DIR``."""
     return sorted(p.name for p in CONTRACTS_DIR.iterdir() if (p / "contract.yaml").is_file())
 
 

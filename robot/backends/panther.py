@@ -46,6 +46,7 @@ from typing import Any
 import yaml
 
 from robot.backends.base import CompletedSkillHandle, RobotBackend, SkillHandle
+from robot.contract import CONTRACTS_DIR
 from robot.world import (
     BaseEvent,
     LocationShape,
@@ -60,7 +61,7 @@ from robot.world import (
     WorldVocabulary,
 )
 
-CONTRACT_DIR = Path(__file__).resolve().parent.parent.parent / "contracts" / "panther"
+CONTRACT_DIR = CONTRACTS_DIR / "panther"
 DEFAULT_WORLD = CONTRACT_DIR / "world.yaml"
 SCENARIO_DIR = CONTRACT_DIR / "scenarios"
 
