@@ -24,6 +24,7 @@ from typing import Any, TextIO
 from textual import on, work
 from textual.app import App
 from textual.binding import Binding
+from textual.reactive import reactive
 from textual.theme import Theme
 
 from console.agent.loop import Agent, TreeSynthesizerAgent, run_agent
@@ -41,7 +42,21 @@ from console.settings import Settings, data_dir, load_history, load_settings, sa
 from console.summary import summarize
 from console.widgets.command_input import CommandInput
 
-THEMES_DIR = Path(__file__).resolve().parent.parent / "themes"
+
+def _themes_dir() -> Path:
+    """The theme files: ``themes/`` at the top of the checkout, ``console/themes/`` installed.
+
+    Designers author the themes in a top-level data folder. A wheel carries it inside this package
+    (pyproject.toml maps it there), so an installed ``graft`` finds it next to this module; a
+    checkout or an editable install runs from the source tree, where it is one level up. (The robot
+    side finds ``contracts/`` the same way, in robot/contract.py; the console does not import it.)
+    """
+    here = Path(__file__).resolve().parent
+    installed = here / "themes"
+    return installed if installed.is_dir() else here.parent / "themes"
+
+
+THEMES_DIR = _themes_dir()
 STYLES = ["styles/app.tcss"]
 
 
@@ -88,6 +103,9 @@ class GraftApp(App[None]):
         Binding("minus", "replay_speed(False)", "Slower", id="graft.replay.slower", priority=True),
     ]
 
+    #: True while a tree runs on the robot; the footer offers "Cancel run" only then.
+    executing: reactive[bool] = reactive(False, bindings=True)
+
     def __init__(self, settings: Settings | None = None, target: RobotTarget | None = None,
                  agent: Any = None, synth: str | None = None, replay: list[LogEvent] | None = None,
                  replay_name: str = "", speed: float = 1.0, log_path: Path | None = None,
@@ -117,7 +135,6 @@ class GraftApp(App[None]):
         self.main: MainScreen | None = None
         self.ready = asyncio.Event()
         self.plan: dict[str, Any] | None = None
-        self.executing = False
         self.last_world: dict[str, Any] | None = None
         self.tick_latencies_ms: list[float] = []
         self.history = load_history(self.settings.history_size) if self.live else []

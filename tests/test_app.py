@@ -15,6 +15,7 @@ from typing import Any
 import pytest
 from textual.message import Message
 from textual.widgets import TextArea
+from textual.widgets._footer import FooterKey
 
 from app_helpers import PROMPT, TypoSynthesizer, console_settings, ready, wait_until
 from console.app import load_themes, make_app
@@ -52,6 +53,11 @@ async def type_command(pilot: Any, prompt: str = PROMPT, keys: bool = False) -> 
 
 async def until_confirm(pilot: Any) -> ConfirmScreen:
     return await wait_until(pilot, lambda: isinstance(pilot.app.screen, ConfirmScreen) and pilot.app.screen)
+
+
+def footer_actions(app: Any) -> set[str]:
+    """The actions the footer shows right now, as the operator reads them."""
+    return {key.action for key in app.screen.query(FooterKey)}
 
 
 def logged(app: Any) -> list[str]:
@@ -174,9 +180,11 @@ async def test_cancel_during_execution_stops_the_robot() -> None:
         await until_confirm(pilot)
         await pilot.press("x")
         await wait_until(pilot, lambda: app.main.bt.statuses.get("root/0") == "RUNNING")
+        await wait_until(pilot, lambda: "cancel_run" in footer_actions(app))  # offered while it runs
         await pilot.press("escape")
         await wait_until(pilot, lambda: app.main.attempts.result, timeout=20)
         assert app.main.attempts.result.startswith("CANCELLED")
+        await wait_until(pilot, lambda: "cancel_run" not in footer_actions(app))
         assert app.main.bt.statuses.get("root/0") == "HALTED", "the node that was running shows it was stopped"
         status = await app.session.call("get_execution_status")
         assert status["running"] is False
