@@ -26,6 +26,7 @@ from rich.markup import escape
 from console.agent.loop import AgentOutcome, run_agent
 from console.agent.tooluse import AgentError
 from console.log import SessionLog
+from console.replay import describe_event, error_lines
 from console.render import parse_tree, rich_tree
 from console.session import RobotError, RobotSession, RobotTarget
 from console.summary import summarize
@@ -181,7 +182,7 @@ async def run_command(args: argparse.Namespace) -> int:
                 emit("decision", {"decision": "cancel", "tree_id": outcome.tree_id})
                 return _emit(args, record, EXIT_DECLINED, out, "declined: nothing moved")
             emit("decision", {"decision": "execute", "tree_id": outcome.tree_id, "confirmed_by": "--yes" if args.yes else "operator"})
-            result = await _execute(out, session, outcome, args, quiet, emit)
+            result = await _execute(session, outcome, args, emit)
             emit("result", {k: v for k, v in result.items() if k != "blackboard"})
             record["outcome"] = "executed"
             record["result"] = {k: result.get(k) for k in ("status", "message", "ticks", "runtime_ms")}
@@ -228,9 +229,8 @@ def _confirm(out: Console) -> bool:
     return answer in ("y", "yes")
 
 
-async def _execute(out: Console, session: RobotSession, outcome: AgentOutcome, args: argparse.Namespace,
-                   quiet: bool, emit: Any) -> dict[str, Any]:
-    last: dict[str, str] = {}
+async def _execute(session: RobotSession, outcome: AgentOutcome, args: argparse.Namespace, emit: Any) -> dict[str, Any]:
+    """Execute the validated tree; every progress snapshot becomes a ``tick`` event."""
 
     async def progress(value: float, total: float | None, message: str | None) -> None:
         if not message:
@@ -240,25 +240,11 @@ async def _execute(out: Console, session: RobotSession, outcome: AgentOutcome, a
         except json.JSONDecodeError:
             return
         emit("tick", snapshot)
-        if quiet:
-            return
-        for node, status in (snapshot.get("statuses") or {}).items():
-            if last.get(node) != status and status != "IDLE":
-                out.print(f"  [dim]tick {snapshot.get('tick')}[/] {escape(node)} → {status}")
-            last[node] = status
 
     arguments: dict[str, Any] = {"tree_id": outcome.tree_id}
     if args.timeout is not None:
         arguments["timeout_s"] = args.timeout
-    result = await session.call("execute_bt", arguments, progress=progress)
-    if not quiet:
-        world = result.get("world_after") or {}
-        colour = "green" if result.get("status") == "SUCCESS" else "red"
-        out.print(f"[{colour}]{result.get('status')}[/] {escape(str(result.get('message', '')))} "
-                  f"({result.get('ticks')} ticks, {result.get('runtime_ms')} ms)")
-        out.print(f"robot in {world.get('robot_room')} at {world.get('robot_location')}, "
-                  f"holding {world.get('held_object') or 'nothing'}")
-    return result
+    return await session.call("execute_bt", arguments, progress=progress)
 
 
 def _server_errlog(log: SessionLog | None):
@@ -276,19 +262,43 @@ def _emit(args: argparse.Namespace, record: dict[str, Any], code: int, out: Cons
     return code
 
 
+#: The events ``graft run`` prints as they happen, and their colour (the session log holds them all).
+_SHOWN = {"attempt_errors": "red", "attempt_valid": "green", "disconnected": "yellow", "reconnected": "green",
+          "tick": "", "result": ""}
+
+
 def _event_printer(out: Console, quiet: bool):
+    """The live output of ``graft run``: the words of ``describe_event``, coloured, with the hints of a
+    rejected attempt, only the nodes that changed on a tick, and the world after the result."""
+    last: dict[str, str] = {}
+
     def show(kind: str, data: dict[str, Any]) -> None:
-        if quiet:
+        if quiet or kind not in _SHOWN:
             return
+        if kind == "tick":  # only the nodes whose status changed since the last snapshot
+            statuses = data.get("statuses") or {}
+            data = {**data, "statuses": {node: s for node, s in statuses.items() if last.get(node) != s}}
+            last.update(statuses)
+        line = describe_event(kind, data)
+        if line is None:
+            return
+        colour = ("green" if data.get("status") == "SUCCESS" else "red") if kind == "result" else _SHOWN[kind]
+        text = f"[{colour}]{escape(line)}[/]" if colour else escape(line)
         if kind == "attempt_errors":
-            out.print(f"[red]attempt {data['n']}: {len(data['errors'])} error(s)[/]")
-            for error in data["errors"][:8]:
-                out.print(f"    [red]{escape(str(error.get('code')))}[/] {escape(str(error.get('node')))}: "
-                          f"{escape(str(error.get('message')))} [dim]{escape(str(error.get('hint', '')))}[/]")
-        elif kind == "attempt_valid":
-            out.print(f"[green]attempt {data['n']}: valid[/] tree_id {data['tree_id']}")
-        elif kind == "disconnected":
-            out.print("[yellow]robot server disconnected; reconnecting...[/]")
-        elif kind == "reconnected":
-            out.print("[green]reconnected to the robot server[/]")
+            errors = error_lines(data)
+            out.print(text + _hint(errors[0][1] if errors else ""))
+            for words, hint in errors[1:]:
+                out.print(f"    [red]{escape(words)}[/]{_hint(hint)}")
+        elif kind == "tick":
+            out.print("  " + text)
+        else:
+            out.print(text)
+        if kind == "result":
+            world = data.get("world_after") or {}
+            out.print(f"robot in {world.get('robot_room')} at {world.get('robot_location')}, "
+                      f"holding {world.get('held_object') or 'nothing'}")
     return show
+
+
+def _hint(hint: str) -> str:
+    return f" [dim]{escape(hint)}[/]" if hint else ""

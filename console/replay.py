@@ -6,7 +6,7 @@ replaying = reading the log and feeding the same events to the same ``apply``, w
 pauses divided by the speed. Replay never talks to a robot.
 
 This module is the text half: what each event says in words (shared with the console's event
-log), the pacing of a replay, and ``graft replay FILE --headless``.
+log and ``graft run``'s live output), the pacing of a replay, and ``graft replay FILE --headless``.
 """
 
 from __future__ import annotations
@@ -26,10 +26,18 @@ MAX_GAP_S = 1.5
 #: Events that are bookkeeping, not part of what the operator saw.
 QUIET_KINDS = frozenset({"world", "geometry", "contract", "tool_call"})
 
+#: How many of a rejected attempt's errors are put into words (the event's own line counts the rest).
+ERRORS_SHOWN = 8
+
 
 def load(path: Path) -> list[LogEvent]:
     """Every whole event of a log file (a torn last line ends it)."""
     return list(read_events(Path(path)))
+
+
+def recorded_gap(previous_t: float | None, t: float, max_gap_s: float = MAX_GAP_S) -> float:
+    """Seconds between two logged events, capped so an idle stretch does not stall a replay."""
+    return 0.0 if previous_t is None else max(0.0, min(t - previous_t, max_gap_s))
 
 
 def gaps(events: list[LogEvent], speed: float = 1.0, max_gap_s: float = MAX_GAP_S) -> list[float]:
@@ -38,8 +46,7 @@ def gaps(events: list[LogEvent], speed: float = 1.0, max_gap_s: float = MAX_GAP_
     out: list[float] = []
     previous: float | None = None
     for event in events:
-        gap = 0.0 if previous is None else max(0.0, min(event.t - previous, max_gap_s))
-        out.append(gap / speed)
+        out.append(recorded_gap(previous, event.t, max_gap_s) / speed)
         previous = event.t
     return out
 
@@ -69,10 +76,9 @@ def describe_event(kind: str, data: dict[str, Any]) -> str | None:
         return f"{who}: submitted to the gate ({d.get('tool', 'validate_bt')})"
     if kind == "attempt_errors":
         errors = d.get("errors") or []
-        first = errors[0] if errors else {}
         more = f" (+{len(errors) - 1} more)" if len(errors) > 1 else ""
         return (f"attempt {d.get('n')}: rejected, {len(errors)} error{'s' if len(errors) != 1 else ''}: "
-                f"{first.get('code')} {first.get('node')}: {first.get('message')}{more}")
+                f"{error_text(errors[0] if errors else {})}{more}")
     if kind == "attempt_valid":
         return f"attempt {d.get('n')}: valid, tree_id {str(d.get('tree_id'))[:12]}"
     if kind == "synthesis_finished":
@@ -81,9 +87,10 @@ def describe_event(kind: str, data: dict[str, Any]) -> str | None:
         return f"synthesis done: {d.get('kind')}: {d.get('reason')}"
     if kind == "plan":
         return f"plan ready: {len(d.get('summary') or [])} step line(s); waiting for the operator"
-    if kind == "decision":
+    if kind == "decision":  # the console logs its "choice", graft run its "decision"
+        choice = d.get("choice", d.get("decision"))
         return {"execute": "operator: Execute", "edit": "operator: Edit the tree",
-                "cancel": "operator: Cancel — nothing moved"}.get(str(d.get("choice")), f"operator: {d.get('choice')}")
+                "cancel": "operator: Cancel — nothing moved"}.get(str(choice), f"operator: {choice}")
     if kind == "execution_started":
         return f"executing tree {str(d.get('tree_id'))[:12]}…"
     if kind == "tick":
@@ -91,7 +98,7 @@ def describe_event(kind: str, data: dict[str, Any]) -> str | None:
         return f"tick {d.get('tick')}: {changed}" if changed else None
     if kind == "cancel_requested":
         return "cancel requested: stopping the robot"
-    if kind == "execution_finished":
+    if kind in ("execution_finished", "result"):  # the console logs "execution_finished", graft run "result"
         return f"result: {d.get('status')}: {d.get('message') or ''} ({d.get('ticks')} ticks, {duration(d.get('runtime_ms'))})"
     if kind == "world_reset":
         return "world reset"
@@ -105,7 +112,20 @@ def describe_event(kind: str, data: dict[str, Any]) -> str | None:
         return str(d.get("message"))
     if kind == "session_ended":
         return "session ended"
+    if kind == "error":
+        return f"error: {d.get('message')}"
     return None
+
+
+def error_text(error: dict[str, Any]) -> str:
+    """One gate problem in words: ``code node: message``."""
+    return f"{error.get('code')} {error.get('node')}: {error.get('message')}"
+
+
+def error_lines(data: dict[str, Any]) -> list[tuple[str, str]]:
+    """The errors of an ``attempt_errors`` event as (words, hint), at most ERRORS_SHOWN. The first is
+    the one the event's own line names: a printer adds its hint to that line and lists the others."""
+    return [(error_text(error), str(error.get("hint") or "")) for error in (data.get("errors") or [])[:ERRORS_SHOWN]]
 
 
 def duration(ms: Any) -> str:
@@ -147,13 +167,12 @@ def headless(path: Path, out: TextIO | None = None, speed: float | None = None) 
         if kind == "tick":
             _merge(statuses, data.get("statuses") or {})
             continue  # the tree with its final statuses is printed at the end of the execution
+        errors = error_lines(data) if kind == "attempt_errors" else []
         if line:
-            console.print(f"[dim]{event.seq:>4}[/] {_escape(line)}")
-        if kind == "attempt_errors":
-            for error in (data.get("errors") or [])[1:8]:
-                console.print(f"       {_escape(str(error.get('code')))} {_escape(str(error.get('node')))}: "
-                              f"{_escape(str(error.get('message')))} [dim]{_escape(str(error.get('hint') or ''))}[/]")
-        elif kind == "plan":
+            console.print(f"[dim]{event.seq:>4}[/] {_escape(line)}{_hint(errors[0][1] if errors else '')}")
+        for text, hint in errors[1:]:
+            console.print(f"       {_escape(text)}{_hint(hint)}")
+        if kind == "plan":
             tree, statuses = data.get("tree"), {}
             parsed = parse_tree(tree) if tree is not None else None
             if parsed is not None:
@@ -162,7 +181,7 @@ def headless(path: Path, out: TextIO | None = None, speed: float | None = None) 
                 console.print("       " + _escape(step))
             for note in data.get("notes") or []:
                 console.print(f"       [yellow]note:[/] {_escape(note)}")
-        elif kind == "execution_finished":
+        elif kind in ("execution_finished", "result"):
             parsed = parse_tree(tree) if tree is not None else None
             if parsed is not None:
                 console.print(rich_tree(parsed, _merge(statuses, data.get("statuses") or {})))
@@ -186,6 +205,10 @@ def _escape(text: str) -> str:
     from rich.markup import escape
 
     return escape(text)
+
+
+def _hint(hint: str) -> str:
+    return f" [dim]{_escape(hint)}[/]" if hint else ""
 
 
 def events_as_json(events: Iterable[LogEvent]) -> str:

@@ -14,22 +14,9 @@ from robot.backends.pyrobosim import FastPathExecutor, PyRoboSimBackend
 from robot.world import OUTPUT_KEYS, SkillOutcome, WorldState, WorldVariant
 
 
-@pytest.fixture(scope="module")
-def shared_backend() -> Iterator[PyRoboSimBackend]:
-    backend = PyRoboSimBackend()
-    yield backend
-    backend.shutdown()
-
-
-@pytest.fixture
-def backend(shared_backend: PyRoboSimBackend) -> PyRoboSimBackend:
-    """A fast backend, freshly reset for each test."""
-    shared_backend.reset()
-    return shared_backend
-
-
 @pytest.fixture
 def realtime_backend() -> Iterator[PyRoboSimBackend]:
+    """A real-time backend of its own for each test (``backend``, from conftest, is the shared fast one)."""
     backend = PyRoboSimBackend(realtime=True)
     yield backend
     backend.shutdown()

@@ -15,13 +15,13 @@ import re
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
 
 from console.log import read_events
 from console.replay import headless
+from tests.polling import process_gone, wait_for
 
 ROOT = Path(__file__).resolve().parent.parent
 LONG_TASK = "Go to the office, then go to the trash room, then go to the kitchen."
@@ -29,14 +29,6 @@ LONG_TASK = "Go to the office, then go to the trash room, then go to the kitchen
 
 def whole_lines(data: bytes) -> bytes:
     return data[: data.rfind(b"\n") + 1]
-
-
-def process_gone(pid: int) -> bool:
-    try:
-        with open(f"/proc/{pid}/stat") as stat:
-            return stat.read().split(") ", 1)[1].startswith("Z")
-    except FileNotFoundError:
-        return True
 
 
 def child_server(parent: int) -> int | None:
@@ -52,14 +44,6 @@ def child_server(parent: int) -> int | None:
         if int(stat.rsplit(") ", 1)[1].split()[1]) == parent and b"serve" in cmdline:
             return int(entry.name)
     return None
-
-
-def wait_for(predicate, timeout: float, what: str) -> None:  # noqa: ANN001
-    deadline = time.monotonic() + timeout
-    while not predicate():
-        if time.monotonic() > deadline:
-            raise AssertionError(f"timed out after {timeout:g} s waiting for {what}")
-        time.sleep(0.02)
 
 
 @pytest.fixture(scope="module")

@@ -34,6 +34,7 @@ from robot.backends.pyrobosim import PyRoboSimBackend
 from robot.gate import Gate
 from robot.runtime import Execution
 from robot.server import create_server
+from tests.polling import process_gone, wait_for
 from tests.test_server import FAR_AND_BACK, call, robot_at_rest, structured, validated_id
 from tests.trees import act, deco, par, pick_from, seq, tree
 
@@ -43,18 +44,6 @@ PICK_BREAD = tree(pick_from("pantry", "bread"))
 
 def skill_threads() -> list[str]:
     return [t.name for t in threading.enumerate() if t.name.startswith("graft-skill") and t.is_alive()]
-
-
-def wait_for(predicate, timeout: float = 20.0, what: str = "condition", interval: float = 0.02) -> Any:  # noqa: ANN001
-    """Poll until ``predicate()`` is truthy (never a bare sleep-then-assert)."""
-    deadline = time.monotonic() + timeout
-    while True:
-        value = predicate()
-        if value:
-            return value
-        if time.monotonic() > deadline:
-            raise AssertionError(f"timed out after {timeout:g} s waiting for {what}")
-        time.sleep(interval)
 
 
 # --- broken backends ---------------------------------------------------------------------------
@@ -313,18 +302,11 @@ def slow_arm():
     backend.shutdown()
 
 
-@pytest.fixture(scope="module")
-def realtime():
-    backend = PyRoboSimBackend(realtime=True)
-    yield backend
-    backend.shutdown()
-
-
 @pytest.mark.parametrize("skill", list(CANCEL_CASES))
 async def test_cancel_during_each_kind_of_action_stops_it_and_leaves_the_world_as_it_was(
-        skill: str, slow_arm: SlowArmBackend, realtime: PyRoboSimBackend) -> None:
-    doc, node, variant = CANCEL_CASES[skill]
-    backend = realtime if skill == "navigate" else slow_arm
+        skill: str, slow_arm: SlowArmBackend, shared_realtime_backend: PyRoboSimBackend) -> None:
+    doc, node, variant = CANCEL_CASES[skill]  # the test resets the world itself, with the variant
+    backend = shared_realtime_backend if skill == "navigate" else slow_arm
     slow_arm.slow = frozenset({skill})  # only the action under test takes time
     async with Client(create_server(backend=backend)) as client:
         await call(client, "reset_world", variant=variant)
@@ -392,15 +374,6 @@ CLIENT = textwrap.dedent('''
 ''')
 
 
-def _process_gone(pid: int) -> bool:
-    """True once ``pid`` has exited (a zombie counts: it is no longer running)."""
-    try:
-        with open(f"/proc/{pid}/stat") as stat:
-            return stat.read().split(") ", 1)[1].startswith("Z")
-    except FileNotFoundError:
-        return True
-
-
 def _server_pid(log: Path) -> int | None:
     match = re.search(r"graft serve: stdio, pid (\d+)", log.read_text() if log.exists() else "")
     return int(match.group(1)) if match else None
@@ -429,11 +402,11 @@ def test_a_client_killed_mid_execution_makes_the_server_halt_the_tree_and_exit(t
         assert server_pid is not None, errlog.read_text()
         client.send_signal(signal.SIGKILL)
         client.wait(timeout=10)
-        wait_for(lambda: _process_gone(server_pid), 20, "the orphaned server to exit")
+        wait_for(lambda: process_gone(server_pid), 20, "the orphaned server to exit")
     finally:
         if client.poll() is None:
             client.kill()
-        if server_pid is not None and not _process_gone(server_pid):
+        if server_pid is not None and not process_gone(server_pid):
             os.kill(server_pid, signal.SIGKILL)
     log = errlog.read_text()
     halted = re.search(r"execution exec-1 halted, ended CANCELLED", log) or \
@@ -484,7 +457,7 @@ async def test_a_server_killed_mid_execution_is_reported_and_the_session_reconne
             await asyncio.wait_for(_until(lambda: any(k == "disconnected" for k, _ in events)), 20)
             await asyncio.wait_for(_until(lambda: any(k == "reconnected" for k, _ in events)), 60)
             new_pid = _server_pid_after(errpath, pid)
-            assert new_pid is not None and new_pid != pid and _process_gone(pid)
+            assert new_pid is not None and new_pid != pid and process_gone(pid)
             world = await session.call("get_world_state")
             assert world["robot_room"] == "dining" and world["held_object"] is None  # a fresh robot
             with pytest.raises(RobotError, match="unknown tree_id"):

@@ -2,14 +2,18 @@
 
 from __future__ import annotations
 
+import io
 import json
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from rich.console import Console
 
+from console.cli import _event_printer
 from console.log import read_events
+from console.replay import describe_event, headless
 
 PICK_AND_RETURN = "Search pantry, then fridge for bread. If found, pick it up and return to dining."
 
@@ -57,3 +61,78 @@ def test_unreachable_robot_is_a_clear_error() -> None:
     code, record = graft_run("Go to the office.", "--yes", "--url", "http://127.0.0.1:9/mcp")
     assert code == 2 and record["outcome"] == "error"
     assert "could not connect" in record["reason"]
+
+
+def test_the_live_output_speaks_the_words_of_the_event_log(tmp_path: Path) -> None:
+    """Without --json, `graft run` prints what the console's event log says of the same events."""
+    log = tmp_path / "session.jsonl"
+    done = subprocess.run([sys.executable, "-m", "graft", "run", PICK_AND_RETURN, "--yes", "--log", str(log)],
+                          capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    events = list(read_events(log))
+    valid = next(e for e in events if e.kind == "attempt_valid")
+    result = next(e for e in events if e.kind == "result")
+    assert describe_event("attempt_valid", valid.data) in lines
+    assert describe_event("result", result.data) in lines
+    assert describe_event("result", result.data).startswith("result: SUCCESS: ")
+    assert "The robot will:" in lines and "robot in dining at None, holding bread0" in lines
+    ticks = [line for line in lines if line.startswith("  tick ")]
+    assert ticks and ticks[0].startswith("  tick 1: ") and "root=RUNNING" in ticks[0]
+    assert ticks[-1].startswith("  tick ") and "root=SUCCESS" in ticks[-1]
+    replayed = io.StringIO()  # and the log of a graft run replays in the same words
+    assert headless(log, out=replayed) == 0
+    for expected in ("» " + PICK_AND_RETURN, describe_event("attempt_valid", valid.data), "operator: Execute",
+                     describe_event("result", result.data), "holding: bread0 (bread)", "changed: holding nothing → bread0"):
+        assert expected in replayed.getvalue(), expected
+
+
+def printed(events: list[tuple[str, dict]], quiet: bool = False) -> list[str]:
+    out = Console(file=io.StringIO(), width=200, highlight=False, soft_wrap=True, force_terminal=False)
+    show = _event_printer(out, quiet)
+    for kind, data in events:
+        show(kind, data)
+    return out.file.getvalue().splitlines()
+
+
+def test_the_printer_adds_the_hints_of_a_rejected_attempt() -> None:
+    errors = [{"code": "unknown_vocabulary", "node": "root/0", "message": "'pantri' is not a location",
+               "hint": "did you mean 'pantry'?"},
+              {"code": "missing_param", "node": "root/1", "message": "detect needs 'object'", "hint": "add object"},
+              {"code": "bad_type", "node": "root/2", "message": "not a string"}]
+    assert printed([("attempt_errors", {"n": 1, "errors": errors})]) == [
+        "attempt 1: rejected, 3 errors: unknown_vocabulary root/0: 'pantri' is not a location (+2 more) "
+        "did you mean 'pantry'?",
+        "    missing_param root/1: detect needs 'object' add object",
+        "    bad_type root/2: not a string",
+    ]
+    many = [{"code": "bad_value", "node": f"root/{i}", "message": "no"} for i in range(12)]
+    lines = printed([("attempt_errors", {"n": 2, "errors": many})])
+    assert lines[0] == "attempt 2: rejected, 12 errors: bad_value root/0: no (+11 more)"
+    assert lines[1:] == [f"    bad_value root/{i}: no" for i in range(1, 8)], "eight errors at most"
+
+
+def test_the_printer_shows_what_changed_and_how_it_ended() -> None:
+    tree_id = "0123456789abcdef" * 4
+    lines = printed([
+        ("command", {"prompt": "go", "synth": "offline"}),  # in the log only
+        ("attempt_valid", {"n": 1, "tree_id": tree_id}),
+        ("decision", {"decision": "execute", "tree_id": tree_id}),
+        ("tick", {"tick": 1, "statuses": {"root/0": "RUNNING", "root/1": "IDLE", "root": "RUNNING"}}),
+        ("tick", {"tick": 2, "statuses": {"root/0": "RUNNING", "root/1": "IDLE", "root": "RUNNING"}}),
+        ("tick", {"tick": 3, "statuses": {"root/0": "SUCCESS", "root/1": "RUNNING", "root": "RUNNING"}}),
+        ("disconnected", {"target": "stdio (pyrobosim)"}),
+        ("reconnected", {"target": "stdio (pyrobosim)", "attempt": 1}),
+        ("result", {"status": "FAILURE", "message": "pick failed", "ticks": 4, "runtime_ms": 1234.5,
+                    "world_after": {"robot_room": "kitchen", "robot_location": "table", "held_object": None}}),
+    ])
+    assert lines == [
+        "attempt 1: valid, tree_id 0123456789ab",
+        "  tick 1: root/0=RUNNING, root=RUNNING",
+        "  tick 3: root/0=SUCCESS, root/1=RUNNING",
+        "the robot server dropped (stdio (pyrobosim)); reconnecting…",
+        "reconnected to the robot (stdio (pyrobosim))",
+        "result: FAILURE: pick failed (4 ticks, 1.2 s)",
+        "robot in kitchen at table, holding nothing",
+    ]
+    assert printed([("attempt_valid", {"n": 1, "tree_id": tree_id})], quiet=True) == []

@@ -71,15 +71,8 @@ def synths(contract: Contract, vocabulary: WorldVocabulary) -> dict[str, Offline
 
 
 @pytest.fixture(scope="module")
-def backend():
-    backend = PyRoboSimBackend()
-    yield backend
-    backend.shutdown()
-
-
-@pytest.fixture(scope="module")
-def runner(backend: PyRoboSimBackend, gate: Gate, vocabulary: WorldVocabulary) -> TaskRunner:
-    return TaskRunner(backend, gate, vocabulary)
+def runner(shared_backend: PyRoboSimBackend, gate: Gate, vocabulary: WorldVocabulary) -> TaskRunner:
+    return TaskRunner(shared_backend, gate, vocabulary)  # it resets the world for every task
 
 
 def load_suite(name: str) -> dict[str, Any]:

@@ -106,6 +106,8 @@ def test_replay_headless_prints_the_session(recorded: dict[str, Any]) -> None:
                      "1. go to pantry", "operator: Execute", "result: SUCCESS", "holding: bread0 (bread)",
                      "changed: holding nothing → bread0"):
         assert expected in text, expected
+    rejected = next(line for line in text.splitlines() if "attempt 1: rejected" in line)
+    assert "did you mean 'pantry'?" in rejected, "the first error's hint stands on the attempt's line"
 
 
 def test_graft_replay_command(recorded: dict[str, Any], capsys: pytest.CaptureFixture[str]) -> None:

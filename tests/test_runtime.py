@@ -15,19 +15,8 @@ from robot.world import WorldVariant
 from tests.trees import act, cond, deco, par, pick_from, sel, seq, tree
 
 
-@pytest.fixture(scope="module")
-def backend():
-    backend = PyRoboSimBackend()
-    yield backend
-    backend.shutdown()
-
-
-@pytest.fixture(scope="module")
-def slow_backend():
-    """Realtime simulation, so that actions take long enough to be halted mid-way."""
-    backend = PyRoboSimBackend(realtime=True)
-    yield backend
-    backend.shutdown()
+# backend and slow_backend (tests/conftest.py) are shared by the module and reset for each test;
+# run resets the world again, with the variant, before every execution.
 
 
 def run(gate: Gate, backend, doc: dict, variant: WorldVariant | None = None, **kwargs: Any) -> ExecutionResult:
@@ -50,7 +39,6 @@ def test_detect_gated_pick(gate, backend) -> None:
 def test_every_tick_yields_a_snapshot(gate, backend) -> None:
     seen: list[Snapshot] = []
     verdict = gate.validate(tree(pick_from("pantry", "bread")))
-    backend.reset()
     result = Execution(verdict.tree, backend, verdict.tree_id).run(on_tick=seen.append)
     assert [s.tick for s in seen] == list(range(1, result.ticks + 1))
     assert seen[0].statuses["root/0"] in ("RUNNING", "SUCCESS")
@@ -172,7 +160,6 @@ def test_wall_clock_timeout(gate, slow_backend) -> None:
 
 def test_cancel_from_outside_stops_the_robot(gate, slow_backend) -> None:
     verdict = gate.validate(tree(seq(act("navigate", target_loc="desk"), act("navigate", target_loc="pantry"))))
-    slow_backend.reset()
     execution = Execution(verdict.tree, slow_backend, verdict.tree_id)
     results: list[ExecutionResult] = []
     worker = threading.Thread(target=lambda: results.append(execution.run()))

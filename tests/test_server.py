@@ -1,8 +1,8 @@
 """The robot's MCP server through the SDK's in-memory client: every tool, real gate, real simulator.
 
-Each test connects its own client; the PyRoboSim backends are shared per module (and reset by each
-test), so a test that checks whether the robot stopped can look at the backend after the client
-has gone.
+Each test connects its own client; the PyRoboSim backends (tests/conftest.py) are shared per module
+(and reset by each test), so a test that checks whether the robot stopped can look at the backend
+after the client has gone.
 """
 
 from __future__ import annotations
@@ -13,7 +13,6 @@ import time
 from typing import Any
 
 import anyio
-import pytest
 from mcp import Client
 
 from robot.backends.pyrobosim import PyRoboSimBackend
@@ -27,32 +26,6 @@ TOOLS = {"get_skill_library", "get_bt_operators", "get_rootstocks", "get_world_v
 PICK_BREAD = tree(pick_from("pantry", "bread"))
 FAR_AND_BACK = tree(deco("repeat", seq(act("navigate", target_loc="dumpster"), act("navigate", target_loc="desk")),
                          num_success=5))
-
-
-@pytest.fixture(scope="module")
-def fast_backend():
-    backend = PyRoboSimBackend()
-    yield backend
-    backend.shutdown()
-
-
-@pytest.fixture(scope="module")
-def realtime_backend():
-    backend = PyRoboSimBackend(realtime=True)
-    yield backend
-    backend.shutdown()
-
-
-@pytest.fixture
-def backend(fast_backend: PyRoboSimBackend) -> PyRoboSimBackend:
-    fast_backend.reset()
-    return fast_backend
-
-
-@pytest.fixture
-def slow_backend(realtime_backend: PyRoboSimBackend) -> PyRoboSimBackend:
-    realtime_backend.reset()
-    return realtime_backend
 
 
 def structured(result: Any) -> dict[str, Any]:

@@ -14,7 +14,7 @@ from textual import work
 from textual.binding import Binding
 
 from console.log import LogEvent
-from console.replay import MAX_GAP_S
+from console.replay import recorded_gap
 from console.screens.main import MainScreen
 
 SPEEDS = (0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0)
@@ -48,8 +48,7 @@ class ReplayScreen(MainScreen):
         previous: float | None = None
         while self.position < len(self.events):
             event = self.events[self.position]
-            gap = 0.0 if previous is None else max(0.0, min(event.t - previous, MAX_GAP_S))
-            await self._wait(gap)
+            await self._wait(recorded_gap(previous, event.t))
             self.position += 1
             previous = event.t
             self.apply(event.kind, event.data, event.t)
