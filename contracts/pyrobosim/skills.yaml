@@ -86,7 +86,7 @@ skills:
       phrases: ["pick Y up", "grab Y", "bring me Y", "fetch Y"]
 
   place:
-    summary: ["put it down on {target_loc}", "put it down here"]
+    summary: ["put it down on {target_loc}", "put down what it holds"]
     description: >-
       Put the held object down at the object spawn the robot stands at. With `target_loc`, the
       robot must already be there (navigate first); place never drives.
