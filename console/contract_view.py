@@ -74,6 +74,7 @@ class VocabularyView(_View):
     hallways: list[str] = Field(default_factory=list)
     openable: list[str] = Field(default_factory=list)
     spawn_parents: dict[str, str] = Field(default_factory=dict)
+    location_rooms: dict[str, str] = Field(default_factory=dict)
     aliases: dict[str, str] = Field(default_factory=dict)
     waypoints: list[str] = Field(default_factory=list)
     detection_classes: list[str] = Field(default_factory=list)

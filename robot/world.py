@@ -60,6 +60,9 @@ class WorldVocabulary(_Model):
     spawn_parents: dict[str, str] = Field(default_factory=dict)
     """Spawn name -> its location name (``pantry_storage`` -> ``pantry``); static furniture
     structure, not object placement, so ``place(target_loc="pantry")`` can be checked."""
+    location_rooms: dict[str, str] = Field(default_factory=dict)
+    """Location name -> the room it stands in (``pantry`` -> ``kitchen``); static furniture
+    structure, so "the bread in the kitchen" can be searched for where it could be, not everywhere."""
     waypoints: list[str] = Field(default_factory=list)
     """Named navigation goals of a mobile base (Nav2-style), e.g. ``kitchen_entrance``."""
     detection_classes: list[str] = Field(default_factory=list)

@@ -218,3 +218,28 @@ tasks:
   archetype: alternatives
   world: {remove: [bread]}
   success: {must_hold_category: snacks, robot_at: dining}
+
+# A room names where to look: the robot searches the furniture standing in it (the vocabulary's
+# location_rooms), not every place in the world.
+- id: stretch_35
+  task_prompt: Get the bread from the kitchen and put it on the dining table.
+  archetype: room_scope
+  success:
+    must_place_category_at: {category: bread, location: table}
+    not_holding: true
+  required: {static: {actions: [navigate, detect, pick, place], locations: [fridge, pantry, table], must_use_selector: true}}
+
+- id: stretch_36
+  task_prompt: Look for waste in the office and throw it in the dumpster.
+  archetype: room_scope
+  success:
+    must_place_category_at: {category: waste, location: dumpster}
+    not_holding: true
+  required: {static: {locations: [bin, desk, dumpster], must_use_selector: true}}
+
+- id: stretch_37
+  task_prompt: Check the kitchen for soda and bring it to the office desk.
+  archetype: room_scope
+  success:
+    must_place_category_at: {category: soda, location: desk}
+  required: {static: {locations: [fridge, pantry, desk]}}

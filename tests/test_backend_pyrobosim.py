@@ -64,6 +64,8 @@ def test_vocabulary_lists_the_default_world_names(backend: PyRoboSimBackend) -> 
     assert vocab.openable == ["fridge", "pantry"]
     assert "hall_dining_kitchen" in vocab.hallways and len(vocab.hallways) == 8
     assert vocab.spawn_parents["pantry_storage"] == "pantry"
+    assert vocab.location_rooms == {"table": "dining", "desk": "office", "fridge": "kitchen", "pantry": "kitchen",
+                                    "bin": "office", "dumpster": "trash", "charger": "closet"}
     assert vocab.names("spawn") == vocab.spawns
 
 

@@ -374,6 +374,28 @@ def test_another_robot_and_world(vocabulary: WorldVocabulary) -> None:
     assert [p for p in json.dumps(everywhere.tree).split('"') if p in ("shelf", "counter", "cabinet")]
 
 
+def _searched(tree: dict[str, Any]) -> list[str]:
+    return [n["params"]["target_loc"] for n in walk(tree["root"]) if n.get("action") == "navigate"]
+
+
+@pytest.mark.parametrize("config", CONFIGS)
+def test_a_room_is_searched_where_its_furniture_stands(config: str, synths) -> None:
+    result = synths[config].synthesize("Get the bread from the kitchen and bring it to the dining table.")
+    assert result.tree is not None, result.refusal
+    assert _searched(result.tree)[:-1] == ["fridge", "pantry"] and _searched(result.tree)[-1] == "table"
+    assert "in kitchen the robot searches fridge, pantry" in result.notes
+    office = synths[config].synthesize("Look for waste in the office.")
+    assert office.tree is not None and _searched(office.tree) == ["bin", "desk"]
+
+
+def test_without_furniture_rooms_a_room_means_everywhere(contract: Contract, vocabulary: WorldVocabulary) -> None:
+    view = make_view(contract, vocabulary.model_copy(update={"location_rooms": {}}), True)
+    result = OfflineSynthesizer(view).synthesize("Find some butter in the kitchen.")
+    assert result.tree is not None
+    assert set(_searched(result.tree)) == {"bin", "charger", "desk", "dumpster", "fridge", "pantry", "table"}
+    assert any("is not said in the contract" in note for note in result.notes)
+
+
 def test_synthesis_is_fast(synths) -> None:
     prompts = [t["task_prompt"] for name in SUITE_NAMES for t in load_suite(name)["tasks"]]
     times = []

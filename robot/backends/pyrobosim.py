@@ -38,6 +38,7 @@ from pyrobosim.core.hallway import Hallway
 from pyrobosim.core.locations import Location, ObjectSpawn
 from pyrobosim.core.objects import Object
 from pyrobosim.core.robot import Robot
+from pyrobosim.core.room import Room
 from pyrobosim.core.types import Entity, EntityMetadata
 from pyrobosim.core.world import World
 from pyrobosim.core.yaml_utils import WorldYamlLoader
@@ -388,6 +389,8 @@ class PyRoboSimBackend(RobotBackend):
             hallways=sorted(world.get_hallway_names()),
             openable=sorted(openable),
             spawn_parents={s.name: s.parent.name for s in spawns if s.parent is not None},
+            location_rooms={loc.name: loc.parent.name for loc in world.locations
+                            if isinstance(loc.parent, Room)},
         )
 
     def world_state(self) -> WorldState:

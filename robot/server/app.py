@@ -214,7 +214,7 @@ def _fill_cache(state: ServerState) -> None:
     v = state.vocabulary
     state.cache["vocabulary"] = Vocabulary(robot=contract.robot, rooms=v.rooms, locations=v.locations, spawns=v.spawns,
                                            objects=v.objects, categories=v.categories, hallways=v.hallways,
-                                           openable=v.openable, spawn_parents=v.spawn_parents,
+                                           openable=v.openable, spawn_parents=v.spawn_parents, location_rooms=v.location_rooms,
                                            aliases=dict(contract.aliases), waypoints=v.waypoints,
                                            detection_classes=v.detection_classes)
     state.cache["tree_nodes_model"] = TreeNodesModel(robot=contract.robot, xml=btcpp_xml.tree_nodes_model(contract))

@@ -65,6 +65,7 @@ class Vocabulary(BaseModel):
     hallways: list[str]
     openable: list[str]
     spawn_parents: dict[str, str] = Field(description="Spawn -> the location it belongs to.")
+    location_rooms: dict[str, str] = Field(default_factory=dict, description="Location -> the room it stands in.")
     aliases: dict[str, str] = Field(description="Words operators use -> the vocabulary name to write.")
     waypoints: list[str] = Field(default_factory=list, description="Named navigation goals (mobile bases).")
     detection_classes: list[str] = Field(default_factory=list, description="Classes the robot's detector reports.")

@@ -814,17 +814,26 @@ class Planner:
 
     def _sources(self, mentions: list[Mention], c: Clause) -> list[str]:
         """Places where a thing is to be looked for. A room qualifying a location is dropped ("the
-        pantry in the kitchen"); a room alone means every place, since the vocabulary does not
-        say which furniture stands in which room."""
+        pantry in the kitchen"); a room alone means the places in it that hold objects, or every
+        such place when the vocabulary does not say which furniture stands in which room."""
         out = self._places(mentions, c)
         rooms = [p for p in out if p in self.vocab.rooms]
         if rooms and len(rooms) < len(out):
             return [p for p in out if p not in rooms]
-        if rooms:
-            self.notes.append(f"the contract does not say which furniture is in {', '.join(rooms)}, "
-                              "so the robot searches every place that can hold objects")
-            return self._all_places()
-        return out
+        if not rooms:
+            return out
+        inside = [p for p in self.spawn_locations if self._room_of(p) in rooms]
+        where = ", ".join(rooms)
+        if inside:
+            self.notes.append(f"in {where} the robot searches {', '.join(inside)}")
+            return inside
+        known = "has no place that holds objects" if self.vocab.location_rooms else "is not said in the contract"
+        self.notes.append(f"what stands in {where} {known}, so the robot searches every place that can hold objects")
+        return self._all_places()
+
+    def _room_of(self, place: str) -> str | None:
+        """The room a location or spawn stands in, if the vocabulary says."""
+        return self.vocab.location_rooms.get(self.vocab.spawn_parents.get(place, place))
 
     def _all_places(self, last: str | None = None) -> list[str]:
         places = list(self.spawn_locations)
