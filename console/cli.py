@@ -32,6 +32,8 @@ from console.session import RobotError, RobotSession, RobotTarget
 from console.summary import summarize
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_REFUSED, EXIT_NEVER_VALID, EXIT_DECLINED = 0, 1, 2, 3, 4, 5
+EXIT_INTERRUPTED = 130
+"""Ctrl-C, as shells report SIGINT: the robot was told to stop first."""
 SYNTHS = ("offline", "claude", "ollama", "claude-code")
 
 
@@ -92,10 +94,15 @@ def main(argv: Sequence[str] | None = None) -> int:
 
         return cli_main(list(argv))
     args = build_parser().parse_args(argv)
-    if args.command == "run":
-        return asyncio.run(run_command(args))
-    if args.command == "eval":
-        return eval_command(args)
+    try:
+        if args.command == "run":
+            return asyncio.run(run_command(args))
+        if args.command == "eval":
+            return eval_command(args)
+    except KeyboardInterrupt:  # run_command has already stopped the robot and said so
+        if args.command == "eval":
+            Console(stderr=True).print("[yellow]interrupted: the evaluation stopped; no record was written[/]")
+        return EXIT_INTERRUPTED
     return EXIT_USAGE  # pragma: no cover
 
 
@@ -147,6 +154,10 @@ def eval_command(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+#: Seconds to wait for the robot to confirm a stop after Ctrl-C.
+CANCEL_WAIT_S = 10.0
+
+
 async def run_command(args: argparse.Namespace) -> int:
     out = Console(stderr=args.json, highlight=False, soft_wrap=True)
     quiet = args.json
@@ -184,13 +195,18 @@ async def run_command(args: argparse.Namespace) -> int:
             emit("decision", {"decision": "execute", "tree_id": outcome.tree_id, "confirmed_by": "--yes" if args.yes else "operator"})
             result = await _execute(session, outcome, args, emit)
             emit("result", {k: v for k, v in result.items() if k != "blackboard"})
-            record["outcome"] = "executed"
+            record["outcome"] = "interrupted" if result.get("interrupted") else "executed"
             record["result"] = {k: result.get(k) for k in ("status", "message", "ticks", "runtime_ms")}
             world = result.get("world_after") or {}
             record["world_after"] = {"robot_room": world.get("robot_room"), "robot_location": world.get("robot_location"),
                                      "holding": world.get("held_category")}
+            if result.get("interrupted"):
+                return _emit(args, record, EXIT_INTERRUPTED, out, "interrupted: the robot was stopped")
             code = EXIT_OK if result.get("status") == "SUCCESS" else EXIT_FAILED
             return _emit(args, record, code, out, None)
+    except asyncio.CancelledError:  # Ctrl-C: asyncio cancels this task, then raises KeyboardInterrupt
+        record["outcome"] = "interrupted"
+        return _emit(args, record, EXIT_INTERRUPTED, out, "interrupted before anything moved")
     except (RobotError, AgentError, OSError, ValueError) as exc:
         record["outcome"] = "error"
         record["reason"] = str(exc)
@@ -244,7 +260,25 @@ async def _execute(session: RobotSession, outcome: AgentOutcome, args: argparse.
     arguments: dict[str, Any] = {"tree_id": outcome.tree_id}
     if args.timeout is not None:
         arguments["timeout_s"] = args.timeout
-    return await session.call("execute_bt", arguments, progress=progress)
+    try:
+        return await session.call("execute_bt", arguments, progress=progress)
+    except asyncio.CancelledError:  # Ctrl-C while the robot moves
+        return {**await _stop_robot(session, emit), "interrupted": True}
+
+
+async def _stop_robot(session: RobotSession, emit: Any) -> dict[str, Any]:
+    """Tell the robot to stop and return how the run ended. Cancelling the request already makes
+    the server halt the tree; cancel_execution makes sure of it over any transport."""
+    emit("cancel_requested", {"reason": "interrupted by the operator (Ctrl-C)"})
+    try:
+        report = await asyncio.wait_for(session.call("cancel_execution"), CANCEL_WAIT_S)
+        result = report.get("result")
+        if result is None:
+            status = await asyncio.wait_for(session.call("get_execution_status"), CANCEL_WAIT_S)
+            result = status.get("last_result")
+    except (RobotError, TimeoutError) as exc:
+        return {"status": "CANCELLED", "message": f"the robot did not confirm the stop: {exc}"}
+    return {k: v for k, v in (result or {"status": "CANCELLED", "message": "stopped"}).items() if k != "blackboard"}
 
 
 def _server_errlog(log: SessionLog | None):
@@ -295,8 +329,9 @@ def _event_printer(out: Console, quiet: bool):
             out.print(text)
         if kind == "result":
             world = data.get("world_after") or {}
-            out.print(f"robot in {world.get('robot_room')} at {world.get('robot_location')}, "
-                      f"holding {world.get('held_object') or 'nothing'}")
+            place = "".join(f" {word} {world[key]}" for word, key in (("in", "robot_room"), ("at", "robot_location"))
+                            if world.get(key))
+            out.print(f"robot{place or ' somewhere unknown'}, holding {world.get('held_object') or 'nothing'}")
     return show
 
 

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import os
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -13,6 +15,7 @@ from console.evaluation.checks import structure_checks, unmet_conditions
 from console.evaluation.harness import EvalConfig, classify, dump_json, evaluate
 from console.evaluation.report import success_chart_svg, write_markdown
 from console.evaluation.suite import SuccessSpec, Task, load_suite
+from polling import process_gone, wait_for
 from tests.trees import act, pick_from, sel, seq, tree
 
 DATA = Path(__file__).resolve().parent / "data"
@@ -154,3 +157,38 @@ def test_ray_runs_the_same_tasks_on_a_local_instance(trees_dir: Path) -> None:
     suite = load_suite(DATA / "failure_suite.yaml")
     results = evaluate([suite], EvalConfig(bts=str(trees_dir), workers=2, ray_address="local"))
     assert {r.id: (r.success, r.failure) for r in results} == EXPECTED
+
+
+def _descendants(pid: int) -> list[int]:
+    children = [int(c) for c in Path(f"/proc/{pid}/task/{pid}/children").read_text().split()]
+    return children + [d for c in children for d in _descendants(c)]
+
+
+def _is_server(pid: int) -> bool:
+    try:
+        return b"serve" in Path(f"/proc/{pid}/cmdline").read_bytes()
+    except OSError:
+        return False
+
+
+@pytest.mark.skipif(not Path("/proc").exists(), reason="follows the worker processes through /proc")
+def test_ctrl_c_stops_a_parallel_evaluation_without_running_the_rest(tmp_path: Path) -> None:
+    """Ctrl-C as a terminal sends it, to the whole process group: the queued tasks are dropped (no
+    record is written, so the suites were not run to their end), no traceback, every server exits."""
+    record = tmp_path / "record.json"
+    suites = [str(SUITES / f"{name}.yaml") for name in ("core", "lang", "stretch")]
+    run = subprocess.Popen([sys.executable, "-m", "graft", "eval", *suites, "--method", "both", "--workers", "2",
+                            "--json", str(record)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           stdin=subprocess.DEVNULL, text=True, start_new_session=True)
+    try:
+        servers = wait_for(lambda: len(s := [p for p in _descendants(run.pid) if _is_server(p)]) >= 2 and s,
+                           timeout=60, what="both workers' robot servers")
+        os.killpg(run.pid, signal.SIGINT)
+        _, err = run.communicate(timeout=60)
+    finally:
+        run.kill()
+    assert run.returncode == 130, err
+    assert "Traceback" not in err, err
+    assert "interrupted" in err
+    assert not record.exists()
+    assert all(wait_for(lambda pid=pid: process_gone(pid), timeout=10, what="a server to exit") for pid in servers)

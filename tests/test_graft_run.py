@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import json
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -14,6 +15,7 @@ from rich.console import Console
 from console.cli import _event_printer
 from console.log import read_events
 from console.replay import describe_event, headless
+from polling import process_gone, wait_for
 
 PICK_AND_RETURN = "Search pantry, then fridge for bread. If found, pick it up and return to dining."
 
@@ -63,6 +65,36 @@ def test_unreachable_robot_is_a_clear_error() -> None:
     assert "could not connect" in record["reason"]
 
 
+def _children(pid: int) -> list[int]:
+    return [int(c) for c in Path(f"/proc/{pid}/task/{pid}/children").read_text().split()]
+
+
+@pytest.mark.skipif(not Path("/proc").exists(), reason="finds the spawned server through /proc")
+def test_ctrl_c_while_the_robot_moves_stops_it_and_says_how_it_ended(tmp_path: Path) -> None:
+    """A tree that never ends on its own (spin until a person shows up, and none will) is
+    interrupted as an operator would: SIGINT. The robot is stopped, the record says so, no traceback."""
+    log = tmp_path / "session.jsonl"
+    run = subprocess.Popen([sys.executable, "-m", "graft", "run", "--robot", "panther", "--yes", "--json",
+                            "--log", str(log), "Spin until you see a person, then face them while they stay."],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL, text=True)
+    try:
+        wait_for(lambda: any(e.kind == "tick" for e in read_events(log)) if log.exists() else False,
+                 timeout=60, what="the tree to start ticking")
+        servers = _children(run.pid)
+        run.send_signal(signal.SIGINT)
+        out, err = run.communicate(timeout=30)
+    finally:
+        run.kill()
+    assert run.returncode == 130, err
+    assert "Traceback" not in err, err
+    record = json.loads(out)
+    assert record["outcome"] == "interrupted"
+    assert record["result"]["status"] == "CANCELLED" and record["result"]["ticks"] > 0
+    kinds = [e.kind for e in read_events(log)]
+    assert kinds.index("cancel_requested") < kinds.index("result")
+    assert servers and all(wait_for(lambda pid=pid: process_gone(pid), timeout=10, what="the server to exit") for pid in servers)
+
+
 def test_the_live_output_speaks_the_words_of_the_event_log(tmp_path: Path) -> None:
     """Without --json, `graft run` prints what the console's event log says of the same events."""
     log = tmp_path / "session.jsonl"
@@ -76,7 +108,7 @@ def test_the_live_output_speaks_the_words_of_the_event_log(tmp_path: Path) -> No
     assert describe_event("attempt_valid", valid.data) in lines
     assert describe_event("result", result.data) in lines
     assert describe_event("result", result.data).startswith("result: SUCCESS: ")
-    assert "The robot will:" in lines and "robot in dining at None, holding bread0" in lines
+    assert "The robot will:" in lines and "robot in dining, holding bread0" in lines
     ticks = [line for line in lines if line.startswith("  tick ")]
     assert ticks and ticks[0].startswith("  tick 1: ") and "root=RUNNING" in ticks[0]
     assert ticks[-1].startswith("  tick ") and "root=SUCCESS" in ticks[-1]

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import asyncio
 import json
+import signal
 import time
 from collections.abc import Callable, Iterable
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -223,7 +224,11 @@ _worker: dict[str, Any] = {}
 
 
 def _worker_start(config_json: str) -> None:
-    """Process-pool initializer: one event loop and one warm robot session per worker process."""
+    """Process-pool initializer: one event loop and one warm robot session per worker process.
+
+    Ctrl-C reaches every process of the terminal's group; the parent alone handles it (it cancels
+    the queued tasks and shuts the pool down), so a worker ignores it and finishes its task."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     loop = asyncio.new_event_loop()
     runner = TaskRunner(EvalConfig.model_validate_json(config_json))
     loop.run_until_complete(runner.start())
@@ -243,11 +248,15 @@ def run_parallel(items: list[Scored], config: EvalConfig,
     with ProcessPoolExecutor(max_workers=config.workers, initializer=_worker_start,
                              initargs=(config.model_dump_json(),)) as pool:
         futures = [pool.submit(_worker_run, item.model_dump_json()) for item in items]
-        for future in as_completed(futures):
-            result = TaskResult.model_validate_json(future.result())
-            results.append(result)
-            if on_result:
-                on_result(result)
+        try:
+            for future in as_completed(futures):
+                result = TaskResult.model_validate_json(future.result())
+                results.append(result)
+                if on_result:
+                    on_result(result)
+        except BaseException:  # Ctrl-C or a broken worker: drop the queue instead of running it all
+            pool.shutdown(wait=True, cancel_futures=True)
+            raise
     return sorted(results, key=lambda r: order[(r.suite, r.id)])
 
 
