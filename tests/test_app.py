@@ -99,6 +99,32 @@ async def test_command_to_a_tree_confirm_execute_success_and_holding_bread() -> 
         assert kind in kinds, kind
 
 
+async def test_the_navigation_base_runs_its_xml_tree_and_the_world_panel_speaks_for_it() -> None:
+    """The second robot through the same console: BT.CPP XML from its contract, a map of its
+    corridor and waypoints, and a world panel with what a mobile base has (no gripper)."""
+    settings = console_settings()
+    settings.robot.robot = "panther"
+    app = make_app(settings=settings, remember=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        assert "panther" in app.main.status.plain()
+        await type_command(pilot, "Stop by the vending machine first, then head back to the NRG entrance.")
+        confirm = await until_confirm(pilot)
+        assert confirm.plan["tree_id"] and "vending_machine" in "\n".join(confirm.plan["summary"])
+        assert any("Navigate" in line and "vending_machine" in line for line in app.main.bt.lines())
+        await pilot.press("x")
+        await wait_until(pilot, lambda: app.main.attempts.result, timeout=60)
+        assert app.main.attempts.result.startswith("SUCCESS"), app.main.attempts.result
+        world = app.main.world.lines()
+        assert world[0].startswith("robot: nrg_entrance")
+        assert not any(line.startswith("holding") for line in world), "a base without a gripper holds nothing"
+        assert any(line.startswith("visited: ") and "vending_machine" in line for line in world)
+        assert any(line.startswith("driven: ") and not line.startswith("driven: 0.0 m") for line in world)
+        world_map = app.main.world.query_one("#map")
+        assert world_map.display, "the corridor and waypoints are drawn"
+        assert "⠀" in world_map.render().plain and world_map.render().plain.strip("⠀\n ")
+
+
 async def test_cancel_at_the_confirm_step_moves_nothing() -> None:
     app = make_app(settings=console_settings(), remember=False)
     async with app.run_test(size=SIZE) as pilot:

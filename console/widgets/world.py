@@ -23,10 +23,15 @@ def world_lines(state: dict[str, Any] | None) -> list[str]:
     if not state:
         return ["world: not known yet"]
     pose = state.get("robot_pose") or {}
-    where = " · ".join(str(p) for p in (state.get("robot_room") or "a hallway", state.get("robot_location")) if p)
+    base = state.get("mobile_base")  # a navigation base: waypoints, no rooms, no gripper
+    room = state.get("robot_room") or (None if base else "a hallway")
+    where = " · ".join(str(p) for p in (room, state.get("robot_location")) if p) or "between waypoints"
     lines = [f"robot: {where}  (x {pose.get('x', 0):.2f}, y {pose.get('y', 0):.2f})"]
     held = state.get("held_object")
-    lines.append(f"holding: {held} ({state.get('held_category')})" if held else "holding: nothing")
+    if held or not base:
+        lines.append(f"holding: {held} ({state.get('held_category')})" if held else "holding: nothing")
+    if base:
+        lines.extend(_mobile_base_lines(base))
     by_place: dict[str, list[str]] = {}
     for name, obj in sorted((state.get("objects") or {}).items()):
         if obj.get("location"):
@@ -40,6 +45,21 @@ def world_lines(state: dict[str, Any] | None) -> list[str]:
     if state.get("closed_hallways"):
         lines.append("closed hallways: " + ", ".join(state["closed_hallways"]))
     return lines
+
+
+def _mobile_base_lines(base: dict[str, Any]) -> list[str]:
+    """What a navigation base reports: the detector's sightings, where it has been, how far."""
+    out: list[str] = []
+    sightings = base.get("sightings") or {}
+    for word, gone in (("detected", False), ("left", True)):
+        names = [f"{name} ({s.get('detection_class')})" for name, s in sorted(sightings.items())
+                 if s.get("first_seen_s") is not None and bool(s.get("left")) is gone]
+        if names:
+            out.append(f"{word}: " + ", ".join(names))
+    if base.get("visited"):
+        out.append("visited: " + ", ".join(base["visited"]))
+    out.append(f"driven: {float(base.get('distance_m') or 0):.1f} m · sim time {float(base.get('sim_time') or 0):.1f} s")
+    return out
 
 
 def world_change(before: dict[str, Any] | None, after: dict[str, Any] | None) -> list[str]:
@@ -81,7 +101,7 @@ class WorldMap(Widget):
 
     def draw(self, columns: int, rows: int) -> Text:
         geometry = self.geometry
-        if not geometry or not geometry.get("rooms"):
+        if not geometry or not has_shapes(geometry):
             return Text("(no map: the robot publishes no geometry)" if geometry == {} else "(map: waiting for the robot)",
                         style="dim italic")
         theme = self.app.current_theme
@@ -131,6 +151,11 @@ class WorldMap(Widget):
         return canvas.render()
 
 
+def has_shapes(geometry: dict[str, Any]) -> bool:
+    """Anything to draw: rooms (a house), or only a corridor and waypoints (a navigation base)."""
+    return any(geometry.get(key) for key in ("rooms", "hallways", "locations"))
+
+
 def _bounds(geometry: dict[str, Any]) -> tuple[float, float, float, float]:
     bounds = geometry.get("bounds")
     if bounds and (bounds[2] - bounds[0]) > 0 and (bounds[3] - bounds[1]) > 0:
@@ -173,7 +198,7 @@ class WorldPanel(Vertical):
         self.geometry = geometry
         world_map = self.query_one(WorldMap)
         world_map.geometry = geometry
-        world_map.display = bool(geometry and geometry.get("rooms"))
+        world_map.display = bool(geometry and has_shapes(geometry))
 
     def set_state(self, state: dict[str, Any] | None) -> None:
         if state == self.state:
