@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import anyio
 import httpx2
 import pytest
 from mcp import Client
@@ -219,3 +220,36 @@ async def test_a_client_that_goes_away_mid_execution_halts_the_tree(http_server:
             first = (await call(fresh, "get_world_state"))["robot_pose"]
             await anyio.sleep(0.3)
             assert (await call(fresh, "get_world_state"))["robot_pose"] == first
+
+
+@pytest.mark.parametrize("mode", ["auto", "legacy"])
+async def test_a_client_killed_mid_execution_over_http_stops_the_robot(tmp_path: Path, mode: str) -> None:
+    """SIGKILL leaves no cancel and no session close behind. A legacy (2025, stateful) session
+    outlives its connections, so the server must notice the dropped request itself."""
+    server = start_server(tmp_path)
+    try:
+        async with Client(streamable_http_client(server.url, http_client=authorized(server.token)),
+                          cache=None, mode=mode) as polite:  # a tree that ends on its own is not cancelled
+            result = structured(await polite.call_tool("send_to_robot", {"bt": PICK_BREAD}))
+            assert result["execution"]["status"] == "SUCCESS"
+        client = subprocess.Popen([sys.executable, str(ROOT / "tests" / "http_tree_client.py"), server.url,
+                                   server.token, mode], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        try:
+            assert client.stdout is not None and client.stdout.readline().strip() == "ticking", client.stderr
+        finally:
+            client.kill()
+            client.wait()
+        async with Client(streamable_http_client(server.url, http_client=authorized(server.token)),
+                          cache=None) as fresh:
+            deadline = time.monotonic() + 10
+            while (status := await call(fresh, "get_execution_status"))["running"]:
+                assert time.monotonic() < deadline, f"the robot still runs the dead client's tree: {status}"
+                await anyio.sleep(0.1)
+            assert status["last_result"]["status"] == "CANCELLED"
+            first = (await call(fresh, "get_world_state"))["robot_pose"]
+            await anyio.sleep(0.3)
+            assert (await call(fresh, "get_world_state"))["robot_pose"] == first
+    finally:
+        server.stop()
+    dropped = server.log().count("dropped tree request")
+    assert dropped == (1 if mode == "legacy" else 0), server.log()

@@ -21,6 +21,7 @@ from mcp.server.mcpserver import MCPServer
 from mcp.server.transport_security import TransportSecuritySettings
 
 from robot.server.auth import BearerTokenMiddleware, is_loopback
+from robot.server.disconnects import CancelOnDisconnect
 
 log = logging.getLogger("graft.server")
 
@@ -114,7 +115,7 @@ def http_app(server: MCPServer[Any], token: str, host: str = "127.0.0.1",
     """The streamable-HTTP ASGI app behind the bearer-token check (its lifespan opens the robot)."""
     app = server.streamable_http_app(streamable_http_path=path, host=host,
                                      transport_security=transport_security(host, allowed_hosts))
-    return BearerTokenMiddleware(app, token)
+    return BearerTokenMiddleware(CancelOnDisconnect(app), token)
 
 
 def run_http(server: MCPServer[Any], token: str, host: str = "127.0.0.1", port: int = 8765,
