@@ -15,6 +15,10 @@ from console.contract_view import ContractView
 from robot.formats import json_spec
 from robot.ir import Action, Composite, Condition, Decorator, Node, Param, Tree
 
+#: BT.CPP v4 controls that read like their PyTrees kin (BT.CPP's Sequence keeps its place while a
+#: child runs, as py_trees' memory sequence does). The reactive ones have their own wording.
+_KIN = {"Sequence": "sequence", "SequenceWithMemory": "sequence", "Fallback": "selector", "fallback": "selector"}
+
 _COMPARISON_WORDS = {"==": "is", "!=": "is not", ">": "is more than", ">=": "is at least", "<": "is less than",
                      "<=": "is at most", "in": "is one of", "contains": "contains"}
 
@@ -76,7 +80,7 @@ def _search_places(node: Composite, contract: ContractView | None) -> tuple[list
     places: list[str] = []
     shapes: set[tuple[str, ...]] = set()
     for branch in node.children:
-        if not (isinstance(branch, Composite) and branch.operator == "sequence" and len(branch.children) > 1):
+        if not (isinstance(branch, Composite) and _KIN.get(branch.operator, branch.operator) == "sequence" and len(branch.children) > 1):
             return None
         first = branch.children[0]
         literals = [p.value for p in first.params.values() if p.source == "literal"] if isinstance(first, Action) else []
@@ -107,6 +111,24 @@ def _condition_words(node: Condition) -> str:
     return f"check that '{node.key}' {_COMPARISON_WORDS.get(node.comparison, node.comparison)} {node.value!r}"
 
 
+def _number(value: Any) -> float | None:
+    """A field's number, also from XML attribute text (a tree that has not been normalized yet)."""
+    try:
+        return float(value) if value is not None and not isinstance(value, bool) else None
+    except (TypeError, ValueError):
+        return None
+
+
+def _times(count: Any, once: str, forever: str) -> str:
+    n = _number(count)
+    return forever if n == -1 else once.format(f"{n:g}" if n is not None else "?")
+
+
+def _seconds(msec: Any) -> str:
+    n = _number(msec)
+    return f"{n / 1000:g}" if n is not None else "?"
+
+
 def _describe_decorator(node: Decorator, contract: ContractView | None, lines: list[str], depth: int, prefix: str) -> None:
     fields = node.fields
     header = {
@@ -116,6 +138,14 @@ def _describe_decorator(node: Decorator, contract: ContractView | None, lines: l
         "inverter": "succeed only if this fails:",
         "failure_is_success": "try this, and carry on even if it fails:",
         "success_is_failure": "do this, then count it as failed:",
+        "RetryUntilSuccessful": _times(fields.get("num_attempts"), "try up to {} times:", "try until it works:"),
+        "Repeat": _times(fields.get("num_cycles"), "do {} times:", "keep repeating:"),
+        "Timeout": f"within {_seconds(fields.get('msec'))} s (otherwise stop and count it as failed):",
+        "Delay": f"wait {_seconds(fields.get('delay_msec'))} s, then:",
+        "Inverter": "succeed only if this fails:",
+        "ForceSuccess": "try this, and carry on even if it fails:",
+        "ForceFailure": "do this, then count it as failed:",
+        "KeepRunningUntilFailure": "keep doing this until it fails:",
     }.get(node.operator, f"{node.operator}:")
     lines.append(prefix + header)
     if node.child is not None:
@@ -124,11 +154,23 @@ def _describe_decorator(node: Decorator, contract: ContractView | None, lines: l
 
 def _describe_composite(node: Composite, contract: ContractView | None, lines: list[str], depth: int, prefix: str) -> None:
     children = node.children
-    if len(children) == 1 and node.operator in ("sequence", "selector"):
+    operator = _KIN.get(node.operator, node.operator)
+    if len(children) == 1 and operator in ("sequence", "selector", "ReactiveSequence", "ReactiveFallback"):
         # one child: the composite changes nothing the operator needs to read
         _describe(children[0], contract, lines, depth, prefix.strip() or None)
         return
-    if node.operator == "sequence":
+    if operator == "ReactiveFallback" and len(children) == 2 and _flat_phrase(children[0], contract):
+        lines.append(prefix + f"until this holds (checked all the time): {_flat_phrase(children[0], contract)}")
+        _describe(children[1], contract, lines, depth + 1, "meanwhile:")
+    elif operator == "ReactiveFallback":
+        lines.append(prefix + "try each in turn until one works, going back to the earlier ones all the time:")
+        for index, child in enumerate(children):
+            _describe(child, contract, lines, depth + 1, "first:" if index == 0 else "if that fails, instead:")
+    elif operator == "ReactiveSequence":
+        lines.append(prefix + "in order, while each earlier step still holds (checked all the time):")
+        for index, child in enumerate(children, 1):
+            _describe(child, contract, lines, depth + 1, f"{index}.")
+    elif operator == "sequence":
         if depth == 0 and not prefix.strip():
             for index, child in enumerate(children, 1):
                 _describe(child, contract, lines, depth, f"{index}.")
@@ -136,22 +178,28 @@ def _describe_composite(node: Composite, contract: ContractView | None, lines: l
         lines.append(prefix + "do in order:")
         for index, child in enumerate(children, 1):
             _describe(child, contract, lines, depth + 1, f"{index}.")
-    elif node.operator == "selector" and _search_places(node, contract):
+    elif operator == "selector" and _search_places(node, contract):
         places, steps = _search_places(node, contract)  # type: ignore[misc]
         lines.append(prefix + f"search {', then '.join(places)}, stopping at the first where all of this works:")
         for index, step in enumerate(steps, 1):
             lines.append("  " * (depth + 1) + f"{index}. {step}")
-    elif node.operator == "selector":
+    elif operator == "selector":
         lines.append(prefix + "try each in turn until one works:")
         for index, child in enumerate(children):
             label = "first" if index == 0 else "if that fails, instead"
             _describe(child, contract, lines, depth + 1, f"{label}:")
-    elif node.operator == "parallel":
-        policy = "all of" if node.fields.get("policy", "success_on_all") == "success_on_all" else "until one of"
-        lines.append(prefix + f"at the same time, {policy}:")
+    elif operator in ("parallel", "Parallel"):
+        lines.append(prefix + f"at the same time, {_parallel_policy(node)}:")
         for child in children:
             _describe(child, contract, lines, depth + 1, "-")
     else:
         lines.append(prefix + f"{node.operator}:")
         for child in children:
             _describe(child, contract, lines, depth + 1, "-")
+
+
+def _parallel_policy(node: Composite) -> str:
+    if node.operator == "parallel":
+        return "all of" if node.fields.get("policy", "success_on_all") == "success_on_all" else "until one of"
+    needed = _number(node.fields.get("success_count", -1))
+    return "all of" if needed is None or needed < 0 or needed >= len(node.children) else f"until {needed:g} of"
