@@ -18,12 +18,28 @@ from robot.gate import Gate, Verdict
 EXIT_VALID, EXIT_INVALID, EXIT_UNUSABLE = 0, 1, 2
 
 
+DEFAULT_ROBOT = "pyrobosim"
+
+
+def robot_for(files: list[Path]) -> str:
+    """The robot whose contract reads these files' format, when exactly one does (BT.CPP XML is the
+    Panther base's); otherwise the default robot. An explicit --robot always wins."""
+    suffixes = {path.suffix.lower().lstrip(".") for path in files}
+    if len(suffixes) != 1:
+        return DEFAULT_ROBOT
+    (suffix,) = suffixes
+    readers = [robot for robot in available_robots() if load_contract(robot).format == suffix]
+    return readers[0] if len(readers) == 1 else DEFAULT_ROBOT
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="graft", description="Graft robot-side commands.")
     commands = parser.add_subparsers(dest="command", required=True)
     validate = commands.add_parser("validate", help="check behavior-tree files against the robot's contract")
     validate.add_argument("files", nargs="*", type=Path, metavar="FILE", help="tree files (.json or .xml)")
-    validate.add_argument("--robot", default="pyrobosim", choices=available_robots(), help="whose contract to check against")
+    validate.add_argument("--robot", default=None, choices=available_robots(),
+                          help="whose contract to check against (default: the robot that reads the files' format, "
+                               "else pyrobosim)")
     validate.add_argument("--world", default=None, help="world file for the live vocabulary (default: the contract's)")
     validate.add_argument("--json", action="store_true", help="print a JSON list, one object per file")
     validate.add_argument("--tree-nodes-model", action="store_true",
@@ -55,12 +71,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.tree_nodes_model:
             from robot.formats.btcpp_xml import tree_nodes_model
 
-            sys.stdout.write(tree_nodes_model(load_contract(args.robot)))
+            sys.stdout.write(tree_nodes_model(load_contract(args.robot or DEFAULT_ROBOT)))
             return EXIT_VALID
         if not args.files:
             print("graft validate: give tree files (or --tree-nodes-model)", file=sys.stderr)
             return EXIT_UNUSABLE
-        return validate_files(args.files, robot=args.robot, world=args.world, as_json=args.json)
+        return validate_files(args.files, robot=args.robot or robot_for(args.files), world=args.world, as_json=args.json)
     if args.command == "serve":
         return serve(args)
     return EXIT_UNUSABLE  # pragma: no cover - argparse rejects unknown commands

@@ -183,7 +183,7 @@ class Gate:
             what = "node type" if kind == "composite" else kind
             choices = same_kind + ["decorator", "condition", "action"] if kind == "composite" else same_kind
             problems.append(Problem(code="unknown_operator", node=node.id, pointer=node.source,
-                                    message=f"{node.operator[:60]!r} is not a {what} of this tree format",
+                                    message=f"{node.operator[:60]!r} is not {_a(what)} of this tree format",
                                     hint=did_you_mean(node.operator, choices)))
             return None
         spec = self.contract.operators[canonical]
@@ -341,7 +341,7 @@ class Gate:
             if value not in allowed:
                 classes = " or ".join(spec.vocabulary)
                 problems.append(Problem(code="unknown_vocabulary", node=node.id, pointer=pointer,
-                                        message=f"{value[:60]!r} is not a {classes} in this world",
+                                        message=f"{value[:60]!r} is not {_a(classes)} in this world",
                                         hint=did_you_mean(value, allowed)))
 
 
@@ -440,3 +440,8 @@ def _field_problem(name: str, value: Any, spec: FieldSpec) -> tuple[str, str, st
     if spec.minimum is not None and value < spec.minimum or spec.maximum is not None and value > spec.maximum:
         return "bad_value", f"{name}={value} is outside [{spec.minimum}, {spec.maximum}]", spec.description
     return None
+
+
+def _a(noun: str) -> str:
+    """The noun with its indefinite article ("an action", "a room or location")."""
+    return f"{'an' if noun[:1] in 'aeiou' else 'a'} {noun}"

@@ -45,3 +45,17 @@ def test_missing_file_exits_two(tmp_path: Path) -> None:
 def test_unknown_command_is_a_usage_error() -> None:
     done = graft("fly")
     assert done.returncode == 2 and "usage: graft" in done.stderr
+
+
+def test_xml_files_are_checked_against_the_robot_that_reads_xml() -> None:
+    """Without --robot, BT.CPP XML goes to the one robot whose contract reads it; --robot still wins."""
+    xml = EXAMPLE.parent.parent / "panther" / "panther_react_03.xml"
+    done = graft("validate", str(xml))
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert done.stdout.rstrip().endswith("robot panther")
+    forced = graft("validate", str(xml), "--robot", "pyrobosim", "--json")
+    assert forced.returncode == 1
+    messages = [e["message"] for e in json.loads(forced.stdout)[0]["errors"]]
+    assert "'Action' is not an action of this tree format" in messages
+    mixed = graft("validate", str(xml), str(EXAMPLE))
+    assert mixed.stdout.rstrip().endswith("robot pyrobosim"), "mixed formats: the default robot, as before"
