@@ -30,7 +30,7 @@ from textual.theme import Theme
 from console.agent.loop import Agent, TreeSynthesizerAgent, run_agent
 from console.commands import PROVIDERS
 from console.contract_view import ContractView
-from console.export import EXPORTERS, export_tree
+from console.export import EXPORTERS, NATIVE, export_tree
 from console.log import LogEvent, SessionLog
 from console.screens.confirm import ConfirmScreen
 from console.screens.contract import ContractScreen
@@ -96,7 +96,7 @@ class GraftApp(App[None]):
         Binding("escape", "cancel_run", "Cancel run", id="graft.cancel", priority=True),
         Binding("f2", "contract", "Contract", id="graft.contract"),
         Binding("ctrl+r", "reset_world", "Reset world", id="graft.reset_world"),
-        Binding("f3", "export('JSON')", "Export JSON", id="graft.export"),
+        Binding("f3", "export", "Export tree", id="graft.export"),
         Binding("space", "replay_pause", "Pause", id="graft.replay.pause", priority=True),
         Binding("n", "replay_step", "Step", id="graft.replay.step", priority=True),
         Binding("plus,equals_sign", "replay_speed(True)", "Faster", id="graft.replay.faster", priority=True),
@@ -527,8 +527,9 @@ class GraftApp(App[None]):
         screen = self._replay_screen() or self.main
         self.push_screen(ContractScreen(self.contract if self.live else (screen.contract if screen else None)))
 
-    def action_export(self, format: str = "JSON") -> None:
-        self.export(format)
+    def action_export(self, format: str | None = None) -> None:
+        """F3 writes the tree in the robot's own format; the palette offers every exporter."""
+        self.export(format or NATIVE.get(self.contract.format if self.contract else "json", "JSON"))
 
     def export(self, format: str) -> None:
         main = self.main
@@ -537,7 +538,11 @@ class GraftApp(App[None]):
             self.notify("no tree to export yet", severity="warning")
             return
         tree_id = str((self.plan or {}).get("tree_id") or "draft")[:12]
-        path = export_tree(tree, format, data_dir() / "exports", f"tree-{tree_id}")
+        try:
+            path = export_tree(tree, format, data_dir() / "exports", f"tree-{tree_id}")
+        except (OSError, ValueError) as exc:
+            self.notify(f"could not export {format}: {exc}", severity="error")
+            return
         self.emit("exported", {"format": format, "path": str(path)})
         self.notify(f"exported {EXPORTERS[format].name} to {path}")
 

@@ -27,6 +27,8 @@ from console.screens.edit import EditScreen
 from console.settings import Settings, config_path, load_settings, save_settings
 from console.widgets.command_input import CommandInput
 from console.widgets.tree_view import BTView
+from robot.formats import btcpp_xml
+from robot.ir import Action
 
 SIZE = (120, 40)
 
@@ -321,6 +323,30 @@ async def test_export_json_writes_the_confirmed_tree(isolated_dirs: Path) -> Non
         files = list((isolated_dirs / "data" / "exports").glob("*.json"))
         assert len(files) == 1
         assert json.loads(files[0].read_text()) == confirm.plan["tree"]
+        app.export("XML")  # the palette's "export: XML": the same tree as BT.CPP v4 XML
+        await pilot.pause()
+        (xml,) = (isolated_dirs / "data" / "exports").glob("*.xml")
+        exported, problems = btcpp_xml.parse(xml.read_text())
+        assert exported is not None, problems
+        assert [n.skill for n in exported.walk() if isinstance(n, Action)] == ["navigate", "detect", "pick"]
+
+
+async def test_f3_exports_a_navigation_base_tree_as_bt_cpp_xml(isolated_dirs: Path) -> None:
+    settings = console_settings()
+    settings.robot.robot = "panther"
+    app = make_app(settings=settings, remember=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        await type_command(pilot, "Stop by the vending machine first, then head back to the NRG entrance.")
+        await until_confirm(pilot)
+        await pilot.press("escape")
+        await wait_until(pilot, lambda: not isinstance(app.screen, ConfirmScreen))
+        await pilot.press("f3")
+        await pilot.pause()
+        (xml,) = (isolated_dirs / "data" / "exports").glob("*.xml")
+        text = xml.read_text()
+        assert 'BTCPP_format="4"' in text and 'goal="vending_machine"' in text
+        assert not list((isolated_dirs / "data" / "exports").glob("*.json"))
 
 
 # --- widgets and settings on their own (no robot) ------------------------------------------
