@@ -76,15 +76,19 @@ def _stored(key: str) -> str:
 
 
 class Blackboard:
-    """One execution's view of the py_trees blackboard.
+    """One execution's keys on the py_trees blackboard, in a namespace of its own.
 
-    py_trees keeps a single process-wide store; the server runs one execution at a time, and each
-    execution starts from a cleared store holding only the tree's initial values.
+    py_trees keeps a single process-wide store. Each execution writes under ``/graft/<n>/`` (tree
+    keys start with a letter or '_', so none can escape it), so two executions in one process never
+    see each other's keys, and ``close()`` removes the keys when the run ends.
     """
 
+    _numbers = itertools.count(1)
+
     def __init__(self, initial: dict[str, Any]) -> None:
-        py_trees.blackboard.Blackboard.clear()
-        self._client = py_trees.blackboard.Client(name="graft")
+        self.namespace = f"/graft/{next(self._numbers)}"
+        self._prefix = self.namespace + "/"
+        self._client = py_trees.blackboard.Client(name=f"graft{self.namespace}", namespace=self.namespace)
         for key, value in initial.items():
             self.set(key, value)
         self._seen: dict[str, Any] = dict(self.items())
@@ -105,8 +109,15 @@ class Blackboard:
         return self._client.get(self._register(key))
 
     def items(self) -> Iterator[tuple[str, Any]]:
-        for key, value in py_trees.blackboard.Blackboard.storage.items():
-            yield key.lstrip("/").replace(_DOT, "."), value
+        for key, value in list(py_trees.blackboard.Blackboard.storage.items()):
+            if key.startswith(self._prefix):
+                yield key[len(self._prefix):].replace(_DOT, "."), value
+
+    def close(self) -> None:
+        """Take this execution's keys and client off the process-wide blackboard."""
+        for key in [k for k in list(py_trees.blackboard.Blackboard.storage) if k.startswith(self._prefix)]:
+            py_trees.blackboard.Blackboard.unset(key)
+        self._client.unregister(clear=False)
 
     def changes(self) -> dict[str, Any]:
         """Keys whose value changed since the last call."""
@@ -354,6 +365,7 @@ class Execution:
         trace: list[Snapshot] = []
         result = ExecutionResult(tree_id=self.tree_id, status="ERROR")
         built: BuiltTree | None = None
+        blackboard: Blackboard | None = None
         try:
             result.world_before = self.backend.world_state()
             blackboard = Blackboard(self.tree.blackboard)
@@ -379,6 +391,8 @@ class Execution:
                 result.world_after = self.backend.world_state()
             except Exception as exc:  # noqa: BLE001
                 result.message = result.message or f"world state unavailable: {exc}"
+            if blackboard is not None:
+                blackboard.close()
         result.ticks = self.tick
         result.runtime_ms = round((time.perf_counter() - started) * 1000, 3)
         result.trace = trace

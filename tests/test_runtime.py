@@ -207,3 +207,27 @@ def test_a_branch_that_failed_shows_failure_in_the_tick_it_failed(gate, backend)
     assert "FAILURE" in pantry_branch
     assert pantry_branch[-1] in ("IDLE", "FAILURE")
     assert [s.statuses["root/0/1"] for s in result.trace].count("FAILURE") >= 1  # the detect that found no soda
+
+
+def test_two_executions_in_one_process_keep_their_blackboards_apart(gate, backend) -> None:
+    """py_trees' blackboard is one store per process; each execution has a namespace of its own,
+    so a second run starting mid-way does not wipe or overwrite the first one's keys."""
+    import py_trees
+
+    def looping(mode: str, rounds: int) -> Any:
+        verdict = gate.validate(tree(deco("repeat", cond("mode", "==", mode), num_success=rounds), mode=mode))
+        assert verdict.valid, verdict.errors
+        return Execution(verdict.tree, backend, verdict.tree_id, tick_hz=1000, timeout_s=20)
+
+    first, second = looping("a", 1000), looping("b", 50)
+    started = threading.Event()
+    results: dict[str, ExecutionResult] = {}
+    runner = threading.Thread(target=lambda: results.update(a=first.run(lambda snapshot: started.set())))
+    runner.start()
+    assert started.wait(10)
+    results["b"] = second.run()
+    runner.join(30)
+    assert results["b"].status == "SUCCESS", results["b"].message
+    assert results["a"].status == "SUCCESS", results["a"].message
+    assert results["a"].ticks == 1000 and results["b"].ticks == 50
+    assert not [k for k in py_trees.blackboard.Blackboard.storage if k.startswith("/graft/")], "runs leave no keys"
