@@ -15,6 +15,7 @@ import argparse
 import asyncio
 import json
 import os
+import signal
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -241,7 +242,16 @@ def _confirm(out: Console) -> bool:
     if not sys.stdin.isatty():
         out.print("[yellow]not a terminal and no --yes: not executing[/]")
         return False
-    answer = out.input("[bold]Execute on the robot?[/] [y/N] ").strip().lower()
+    # asyncio's Ctrl-C handler only cancels the task, which a blocking input() never notices:
+    # while the question is open, Ctrl-C raises here instead, and means no (as Ctrl-D does).
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        answer = out.input("[bold]Execute on the robot?[/] \\[y/N] ").strip().lower()
+    except (EOFError, KeyboardInterrupt):
+        out.print()
+        return False
+    finally:
+        signal.signal(signal.SIGINT, previous)
     return answer in ("y", "yes")
 
 

@@ -82,7 +82,9 @@ def test_accepted_trees_build_and_run_without_an_internal_error(gate: Gate, cont
         if not verdict.valid:
             return
         assert verdict.tree is not None
-        build(verdict.tree, backend, Blackboard(verdict.tree.blackboard), lambda node, outcome: None)
+        blackboard = Blackboard(verdict.tree.blackboard)
+        build(verdict.tree, backend, blackboard, lambda node, outcome: None)
+        blackboard.close()
         backend.reset()
         result = Execution(verdict.tree, backend, verdict.tree_id, timeout_s=1.0).run()
         ran.append(result.status)

@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import io
 import json
+import os
 import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -168,3 +170,42 @@ def test_the_printer_shows_what_changed_and_how_it_ended() -> None:
         "robot in kitchen at table, holding nothing",
     ]
     assert printed([("attempt_valid", {"n": 1, "tree_id": tree_id})], quiet=True) == []
+
+
+@pytest.mark.skipif(not hasattr(os, "fork") or sys.platform == "win32", reason="needs a pseudo-terminal")
+def test_ctrl_c_at_the_question_declines_and_nothing_moves(tmp_path: Path) -> None:
+    """At a terminal, `graft run` asks before anything moves; Ctrl-C there is a no, at once."""
+    import pty
+    import select
+
+    log = tmp_path / "session.jsonl"
+    pid, fd = pty.fork()
+    if pid == 0:  # the child: graft run on the pseudo-terminal
+        os.execv(sys.executable, [sys.executable, "-m", "graft", "run", "--log", str(log), "Go to the office."])
+    seen, deadline = b"", time.monotonic() + 60
+
+    def read_until(marker: bytes | None) -> None:
+        nonlocal seen
+        while (marker is None or marker not in seen) and time.monotonic() < deadline:
+            if not select.select([fd], [], [], 0.5)[0]:
+                continue
+            try:
+                chunk = os.read(fd, 4096)
+            except OSError:  # the child has gone: the terminal is closed
+                return
+            if not chunk:
+                return
+            seen += chunk
+
+    try:
+        read_until(b"[y/N]")
+        assert b"[y/N]" in seen, seen.decode(errors="replace")
+        os.write(fd, b"\x03")  # Ctrl-C, as the terminal sends it
+        read_until(None)
+        _, status = os.waitpid(pid, 0)
+    finally:
+        os.close(fd)
+    assert os.waitstatus_to_exitcode(status) == 5, seen.decode(errors="replace")
+    assert b"declined: nothing moved" in seen and b"Traceback" not in seen
+    kinds = [e.kind for e in read_events(log)]
+    assert "decision" in kinds and "tick" not in kinds

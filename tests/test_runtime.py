@@ -220,6 +220,7 @@ def test_two_executions_in_one_process_keep_their_blackboards_apart(gate, backen
         return Execution(verdict.tree, backend, verdict.tree_id, tick_hz=1000, timeout_s=20)
 
     first, second = looping("a", 1000), looping("b", 50)
+    keys_before = set(py_trees.blackboard.Blackboard.storage)
     started = threading.Event()
     results: dict[str, ExecutionResult] = {}
     runner = threading.Thread(target=lambda: results.update(a=first.run(lambda snapshot: started.set())))
@@ -230,4 +231,4 @@ def test_two_executions_in_one_process_keep_their_blackboards_apart(gate, backen
     assert results["b"].status == "SUCCESS", results["b"].message
     assert results["a"].status == "SUCCESS", results["a"].message
     assert results["a"].ticks == 1000 and results["b"].ticks == 50
-    assert not [k for k in py_trees.blackboard.Blackboard.storage if k.startswith("/graft/")], "runs leave no keys"
+    assert set(py_trees.blackboard.Blackboard.storage) <= keys_before, "the runs leave no keys behind"
