@@ -27,7 +27,7 @@ from rich.markup import escape
 from console.agent.loop import AgentOutcome, run_agent
 from console.agent.tooluse import AgentError
 from console.log import SessionLog
-from console.replay import describe_event, error_lines
+from console.replay import describe_event, error_lines, hint_markup
 from console.render import parse_tree, rich_tree
 from console.session import RobotError, RobotSession, RobotTarget
 from console.summary import summarize
@@ -288,7 +288,7 @@ async def _stop_robot(session: RobotSession, emit: Any) -> dict[str, Any]:
             result = status.get("last_result")
     except (RobotError, TimeoutError) as exc:
         return {"status": "CANCELLED", "message": f"the robot did not confirm the stop: {exc}"}
-    return {k: v for k, v in (result or {"status": "CANCELLED", "message": "stopped"}).items() if k != "blackboard"}
+    return result or {"status": "CANCELLED", "message": "stopped"}
 
 
 def _server_errlog(log: SessionLog | None):
@@ -330,9 +330,9 @@ def _event_printer(out: Console, quiet: bool):
         text = f"[{colour}]{escape(line)}[/]" if colour else escape(line)
         if kind == "attempt_errors":
             errors = error_lines(data)
-            out.print(text + _hint(errors[0][1] if errors else ""))
+            out.print(text + hint_markup(errors[0][1] if errors else ""))
             for words, hint in errors[1:]:
-                out.print(f"    [red]{escape(words)}[/]{_hint(hint)}")
+                out.print(f"    [red]{escape(words)}[/]{hint_markup(hint)}")
         elif kind == "tick":
             out.print("  " + text)
         else:
@@ -343,7 +343,3 @@ def _event_printer(out: Console, quiet: bool):
                             if world.get(key))
             out.print(f"robot{place or ' somewhere unknown'}, holding {world.get('held_object') or 'nothing'}")
     return show
-
-
-def _hint(hint: str) -> str:
-    return f" [dim]{escape(hint)}[/]" if hint else ""

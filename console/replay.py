@@ -169,9 +169,9 @@ def headless(path: Path, out: TextIO | None = None, speed: float | None = None) 
             continue  # the tree with its final statuses is printed at the end of the execution
         errors = error_lines(data) if kind == "attempt_errors" else []
         if line:
-            console.print(f"[dim]{event.seq:>4}[/] {_escape(line)}{_hint(errors[0][1] if errors else '')}")
+            console.print(f"[dim]{event.seq:>4}[/] {_escape(line)}{hint_markup(errors[0][1] if errors else '')}")
         for text, hint in errors[1:]:
-            console.print(f"       {_escape(text)}{_hint(hint)}")
+            console.print(f"       {_escape(text)}{hint_markup(hint)}")
         if kind == "plan":
             tree, statuses = data.get("tree"), {}
             parsed = parse_tree(tree) if tree is not None else None
@@ -207,7 +207,8 @@ def _escape(text: str) -> str:
     return escape(text)
 
 
-def _hint(hint: str) -> str:
+def hint_markup(hint: str) -> str:
+    """A problem's hint as dim rich markup after its line (nothing when there is none)."""
     return f" [dim]{_escape(hint)}[/]" if hint else ""
 
 

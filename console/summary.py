@@ -159,8 +159,9 @@ def _describe_composite(node: Composite, contract: ContractView | None, lines: l
         # one child: the composite changes nothing the operator needs to read
         _describe(children[0], contract, lines, depth, prefix.strip() or None)
         return
-    if operator == "ReactiveFallback" and len(children) == 2 and _flat_phrase(children[0], contract):
-        lines.append(prefix + f"until this holds (checked all the time): {_flat_phrase(children[0], contract)}")
+    check = _flat_phrase(children[0], contract) if operator == "ReactiveFallback" and len(children) == 2 else None
+    if check:
+        lines.append(prefix + f"until this holds (checked all the time): {check}")
         _describe(children[1], contract, lines, depth + 1, "meanwhile:")
     elif operator == "ReactiveFallback":
         lines.append(prefix + "try each in turn until one works, going back to the earlier ones all the time:")

@@ -452,6 +452,12 @@ def _add_resources(server: MCPServer[ServerState], contract: Contract, settings:
     def dump(model: Any) -> str:
         return model.model_dump_json(indent=2)
 
+    def _dump_when_ready(model: Any) -> str:
+        """The live parts (vocabulary, rootstocks) exist once the lifespan has opened the robot."""
+        if model is None:
+            raise ResourceError("the robot is not ready yet")
+        return dump(model)
+
     @server.resource("graft://contract/skills", name="skills", mime_type="application/json",
                      description="The skill library (same as get_skill_library).")
     def skills_resource() -> str:
@@ -473,16 +479,12 @@ def _add_resources(server: MCPServer[ServerState], contract: Contract, settings:
     @server.resource("graft://contract/rootstocks", name="rootstocks", mime_type="application/json",
                      description="The rootstocks, or none with a note when hidden (same as get_rootstocks).")
     def rootstocks_resource() -> str:
-        if published.rootstocks is None:
-            raise ResourceError("the robot is not ready yet")
-        return dump(published.rootstocks)
+        return _dump_when_ready(published.rootstocks)
 
     @server.resource("graft://contract/vocabulary", name="vocabulary", mime_type="application/json",
                      description="The live world vocabulary and aliases (same as get_world_vocabulary).")
     def vocabulary_resource() -> str:
-        if published.vocabulary is None:
-            raise ResourceError("the robot is not ready yet")
-        return dump(published.vocabulary)
+        return _dump_when_ready(published.vocabulary)
 
 
 # --- trees as clients see them ---------------------------------------------------------------
