@@ -35,11 +35,11 @@ def bench_skills(backend: object, rounds: int) -> dict[str, list[float]]:
     assert isinstance(backend, PyRoboSimBackend)
     times: dict[str, list[float]] = {s: [] for s in ("navigate", "detect", "pick", "place")}
     plan = [
-        ("navigate", {"target_loc": "pantry"}),
+        ("navigate", {"target_location": "pantry"}),
         ("detect", {"object": "bread"}),
         ("pick", {"object": "bread"}),
-        ("navigate", {"target_loc": "table"}),
-        ("place", {"target_loc": "table"}),
+        ("navigate", {"target_location": "table"}),
+        ("place", {"target_location": "table"}),
     ]
     for _ in range(rounds):
         backend.reset()
@@ -62,7 +62,7 @@ def bench_navigation(backend: object, executor_factory: Callable[[], object], ro
         backend.sim_robot.set_path_executor(executor_factory())
         for target in NAV_TOUR:
             start = time.perf_counter()
-            outcome = backend.run_skill("navigate", {"target_loc": target})
+            outcome = backend.run_skill("navigate", {"target_location": target})
             times.append(time.perf_counter() - start)
             assert outcome.success, (target, outcome)
     return times
@@ -76,7 +76,7 @@ def bench_cancel(rounds: int) -> list[float]:
     times = []
     for _ in range(rounds):
         backend.reset()
-        handle = backend.start_skill("navigate", {"target_loc": "pantry"})
+        handle = backend.start_skill("navigate", {"target_location": "pantry"})
         time.sleep(0.3)
         times.append(_timed(handle.cancel))
         outcome = handle.result()

@@ -30,7 +30,7 @@ OBJECTS = ["bread", "snacks", "soda", "butter", "waste"]
 def branch(i: int) -> dict:
     place, obj = PLACES[i % len(PLACES)], OBJECTS[i % len(OBJECTS)]
     return {"type": "sequence", "name": f"try {place}", "memory": True, "children": [
-        {"type": "action", "name": f"go {i}", "action": "navigate", "params": {"target_loc": place}},
+        {"type": "action", "name": f"go {i}", "action": "navigate", "params": {"target_location": place}},
         {"type": "action", "name": f"detect {i}", "action": "detect", "params": {"object": obj},
          "outputs": {"detected_objects": f"seen_{i}"}},
         {"type": "condition", "name": f"seen {i}", "key": f"seen_{i}", "operator": "truthy"},

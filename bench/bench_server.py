@@ -47,7 +47,7 @@ def sel(*children: dict[str, Any], name: str = "selector") -> dict[str, Any]:
 
 
 def pick(location: str, obj: str) -> dict[str, Any]:
-    return seq(act("navigate", target_loc=location), act("detect", object=obj), act("pick", object=obj),
+    return seq(act("navigate", target_location=location), act("detect", object=obj), act("pick", object=obj),
                name=f"pick {obj} at {location}")
 
 
@@ -58,11 +58,11 @@ def search(obj: str, *locations: str) -> dict[str, Any]:
 SUITE: dict[str, dict[str, Any]] = {
     "sequential pick": {"root": pick("pantry", "bread")},
     "two-location search": {"root": search("butter", "pantry", "fridge")},
-    "search-and-place": {"root": seq(search("soda", "pantry", "fridge"), act("navigate", target_loc="table"),
-                                     act("place", target_loc="table"))},
-    "pick-and-return": {"root": seq(pick("pantry", "snacks"), act("navigate", target_loc="dining"))},
-    "pick-and-place": {"root": seq(pick("desk", "waste"), act("navigate", target_loc="bin"),
-                                   act("place", target_loc="bin"))},
+    "search-and-place": {"root": seq(search("soda", "pantry", "fridge"), act("navigate", target_location="table"),
+                                     act("place", target_location="table"))},
+    "pick-and-return": {"root": seq(pick("pantry", "snacks"), act("navigate", target_location="dining"))},
+    "pick-and-place": {"root": seq(pick("desk", "waste"), act("navigate", target_location="bin"),
+                                   act("place", target_location="bin"))},
 }
 
 

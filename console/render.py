@@ -22,7 +22,7 @@ def parse_tree(doc: dict[str, Any] | str) -> Tree | None:
 
 
 def node_label(node: Node) -> str:
-    """'action navigate target_loc=pantry' — type, skill and parameters, as the operator reads them."""
+    """'action navigate target_location=pantry' — type, skill and parameters, as the operator reads them."""
     if isinstance(node, Action):
         params = " ".join(f"{k}={_short(p.value if p.source == 'literal' else '{' + str(p.key) + '}')}"
                           for k, p in node.params.items())

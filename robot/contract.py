@@ -57,6 +57,9 @@ class ParamSpec(_Model):
     minimum: float | None = Field(default=None, description="Smallest number allowed (safety bounds: speeds, distances).")
     maximum: float | None = Field(default=None, description="Largest number allowed.")
     default: Any = Field(default=None, description="What the skill uses when the parameter is omitted (documentation).")
+    aliases: list[str] = Field(default_factory=list, description=(
+        "Former or other names of this parameter: accepted in a tree, renamed to this one with a "
+        "renamed_param warning, so trees written against an older contract keep working."))
 
 
 class OutputSpec(_Model):

@@ -24,7 +24,7 @@ from typing import Any
 
 from rapidfuzz import process
 
-from robot.contract import Contract, FieldSpec, ParamSpec
+from robot.contract import Contract, FieldSpec, ParamSpec, SkillSpec
 from robot.formats import FORMATS
 from robot.ir import Action, Composite, Condition, Decorator, Node, Param, Tree
 from robot.problems import Problem
@@ -280,6 +280,7 @@ class Gate:
                                         message=f"{node.skill[:60]!r} is not a skill of this robot",
                                         hint=did_you_mean(node.skill, self.contract.skills)))
             return
+        self._rename_aliased_params(node, skill, problems, word)
         for name, param in node.params.items():
             spec = skill.params.get(name)
             if spec is None:
@@ -308,6 +309,26 @@ class Gate:
                 problems.append(Problem(code="unknown_output", node=node.id, pointer=_at(node, f"/outputs/{output}"),
                                         message=f"{node.skill} writes no output {output[:40]!r}",
                                         hint=did_you_mean(output, skill.outputs)))
+
+    def _rename_aliased_params(self, node: Action, skill: SkillSpec, problems: list[Problem], word: str) -> None:
+        """Give parameters named by a former name (``target_loc``) their contract name.
+
+        The renamed tree is the one validated and hashed, so the runtime only ever sees contract
+        names; the warning tells the author which name to write from now on.
+        """
+        renames = {alias: name for name, spec in skill.params.items() for alias in spec.aliases}
+        for old in [name for name in node.params if name in renames]:
+            new = renames[old]
+            if new in node.params:
+                problems.append(Problem(code="conflicting_params", node=node.id, pointer=_at(node, f"/params/{old}"),
+                                        message=f"{node.skill} got both {new!r} and its former name {old!r}",
+                                        hint=f"keep only {new!r}"))
+                del node.params[old]
+                continue
+            node.params = {new if name == old else name: value for name, value in node.params.items()}
+            problems.append(Problem(code="renamed_param", node=node.id, pointer=_at(node, f"/params/{old}"),
+                                    severity="warning", message=f"{node.skill} {word} {old!r} is now called {new!r}",
+                                    hint=f"write {new!r}; {old!r} is still accepted"))
 
     def _check_param(self, node: Action, name: str, param: Param, spec: ParamSpec, problems: list[Problem],
                      word: str = "parameter") -> None:

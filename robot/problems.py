@@ -29,6 +29,7 @@ CODES: dict[str, str] = {
     "bad_source": "A parameter read from the blackboard that must be a literal.",
     "unknown_vocabulary": "A name that is not in the live world vocabulary for that parameter.",
     "unknown_output": "An output mapping names an output the skill does not write.",
+    "renamed_param": "A parameter given under a former name, accepted and renamed (warning).",
     "unwritten_blackboard_key": "A blackboard key is read but nothing writes or initialises it (warning).",
 }
 

@@ -59,7 +59,7 @@ class WorldVocabulary(_Model):
     """Locations that are meant to be opened and closed (doors, e.g. ``fridge``)."""
     spawn_parents: dict[str, str] = Field(default_factory=dict)
     """Spawn name -> its location name (``pantry_storage`` -> ``pantry``); static furniture
-    structure, not object placement, so ``place(target_loc="pantry")`` can be checked."""
+    structure, not object placement, so ``place(target_location="pantry")`` can be checked."""
     location_rooms: dict[str, str] = Field(default_factory=dict)
     """Location name -> the room it stands in (``pantry`` -> ``kitchen``); static furniture
     structure, so "the bread in the kitchen" can be searched for where it could be, not everywhere."""

@@ -15,7 +15,7 @@ PROMPT = "Go to pantry, detect bread, and pick it up"
 
 def fetch_tree(location: str) -> dict[str, Any]:
     return {"root": {"type": "sequence", "name": "fetch bread", "memory": True, "children": [
-        {"type": "action", "name": "go to pantry", "action": "navigate", "params": {"target_loc": location}},
+        {"type": "action", "name": "go to pantry", "action": "navigate", "params": {"target_location": location}},
         {"type": "action", "name": "detect bread", "action": "detect", "params": {"object": "bread"},
          "outputs": {"detected_objects": "found"}},
         {"type": "action", "name": "pick bread", "action": "pick", "params": {"object": "bread"}},

@@ -476,7 +476,7 @@ def xml_mutation(draw: st.DrawFn, text: str) -> str:
         return text.replace(f"<{tag}", f"<{new}", 1).replace(f"</{tag}>", f"</{new}>", 1)
     if how == "attr":
         tag = draw(st.sampled_from(tags))
-        attr = draw(st.sampled_from(["name", "ID", "object", "target_loc", "pose", "num_attempts", "msec", "code",
+        attr = draw(st.sampled_from(["name", "ID", "object", "target_location", "pose", "num_attempts", "msec", "code",
                                      "goal", "class", "direction", "speed", "distance", "num_cycles", "delay_msec",
                                      "success_count", "failure_count", "_skipIf", "_description", "BTCPP_format",
                                      "main_tree_to_execute", "detected_objects", "x" * 300, "xmlns:q"]))

@@ -42,13 +42,13 @@ def seq(*children: dict[str, Any]) -> dict[str, Any]:
 
 
 #: What the load clients submit to the gate (a detect-gated pick: valid, a dry run).
-PROBE_TREE = {"root": seq(act("navigate", target_loc="pantry"), act("detect", object="bread"), act("pick", object="bread"))}
+PROBE_TREE = {"root": seq(act("navigate", target_location="pantry"), act("detect", object="bread"), act("pick", object="bread"))}
 #: The long realtime errand (about 25 s) and the world it must leave behind.
-ERRAND = {"root": seq(act("navigate", target_loc="pantry"), act("detect", object="bread"), act("pick", object="bread"),
-                      act("navigate", target_loc="table"), act("place"), act("navigate", target_loc="desk"))}
+ERRAND = {"root": seq(act("navigate", target_location="pantry"), act("detect", object="bread"), act("pick", object="bread"),
+                      act("navigate", target_location="table"), act("place"), act("navigate", target_location="desk"))}
 ERRAND_WORLD = {"robot_location": "desk_desktop", "held_object": None, "bread0": "table_tabletop"}
 #: A shorter one (about 5 s), for the fast test.
-SHORT_ERRAND = {"root": seq(act("navigate", target_loc="trash"))}
+SHORT_ERRAND = {"root": seq(act("navigate", target_location="trash"))}
 SHORT_ERRAND_WORLD = {"robot_location": None, "held_object": None, "bread0": "pantry_storage", "robot_room": "trash"}
 
 

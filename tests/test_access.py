@@ -133,7 +133,7 @@ async def test_only_ids_this_server_issued_are_executed() -> None:
             from robot.contract import load_contract
             from robot.gate import Gate
 
-            verdict = Gate(load_contract("pyrobosim"), backend.vocabulary()).validate(tree(act("navigate", target_loc="desk")))
+            verdict = Gate(load_contract("pyrobosim"), backend.vocabulary()).validate(tree(act("navigate", target_location="desk")))
             assert verdict.tree_id == tree_hash(verdict.tree)  # what a client could compute by itself
             assert "unknown tree_id" in error_text(await first.call_tool("execute_bt", {"tree_id": verdict.tree_id}))
             for junk in ("", "../" * 20, "0" * 16, "' OR 1=1 --", "\u202e" * 10):

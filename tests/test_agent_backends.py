@@ -31,7 +31,7 @@ pytestmark = pytest.mark.asyncio(loop_scope="module")
 
 KEY = "sk-ant-test"
 PROMPT = "Bring me the bread from the pantry."
-BAD = {"root": seq(act("navigate", target_loc="pantri"), act("detect", object="bread"), act("pick", object="bread"))}
+BAD = {"root": seq(act("navigate", target_location="pantri"), act("detect", object="bread"), act("pick", object="bread"))}
 GOOD = {"root": pick_from("pantry", "bread")}
 
 
@@ -153,7 +153,7 @@ async def test_claude_tools_outside_the_synthesis_set_are_refused_as_tool_errors
 
 
 async def test_claude_budget_is_one_plus_max_retries(fresh: RobotSession) -> None:
-    wrong = [{"root": act("navigate", target_loc=place)} for place in ("pantri", "kitchn", "fridg", "dinning")]
+    wrong = [{"root": act("navigate", target_location=place)} for place in ("pantri", "kitchn", "fridg", "dinning")]
     script = [message(tool_use("validate_bt", {"bt": t, "format": "json"})) for t in wrong]
     with AnthropicServer(script, api_key=KEY) as server:
         outcome = await run_agent(fresh, claude(server), PROMPT, max_retries=2)

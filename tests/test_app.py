@@ -79,7 +79,7 @@ async def test_command_to_a_tree_confirm_execute_success_and_holding_bread() -> 
         summary = "\n".join(confirm.plan["summary"])
         assert "pantry" in summary and "bread" in summary
         lines = app.main.bt.lines()
-        assert any("navigate target_loc=pantry" in line for line in lines)
+        assert any("navigate target_location=pantry" in line for line in lines)
         assert any("pick object=bread" in line for line in lines)
         await pilot.press("x")
         await wait_until(pilot, lambda: app.main.attempts.result)
@@ -173,7 +173,7 @@ async def test_an_invalid_first_tree_shows_the_error_and_the_retry() -> None:
         assert chosen and (chosen[-1].attempt, chosen[-1].node_id) == (1, "root/0")
         tree = app.main.bt
         assert tree.cursor_node_id() == "root/0"
-        assert any("target_loc=pantri" in line and "1 error" in line for line in tree.lines())
+        assert any("target_location=pantri" in line and "1 error" in line for line in tree.lines())
         assert tree.has_focus
 
 

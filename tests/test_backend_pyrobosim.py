@@ -90,7 +90,7 @@ def test_geometry_is_small_and_covers_the_world(backend: PyRoboSimBackend) -> No
 
 
 def test_fetch_bread_from_pantry(backend: PyRoboSimBackend) -> None:
-    nav = run(backend, "navigate", target_loc="pantry")
+    nav = run(backend, "navigate", target_location="pantry")
     assert (nav.success, nav.status) == (True, "SUCCESS")
     assert nav.outputs["robot_location"] == "pantry_storage"
     det = run(backend, "detect", object="bread")
@@ -106,7 +106,7 @@ def test_fetch_bread_from_pantry(backend: PyRoboSimBackend) -> None:
 
 def test_every_outcome_carries_all_outputs(backend: PyRoboSimBackend) -> None:
     outcomes = [
-        run(backend, "navigate", target_loc="table"),
+        run(backend, "navigate", target_location="table"),
         run(backend, "detect"),
         run(backend, "pick", object="bread"),
         run(backend, "teleport"),
@@ -117,25 +117,25 @@ def test_every_outcome_carries_all_outputs(backend: PyRoboSimBackend) -> None:
 
 
 def test_pick_needs_no_detect_but_the_right_location(backend: PyRoboSimBackend) -> None:
-    assert run(backend, "navigate", target_loc="table").success
+    assert run(backend, "navigate", target_location="table").success
     wrong = run(backend, "pick", object="bread0")
     assert (wrong.success, wrong.status) == (False, "PRECONDITION_FAILURE")
     assert "pantry_storage" in wrong.message
     assert run(backend, "pick", object="bread").status == "PRECONDITION_FAILURE"
     assert backend.world_state().held_object is None
-    assert run(backend, "navigate", target_loc="pantry_storage").success
+    assert run(backend, "navigate", target_location="pantry_storage").success
     assert run(backend, "pick", object="bread0").success
 
 
 def test_pick_without_object_takes_one_at_the_spawn(backend: PyRoboSimBackend) -> None:
     assert run(backend, "pick").status == "PRECONDITION_FAILURE"  # not at a spawn
-    assert run(backend, "navigate", target_loc="fridge").success
+    assert run(backend, "navigate", target_location="fridge").success
     pick = run(backend, "pick")
     assert pick.success and pick.outputs["held_object"] in {"soda0", "butter0"}
 
 
 def test_detect_absent_object_fails(backend: PyRoboSimBackend) -> None:
-    assert run(backend, "navigate", target_loc="pantry").success
+    assert run(backend, "navigate", target_location="pantry").success
     absent = run(backend, "detect", object="soda")
     assert (absent.success, absent.status) == (False, "EXECUTION_FAILURE")
     assert absent.outputs["detected_objects"] == []
@@ -145,14 +145,14 @@ def test_detect_absent_object_fails(backend: PyRoboSimBackend) -> None:
 
 
 def test_open_and_close_the_fridge(backend: PyRoboSimBackend) -> None:
-    away = run(backend, "close", target_loc="fridge")
+    away = run(backend, "close", target_location="fridge")
     assert away.status == "PRECONDITION_FAILURE" and "navigate to fridge first" in away.message
-    assert run(backend, "navigate", target_loc="fridge").success
-    assert run(backend, "close", target_loc="fridge").success
+    assert run(backend, "navigate", target_location="fridge").success
+    assert run(backend, "close", target_location="fridge").success
     assert backend.world_state().closed_locations == ["fridge"]
     closed = run(backend, "detect", object="soda")
     assert closed.status == "PRECONDITION_FAILURE"
-    assert run(backend, "open", target_loc="fridge_storage").success
+    assert run(backend, "open", target_location="fridge_storage").success
     again = run(backend, "open")
     assert again.success and "already open" in again.message
     assert backend.world_state().closed_locations == []
@@ -162,14 +162,14 @@ def test_open_and_close_the_fridge(backend: PyRoboSimBackend) -> None:
 
 
 def test_place_at_table_tabletop(backend: PyRoboSimBackend) -> None:
-    assert run(backend, "navigate", target_loc="pantry").success
+    assert run(backend, "navigate", target_location="pantry").success
     assert run(backend, "pick", object="bread").success
-    early = run(backend, "place", target_loc="table_tabletop")
+    early = run(backend, "place", target_location="table_tabletop")
     assert early.status == "PRECONDITION_FAILURE"
     assert "navigate to table_tabletop first" in early.message
     assert backend.world_state().held_object == "bread0"
-    assert run(backend, "navigate", target_loc="table_tabletop").success
-    placed = run(backend, "place", target_loc="table_tabletop")
+    assert run(backend, "navigate", target_location="table_tabletop").success
+    placed = run(backend, "place", target_location="table_tabletop")
     assert placed.success and placed.outputs["held_object"] is None
     state = backend.world_state()
     assert state.objects["bread0"].location == "table_tabletop"
@@ -192,12 +192,12 @@ def test_navigate_to_pose_and_along_path(backend: PyRoboSimBackend) -> None:
 
 
 def test_navigate_bad_requests(backend: PyRoboSimBackend) -> None:
-    unknown = run(backend, "navigate", target_loc="garage")
+    unknown = run(backend, "navigate", target_location="garage")
     assert unknown.status == "PRECONDITION_FAILURE" and "garage" in unknown.message
-    both = run(backend, "navigate", target_loc="pantry", pose={"x": 0, "y": 0})
+    both = run(backend, "navigate", target_location="pantry", pose={"x": 0, "y": 0})
     assert both.status == "INVALID_ACTION"
     typo = run(backend, "navigate", target="pantry")
-    assert typo.status == "INVALID_ACTION" and "target_loc" in typo.message
+    assert typo.status == "INVALID_ACTION" and "target_location" in typo.message
 
 
 def test_unknown_skill(backend: PyRoboSimBackend) -> None:
@@ -219,7 +219,7 @@ def test_planner_exception_becomes_planning_failure(
         raise ValueError("No path found")
 
     monkeypatch.setattr(planner, "plan", no_path)
-    outcome = run(backend, "navigate", target_loc="desk")
+    outcome = run(backend, "navigate", target_location="desk")
     assert outcome.status == "PLANNING_FAILURE" and "No path found" in outcome.message
 
 
@@ -238,7 +238,7 @@ def test_simulator_exception_becomes_error(
 def test_fast_mode_uses_our_executor_and_is_fast(backend: PyRoboSimBackend) -> None:
     assert isinstance(backend.sim_robot.path_executor, FastPathExecutor)
     start = time.perf_counter()
-    assert run(backend, "navigate", target_loc="desk").success
+    assert run(backend, "navigate", target_location="desk").success
     assert time.perf_counter() - start < 1.0  # the stock executor alone sleeps 0.1 s + real time
 
 
@@ -247,7 +247,7 @@ def test_fast_mode_uses_our_executor_and_is_fast(backend: PyRoboSimBackend) -> N
 
 def test_variant_remove_bread(backend: PyRoboSimBackend) -> None:
     backend.reset(WorldVariant(remove=["bread"]))
-    assert run(backend, "navigate", target_loc="pantry").success
+    assert run(backend, "navigate", target_location="pantry").success
     assert run(backend, "detect", object="bread").status == "EXECUTION_FAILURE"
     assert run(backend, "detect", object="snacks").success
 
@@ -255,9 +255,9 @@ def test_variant_remove_bread(backend: PyRoboSimBackend) -> None:
 def test_variant_move_bread_to_table(backend: PyRoboSimBackend) -> None:
     backend.reset(WorldVariant(move={"bread": "table"}))
     assert backend.world_state().objects["bread0"].location == "table_tabletop"
-    assert run(backend, "navigate", target_loc="pantry").success
+    assert run(backend, "navigate", target_location="pantry").success
     assert run(backend, "detect", object="bread").status == "EXECUTION_FAILURE"
-    assert run(backend, "navigate", target_loc="table").success
+    assert run(backend, "navigate", target_location="table").success
     assert run(backend, "detect", object="bread").success
     assert run(backend, "pick", object="bread").success
 
@@ -265,29 +265,29 @@ def test_variant_move_bread_to_table(backend: PyRoboSimBackend) -> None:
 def test_variant_close_pantry(backend: PyRoboSimBackend) -> None:
     backend.reset(WorldVariant(close=["pantry"]))
     assert backend.world_state().closed_locations == ["pantry"]
-    assert run(backend, "navigate", target_loc="pantry").success
+    assert run(backend, "navigate", target_location="pantry").success
     assert not run(backend, "detect", object="bread").success
     assert not run(backend, "pick", object="bread").success
-    assert run(backend, "open", target_loc="pantry").success
+    assert run(backend, "open", target_location="pantry").success
     assert run(backend, "detect", object="bread").success
 
 
 def test_variant_fail_navigate_twice(backend: PyRoboSimBackend) -> None:
     backend.reset(WorldVariant(fail={"navigate": 2}))
     start = backend.world_state()
-    first = run(backend, "navigate", target_loc="pantry")
-    second = run(backend, "navigate", target_loc="pantry")
+    first = run(backend, "navigate", target_location="pantry")
+    second = run(backend, "navigate", target_location="pantry")
     assert [first.status, second.status] == ["EXECUTION_FAILURE"] * 2
     assert first.message == "Simulated navigate failure."
     assert backend.world_state() == start  # a failed navigate does not move the robot
-    assert run(backend, "navigate", target_loc="pantry").success
+    assert run(backend, "navigate", target_location="pantry").success
     assert backend.world_state().robot_location == "pantry_storage"
 
 
 def test_invalid_variant_is_refused_without_changing_the_world(
     backend: PyRoboSimBackend,
 ) -> None:
-    assert run(backend, "navigate", target_loc="pantry").success
+    assert run(backend, "navigate", target_location="pantry").success
     before = backend.world_state()
     with pytest.raises(ValueError, match="apple"):
         backend.reset(WorldVariant(remove=["apple"]))
@@ -302,13 +302,13 @@ def test_invalid_variant_is_refused_without_changing_the_world(
 def test_reset_restores_state_and_is_reproducible(backend: PyRoboSimBackend) -> None:
     initial = backend.world_state()
     assert initial.robot_room == "dining" and initial.held_object is None
-    assert run(backend, "navigate", target_loc="pantry").success
+    assert run(backend, "navigate", target_location="pantry").success
     assert run(backend, "pick", object="bread").success
     after_run = backend.world_state()
     assert after_run != initial
     backend.reset()
     assert backend.world_state() == initial
-    assert run(backend, "navigate", target_loc="pantry").success
+    assert run(backend, "navigate", target_location="pantry").success
     assert run(backend, "pick", object="bread").success
     assert backend.world_state() == after_run
 
@@ -330,7 +330,7 @@ def test_start_skill_does_not_block_and_cancel_stops_the_robot(
 ) -> None:
     start_state = realtime_backend.world_state()
     t0 = time.perf_counter()
-    handle: SkillHandle = realtime_backend.start_skill("navigate", {"target_loc": "pantry"})
+    handle: SkillHandle = realtime_backend.start_skill("navigate", {"target_location": "pantry"})
     assert time.perf_counter() - t0 < 0.05
     assert not handle.done() and handle.result() is None
     wait_until_moved(realtime_backend, start_state)
@@ -355,7 +355,7 @@ def test_cancel_during_planning_never_moves_the_robot(
     realtime_backend: PyRoboSimBackend,
 ) -> None:
     start_state = realtime_backend.world_state()
-    handle = realtime_backend.start_skill("navigate", {"target_loc": "desk"})
+    handle = realtime_backend.start_skill("navigate", {"target_location": "desk"})
     handle.cancel()
     outcome = handle.wait(1.0)
     assert outcome is not None and outcome.status == "CANCELED"
@@ -364,7 +364,7 @@ def test_cancel_during_planning_never_moves_the_robot(
 
 
 def test_wait_times_out_on_a_running_skill(realtime_backend: PyRoboSimBackend) -> None:
-    handle = realtime_backend.start_skill("navigate", {"target_loc": "pantry"})
+    handle = realtime_backend.start_skill("navigate", {"target_location": "pantry"})
     assert handle.wait(0.05) is None
     realtime_backend.reset()  # reset cancels the running skill first
     assert handle.done() and handle.result() is not None
@@ -378,7 +378,7 @@ def test_wait_times_out_on_a_running_skill(realtime_backend: PyRoboSimBackend) -
 def test_no_threads_left_after_shutdown() -> None:
     backend = PyRoboSimBackend(realtime=True)
     assert non_daemon_threads() == []  # the world YAML asks for lidar threads; we refuse
-    handle = backend.start_skill("navigate", {"target_loc": "pantry"})
+    handle = backend.start_skill("navigate", {"target_location": "pantry"})
     assert not handle.done()
     backend.shutdown()
     assert handle.done() and handle.result().status == "CANCELED"  # type: ignore[union-attr]

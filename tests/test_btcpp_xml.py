@@ -311,7 +311,7 @@ def test_the_serializer_writes_every_node_kind(gate) -> None:
 def test_a_pytrees_tree_exports_to_its_btcpp_counterparts() -> None:
     tree, _ = json_spec.parse({"root": {"type": "sequence", "memory": True, "children": [
         {"type": "decorator", "decorator": "retry", "num_failures": 3,
-         "child": {"type": "action", "action": "navigate", "params": {"target_loc": "pantry"}}},
+         "child": {"type": "action", "action": "navigate", "params": {"target_location": "pantry"}}},
         {"type": "decorator", "decorator": "timeout", "duration": 2.5,
          "child": {"type": "selector", "children": [{"type": "action", "action": "detect", "params": {}}]}},
         {"type": "condition", "key": "found", "operator": "==", "value": True}]}})

@@ -22,7 +22,7 @@ def test_valid_file_exits_zero() -> None:
 
 def test_invalid_file_exits_one_and_json_lists_errors(tmp_path: Path) -> None:
     bad = tmp_path / "bad.json"
-    bad.write_text(json.dumps({"root": {"type": "action", "action": "navigate", "params": {"target_loc": "pantri"}}}))
+    bad.write_text(json.dumps({"root": {"type": "action", "action": "navigate", "params": {"target_location": "pantri"}}}))
     junk = tmp_path / "junk.json"
     junk.write_bytes(b"\x00\xff not json")
     done = graft("validate", str(EXAMPLE), str(bad), str(junk), "--json")

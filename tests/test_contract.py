@@ -21,7 +21,7 @@ def test_skills_operators_rootstocks(contract) -> None:
         assert skill.hints.verbs, f"{name} has no natural-language hints"
         assert {"status", "message", "detected_objects", "held_object"} <= set(skill.outputs)
     assert contract.skills["pick"].params["object"].required
-    assert contract.skills["navigate"].params["target_loc"].vocabulary == ["room", "location", "spawn"]
+    assert contract.skills["navigate"].params["target_location"].vocabulary == ["room", "location", "spawn"]
 
 
 def test_aliases_point_at_real_vocabulary(contract, vocabulary) -> None:

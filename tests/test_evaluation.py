@@ -58,14 +58,14 @@ def test_failure_taxonomy() -> None:
 
 
 def test_structure_checks() -> None:
-    doc = tree(seq(sel(pick_from("pantry", "bread"), pick_from("fridge", "bread")), act("navigate", target_loc="dining")))
+    doc = tree(seq(sel(pick_from("pantry", "bread"), pick_from("fridge", "bread")), act("navigate", target_location="dining")))
     from console.evaluation.suite import StaticRequirements
 
     checks = structure_checks(StaticRequirements(actions=["navigate", "pick", "place"], locations=["pantry", "desk"],
                                                  must_use_memory_sequence=True, must_use_selector=True), doc)
     assert checks == {"uses navigate": True, "uses pick": True, "uses place": False, "visits pantry": True,
                       "visits desk": False, "memory sequences": True, "uses a selector": True}
-    flat = tree(seq(act("navigate", target_loc="pantry"), memory=False))
+    flat = tree(seq(act("navigate", target_location="pantry"), memory=False))
     assert structure_checks(StaticRequirements(must_use_memory_sequence=True, must_use_selector=True), flat) == {
         "memory sequences": False, "uses a selector": False}
 
@@ -80,14 +80,14 @@ def test_every_project_suite_loads() -> None:
 
 HAND_WRITTEN = {
     "ok_pick": tree(pick_from("pantry", "bread")),
-    "invalid_tree": tree(act("navigate", target_loc="pantri")),
+    "invalid_tree": tree(act("navigate", target_location="pantri")),
     "pick_without_going": tree(seq(act("detect", object="bread"), act("pick", object="bread"))),
-    "wrong_room": tree(act("navigate", target_loc="office")),
-    "should_refuse": tree(act("navigate", target_loc="dining")),
+    "wrong_room": tree(act("navigate", target_location="office")),
+    "should_refuse": tree(act("navigate", target_location="dining")),
     "absent_bread_return": tree(sel(seq(sel(pick_from("pantry", "bread"), pick_from("fridge", "bread")),
-                                        act("navigate", target_loc="dining")),
-                                    act("navigate", target_loc="dining"))),
-    "placed_on_table": tree(seq(pick_from("fridge", "soda"), act("navigate", target_loc="table"), act("place"))),
+                                        act("navigate", target_location="dining")),
+                                    act("navigate", target_location="dining"))),
+    "placed_on_table": tree(seq(pick_from("fridge", "soda"), act("navigate", target_location="table"), act("place"))),
 }
 EXPECTED = {
     "ok_pick": (True, None), "invalid_tree": (False, "never_valid"), "pick_without_going": (False, "runtime_failure"),

@@ -157,7 +157,7 @@ async def test_a_skill_that_raises_ends_the_execution_with_error_and_the_server_
             assert not skill_threads() and robot_at_rest(backend)
             # the robot still works: reset and drive
             await call(client, "reset_world")
-            home = await call(client, "send_to_robot", bt=tree(act("navigate", target_loc="desk")))
+            home = await call(client, "send_to_robot", bt=tree(act("navigate", target_location="desk")))
             assert home["execution"]["status"] == "SUCCESS" and home["execution"]["world_after"]["robot_room"] == "office"
     finally:
         backend.shutdown()
@@ -171,7 +171,7 @@ def test_a_skill_that_raises_as_it_starts_stops_the_actions_already_running(gate
     had just started never became RUNNING: the runtime must still stop that navigate."""
     backend = RaisingStartBackend(realtime=True)
     try:
-        result = run_tree(gate_of(backend), backend, tree(seq(par(act("navigate", target_loc="desk"), act("detect")))))
+        result = run_tree(gate_of(backend), backend, tree(seq(par(act("navigate", target_location="desk"), act("detect")))))
         assert result.status == "ERROR" and "camera driver refused to start" in result.message
         assert not skill_threads(), "the navigate kept driving after the execution ended"
         assert robot_at_rest(backend)
@@ -187,14 +187,14 @@ def test_a_stalled_skill_is_ended_by_the_timeout_and_nothing_keeps_running(gate_
     backend = StalledBackend()
     try:
         started = time.perf_counter()
-        result = run_tree(gate_of(backend), backend, tree(seq(act("navigate", target_loc="pantry"), act("detect"))),
+        result = run_tree(gate_of(backend), backend, tree(seq(act("navigate", target_location="pantry"), act("detect"))),
                           timeout_s=0.5)
         assert result.status == "TIMEOUT" and "timeout after 0.5 s" in result.message
         assert time.perf_counter() - started < 5
         assert result.trace[-1].statuses["root/1"] == "IDLE"  # halted, not left RUNNING
         assert result.world_after is not None and result.world_after.robot_location == "pantry_storage"
         assert not skill_threads() and robot_at_rest(backend)
-        assert backend.run_skill("navigate", {"target_loc": "desk"}, timeout=10).status == "SUCCESS"  # not busy
+        assert backend.run_skill("navigate", {"target_location": "desk"}, timeout=10).status == "SUCCESS"  # not busy
     finally:
         backend.shutdown()
 
@@ -203,13 +203,13 @@ async def test_a_stalled_skill_through_the_server_times_out_and_the_robot_is_fre
     backend = StalledBackend()
     try:
         async with Client(create_server(backend=backend)) as client:
-            tree_id = await validated_id(client, tree(seq(act("navigate", target_loc="pantry"), act("detect"))))
+            tree_id = await validated_id(client, tree(seq(act("navigate", target_location="pantry"), act("detect"))))
             with anyio.fail_after(15):
                 report = structured(await client.call_tool("execute_bt", {"tree_id": tree_id, "timeout_s": 0.5}))
             assert report["status"] == "TIMEOUT" and report["statuses"]["root/1"] == "IDLE"
             assert (await call(client, "get_execution_status"))["running"] is False
             assert not skill_threads()
-            again = await call(client, "send_to_robot", bt=tree(act("navigate", target_loc="desk")))
+            again = await call(client, "send_to_robot", bt=tree(act("navigate", target_location="desk")))
             assert again["execution"]["status"] == "SUCCESS"
     finally:
         backend.shutdown()
@@ -222,18 +222,18 @@ def test_a_wedged_driver_cannot_hang_the_execution(gate_of, monkeypatch: pytest.
     backend = WedgedBackend()
     try:
         started = time.perf_counter()
-        result = run_tree(gate_of(backend), backend, tree(seq(act("navigate", target_loc="pantry"), act("detect"))),
+        result = run_tree(gate_of(backend), backend, tree(seq(act("navigate", target_location="pantry"), act("detect"))),
                           timeout_s=0.5)
         assert result.status == "TIMEOUT", result.message
         assert "did not stop" in result.message and "root/1 detect" in result.message
         assert time.perf_counter() - started < 5, "cancel blocked on the wedged driver"
         assert "did not stop within 0.5 s" in caplog.text
-        busy = backend.run_skill("navigate", {"target_loc": "desk"}, timeout=5)
+        busy = backend.run_skill("navigate", {"target_location": "desk"}, timeout=5)
         assert busy.status == "PRECONDITION_FAILURE" and "busy" in busy.message  # nothing new starts
         assert backend.world_state().robot_location == "pantry_storage"
         backend.release.set()
         wait_for(lambda: not skill_threads(), 10, "the wedged driver to return")
-        assert backend.run_skill("navigate", {"target_loc": "desk"}, timeout=10).status == "SUCCESS"
+        assert backend.run_skill("navigate", {"target_location": "desk"}, timeout=10).status == "SUCCESS"
     finally:
         backend.release.set()
         backend.shutdown()
@@ -242,7 +242,7 @@ def test_a_wedged_driver_cannot_hang_the_execution(gate_of, monkeypatch: pytest.
 # --- skills that fail N times, under retry decorators --------------------------------------------
 
 
-RETRIED_PICK = tree(seq(act("navigate", target_loc="pantry"),
+RETRIED_PICK = tree(seq(act("navigate", target_location="pantry"),
                         deco("retry", act("detect", object="bread"), num_failures=2),
                         deco("retry", act("pick", object="bread"), num_failures=3)))
 
@@ -284,14 +284,14 @@ async def test_skills_that_fail_n_times_are_retried_up_to_the_decorator_count(
 
 #: skill -> (tree, the node that is that skill, variant, what must still hold after the cancel)
 CANCEL_CASES: dict[str, tuple[dict[str, Any], str, dict[str, Any]]] = {
-    "navigate": (tree(seq(act("navigate", target_loc="desk"))), "root/0", {}),
-    "detect": (tree(seq(act("navigate", target_loc="pantry"),
+    "navigate": (tree(seq(act("navigate", target_location="desk"))), "root/0", {}),
+    "detect": (tree(seq(act("navigate", target_location="pantry"),
                         act("detect", object="bread", outputs={"detected_objects": "seen"}))), "root/1", {}),
-    "pick": (tree(seq(act("navigate", target_loc="pantry"), act("pick", object="bread"))), "root/1", {}),
-    "place": (tree(seq(act("navigate", target_loc="pantry"), act("pick", object="bread"),
-                       act("navigate", target_loc="table"), act("place"))), "root/3", {}),
-    "open": (tree(seq(act("navigate", target_loc="fridge"), act("open"))), "root/1", {"close": ["fridge"]}),
-    "close": (tree(seq(act("navigate", target_loc="fridge"), act("close"))), "root/1", {}),
+    "pick": (tree(seq(act("navigate", target_location="pantry"), act("pick", object="bread"))), "root/1", {}),
+    "place": (tree(seq(act("navigate", target_location="pantry"), act("pick", object="bread"),
+                       act("navigate", target_location="table"), act("place"))), "root/3", {}),
+    "open": (tree(seq(act("navigate", target_location="fridge"), act("open"))), "root/1", {"close": ["fridge"]}),
+    "close": (tree(seq(act("navigate", target_location="fridge"), act("close"))), "root/1", {}),
 }
 
 
@@ -462,7 +462,7 @@ async def test_a_server_killed_mid_execution_is_reported_and_the_session_reconne
             assert world["robot_room"] == "dining" and world["held_object"] is None  # a fresh robot
             with pytest.raises(RobotError, match="unknown tree_id"):
                 await session.call("execute_bt", {"tree_id": verdict["tree_id"]})
-            again = await session.call("validate_bt", {"bt": tree(act("navigate", target_loc="table"))})
+            again = await session.call("validate_bt", {"bt": tree(act("navigate", target_location="table"))})
             done = await session.call("execute_bt", {"tree_id": again["tree_id"]}, timeout_s=60)
             assert done["status"] == "SUCCESS" and done["world_after"]["robot_location"] == "table_tabletop"
         finally:

@@ -21,9 +21,9 @@ def codes(verdict) -> list[tuple[str, str]]:
 @pytest.mark.parametrize(
     "node",
     [
-        act("navigate", target_loc="pantry"),
-        act("navigate", target_loc="kitchen"),
-        act("navigate", target_loc="table_tabletop"),
+        act("navigate", target_location="pantry"),
+        act("navigate", target_location="kitchen"),
+        act("navigate", target_location="table_tabletop"),
         act("navigate", pose={"x": 1.0, "y": -0.5, "yaw": 1.57}),
         act("navigate", path=[{"x": 0.0, "y": 0.0}, {"x": 1.0, "y": 0.0, "yaw": 0.0}]),
         act("detect", object="bread"),
@@ -31,10 +31,10 @@ def codes(verdict) -> list[tuple[str, str]]:
         act("detect"),
         act("pick", object="soda"),
         act("place"),
-        act("place", target_loc="table_tabletop"),
+        act("place", target_location="table_tabletop"),
         act("open"),
-        act("open", target_loc="fridge"),
-        act("close", target_loc="fridge"),
+        act("open", target_location="fridge"),
+        act("close", target_location="fridge"),
     ],
     ids=lambda n: f"{n['action']}-{'-'.join(n['params']) or 'noparams'}",
 )
@@ -47,15 +47,15 @@ def test_every_skill_is_accepted(gate: Gate, node: dict) -> None:
 @pytest.mark.parametrize(
     "root",
     [
-        seq(act("navigate", target_loc="pantry"), memory=False),
+        seq(act("navigate", target_location="pantry"), memory=False),
         sel(pick_from("pantry", "bread"), pick_from("fridge", "bread")),
         {"type": "fallback", "name": "alias", "children": [act("detect", object="bread")]},
         par(act("detect", object="bread"), act("detect", object="soda"), policy="success_on_one"),
         par(act("detect", object="bread"), policy="success_on_all", synchronise=False),
         deco("inverter", act("detect", object="bread")),
-        deco("retry", act("navigate", target_loc="desk"), num_failures=3),
+        deco("retry", act("navigate", target_location="desk"), num_failures=3),
         deco("repeat", act("detect"), num_success=2),
-        deco("timeout", act("navigate", target_loc="desk"), duration=5.0),
+        deco("timeout", act("navigate", target_location="desk"), duration=5.0),
         seq(act("detect", outputs={"detected_objects": "seen"}), cond("seen", "truthy")),
         seq(act("detect", outputs={"detected_categories": "cats"}), cond("cats", "contains", "bread")),
         tree(seq(cond("held", "in", ["bread", "soda"])), held="bread"),
@@ -78,7 +78,7 @@ def test_the_shipped_example_is_valid(gate: Gate) -> None:
 
 
 def test_blackboard_parameter_with_default(gate: Gate) -> None:
-    node = act("navigate", target_loc={"source": "blackboard", "key": "goal", "default": "pantry"})
+    node = act("navigate", target_location={"source": "blackboard", "key": "goal", "default": "pantry"})
     verdict = gate.validate(tree(node, goal="desk"))
     assert verdict.valid, verdict.errors
 
@@ -154,7 +154,7 @@ def test_operator_not_permitted_follows_the_contract(contract, vocabulary) -> No
 
 
 def test_unknown_skill(gate: Gate) -> None:
-    verdict = gate.validate(tree(seq(act("navigate", target_loc="pantry"), act("grab", object="bread"), act("say"))))
+    verdict = gate.validate(tree(seq(act("navigate", target_location="pantry"), act("grab", object="bread"), act("say"))))
     assert codes(verdict) == [("unknown_skill", "root/1"), ("unknown_skill", "root/2")]
     assert "pick" in verdict.errors[0].hint
 
@@ -162,25 +162,25 @@ def test_unknown_skill(gate: Gate) -> None:
 def test_missing_param(gate: Gate) -> None:
     verdict = gate.validate(tree(seq(act("pick"), act("navigate"))))
     assert codes(verdict) == [("missing_param", "root/0"), ("missing_param", "root/1")]
-    assert "target_loc" in verdict.errors[1].message
+    assert "target_location" in verdict.errors[1].message
 
 
 def test_unknown_param(gate: Gate) -> None:
-    verdict = gate.validate(tree(seq(act("navigate", target="pantry", target_loc="pantry"), act("open", force=True))))
+    verdict = gate.validate(tree(seq(act("navigate", target="pantry", target_location="pantry"), act("open", force=True))))
     assert codes(verdict) == [("unknown_param", "root/0"), ("unknown_param", "root/1")]
-    assert "target_loc" in verdict.errors[0].hint
+    assert "target_location" in verdict.errors[0].hint
 
 
 def test_conflicting_params(gate: Gate) -> None:
-    verdict = gate.validate(tree(act("navigate", target_loc="pantry", pose={"x": 0, "y": 0})))
+    verdict = gate.validate(tree(act("navigate", target_location="pantry", pose={"x": 0, "y": 0})))
     assert codes(verdict) == [("conflicting_params", "root")]
 
 
 @pytest.mark.parametrize(
     "node",
     [
-        act("navigate", target_loc=3),
-        act("navigate", target_loc=""),
+        act("navigate", target_location=3),
+        act("navigate", target_location=""),
         act("navigate", pose={"x": 1}),
         act("navigate", pose={"x": 1, "y": "two"}),
         act("navigate", pose=[1, 2]),
@@ -202,17 +202,17 @@ def test_bad_type_of_operator_fields(gate: Gate) -> None:
 
 def test_unknown_vocabulary(gate: Gate) -> None:
     verdict = gate.validate(tree(seq(
-        act("navigate", target_loc="pantri"),
+        act("navigate", target_location="pantri"),
         act("detect", object="unicorn"),
         act("pick", object="kitchen"),
-        act("place", target_loc="dining"),
+        act("place", target_location="dining"),
     )))
     assert codes(verdict) == [("unknown_vocabulary", f"root/{i}") for i in range(4)]
     assert "'pantry'" in verdict.errors[0].hint
 
 
 def test_unknown_vocabulary_in_blackboard_default(gate: Gate) -> None:
-    node = act("navigate", target_loc={"source": "blackboard", "key": "goal", "default": "atlantis"})
+    node = act("navigate", target_location={"source": "blackboard", "key": "goal", "default": "atlantis"})
     verdict = gate.validate(tree(node, goal="desk"))
     assert codes(verdict) == [("unknown_vocabulary", "root")]
 
@@ -275,7 +275,7 @@ def test_unwritten_blackboard_key_is_only_a_warning(gate: Gate) -> None:
 
 
 def test_all_problems_are_reported_at_once(gate: Gate) -> None:
-    verdict = gate.validate(tree(seq(act("grab"), act("navigate", target_loc="mars"), deco("nope", act("pick")))))
+    verdict = gate.validate(tree(seq(act("grab"), act("navigate", target_location="mars"), deco("nope", act("pick")))))
     assert {p.code for p in verdict.errors} == {"unknown_skill", "unknown_vocabulary", "unknown_operator", "missing_param"}
 
 
@@ -309,7 +309,7 @@ def test_limit_nodes() -> None:
 
 
 def test_limit_string_length(gate: Gate) -> None:
-    verdict = gate.validate(tree(act("navigate", target_loc="p" * 10_000)))
+    verdict = gate.validate(tree(act("navigate", target_location="p" * 10_000)))
     assert codes(verdict) == [("limit_exceeded", "root")]
 
 
@@ -318,7 +318,7 @@ def test_limit_string_length(gate: Gate) -> None:
     ["\u0000", "\u202e\u0301\u200b", "🤖" * 50, "ﾟ･✿ヾ╲(｡◕‿◕｡)╱✿･ﾟ", "../../etc/passwd", "'; DROP TABLE trees; --"],
 )
 def test_unicode_junk_gets_clear_errors(gate: Gate, junk: str) -> None:
-    verdict = gate.validate(tree(seq(act(junk), act("navigate", target_loc=junk), {"type": junk}, cond(junk, "==", 1))))
+    verdict = gate.validate(tree(seq(act(junk), act("navigate", target_location=junk), {"type": junk}, cond(junk, "==", 1))))
     assert not verdict.valid
     assert {p.code for p in verdict.errors} >= {"unknown_skill", "unknown_vocabulary", "unknown_operator"}
     for problem in verdict.errors:
@@ -328,11 +328,11 @@ def test_unicode_junk_gets_clear_errors(gate: Gate, junk: str) -> None:
 def test_a_lone_surrogate_is_not_text(gate: Gate) -> None:
     """A lone UTF-16 surrogate (\\ud800 in JSON) cannot be encoded, so no answer quoting it could
     be sent back: it is refused as a syntax problem, whether it arrives raw, escaped, or in an object."""
-    doc = tree(seq(act("\ud800"), act("navigate", target_loc="pantry", name="a\udfffb")))
+    doc = tree(seq(act("\ud800"), act("navigate", target_location="pantry", name="a\udfffb")))
     for submission in (doc, json.dumps(doc), json.dumps(doc, ensure_ascii=False)):
         verdict = gate.validate(submission)
         assert [p.code for p in verdict.errors] == ["syntax"] and "Unicode" in verdict.errors[0].message
-    assert gate.validate(json.dumps(tree(act("navigate", target_loc="pantry", name="\ud83e\udd16")))).valid  # a pair is fine
+    assert gate.validate(json.dumps(tree(act("navigate", target_location="pantry", name="\ud83e\udd16")))).valid  # a pair is fine
 
 
 def test_huge_numbers_and_nonfinite(gate: Gate) -> None:

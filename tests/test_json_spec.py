@@ -11,20 +11,20 @@ from tests.trees import act, cond, deco, par, pick_from, sel, seq, tree
 
 def test_parameter_forms_parse_to_literals_and_blackboard_reads() -> None:
     doc = tree(seq(
-        act("navigate", target_loc="pantry"),
-        act("navigate", target_loc={"literal": "fridge"}),
-        act("navigate", target_loc={"source": "blackboard", "key": "goal", "default": "desk"}),
-        act("navigate", target_loc={"source": "blackboard", "key": "goal"}),
+        act("navigate", target_location="pantry"),
+        act("navigate", target_location={"literal": "fridge"}),
+        act("navigate", target_location={"source": "blackboard", "key": "goal", "default": "desk"}),
+        act("navigate", target_location={"source": "blackboard", "key": "goal"}),
         act("navigate", pose={"pose": {"x": 1, "y": 2, "yaw": 0.5}}),
         act("navigate", path={"path": [{"x": 0, "y": 0}, {"x": 1, "y": 1}]}),
     ), goal="desk")
     parsed, problems = json_spec.parse(doc)
     assert problems == []
     params = [a.params for a in parsed.actions()]
-    assert params[0]["target_loc"] == Param.literal("pantry")
-    assert params[1]["target_loc"] == Param.literal("fridge")
-    assert params[2]["target_loc"] == Param.blackboard("goal", "desk", True)
-    assert params[3]["target_loc"] == Param.blackboard("goal")
+    assert params[0]["target_location"] == Param.literal("pantry")
+    assert params[1]["target_location"] == Param.literal("fridge")
+    assert params[2]["target_location"] == Param.blackboard("goal", "desk", True)
+    assert params[3]["target_location"] == Param.blackboard("goal")
     assert params[4]["pose"] == Param.literal({"x": 1, "y": 2, "yaw": 0.5})
     assert params[5]["path"].value == [{"x": 0, "y": 0}, {"x": 1, "y": 1}]
     assert parsed.blackboard == {"goal": "desk"}
@@ -35,7 +35,7 @@ def test_round_trip_is_stable() -> None:
         sel(pick_from("pantry", "bread"), pick_from("fridge", "bread")),
         par(act("detect", outputs={"detected_objects": "seen"}), cond("seen", "truthy"), policy="success_on_one"),
         deco("retry", act("navigate", pose={"x": 1.0, "y": 0.0}), num_failures=2),
-        act("navigate", target_loc={"source": "blackboard", "key": "goal", "default": "dining"}),
+        act("navigate", target_location={"source": "blackboard", "key": "goal", "default": "dining"}),
     ), goal="dining")
     first, _ = json_spec.parse(doc)
     text = json_spec.dumps(first)

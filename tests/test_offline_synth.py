@@ -375,7 +375,7 @@ def test_another_robot_and_world(vocabulary: WorldVocabulary) -> None:
 
 
 def _searched(tree: dict[str, Any]) -> list[str]:
-    return [n["params"]["target_loc"] for n in walk(tree["root"]) if n.get("action") == "navigate"]
+    return [n["params"]["target_location"] for n in walk(tree["root"]) if n.get("action") == "navigate"]
 
 
 @pytest.mark.parametrize("config", CONFIGS)

@@ -46,7 +46,7 @@ def test_every_tick_yields_a_snapshot(gate, backend) -> None:
 
 
 def test_selector_falls_back_to_the_second_location(gate, backend) -> None:
-    doc = tree(seq(sel(pick_from("pantry", "soda"), pick_from("fridge", "soda")), act("navigate", target_loc="dining")))
+    doc = tree(seq(sel(pick_from("pantry", "soda"), pick_from("fridge", "soda")), act("navigate", target_location="dining")))
     result = run(gate, backend, doc)
     assert result.status == "SUCCESS", result.message
     assert (result.world_after.robot_room, result.world_after.held_category) == ("dining", "soda")
@@ -62,7 +62,7 @@ def test_search_with_the_object_removed_fails_with_the_detect_message(gate, back
 
 def test_outputs_reach_the_blackboard_and_conditions_read_them(gate, backend) -> None:
     doc = tree(seq(
-        act("navigate", target_loc="pantry"),
+        act("navigate", target_location="pantry"),
         act("detect", outputs={"detected_objects": "seen", "detected_categories": "cats", "status": "st"}),
         cond("seen", "contains", "bread0"),
         cond("cats", "contains", "snacks"),
@@ -81,27 +81,27 @@ def test_outputs_reach_the_blackboard_and_conditions_read_them(gate, backend) ->
 
 
 def test_condition_on_a_missing_key_is_failure(gate, backend) -> None:
-    result = run(gate, backend, tree(sel(cond("never_written", "truthy"), act("navigate", target_loc="office"))))
+    result = run(gate, backend, tree(sel(cond("never_written", "truthy"), act("navigate", target_location="office"))))
     assert result.status == "SUCCESS"
     assert result.world_after.robot_room == "office"
     assert result.trace[0].statuses["root/0"] == "FAILURE"
 
 
 def test_blackboard_parameter_read_at_start(gate, backend) -> None:
-    doc = tree(act("navigate", target_loc={"source": "blackboard", "key": "goal", "default": "kitchen"}), goal="office")
+    doc = tree(act("navigate", target_location={"source": "blackboard", "key": "goal", "default": "kitchen"}), goal="office")
     assert run(gate, backend, doc).world_after.robot_room == "office"
-    doc = tree(act("navigate", target_loc={"source": "blackboard", "key": "unset_goal", "default": "kitchen"}))
+    doc = tree(act("navigate", target_location={"source": "blackboard", "key": "unset_goal", "default": "kitchen"}))
     assert run(gate, backend, doc).world_after.robot_room == "kitchen"
 
 
 def test_inverter_and_not_permitted_decorators_build(gate, backend) -> None:
-    doc = tree(seq(act("navigate", target_loc="pantry"), deco("inverter", act("detect", object="soda")), act("pick", object="bread")))
+    doc = tree(seq(act("navigate", target_location="pantry"), deco("inverter", act("detect", object="soda")), act("pick", object="bread")))
     result = run(gate, backend, doc)
     assert result.status == "SUCCESS" and result.world_after.held_category == "bread"
 
 
 def test_retry_survives_injected_failures(gate, backend) -> None:
-    doc = tree(deco("retry", act("navigate", target_loc="desk"), num_failures=3))
+    doc = tree(deco("retry", act("navigate", target_location="desk"), num_failures=3))
     result = run(gate, backend, doc, WorldVariant(fail={"navigate": 2}))
     assert result.status == "SUCCESS", result.message
     assert result.world_after.robot_room == "office"
@@ -110,7 +110,7 @@ def test_retry_survives_injected_failures(gate, backend) -> None:
 
 
 def test_repeat_counts_successes(gate, backend) -> None:
-    doc = tree(seq(act("navigate", target_loc="pantry"), deco("repeat", act("detect", object="bread"), num_success=3)))
+    doc = tree(seq(act("navigate", target_location="pantry"), deco("repeat", act("detect", object="bread"), num_success=3)))
     result = run(gate, backend, doc)
     assert result.status == "SUCCESS"
     detect_successes = sum(1 for s in result.trace if s.statuses["root/1/0"] == "SUCCESS")
@@ -119,9 +119,9 @@ def test_repeat_counts_successes(gate, backend) -> None:
 
 def test_parallel_policies(gate, backend) -> None:
     never = cond("never_written", "truthy")
-    one = tree(seq(act("navigate", target_loc="pantry"), par(act("detect", object="bread"), deco("inverter", never), policy="success_on_one")))
+    one = tree(seq(act("navigate", target_location="pantry"), par(act("detect", object="bread"), deco("inverter", never), policy="success_on_one")))
     assert run(gate, backend, one).status == "SUCCESS"
-    both = tree(seq(act("navigate", target_loc="pantry"), par(act("detect", object="bread"), never, policy="success_on_all")))
+    both = tree(seq(act("navigate", target_location="pantry"), par(act("detect", object="bread"), never, policy="success_on_all")))
     assert run(gate, backend, both).status == "FAILURE"
 
 
@@ -133,8 +133,8 @@ def test_sequence_memory(gate, slow_backend, memory: bool, expected: str) -> Non
     is busy (or no longer at the spawn) and the sequence fails; with memory it is not re-run.
     """
     doc = tree(seq(
-        act("navigate", target_loc="table"),
-        seq(act("detect"), act("navigate", target_loc="dining"), memory=memory),
+        act("navigate", target_location="table"),
+        seq(act("detect"), act("navigate", target_location="dining"), memory=memory),
     ))
     result = run(gate, slow_backend, doc, tick_hz=20)
     assert result.status == expected, result.message
@@ -143,7 +143,7 @@ def test_sequence_memory(gate, slow_backend, memory: bool, expected: str) -> Non
 
 
 def test_timeout_decorator_halts_and_cancels_the_action(gate, slow_backend) -> None:
-    doc = tree(sel(deco("timeout", act("navigate", target_loc="desk"), duration=0.3), act("detect")))
+    doc = tree(sel(deco("timeout", act("navigate", target_location="desk"), duration=0.3), act("detect")))
     result = run(gate, slow_backend, doc)
     assert result.status == "FAILURE"  # detect in the middle of a room fails too
     assert result.world_after.robot_room != "office"
@@ -152,14 +152,14 @@ def test_timeout_decorator_halts_and_cancels_the_action(gate, slow_backend) -> N
 
 
 def test_wall_clock_timeout(gate, slow_backend) -> None:
-    result = run(gate, slow_backend, tree(act("navigate", target_loc="desk")), timeout_s=0.3)
+    result = run(gate, slow_backend, tree(act("navigate", target_location="desk")), timeout_s=0.3)
     assert result.status == "TIMEOUT"
     assert "timeout" in result.message
     _assert_robot_still(slow_backend)
 
 
 def test_cancel_from_outside_stops_the_robot(gate, slow_backend) -> None:
-    verdict = gate.validate(tree(seq(act("navigate", target_loc="desk"), act("navigate", target_loc="pantry"))))
+    verdict = gate.validate(tree(seq(act("navigate", target_location="desk"), act("navigate", target_location="pantry"))))
     execution = Execution(verdict.tree, slow_backend, verdict.tree_id)
     results: list[ExecutionResult] = []
     worker = threading.Thread(target=lambda: results.append(execution.run()))

@@ -24,7 +24,7 @@ TOOLS = {"get_skill_library", "get_bt_operators", "get_rootstocks", "get_world_v
          "get_world_state", "reset_world", "get_tree_nodes_model", "get_world_geometry"}
 
 PICK_BREAD = tree(pick_from("pantry", "bread"))
-FAR_AND_BACK = tree(deco("repeat", seq(act("navigate", target_loc="dumpster"), act("navigate", target_loc="desk")),
+FAR_AND_BACK = tree(deco("repeat", seq(act("navigate", target_location="dumpster"), act("navigate", target_location="desk")),
                          num_success=5))
 
 
@@ -85,7 +85,7 @@ async def test_contract_tools_publish_skills_permitted_operators_rootstocks_and_
         skills = await call(client, "get_skill_library")
         assert skills["robot"] == "pyrobosim" and skills["format"] == "json"
         assert {"navigate", "detect", "pick", "place", "open", "close"} <= set(skills["skills"])
-        assert skills["skills"]["navigate"]["params"]["target_loc"]["vocabulary"] == ["room", "location", "spawn"]
+        assert skills["skills"]["navigate"]["params"]["target_location"]["vocabulary"] == ["room", "location", "spawn"]
 
         operators = await call(client, "get_bt_operators")
         assert {"sequence", "selector", "retry", "condition", "action"} <= set(operators["operators"])
@@ -135,7 +135,7 @@ async def test_a_valid_tree_gets_an_id_and_comes_back_normalized_with_node_ids(b
 
 async def test_an_invalid_tree_gets_every_problem_with_codes_node_ids_and_hints(backend: PyRoboSimBackend) -> None:
     async with Client(create_server(backend=backend)) as client:
-        bad = tree(seq(act("navigate", target_loc="pantri"), act("grasp", object="bread"),
+        bad = tree(seq(act("navigate", target_location="pantri"), act("grasp", object="bread"),
                        {"type": "decorator", "decorator": "failure_is_success", "child": act("detect")}))
         verdict = await call(client, "validate_bt", bt=bad)
         assert not verdict["valid"] and verdict["tree_id"] is None and verdict["tree"] is None
@@ -249,7 +249,7 @@ async def test_a_detect_gated_pick_runs_and_streams_one_progress_per_tick(backen
 
 async def test_blackboard_outputs_are_streamed_and_reported(backend: PyRoboSimBackend) -> None:
     async with Client(create_server(backend=backend)) as client:
-        bt = tree(seq(act("navigate", target_loc="pantry"),
+        bt = tree(seq(act("navigate", target_location="pantry"),
                       act("detect", object="bread", outputs={"detected_categories": "seen"}),
                       cond("seen", "contains", "bread"), act("pick", object="bread")))
         seen: dict[str, Any] = {}
@@ -272,7 +272,7 @@ async def test_send_to_robot_validates_then_executes_only_a_valid_tree(backend: 
         assert dry["validation"]["valid"] and dry["executed"] is False and dry["execution"] is None
         assert (await call(client, "get_world_state"))["held_category"] is None
 
-        bad = await call(client, "send_to_robot", bt=tree(act("navigate", target_loc="moon")))
+        bad = await call(client, "send_to_robot", bt=tree(act("navigate", target_location="moon")))
         assert not bad["validation"]["valid"] and bad["executed"] is False
         assert bad["validation"]["errors"][0]["code"] == "unknown_vocabulary"
 
@@ -283,20 +283,20 @@ async def test_send_to_robot_validates_then_executes_only_a_valid_tree(backend: 
 
 
 async def test_a_variant_changes_the_world_and_a_fallback_still_ends_in_dining(backend: PyRoboSimBackend) -> None:
-    search = sel(seq(act("navigate", target_loc="pantry"), act("detect", object="bread"), act("pick", object="bread")),
-                 seq(act("navigate", target_loc="fridge"), act("detect", object="bread"), act("pick", object="bread")),
+    search = sel(seq(act("navigate", target_location="pantry"), act("detect", object="bread"), act("pick", object="bread")),
+                 seq(act("navigate", target_location="fridge"), act("detect", object="bread"), act("pick", object="bread")),
                  name="search for bread")
     async with Client(create_server(backend=backend)) as client:
         reset = await call(client, "reset_world", variant={"remove": ["bread"]})
         assert reset["variant"]["remove"] == ["bread"]
         assert not any(o["category"] == "bread" for o in reset["world"]["objects"].values())
 
-        plain = await call(client, "send_to_robot", bt=tree(seq(search, act("navigate", target_loc="dining"))))
+        plain = await call(client, "send_to_robot", bt=tree(seq(search, act("navigate", target_location="dining"))))
         assert plain["execution"]["status"] == "FAILURE"
         assert plain["execution"]["world_after"]["held_category"] is None
 
         await call(client, "reset_world", variant={"remove": ["bread"]})
-        fallback = tree(sel(seq(search, act("navigate", target_loc="dining")), act("navigate", target_loc="dining")))
+        fallback = tree(sel(seq(search, act("navigate", target_location="dining")), act("navigate", target_location="dining")))
         ran = await call(client, "send_to_robot", bt=fallback)
         assert ran["execution"]["status"] == "SUCCESS"
         assert ran["execution"]["world_after"]["robot_room"] == "dining"

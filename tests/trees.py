@@ -44,4 +44,4 @@ def cond(key: str, operator: str, value: Any = None, **extra: Any) -> dict[str, 
 
 def pick_from(location: str, obj: str) -> dict[str, Any]:
     """The detect-gated pick: go, detect, pick."""
-    return seq(act("navigate", target_loc=location), act("detect", object=obj), act("pick", object=obj), name=f"pick {obj} at {location}")
+    return seq(act("navigate", target_location=location), act("detect", object=obj), act("pick", object=obj), name=f"pick {obj} at {location}")

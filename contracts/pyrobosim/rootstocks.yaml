@@ -23,7 +23,7 @@ rootstocks:
         name: detect_pick
         memory: true
         children:
-          - {type: action, name: "go to {{src_loc}}", action: navigate, params: {target_loc: "{{src_loc}}"}}
+          - {type: action, name: "go to {{src_loc}}", action: navigate, params: {target_location: "{{src_loc}}"}}
           - $when: open_first
             node: {type: action, name: "open {{src_loc}}", action: open, params: {}}
           - {type: action, name: "detect {{object}}", action: detect, params: {object: "{{object}}"}}
@@ -50,7 +50,7 @@ rootstocks:
               name: "try {{loc}}"
               memory: true
               children:
-                - {type: action, name: "go to {{loc}}", action: navigate, params: {target_loc: "{{loc}}"}}
+                - {type: action, name: "go to {{loc}}", action: navigate, params: {target_location: "{{loc}}"}}
                 - $when: open_first
                   node: {type: action, name: "open {{loc}}", action: open, params: {}}
                 - {type: action, name: "detect {{object}} at {{loc}}", action: detect, params: {object: "{{object}}"}}
@@ -92,13 +92,13 @@ rootstocks:
                       name: "try {{loc}}"
                       memory: true
                       children:
-                        - {type: action, name: "go to {{loc}}", action: navigate, params: {target_loc: "{{loc}}"}}
+                        - {type: action, name: "go to {{loc}}", action: navigate, params: {target_location: "{{loc}}"}}
                         - $when: open_first
                           node: {type: action, name: "open {{loc}}", action: open, params: {}}
                         - {type: action, name: "detect {{object}} at {{loc}}", action: detect, params: {object: "{{object}}"}}
                         - {type: action, name: "pick {{object}}", action: pick, params: {object: "{{object}}"}}
-              - {type: action, name: "go to {{destination}}", action: navigate, params: {target_loc: "{{destination}}"}}
+              - {type: action, name: "go to {{destination}}", action: navigate, params: {target_location: "{{destination}}"}}
               - $when: delivery == place
                 node: {type: action, name: "place {{object}} at {{destination}}", action: place, params: {}}
           - $when: finish_at_destination
-            node: {type: action, name: "not found: go to {{destination}}", action: navigate, params: {target_loc: "{{destination}}"}}
+            node: {type: action, name: "not found: go to {{destination}}", action: navigate, params: {target_location: "{{destination}}"}}

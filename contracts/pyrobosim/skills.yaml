@@ -19,12 +19,13 @@ common_outputs: &outputs
 
 skills:
   navigate:
-    summary: ["go to {target_loc}", "drive to pose {pose}", "follow a path of {path}"]
+    summary: ["go to {target_location}", "drive to pose {pose}", "follow a path of {path}"]
     description: >-
       Plan a path to a room, a location or an object spawn (or to a pose, or follow a given path)
-      and drive there. Give exactly one of target_loc, pose or path.
+      and drive there. Give exactly one of target_location, pose or path.
     params:
-      target_loc:
+      target_location:
+        aliases: [target_loc]
         type: string
         vocabulary: [room, location, spawn]
         description: "Where to go: a room (dining), a location (pantry) or a spawn (table_tabletop)."
@@ -36,7 +37,7 @@ skills:
         type: path
         sources: [literal]
         description: "A list of poses to follow in order."
-    exactly_one_of: [[target_loc, pose, path]]
+    exactly_one_of: [[target_location, pose, path]]
     outputs: *outputs
     conditions:
       success: The robot reached the target and stands at it (robot_location names it).
@@ -86,12 +87,13 @@ skills:
       phrases: ["pick Y up", "grab Y", "bring me Y", "fetch Y"]
 
   place:
-    summary: ["put it down on {target_loc}", "put down what it holds"]
+    summary: ["put it down on {target_location}", "put down what it holds"]
     description: >-
-      Put the held object down at the object spawn the robot stands at. With `target_loc`, the
+      Put the held object down at the object spawn the robot stands at. With `target_location`, the
       robot must already be there (navigate first); place never drives.
     params:
-      target_loc:
+      target_location:
+        aliases: [target_loc]
         type: string
         vocabulary: [location, spawn]
         description: "Optional check: the spawn (or location) the robot must be at to place."
@@ -99,18 +101,19 @@ skills:
     conditions:
       success: The object now rests on the spawn and the gripper is empty.
       running: The arm is moving.
-      failure: Nothing is held, the robot is not at an object spawn (or not at target_loc), the spawn is closed, or there is no free space.
+      failure: Nothing is held, the robot is not at an object spawn (or not at target_location), the spawn is closed, or there is no free space.
     hints:
       verbs: [place, put, put down, set, set down, drop, drop off, leave, deposit, deliver, lay, rest, store, stow]
       phrases: ["place it on X", "set it on X", "put it in X", "leave it at X", "drop it off at X"]
 
   open:
-    summary: ["open {target_loc}", "open it"]
+    summary: ["open {target_location}", "open it"]
     description: >-
       Open the furniture the robot stands at (e.g. fridge). Opening an open location succeeds.
-      With `target_loc`, the robot must already be there.
+      With `target_location`, the robot must already be there.
     params:
-      target_loc:
+      target_location:
+        aliases: [target_loc]
         type: string
         vocabulary: [location, spawn]
         description: "Optional check: the location the robot must be at."
@@ -124,12 +127,13 @@ skills:
       phrases: ["open X", "open it first", "open the door of X"]
 
   close:
-    summary: ["close {target_loc}", "close it"]
+    summary: ["close {target_location}", "close it"]
     description: >-
-      Close the furniture the robot stands at. With `target_loc`, the robot must already be there.
+      Close the furniture the robot stands at. With `target_location`, the robot must already be there.
       The gripper must be empty.
     params:
-      target_loc:
+      target_location:
+        aliases: [target_loc]
         type: string
         vocabulary: [location, spawn]
         description: "Optional check: the location the robot must be at."

@@ -71,12 +71,12 @@ from robot.world import (
 DEFAULT_WORLD_NAME = "roscon_2024_workshop_world.yaml"
 SKILLS = ("navigate", "detect", "pick", "place", "open", "close")
 SKILL_PARAMS: dict[str, tuple[str, ...]] = {
-    "navigate": ("target_loc", "pose", "path"),
+    "navigate": ("target_location", "pose", "path"),
     "detect": ("object",),
     "pick": ("object",),
-    "place": ("target_loc",),
-    "open": ("target_loc",),
-    "close": ("target_loc",),
+    "place": ("target_location",),
+    "open": ("target_location",),
+    "close": ("target_location",),
 }
 """Accepted parameters per skill; anything else is refused, so a typo never passes silently."""
 
@@ -567,15 +567,15 @@ class PyRoboSimBackend(RobotBackend):
         return str(candidates[0].name)
 
     def _place(self, args: dict[str, Any], cancel: threading.Event) -> ExecutionResult:
-        self._require_at(_opt_str(args, "target_loc"))
+        self._require_at(_opt_str(args, "target_location"))
         return self._run_action(TaskAction("place"))
 
     def _open(self, args: dict[str, Any], cancel: threading.Event) -> ExecutionResult:
-        self._require_at(_opt_str(args, "target_loc"))
+        self._require_at(_opt_str(args, "target_location"))
         return self._run_action(TaskAction("open"))
 
     def _close(self, args: dict[str, Any], cancel: threading.Event) -> ExecutionResult:
-        self._require_at(_opt_str(args, "target_loc"))
+        self._require_at(_opt_str(args, "target_location"))
         return self._run_action(TaskAction("close"))
 
     def _require_at(self, target: str | None) -> None:
@@ -680,12 +680,12 @@ def _parse_pose(value: Any) -> Pose:
 
 
 def _parse_nav_goal(args: dict[str, Any]) -> _NavGoal:
-    """navigate takes exactly one of target_loc (a name, or a pose/path for convenience), pose,
+    """navigate takes exactly one of target_location (a name, or a pose/path for convenience), pose,
     or path."""
-    given = [k for k in ("target_loc", "pose", "path") if k in args]
+    given = [k for k in ("target_location", "pose", "path") if k in args]
     if len(given) != 1:
         raise _SkillError(
-            "INVALID_ACTION", "navigate needs exactly one of target_loc, pose or path."
+            "INVALID_ACTION", "navigate needs exactly one of target_location, pose or path."
         )
     value = args[given[0]]
     if isinstance(value, str):

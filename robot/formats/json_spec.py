@@ -388,7 +388,7 @@ def _parse_action(raw: dict[str, Any], node_id: str, pointer: str, name: str, pr
         params = {}
     if not isinstance(params, dict):
         problems.append(Problem(code="syntax", node=node_id, pointer=f"{pointer}/params",
-                                message="params must be an object", hint='Write "params": {"target_loc": "pantry"}.'))
+                                message="params must be an object", hint='Write "params": {"target_location": "pantry"}.'))
         params = {}
     for param_name, raw_value in params.items():
         param = _parse_param(raw_value, node_id, f"{pointer}/params/{_escape(param_name)}", problems, limits)

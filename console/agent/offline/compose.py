@@ -233,7 +233,7 @@ class Composer:
 
     def _nav(self, place: str, name: str | None = None) -> Node:
         skill = self.lex.skills["navigate"]
-        param = self.lex.target_param.get("navigate", "target_loc")
+        param = self.lex.target_param.get("navigate", "target_location")
         return {"type": "action", "name": name or f"go to {place}", "action": skill, "params": {param: place}}
 
     def _thing_act(self, role: str, thing: str | None, name: str) -> Node:
