@@ -1,0 +1,3 @@
+description: Nobody around; the robot starts at the lab entrance (facing north) instead of home.
+start: {waypoint: lab_entrance}
+horizon_s: 300

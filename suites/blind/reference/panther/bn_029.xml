@@ -1,0 +1,9 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence>
+      <Navigate goal="vending_machine"/>
+      <Wait seconds="60"/>
+      <Navigate goal="staircase"/>
+    </Sequence>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,12 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Repeat num_cycles="2">
+      <Sequence>
+        <Navigate goal="staircase"/>
+        <Navigate goal="hallway_west"/>
+        <Navigate goal="nrg_entrance"/>
+        <Navigate goal="lab_entrance"/>
+      </Sequence>
+    </Repeat>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,12 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence>
+      <ReactiveFallback>
+        <CheckDetection class="person"/>
+        <Navigate goal="kitchen_entrance"/>
+      </ReactiveFallback>
+      <HeadingController class="person"/>
+      <Navigate goal="kitchen_entrance"/>
+    </Sequence>
+  </BehaviorTree>
+</root>
