@@ -1,0 +1,166 @@
+# The operator's English that the offline synthesizer's pipeline stages read: knowledge of the
+# language, not of any robot or world (those come from the contract and its vocabulary).
+# normalize.py reads `contractions`, `possessive_is`, `filler`, `abbreviations`; segment.py reads
+# `connectives`; the frame stages read the rest.
+
+# "'s" after a noun is "is"/"has" when one of these follows ("the bread's gone"), else a possessive.
+possessive_is: [been, gone, got, in, on, at, still, not, already, fine, ok, okay, closed, open, shut,
+                out, over, there, here, empty, full, sitting, lying, back, done, ready, supposed,
+                probably, usually, kept, stored, located, left, too, also, stale, bad, old, missing,
+                nowhere, somewhere, under, inside, behind, near, by, next, all, just, really, good,
+                right, a, an, the, my, your, our, fresh, cold, warm, broken, blocked, going, coming,
+                waiting, standing, there, where, what, probably, always, never, normally, likely]
+
+# Words the operator types as shorthand, read as what they stand for (said back in a note only when
+# the reading changes meaning).
+abbreviations:
+  pls: please
+  plz: please
+  thx: thanks
+  ty: thanks
+  u: you
+  ur: your
+  r: are
+  asap: now
+  rn: now
+  w/: with
+  w/o: without
+  b4: before
+  2nd: second
+  1st: first
+  3rd: third
+  thru: through
+  til: until
+  till: until
+  wanna: want to
+  gonna: going to
+  gotta: have to
+  lemme: let me
+  gimme: give me
+  dunno: do not know
+  kinda: kind of
+  sorta: sort of
+  ok: okay
+
+# Words and phrases that carry no task content anywhere (politeness, greetings, chatter glue).
+# Each is consumed as filler by the coverage accounting; longest phrases first is the reader's job.
+filler:
+  - please
+  - kindly
+  - thanks
+  - thank you
+  - thanks a lot
+  - thanks a ton
+  - thanks so much
+  - thank you so much
+  - cheers
+  - ta
+  - hey
+  - hi
+  - hello
+  - hello there
+  - hey there
+  - yo
+  - good morning
+  - good afternoon
+  - good evening
+  - okay
+  - okay so
+  - alright
+  - all right
+  - so
+  - well
+  - um
+  - uh
+  - erm
+  - hmm
+  - oh
+  - right
+  - real quick
+  - quickly
+  - quick
+  - carefully
+  - gently
+  - for me
+  - if you can
+  - if you could
+  - if you would
+  - if possible
+  - if you do not mind
+  - when you get a chance
+  - when you have a moment
+  - when you can
+  - at your convenience
+  - no rush
+  - no hurry
+  - buddy
+  - mate
+  - robot
+  - friend
+  - pal
+  - dear
+  - sorry
+  - sorry to bother you
+  - i guess
+  - i think
+  - i suppose
+  - maybe
+  - perhaps
+  - basically
+  - actually
+  - honestly
+  - literally
+  - obviously
+  - of course
+  - just
+  - anyway
+  - anyhow
+  - by the way
+  - btw
+  - as well
+  - too
+  - also
+  - now
+  - right now
+  - today
+  - great
+  - awesome
+  - cool
+  - perfect
+  - lovely
+  - nice
+  - appreciate it
+  - much appreciated
+  - you are the best
+  - you rock
+  - love you
+
+# Connectives that begin a clause, with the tag the frame stages read. segment.py cuts a sentence
+# in front of every "strong" tag; "and", "or" and "," cut only where a new clause starts.
+connectives:
+  then: [then, and then, after that, afterwards, afterward, next, subsequently, later, finally,
+         lastly, at the end, in the end, when done, once done, when finished, when you are done,
+         once you are done, once that is done, when that is done, after this, and finally,
+         and lastly, to finish, to end, from there, once finished, after which, and after that,
+         then after that, and once that is done, once you have done that, when you have done that,
+         after you are done, after you have done that, and after, and when done, after you finish]
+  first: [first, first of all, to start, to begin, to begin with, start by, begin by, before anything else,
+          first thing, firstly, first off]
+  if: [if, in case, provided, provided that, assuming, only if, but only if, and if, but if, whether,
+       to see if, to see whether]
+  otherwise: [otherwise, else, or else, failing that, if not, if that fails, if unsuccessful,
+              if that does not work, if no luck, if not there, if not found, when not found,
+              and if not, but if not, or if not, if there is none, if there are none, if none,
+              and otherwise, but otherwise, if you can not, if you do not, if it is not there,
+              if they are not there, no luck there, if nothing, in case it is not there]
+  always: [either way, in any case, in either case, regardless, no matter what, whatever happens,
+           in all cases, whether or not, even if, no matter whether, regardless of whether,
+           whatever the outcome, in every case, both ways]
+  after: [after, once, as soon as, when, whenever, the moment, the minute, the second, until, till,
+          only after, but only after, not before, only once]
+  before: [before, prior to, ahead of, but before that, before that, before you do that, but first]
+  while: [while, whilst, as long as, for as long as, during]
+  unless: [unless, except if, except when]
+  and: [and, but, so, and also, plus, as well as, also, and then also]
+  or: [or, or maybe, or perhaps]
+strong_connectives: [then, first, if, otherwise, always, after, before, while, unless]
