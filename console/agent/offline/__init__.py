@@ -24,6 +24,7 @@ from console.agent.offline.compose import Composer
 from console.agent.offline.grounding import Grounder
 from console.agent.offline.english import FILLERS, OUT_OF_CONTRACT
 from console.agent.offline.lexicon import Lexicon
+from console.agent.offline.normalize import Normalizer, contract_words, english_words
 from console.agent.offline.parse import ClauseParser, Refusal
 from console.agent.offline.plan import Planner, order_clauses
 from console.agent.offline.reactive import ReactiveSynthesizer, is_btcpp
@@ -58,6 +59,7 @@ class OfflineSynthesizer:
         protected = frozenset(w for phrase in self.lexicon.verbs for w in phrase) | FILLERS | frozenset(
             w for phrase in OUT_OF_CONTRACT for w in phrase.split())
         self.grounder = Grounder(contract.vocabulary, protected=protected)
+        self.normalizer = Normalizer(contract_words(contract, self.lexicon), own_words=english_words())
         self.composer = Composer(contract, self.lexicon)
         self.reactive = ReactiveSynthesizer(contract) if is_btcpp(contract) else None
 
@@ -79,9 +81,11 @@ class OfflineSynthesizer:
         if self.contract.format != "json":
             return Synthesis(refusal=f"the offline synthesizer writes PyTrees JSON trees; this robot "
                                      f"reads {self.contract.format}")
+        normalized = self.normalizer.normalize(prompt)
         parser = ClauseParser(self.lexicon, self.grounder)
+        parser.notes.extend(normalized.notes)
         try:
-            clauses = parser.parse(prompt)
+            clauses = parser.parse(normalized.joined)
             planner = Planner(self.lexicon, self.grounder, parser.notes)
             items = planner.plan(order_clauses(clauses))
             tree = self.composer.compose(items)

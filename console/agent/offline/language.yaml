@@ -4,7 +4,7 @@
 # `connectives`; the frame stages read the rest.
 
 # "'s" after a noun is "is"/"has" when one of these follows ("the bread's gone"), else a possessive.
-possessive_is: [been, gone, got, in, on, at, still, not, already, fine, ok, okay, closed, open, shut,
+possessive_is: [been, gone, got, in, "on", at, still, not, already, fine, ok, okay, closed, open, shut,
                 out, over, there, here, empty, full, sitting, lying, back, done, ready, supposed,
                 probably, usually, kept, stored, located, left, too, also, stale, bad, old, missing,
                 nowhere, somewhere, under, inside, behind, near, by, next, all, just, really, good,
@@ -145,7 +145,7 @@ connectives:
          then after that, and once that is done, once you have done that, when you have done that,
          after you are done, after you have done that, and after, and when done, after you finish]
   first: [first, first of all, to start, to begin, to begin with, start by, begin by, before anything else,
-          first thing, firstly, first off]
+          first thing, firstly, first "off"]
   if: [if, in case, provided, provided that, assuming, only if, but only if, and if, but if, whether,
        to see if, to see whether]
   otherwise: [otherwise, else, or else, failing that, if not, if that fails, if unsuccessful,
@@ -164,3 +164,17 @@ connectives:
   and: [and, but, so, and also, plus, as well as, also, and then also]
   or: [or, or maybe, or perhaps]
 strong_connectives: [then, first, if, otherwise, always, after, before, while, unless]
+
+# Everyday words of commands, known so that typo correction never reads them as something else and
+# can correct towards them ("cna" -> "can", "yuo" -> "you").
+function_words: [the, a, an, to, from, in, "on", at, of, for, with, into, onto, out, "off", up, down,
+                 back, it, them, they, me, my, you, your, we, us, our, i, is, are, am, was, be,
+                 can, could, would, will, should, must, do, does, did, not, "no", and, or, but, if,
+                 there, here, this, that, these, those, one, ones, all, both, each, every, some,
+                 any, other, another, what, where, which, who, whatever, wherever, whichever,
+                 again, first, second, third, last, next, room, place, thing, things, have, has,
+                 get, take, put, bring, go, come, leave, keep, find, look, check, grab, move, set,
+                 drop, give, carry, fetch, pick, open, close, shut, want, need, like, please,
+                 thanks, when, then, once, after, before, until, while, nothing, everything,
+                 something, anything, none, either, neither, just, also, too, so, only, still,
+                 now, later, instead, except, without, around, over, near, next, by, same, where]

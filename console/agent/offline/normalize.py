@@ -34,7 +34,7 @@ RARE_WORD = 2_000
 """Frequency (in pyspellchecker's English list) under which a word one edit from a contract word
 is taken for a typo of it: 'dinning' (rare) -> 'dining', but 'bin' stays 'bin'."""
 
-_TOKEN = re.compile(r"->|\d+(?:\.\d+)?|[a-z]+(?:[-_][a-z0-9]+)*(?:_\d+)?|[a-z0-9_]+|[.,;:!?()\-]")
+_TOKEN = re.compile(r"->|\d+(?:st|nd|rd|th)\b|\d+(?:\.\d+)?|[a-z][a-z0-9]*(?:[-_][a-z0-9]+)*|[a-z0-9_]+|[.,;:!?()\-]")
 _ARROWS = re.compile(r"\s*(?:-+>|=+>|→|⟶|➔|➜)\s*")
 _REPEATS = re.compile(r"([!?.,;:])\1+")
 _CONTRACTIONS = [
@@ -76,6 +76,11 @@ class Normalized:
     @property
     def notes(self) -> list[str]:
         return [f"read '{typed}' as '{read}'" for typed, read in self.corrections]
+
+    @property
+    def joined(self) -> str:
+        """The tokens as one line of text, for stages that read text."""
+        return " ".join(self.tokens)
 
 
 class Normalizer:
@@ -168,3 +173,39 @@ def _clean(text: str) -> str:
     text = re.sub(r"(?<=\w)/(?=\w)", " or ", text)
     text = re.sub(r"\s-\s|\s-$|^-\s", " - ", text)
     return _REPEATS.sub(r"\1", text)
+
+
+def contract_words(contract: Any, lexicon: Any = None) -> set[str]:
+    """Every word the contract uses for its world and skills: vocabulary names (split at '_'),
+    aliases, skill names and hint verbs — the targets of typo correction."""
+    vocab = contract.vocabulary
+    names: list[str] = []
+    for field_name in ("rooms", "locations", "spawns", "objects", "categories", "hallways", "waypoints",
+                       "detection_classes"):
+        names.extend(getattr(vocab, field_name, []) or [])
+    names.extend(vocab.aliases)
+    for skill, spec in contract.skills.items():
+        names.append(skill)
+        names.extend(spec.hints.verbs)
+    if lexicon is not None:
+        names.extend(" ".join(phrase) for phrase in lexicon.verbs)
+    words: set[str] = set()
+    for name in names:
+        words.update(w for w in re.split(r"[_\s]+", name.lower()) if w and not w[-1].isdigit())
+    return words
+
+
+@lru_cache(maxsize=1)
+def english_words() -> frozenset[str]:
+    """The pipeline's own English (``language.yaml``): known words, never corrected, and typo
+    targets of their own ("cna" -> "can")."""
+    table = language()
+    words: set[str] = set()
+    for key in ("filler", "possessive_is"):
+        for phrase in table.get(key, []):
+            words.update(phrase.split())
+    for spellings in table.get("connectives", {}).values():
+        for phrase in spellings:
+            words.update(phrase.split())
+    words.update(table.get("function_words", []))
+    return frozenset(words)

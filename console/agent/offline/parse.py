@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 
 from rapidfuzz.distance import OSA
 
-from console.agent.offline.grounding import DETERMINERS, Entity, Grounder
+from console.agent.offline.grounding import DETERMINERS, GENERIC_HEADS as GENERIC_WORDS, Entity, Grounder
 from console.agent.offline.english import (
     ABSENCE,
     ANY_WORDS,
@@ -198,22 +198,82 @@ class ClauseParser:
     # ------------------------------------------------------------------ entry point
 
     def parse(self, text: str) -> list[Clause]:
+        """Every clause of the command, grounded. A clause the grammar cannot read is set aside
+        and judged at the end (``_judge_unread``): chatter is dropped with a note, a clause that
+        only restates what the rest of the command already names is read as context, and anything
+        else that carries meaning refuses the whole command with the words quoted."""
         sentences = tokenize(text)
         if not sentences:
             raise Refusal("the command is empty: say what the robot should do")
         clauses: list[Clause] = []
+        self.unread: list[tuple[list[str], Refusal]] = []
         for number, sentence in enumerate(sentences):
             last = number == len(sentences) - 1
             condition = _existence_question(sentence) if not last else None
             if condition is None:
                 _refuse_questions(sentence)
-            try:
-                clauses += self._sentence(condition or sentence.tokens, number, condition is not None)
-            except Refusal:
-                if not sentence.heading or last:
-                    raise
-                self.notes.append(f"ignored '{' '.join(sentence.tokens)}'")
+            clauses += self._sentence(condition or sentence.tokens, number, condition is not None)
+        self._judge_unread(clauses)
+        if not any(c.role not in (None, "noop") for c in clauses):
+            raise Refusal("I found nothing for the robot to do in that command")
         return clauses
+
+    def _judge_unread(self, clauses: list[Clause]) -> None:
+        named = {name for c in clauses for m in c.mentions("", *c.args) for name in m.names}
+        named |= {m for c in clauses for m in ([self.discourse.operator_at] if c.role == "operator_at" else [])}
+        for tokens, refusal in self.unread:
+            text = " ".join(tokens)
+            if not self.carries_meaning(tokens):
+                self.notes.append(f"ignored '{text}': nothing in it for the robot to do")
+                continue
+            names = self.names_in(tokens)
+            if names and names <= named and not self.has_command(tokens) and clauses:
+                self.notes.append(f"read '{text}' as a remark: the rest of the command says what to do "
+                                  f"with {', '.join(sorted(names))}")
+                continue
+            if str(refusal).startswith("no skill for") and self.has_command(tokens, contract_only=False):
+                raise refusal
+            raise Refusal(f"I did not understand '{text}' ({refusal})")
+
+    def names_in(self, tokens: list[str]) -> set[str]:
+        """The vocabulary names a stretch of words mentions."""
+        names: set[str] = set()
+        i = 0
+        while i < len(tokens):
+            hit = self.grounder.longest(tokens, i) if tokens[i] not in GENERIC_WORDS else None
+            if hit is None:
+                i += 1
+                continue
+            names.update(e.name for e in hit[1])
+            i += hit[0]
+        return names
+
+    def has_command(self, tokens: list[str], contract_only: bool = True) -> bool:
+        """Whether a verb of the contract (or, with ``contract_only`` off, one no skill covers)
+        stands somewhere in the words, outside a name."""
+        for i in range(len(tokens)):
+            if self.grounder.is_name_start(tokens, i):
+                continue
+            if self.lex.match_verb(tokens, i) is not None:
+                return True
+            if not contract_only and _ooc_verb(tokens, i) is not None:
+                return True
+        return False
+
+    def carries_meaning(self, tokens: list[str]) -> bool:
+        """Whether words say anything the robot could act on or must not ignore: a name of the
+        world, a verb of the contract or one no skill covers, a negation or a number. Words
+        without any ("Good morning", "hope your battery is full") are chatter."""
+        for i, token in enumerate(tokens):
+            if token in ("not", "never", "no", "except", "without") or token.isdigit():
+                return True
+            if token in OPERATOR_WORDS or token in PRONOUNS:
+                continue
+            if self.grounder.is_name_start(tokens, i) and token not in GENERIC_WORDS:
+                return True
+            if self.lex.match_verb(tokens, i) is not None or _ooc_verb(tokens, i) is not None:
+                return True
+        return False
 
     def _sentence(self, tokens: list[str], number: int, condition: bool) -> list[Clause]:
         out: list[Clause] = []
@@ -221,7 +281,12 @@ class ClauseParser:
         for chunk in self.split_clauses(tokens):
             if condition and not out:
                 chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
-            for clause in self.parse_chunk(chunk, number, previous):
+            try:
+                parsed = self.parse_chunk(chunk, number, previous)
+            except Refusal as refusal:
+                self.unread.append((chunk.tokens, refusal))
+                continue
+            for clause in parsed:
                 out.append(clause)
                 if clause.verb is not None:
                     previous = clause
