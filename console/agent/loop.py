@@ -110,6 +110,14 @@ class RobotTools:
         await self._submit("validate_bt", {"bt": tree, "format": format})
         return self.attempts[-1]
 
+    async def world_state(self) -> dict[str, Any] | None:
+        """The robot's current world state (what it holds, where it is, what is open), or None
+        when the robot does not publish one; read once per command, before synthesis."""
+        try:
+            return await self.session.call("get_world_state")
+        except RobotError:
+            return None
+
     async def call(self, name: str, arguments: dict[str, Any]) -> dict[str, Any]:
         """Any agent tool call. Raises RobotError for unknown tools, errors and an exhausted budget."""
         if name not in AGENT_TOOLS:
@@ -159,7 +167,8 @@ class TreeSynthesizer(Protocol):
 
     name: str
 
-    def synthesize(self, prompt: str, feedback: list[dict[str, Any]] | None = None) -> Any: ...
+    def synthesize(self, prompt: str, feedback: list[dict[str, Any]] | None = None,
+                   world: dict[str, Any] | None = None) -> Any: ...
 
 
 class TreeSynthesizerAgent:
@@ -172,8 +181,9 @@ class TreeSynthesizerAgent:
     async def run(self, prompt: str, tools: RobotTools) -> AgentReply:
         feedback: list[dict[str, Any]] | None = None
         notes: list[str] = []
+        world = await tools.world_state()
         while tools.budget_left > 0:
-            synthesis = self.synthesizer.synthesize(prompt, feedback)
+            synthesis = self.synthesizer.synthesize(prompt, feedback, world=world)
             notes = list(getattr(synthesis, "notes", []) or [])
             if synthesis.tree is None:
                 return AgentReply(text=synthesis.refusal or "no tree", refused=True, notes=notes)

@@ -28,6 +28,7 @@ from console.agent.offline.normalize import Normalizer, contract_words, english_
 from console.agent.offline.parse import ClauseParser, Refusal
 from console.agent.offline.plan import Planner, order_clauses
 from console.agent.offline.reactive import ReactiveSynthesizer, is_btcpp
+from console.agent.offline.robot_state import RobotState
 from console.contract_view import ContractView
 
 __all__ = ["OfflineSynthesizer", "Refusal", "Synthesis"]
@@ -61,11 +62,15 @@ class OfflineSynthesizer:
         self.grounder = Grounder(contract.vocabulary, protected=protected)
         self.normalizer = Normalizer(contract_words(contract, self.lexicon), own_words=english_words())
         self.composer = Composer(contract, self.lexicon)
+        self.world = RobotState()
         self.reactive = ReactiveSynthesizer(contract) if is_btcpp(contract) else None
 
-    def synthesize(self, prompt: str, feedback: list[dict[str, Any]] | None = None) -> Synthesis:
+    def synthesize(self, prompt: str, feedback: list[dict[str, Any]] | None = None,
+                   world: dict[str, Any] | None = None) -> Synthesis:
         """A tree for ``prompt``; with ``feedback`` (the gate's errors on the previous attempt),
-        the same tree repaired where the gate's hints allow it."""
+        the same tree repaired where the gate's hints allow it. ``world`` is the robot's current
+        world state (its get_world_state answer): where it stands and what is closed."""
+        self.world = RobotState.from_world(world)
         result = self._synthesize(prompt)
         if feedback and result.tree is not None:
             return self._repair(result, feedback)
@@ -82,11 +87,12 @@ class OfflineSynthesizer:
             return Synthesis(refusal=f"the offline synthesizer writes PyTrees JSON trees; this robot "
                                      f"reads {self.contract.format}")
         normalized = self.normalizer.normalize(prompt)
-        parser = ClauseParser(self.lexicon, self.grounder)
+        parser = ClauseParser(self.lexicon, self.grounder, start=self.world.place)
         parser.notes.extend(normalized.notes)
         try:
             clauses = parser.parse(normalized.joined)
-            planner = Planner(self.lexicon, self.grounder, parser.notes)
+            planner = Planner(self.lexicon, self.grounder, parser.notes, start=self.world.place)
+            self.composer.state = self.world
             items = planner.plan(order_clauses(clauses))
             tree = self.composer.compose(items)
             self._check_operators(tree)

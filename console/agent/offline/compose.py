@@ -21,6 +21,7 @@ from robot.formats.template import expand
 from console.agent.offline.lexicon import Lexicon
 from console.agent.offline.parse import Refusal
 from console.agent.offline.plan import Always, Branch, Deliver, Door, Goto, Item, Search
+from console.agent.offline.robot_state import RobotState
 from console.contract_view import ContractView, RootstockView
 
 Node = dict[str, Any]
@@ -143,6 +144,8 @@ class Composer:
         self.lex = lexicon
         self.rootstocks: dict[str, RootstockView] = dict(sorted(contract.rootstocks.items()))
         self.used: list[str] = []
+        self.state = RobotState()
+        """The robot as the command is given: closed furniture is opened before it is searched."""
 
     def compose(self, items: list[Item]) -> dict[str, Any]:
         self.used = []
@@ -200,7 +203,7 @@ class Composer:
 
     def _try(self, s: Search, place: str) -> Node:
         steps = [self._nav(place)]
-        if place in s.open_at:
+        if place in s.open_at or self.state.is_closed(place, self.contract.vocabulary.spawn_parents):
             steps.append(self._act("open", place))
         if "detect" in self.lex.skills:
             steps.append(self._thing_act("detect", s.thing, f"detect {s.thing or 'objects'} at {place}"))
@@ -212,6 +215,7 @@ class Composer:
         s, d = e.search, e.deliver
         search = self._sel(f"search for {s.thing}", [self._try(s, p) for p in s.candidates])
         steps = [search, self._nav(d.dest)]  # type: ignore[arg-type]
+        steps += self._open_if_closed(d.dest) if d.mode == "place" else []
         if d.mode == "place":
             steps.append(self._act("place", None, f"place {s.thing} at {d.dest}"))
         children = [self._seq(f"fetch and deliver {s.thing}", steps)]
@@ -227,7 +231,14 @@ class Composer:
             return None
         if d.mode == "return":
             return self._nav(d.dest)
-        return self._seq(f"deliver to {d.dest}", [self._nav(d.dest), self._act("place", None, f"place at {d.dest}")])
+        return self._seq(f"deliver to {d.dest}", [self._nav(d.dest), *self._open_if_closed(d.dest),
+                                                  self._act("place", None, f"place at {d.dest}")])
+
+    def _open_if_closed(self, place: str | None) -> list[Node]:
+        """An open step where the robot is about to put something into closed furniture."""
+        if place is None or "open" not in self.lex.skills or not self.state.is_closed(place, self.contract.vocabulary.spawn_parents):
+            return []
+        return [self._act("open", place)]
 
     # ------------------------------------------------------------------ nodes
 

@@ -189,9 +189,11 @@ class ClauseParser:
     """Turns one command into grounded clauses, using a lexicon and a grounder built from the
     contract. Collects notes (typo corrections) to say back to the operator."""
 
-    def __init__(self, lexicon: Lexicon, grounder: Grounder) -> None:
+    def __init__(self, lexicon: Lexicon, grounder: Grounder, start: str | None = None) -> None:
         self.lex = lexicon
         self.grounder = grounder
+        self.start = start
+        """Where the robot stands as the command is given, if the robot said."""
         self.notes: list[str] = []
         self.discourse = Discourse()
 
@@ -774,6 +776,10 @@ class ClauseParser:
             return Mention("everywhere", text=text)
         if core[0] in OPERATOR_WORDS or core in (["where", "i", "am"], ["my", "location"]):
             return Mention("operator", text=text)
+        if _names_start(core):
+            if self.start is None:
+                raise Refusal(f"I do not know where '{text}' is: the robot did not say where it stands")
+            return Mention("place", [self.start], text=text)
         if core[0] in PLACE_PRONOUNS and len(core) == 1:
             return self._place_pronoun(core[0], text)
         while len(core) > 1 and core[-1] in TRAILING:
@@ -841,6 +847,17 @@ class ClauseParser:
 
 
 # ---------------------------------------------------------------------------- helpers
+
+
+START_WORDS = frozenset({"start", "started", "starting", "began", "begin", "beginning", "origin", "original"})
+
+
+def _names_start(core: list[str]) -> bool:
+    """"where you started", "your starting spot", "where you are now", "the start": the robot's own
+    place when the command was given."""
+    if core[:2] == ["where", "you"] and (set(core[2:]) & START_WORDS or core[2:3] in (["are"], ["were"], ["stand"])):
+        return True
+    return bool(set(core) & START_WORDS) and len(core) <= 4
 
 
 def _possession(tokens: list[str]) -> list[str] | None:

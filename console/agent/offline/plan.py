@@ -152,8 +152,10 @@ class _State:
 class Planner:
     """Builds plan items from ordered clauses; raises Refusal for what the robot cannot do."""
 
-    def __init__(self, lexicon: Lexicon, grounder: Grounder, notes: list[str]) -> None:
+    def __init__(self, lexicon: Lexicon, grounder: Grounder, notes: list[str], start: str | None = None) -> None:
         self.lex = lexicon
+        self.start = start
+        """Where the robot stands as the command is given ("where you started", "back here")."""
         self.g = grounder
         self.vocab = grounder.vocab
         self.notes = notes
@@ -431,10 +433,12 @@ class Planner:
         if not places:
             if c.mentions("with") or via:
                 return
-            if any(m.kind == "here" for m in dests):
+            if any(m.kind == "here" for m in dests) and self.start is None:
                 return
             if back and self.operator_at is not None:
                 self._goto(self.operator_at, back=True)
+            elif (back or any(m.kind == "here" for m in dests)) and self.start is not None:
+                self._goto(self.start, back=True)
             elif back:
                 self.notes.append(f"ignored '{c.text}': the contract does not say where the robot "
                                   "started, so name the place to come back to")
