@@ -27,7 +27,7 @@ SYNONYMS: dict[str, str] = {
     "remove": "take", "pull out": "take", "take out": "take", "lift up": "lift", "hold": "grasp",
     "bring back": "bring", "go get": "get", "go fetch": "fetch", "procure": "get", "hand over": "deliver",
     "throw": "put", "toss": "put", "chuck": "put", "dump": "put", "dispose": "put", "discard": "put",
-    "stash": "put", "park": "put", "position": "put", "move": "move", "relocate": "move",
+    "stash": "put", "park": "go", "sit": "go", "wait at": "go", "stay at": "go", "position": "put", "move": "move", "relocate": "move",
     "transport": "carry", "transfer": "move", "give": "deliver", "hand": "deliver", "unload": "put",
     "drop": "drop", "plop": "put", "return": "return", "throw away": "put", "throw out": "put",
     "get rid of": "put", "dispose of": "put",

@@ -690,6 +690,7 @@ class ClauseParser:
     def _finish(self, clause: Clause, segments: list[tuple[str, list[str]]],
                 default_want: tuple[str, ...] | None) -> list[str]:
         split: list[tuple[str, list[str]]] = []
+        last_place: str | None = None
         toward = "to" if clause.verb is not None and clause.verb.transfer else "at"
         for prep, words in segments:
             while len(words) > 1 and words[-1] in TRAILING:
@@ -719,9 +720,23 @@ class ClauseParser:
             if prep == "" and clause.verb is not None and clause.verb.transfer and clause.role == "navigate" \
                     and not any(m.kind == "thing" for m in mentions):
                 mentions = self._coordinated(words, PLACE, "place")
+            if prep == "at" and last_place is not None and self._room_of_place(mentions, last_place):
+                self.notes.append(f"read '{' '.join(words)}' as where {last_place} is")
+                continue
             bucket = clause.direct if prep == "" else clause.args.setdefault(prep, [])
             bucket.extend(mentions)
+            places = [m for m in mentions if m.kind == "place" and len(m.names) == 1]
+            last_place = places[-1].names[0] if places else last_place
         return []
+
+    def _room_of_place(self, mentions: list[Mention], place: str) -> bool:
+        """"the charger *in the storage closet*": a room named right after a place that stands in it
+        says where that place is; it is not a second destination."""
+        if len(mentions) != 1 or mentions[0].kind != "place" or mentions[0].entity_kinds != ["room"]:
+            return False
+        vocab = self.grounder.vocab
+        location = vocab.spawn_parents.get(place, place)
+        return vocab.location_rooms.get(location) == mentions[0].names[0]
 
     def _coordinated(self, words: list[str], want: tuple[str, ...], what: str) -> list[Mention]:
         """"the bread and the butter", "pantry, fridge or desk" -> one mention each."""

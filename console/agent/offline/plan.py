@@ -812,6 +812,8 @@ class Planner:
                 out.extend(self._all_places())
             elif m.kind == "operator" and self.operator_at is not None:
                 out.append(self.operator_at)
+            elif m.kind == "here" and self.start is not None and _comes_back(c):
+                out.append(self.start)  # "come back here": where the robot (and the operator) was
             elif m.kind == "here" and self.state.here is not None:
                 out.append(self.state.here)
         return list(dict.fromkeys(out))
@@ -866,6 +868,12 @@ class Planner:
 
 
 # ---------------------------------------------------------------------------- helpers
+
+
+def _comes_back(c: Clause) -> bool:
+    """"come back here", "bring it here", "return here": towards where the command was given."""
+    verb = c.verb.text if c.verb is not None else ""
+    return c.back or verb.split()[:1] in (["come"], ["bring"], ["return"]) or (c.verb is not None and c.verb.back)
 
 
 def _confirms(c: Clause) -> bool:
