@@ -136,6 +136,8 @@ class Mention:
     plural: bool = False
     """"them", "both": with several picks waiting for a destination, all of them."""
     text: str = ""
+    scope: list[str] = field(default_factory=list)
+    """Places named as part of a thing's phrase ("the desk trash"): where to look for it."""
 
 
 @dataclass
@@ -722,7 +724,12 @@ class ClauseParser:
                 mentions = self._coordinated(words, PLACE, "place")
             if prep == "at" and last_place is not None and self._room_of_place(mentions, last_place):
                 self.notes.append(f"read '{' '.join(words)}' as where {last_place} is")
+                self.discourse.places = [last_place]  # "... and set it down there": at that place
                 continue
+            if prep == "":
+                scopes = [place for m in mentions if m.kind == "thing" for place in m.scope]
+                if scopes:  # "the desk trash": the trash on the desk
+                    clause.args.setdefault("from", []).append(Mention("place", scopes, text=" ".join(words)))
             bucket = clause.direct if prep == "" else clause.args.setdefault(prep, [])
             bucket.extend(mentions)
             places = [m for m in mentions if m.kind == "place" and len(m.names) == 1]
@@ -811,9 +818,11 @@ class ClauseParser:
             if note not in self.notes:
                 self.notes.append(note)
         if result.entity is not None:
-            return self._remember(Mention("place" if result.entity.is_place else "thing",
-                                          [result.entity.name], [result.entity.kind],
-                                          quantifier=quantifier, text=text))
+            mention = Mention("place" if result.entity.is_place else "thing", [result.entity.name],
+                              [result.entity.kind], quantifier=quantifier, text=text)
+            if mention.kind == "thing":
+                mention.scope = self._modifier_places(core)
+            return self._remember(mention)
         if result.wrong_kind is not None:
             return self._wrong_kind(result.wrong_kind, text, what)
         kind = "place" if what == "place" else "object"
@@ -832,6 +841,23 @@ class ClauseParser:
         if what == "place":
             return "places: " + ", ".join([*v.rooms, *v.locations])
         return "objects: " + ", ".join(v.categories)
+
+    def _modifier_places(self, core: list[str]) -> list[str]:
+        """Places named in front of a thing's head word ("the *desk* trash", "the *fridge* soda"):
+        where that thing is. A place name may not be dropped as a mere adjective."""
+        head = len(core) - 1
+        while head > 0 and core[head] in GENERIC_WORDS:
+            head -= 1
+        places: list[str] = []
+        i = 0
+        while i < head:
+            hit = self.grounder.longest(core, i)
+            if hit is None or i + hit[0] > head:
+                i += 1
+                continue
+            places += [e.name for e in hit[1] if e.is_place][:1]
+            i += hit[0]
+        return places
 
     def _remember(self, mention: Mention) -> Mention:
         if mention.kind == "thing":
