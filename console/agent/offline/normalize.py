@@ -79,8 +79,8 @@ class Normalized:
 
     @property
     def joined(self) -> str:
-        """The tokens as one line of text, for stages that read text."""
-        return " ".join(self.tokens)
+        """The tokens as one line of text, for stages that read text ("->" read as "to")."""
+        return " ".join("to" if t == "->" else t for t in self.tokens)
 
 
 class Normalizer:

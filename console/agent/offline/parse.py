@@ -211,6 +211,7 @@ class ClauseParser:
             raise Refusal("the command is empty: say what the robot should do")
         clauses: list[Clause] = []
         self.unread: list[tuple[list[str], Refusal]] = []
+        self.last_verbal: Clause | None = None
         for number, sentence in enumerate(sentences):
             last = number == len(sentences) - 1
             condition = _existence_question(sentence) if not last else None
@@ -285,6 +286,10 @@ class ClauseParser:
         for chunk in self.split_clauses(tokens):
             if condition and not out:
                 chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
+            chunk = _absence_condition(chunk)
+            chunk.tokens = _drop_acceptance(chunk.tokens)
+            if previous is None and chunk.markers & {"otherwise", "if_needed"}:
+                previous = self.last_verbal  # "Get me a soda. If there's none, butter's fine."
             try:
                 parsed = self.parse_chunk(chunk, number, previous)
             except Refusal as refusal:
@@ -293,7 +298,7 @@ class ClauseParser:
             for clause in parsed:
                 out.append(clause)
                 if clause.verb is not None:
-                    previous = clause
+                    previous = self.last_verbal = clause
         return out
 
     # ------------------------------------------------------------------ splitting
@@ -475,10 +480,31 @@ class ClauseParser:
             word, _, capability = ooc
             raise Refusal(f"no skill for {capability} ('{word}'): this robot can only "
                           f"{self._capabilities()}")
+        if previous is None and (sense := self._verbless_transfer(tokens)) is not None:
+            clause.verb, clause.role = sense, sense.role  # "soda from the fridge to the desk"
+            return tokens
         if previous is not None and previous.verb is not None:
             clause.verb, clause.role, clause.inherited = previous.verb, previous.role, True
             return tokens
         raise Refusal(f"no skill for '{' '.join(tokens[:3])}': this robot can only {self._capabilities()}")
+
+    def _verbless_transfer(self, tokens: list[str]) -> VerbSense | None:
+        """Terse notes without a verb — "soda -> desk", "bread to the dining table", "the butter from
+        the fridge into the pantry" — mean moving the thing there: a thing first, then a
+        destination."""
+        for k in range(1, len(tokens) - 1):
+            hit = _match_prep(tokens, k)
+            if hit is None or hit[0] != "to":
+                continue
+            head = [t for t in tokens[:k] if t not in DETERMINERS]
+            cut = head.index("from") if "from" in head else len(head)
+            if not head[:cut] or self.grounder.ground(head[:cut], THING).entity is None:
+                return None
+            target = _strip_det(tokens[k + hit[1] :])
+            if not target or self.grounder.ground(target[:3], PLACE).entity is None and target[0] not in OPERATOR_WORDS:
+                return None
+            return next((v for v in self.lex.verbs.values() if v.transfer and v.text in ("move", "bring", "take")), None)
+        return None
 
     def _verb_typo(self, tokens: list[str]) -> tuple[list[str], tuple[VerbSense, int]] | None:
         """A misspelt verb one edit from a contract verb ("pcik up" -> "pick up"), reported."""
@@ -798,6 +824,8 @@ class ClauseParser:
             return Mention("everywhere", text=text)
         if core[0] in OPERATOR_WORDS or core in (["where", "i", "am"], ["my", "location"]):
             return Mention("operator", text=text)
+        if core[0] in ("whichever", "whatever") and len(core) > 1 and core[1] in ("you", "one", "of", "it"):
+            return self._pronoun(what, text, False)  # "bring whichever you get to me"
         if _names_start(core):
             if self.start is None:
                 raise Refusal(f"I do not know where '{text}' is: the robot did not say where it stands")
@@ -888,6 +916,36 @@ class ClauseParser:
 
 
 # ---------------------------------------------------------------------------- helpers
+
+
+ACCEPTANCE = [tuple(p.split()) for p in ("will do", "would do", "will be fine", "is fine", "is okay",
+                                         "is ok", "is good", "works", "will work", "would work",
+                                         "is fine too", "works too", "will do too", "would be fine")]
+"""What ends a fallback that only names another thing ("the snacks will do", "butter is fine")."""
+
+
+def _drop_acceptance(tokens: list[str]) -> list[str]:
+    for phrase in sorted(ACCEPTANCE, key=len, reverse=True):
+        n = len(phrase)
+        for i in range(len(tokens) - n, -1, -1):
+            if tuple(tokens[i : i + n]) == phrase and all(t in (",", "i", "guess", "think", "suppose", "then", "instead")
+                                                          for t in tokens[i + n :]):
+                return tokens[:i]
+    return tokens
+
+
+def _absence_condition(chunk: Chunk) -> Chunk:
+    """"if there isn't any, the snacks will do", "if they're gone, come back": a condition that the
+    thing sought is absent, with what to do then after the comma, is that errand's fallback."""
+    if "if" not in chunk.markers or "," not in chunk.tokens:
+        return chunk
+    cut = chunk.tokens.index(",")
+    condition, rest = chunk.tokens[:cut], chunk.tokens[cut + 1 :]
+    if not rest or not _is_absence(condition) and not ({"not", "no"} & set(condition)):
+        return chunk
+    if not condition or condition[0] not in ("there", "it", "they", "that", "those", "these", "none", "nothing"):
+        return chunk
+    return Chunk((chunk.markers - {"if"}) | {"otherwise"}, rest)
 
 
 START_WORDS = frozenset({"start", "started", "starting", "began", "begin", "beginning", "origin", "original"})

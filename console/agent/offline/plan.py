@@ -562,6 +562,10 @@ class Planner:
                   sources: list[Mention] | None = None) -> None:
         """Fetch each named thing and deliver it; several things go one after another (the
         gripper holds one), alternatives ("the bread or the butter") become a fallback."""
+        vague = [m for m in thing_m if m.kind == "any"]
+        if vague:
+            raise Refusal(f"I can not tell which objects '{vague[0].text}' means: the robot learns what "
+                          "is at a place only by looking, so name the objects to move")
         things: list[str] = []
         for m in thing_m:
             names = self._things([m])
