@@ -30,6 +30,9 @@ LANGUAGE_FILE = Path(__file__).with_name("language.yaml")
 PUNCTUATION = frozenset({".", ",", ";", ":", "!", "?", "(", ")", "-", "->"})
 """Tokens kept for segmentation; every other token is a word or a number."""
 
+JOINED = {"->": "to", "(": ".", ")": ".", "-": ","}
+"""How the punctuation only this stage keeps reads for stages that split text at '.' and ','."""
+
 RARE_WORD = 2_000
 """Frequency (in pyspellchecker's English list) under which a word one edit from a contract word
 is taken for a typo of it: 'dinning' (rare) -> 'dining', but 'bin' stays 'bin'."""
@@ -79,8 +82,9 @@ class Normalized:
 
     @property
     def joined(self) -> str:
-        """The tokens as one line of text, for stages that read text ("->" read as "to")."""
-        return " ".join("to" if t == "->" else t for t in self.tokens)
+        """The tokens as one line of text, for stages that read text: "->" read as "to", a
+        parenthesis as a sentence of its own, a dash as a comma."""
+        return " ".join(JOINED.get(t, t) for t in self.tokens)
 
 
 class Normalizer:

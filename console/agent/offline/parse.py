@@ -400,6 +400,9 @@ class ClauseParser:
         special = self._operator_forms(clause, tokens)
         if special is not None:
             return special
+        if tokens[:1] == ["not"] and len(tokens) > 2 and tokens[1] in ("in", "on", "at", "into", "onto", "to") \
+                and previous is not None:
+            tokens = ["except", *tokens[2:]]  # "..., not in the fridge, in the other cupboard"
         tokens = self._strip_framing(clause, tokens, negated_by_marker="without" in chunk.markers)
         if not tokens or tuple(tokens) in NOOPS:
             clause.role = "empty" if clause.empty_handed else "noop"
@@ -415,6 +418,17 @@ class ClauseParser:
                 return statement
         rest = self._verb(clause, tokens, previous)
         more = self._arguments(clause, rest)
+        if clause.inherited and previous is not None and "otherwise" in clause.markers \
+                and not clause.args.get("to") and not clause.args.get("at") and previous.args.get("to"):
+            clause.args["to"] = list(previous.args["to"])  # "..., if there is none, the snacks will do"
+        new_place = clause.args.get("at") or clause.args.get("to")
+        if clause.inherited and previous is not None and "except" in clause.args and not clause.direct and new_place:
+            key = "to" if "to" in previous.args else "at"  # "put it in the kitchen - not in the fridge, in the pantry"
+            previous.args[key] = list(new_place)
+            previous.args.setdefault("except", []).extend(clause.args["except"])
+            self.notes.append(f"read '{clause.text}' as a correction of where to put it")
+            clause.role = "noop"
+            return [clause]
         if clause.inherited and _only_pronouns(clause):
             clause.role = "noop"  # "... when you have them": nothing new to do
         return [clause] + (self.parse_chunk(Chunk({"and"}, more), sentence, clause if clause.verb else previous)

@@ -211,6 +211,10 @@ class Planner:
 
     def _clause(self, c: Clause) -> None:
         self._operator_in(c)
+        vague = [m for m in c.direct if m.kind == "any"]
+        if vague and c.role in ("pick", "place") or vague and c.verb is not None and c.verb.transfer:
+            raise Refusal(f"I can not tell which objects '{vague[0].text}' means: the robot learns what "
+                          "is at a place only by looking, so name the objects to move")
         if c.empty_handed:
             self.end_empty = True
         if "always" in c.markers:
@@ -562,10 +566,6 @@ class Planner:
                   sources: list[Mention] | None = None) -> None:
         """Fetch each named thing and deliver it; several things go one after another (the
         gripper holds one), alternatives ("the bread or the butter") become a fallback."""
-        vague = [m for m in thing_m if m.kind == "any"]
-        if vague:
-            raise Refusal(f"I can not tell which objects '{vague[0].text}' means: the robot learns what "
-                          "is at a place only by looking, so name the objects to move")
         things: list[str] = []
         for m in thing_m:
             names = self._things([m])
