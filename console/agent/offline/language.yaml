@@ -178,3 +178,22 @@ function_words: [the, a, an, to, from, in, "on", at, of, for, with, into, onto, 
                  thanks, when, then, once, after, before, until, while, nothing, everything,
                  something, anything, none, either, neither, just, also, too, so, only, still,
                  now, later, instead, except, without, around, over, near, next, by, same, where]
+
+# Time and manner phrases that say nothing the robot does ("sitting out *all day*"); removed
+# wherever they stand.
+idle_phrases: [all day, all morning, all afternoon, at the moment, for now, right now, lately,
+               this morning, this afternoon, tonight, today, yesterday, as usual, as always,
+               for a while, for ages, at once, real quick, in a bit, when you get a chance,
+               if you get a chance, when you can, if you can, heads up, just so you know, fyi,
+               by the way, not sure which, not sure where, no idea which, i am not sure which,
+               i do not know which, not sure, i guess, i think, i suppose, i reckon, obviously,
+               of course, to be honest, honestly, you know]
+
+# Words that may stand after a thing without changing which thing it is ("the rubbish *sitting*
+# on the desk", "the one on the desk *alone*").
+trailing_participles: [sitting, lying, kept, stored, located, left, placed, waiting, standing,
+                       alone, there, here, over, out, again]
+
+# "the first one", "the latter": a pick from the list of names the command gave just before.
+ordinals: {first: 0, former: 0, second: 1, third: 2, fourth: 3, fifth: 4, last: -1, latter: -1,
+           final: -1}

@@ -55,6 +55,7 @@ from console.agent.offline.english import (
     match_marker,
 )
 from console.agent.offline.lexicon import Lexicon, VerbSense
+from console.agent.offline.normalize import language
 
 
 class Refusal(Exception):
@@ -185,6 +186,8 @@ class Discourse:
     thing_kinds: list[str] = field(default_factory=list)
     places: list[str] = field(default_factory=list)
     operator_at: str | None = None
+    listed: list[str] = field(default_factory=list)
+    """The names of the last list the command gave ("the desk, the charger, the table")."""
 
 
 class ClauseParser:
@@ -287,7 +290,11 @@ class ClauseParser:
             if condition and not out:
                 chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
             chunk = _absence_condition(chunk)
-            chunk.tokens = _drop_acceptance(chunk.tokens)
+            chunk.tokens = _leave_alone(_drop_idle(_drop_acceptance(chunk.tokens)))
+            if not chunk.tokens:
+                continue
+            if self._bare_list(chunk.tokens):
+                continue  # "I'll name three spots: the desk, the charger, the table.
             if previous is None and chunk.markers & {"otherwise", "if_needed"}:
                 previous = self.last_verbal  # "Get me a soda. If there's none, butter's fine."
             try:
@@ -556,7 +563,7 @@ class ClauseParser:
             return self._operator_at(clause, tokens)
         if tokens[0] == "there" and len(tokens) > 1 and tokens[1] in COPULAS:
             return self._belief(clause, tokens[2:], subject=None)
-        verbs = COPULAS | GOAL_VERBS if clause.goal else COPULAS
+        verbs = COPULAS | GOAL_VERBS  # "the bread goes in the fridge", "it ends up on the table"
         for p in range(1, min(len(tokens), 8)):
             if tokens[p] in verbs and self._looks_like_subject(tokens[:p]):
                 return self._belief(clause, tokens[p + 1 :], subject=tokens[:p])
@@ -811,6 +818,9 @@ class ClauseParser:
             if mention is not None:
                 mention.alternatives = alternatives
                 out.append(mention)
+        named = [m.names[0] for m in out if len(m.names) == 1 and not m.pronoun]
+        if len(named) > 1:
+            self.discourse.listed = named  # "I need the snacks and the soda. Put the first one ..."
         return out
 
     def _np_until_verb(self, tokens: list[str]) -> tuple[list[str], list[str]]:
@@ -838,6 +848,13 @@ class ClauseParser:
             return Mention("everywhere", text=text)
         if core[0] in OPERATOR_WORDS or core in (["where", "i", "am"], ["my", "location"]):
             return Mention("operator", text=text)
+        ordinal = _ordinal(core)
+        if ordinal is not None:
+            return self._from_list(ordinal, text)
+        if core[0] in ("whichever", "whatever") and len(core) > 1 and core[1] not in ("you", "one", "of", "it"):
+            core = [w for w in core[1:] if w not in COPULAS]  # "whatever table is in the dining room"
+        while len(core) > 1 and core[-1] in TRAILING_PARTICIPLES:
+            core = core[:-1]  # "the rubbish sitting (on the desk)"
         if core[0] in ("whichever", "whatever") and len(core) > 1 and core[1] in ("you", "one", "of", "it"):
             return self._pronoun(what, text, False)  # "bring whichever you get to me"
         if _names_start(core):
@@ -883,6 +900,44 @@ class ClauseParser:
         if what == "place":
             return "places: " + ", ".join([*v.rooms, *v.locations])
         return "objects: " + ", ".join(v.categories)
+
+    def _bare_list(self, tokens: list[str]) -> bool:
+        """A clause that only lists names ("the desk, the charger, the dining table", "the fridge
+        and the pantry") gives the list that "the first one", "the latter" pick from."""
+        groups: list[list[str]] = [[]]
+        for token in tokens:
+            if token in (",", "and", "or"):
+                groups.append([])
+            elif token not in DETERMINERS:
+                groups[-1].append(token)
+        groups = [g for g in groups if g]
+        if len(groups) < 2:
+            return False
+        names: list[str] = []
+        for group in groups:
+            result = self.grounder.ground(group, THING + PLACE)
+            if result.entity is None or " ".join(group) not in self._surface(result.entity.name, group):
+                return False
+            names.append(result.entity.name)
+        self.discourse.listed = names
+        self.notes.append(f"read '{' '.join(tokens)}' as a list: {', '.join(names)}")
+        return True
+
+    def _surface(self, name: str, group: list[str]) -> str:
+        """The group itself when every word of it is part of the name's phrase (no extra words)."""
+        hit = self.grounder.longest(group, 0)
+        return " ".join(group) if hit is not None and hit[0] == len(group) else ""
+
+    def _from_list(self, index: int, text: str) -> Mention:
+        listed = self.discourse.listed
+        if not listed:
+            raise Refusal(f"I do not know which one '{text}' means: name it")
+        if index >= len(listed):
+            raise Refusal(f"'{text}' asks for more than the {len(listed)} names given ({', '.join(listed)})")
+        name = listed[index]
+        kinds = self.grounder.kinds_of.get(name, [])
+        kind = "place" if kinds and kinds[0] in PLACE else "thing"
+        return self._remember(Mention(kind, [name], kinds[:1], text=text))
 
     def _modifier_places(self, core: list[str]) -> list[str]:
         """Places named in front of a thing's head word ("the *desk* trash", "the *fridge* soda"):
@@ -930,6 +985,47 @@ class ClauseParser:
 
 
 # ---------------------------------------------------------------------------- helpers
+
+
+_TABLES = language()
+IDLE_PHRASES = sorted((tuple(p.split()) for p in _TABLES["idle_phrases"]), key=len, reverse=True)
+TRAILING_PARTICIPLES = frozenset(_TABLES["trailing_participles"])
+ORDINALS: dict[str, int] = _TABLES["ordinals"]
+LIST_WORDS = frozenset({"one", "ones", "of", "them", "those", "these", "two", "three", "four", "spots",
+                        "places", "things", "items", "mentioned", "named", "listed", "i", "said"})
+
+
+def _drop_idle(tokens: list[str]) -> list[str]:
+    """Remove idle phrases ("all day", "heads up", "not sure which") wherever they stand."""
+    out: list[str] = []
+    i = 0
+    while i < len(tokens):
+        hit = next((p for p in IDLE_PHRASES if tuple(tokens[i : i + len(p)]) == p), None)
+        if hit is not None:
+            i += len(hit)
+            continue
+        out.append(tokens[i])
+        i += 1
+    return _trim_commas(out)
+
+
+def _leave_alone(tokens: list[str]) -> list[str]:
+    """"leave the bread alone", "leave the soda where it is", "let the butter be": do not take it."""
+    if not tokens or not _lemma_in(tokens[0], {"leave", "let"}):
+        return tokens
+    for tail in (["alone"], ["where", "it", "is"], ["where", "they", "are"], ["be"], ["untouched"],
+                 ["as", "it", "is"], ["as", "they", "are"], ["in", "place"]):
+        if len(tokens) > len(tail) + 1 and tokens[-len(tail):] == tail:
+            return ["do", "not", "touch", *tokens[1 : -len(tail)]]
+    return tokens
+
+
+def _ordinal(core: list[str]) -> int | None:
+    """The list index "the first one", "the second", "the last of them", "the latter" asks for."""
+    words = [w for w in core if w not in DETERMINERS]
+    if not words or words[0] not in ORDINALS or not set(words[1:]) <= LIST_WORDS:
+        return None
+    return ORDINALS[words[0]]
 
 
 ACCEPTANCE = [tuple(p.split()) for p in ("will do", "would do", "will be fine", "is fine", "is okay",
