@@ -26,8 +26,8 @@ SYNONYMS: dict[str, str] = {
     "snatch": "grab", "seize": "grab", "nab": "grab", "obtain": "get", "acquire": "get",
     "remove": "take", "pull out": "take", "take out": "take", "lift up": "lift", "hold": "grasp",
     "bring back": "bring", "go get": "get", "go fetch": "fetch", "procure": "get", "hand over": "deliver",
-    "throw": "put", "toss": "put", "chuck": "put", "touch": "pick", "keep": "hold", "hold on to": "hold",
-    "hold onto": "hold", "hang on to": "hold", "hang onto": "hold", "dump": "put", "dispose": "put", "discard": "put",
+    "throw": "put", "toss": "put", "chuck": "put", "touch": "pick", "keep": "grasp", "hold on to": "grasp",
+    "hold onto": "grasp", "hang on to": "grasp", "hang onto": "grasp", "try": "search", "dump": "put", "dispose": "put", "discard": "put",
     "stash": "put", "park": "go", "sit": "go", "wait at": "go", "stay at": "go", "position": "put", "move": "move", "relocate": "move",
     "transport": "carry", "transfer": "move", "give": "deliver", "hand": "deliver", "unload": "put",
     "drop": "drop", "plop": "put", "return": "return", "throw away": "put", "throw out": "put",
@@ -163,6 +163,8 @@ MARKERS = _phrases({
     "but first": "earlier", "first of all": "earlier", "before anything else": "earlier",
     "first thing": "earlier", "to start with": "earlier", "to begin with": "earlier",
     "until": "while", "till": "while",
+    "because": "reason", "since": "reason", "so that": "reason", "so we can": "reason", "so i can": "reason",
+    "as i": "reason", "cause": "reason",
     "without": "without", "but without": "without", "and without": "without",
     "unless": "unless",
     "otherwise": "otherwise", "else": "otherwise", "or else": "otherwise", "failing that": "otherwise",
@@ -191,7 +193,7 @@ MARKERS = _phrases({
 })
 """Connectives that begin a clause, with the tag the planner reads."""
 MAX_MARKER = max(len(k) for k in MARKERS)
-STRONG = frozenset({"then", "if", "if_so", "unless", "otherwise", "always", "if_needed", "after", "before", "while",
+STRONG = frozenset({"reason", "then", "if", "if_so", "unless", "otherwise", "always", "if_needed", "after", "before", "while",
                     "earlier", "without"})
 """Tags that always start a new clause; "and"/"or" only do when a verb follows."""
 
@@ -225,7 +227,7 @@ PARTICLES = frozenset({"up", "down", "off", "out", "away", "back", "over", "arou
 OPERATOR_WORDS = frozenset({"me", "us", "myself", "ourselves"})
 PRONOUNS = frozenset({"it", "them", "they", "that", "this", "these", "those", "one", "ones", "itself",
                       "same", "object", "item", "thing", "things"})
-TRAILING = frozenset({"either", "neither", "too", "instead", "again", "also", "first", "then", "now",
+TRAILING = frozenset({"thanks", "thx", "cheers", "ty", "either", "neither", "too", "instead", "again", "also", "first", "then", "now",
                       "later", "afterwards", "please", "quickly", "anyway"})
 PLURAL_PRONOUNS = frozenset({"them", "they", "those", "these", "both", "all", "each"})
 PLACE_PRONOUNS = frozenset({"there", "here"})

@@ -260,8 +260,8 @@ class ClauseParser:
         """Whether a verb of the contract (or, with ``contract_only`` off, one no skill covers)
         stands somewhere in the words, outside a name."""
         for i in range(len(tokens)):
-            if self.grounder.is_name_start(tokens, i):
-                continue
+            if self.grounder.is_name_start(tokens, i) or (i > 0 and tokens[i - 1] in AUXILIARIES):
+                continue  # "the bread is gone", "it has been taken": states, not orders
             if self.lex.match_verb(tokens, i) is not None:
                 return True
             if not contract_only and _ooc_verb(tokens, i) is not None:
@@ -300,6 +300,12 @@ class ClauseParser:
             try:
                 parsed = self.parse_chunk(chunk, number, previous)
             except Refusal as refusal:
+                if "reason" in chunk.markers and not self.has_command(chunk.tokens):
+                    self.notes.append(f"read '{' '.join(chunk.tokens)}' as a reason, not a step")
+                    continue
+                tail = chunk.tokens[len(chunk.tokens) - chunk.tokens[::-1].index(",") :] if "," in chunk.tokens else []
+                if tail and not self.has_command(chunk.tokens) and self._bare_list(tail):
+                    continue  # "the kitchen has two cupboards, the fridge and the pantry"
                 self.unread.append((chunk.tokens, refusal))
                 continue
             for clause in parsed:
@@ -410,6 +416,9 @@ class ClauseParser:
         if tokens[:1] == ["not"] and len(tokens) > 2 and tokens[1] in ("in", "on", "at", "into", "onto", "to") \
                 and previous is not None:
             tokens = ["except", *tokens[2:]]  # "..., not in the fridge, in the other cupboard"
+        elif tokens[:1] == ["not"] and previous is not None and self.lex.match_verb(tokens, 1) is None \
+                and self.grounder.ground(_strip_det(tokens[1:]), PLACE).entity is not None:
+            tokens = ["except", *tokens[1:]]  # "take it to the office, but not the bin"
         tokens = self._strip_framing(clause, tokens, negated_by_marker="without" in chunk.markers)
         if not tokens or tuple(tokens) in NOOPS:
             clause.role = "empty" if clause.empty_handed else "noop"
@@ -558,7 +567,10 @@ class ClauseParser:
 
     def _statement(self, clause: Clause, tokens: list[str]) -> list[Clause] | None:
         """Clauses that state facts rather than give orders: where the operator is, where a thing
-        is ("the bread is in the pantry", "there is soda in the fridge")."""
+        is ("the bread is in the pantry", "there is soda in the fridge", "somebody left the
+        butter on the table")."""
+        if len(tokens) > 3 and tokens[0] in SUBJECTS and tokens[1] in PUT_PAST:
+            return self._belief(clause, tokens[2:], subject=None)
         if tokens[0] == "i" or tokens[:2] == ["we", "are"]:
             return self._operator_at(clause, tokens)
         if tokens[0] == "there" and len(tokens) > 1 and tokens[1] in COPULAS:
@@ -753,6 +765,8 @@ class ClauseParser:
             words = [w for w in words if w != "first"]
             if not words:
                 continue
+            if prep == "with" and words in (["you"], ["yourself"], ["you", "back"]):
+                continue  # "bring the bread with you": the robot carries it
             if prep == "near":  # "next to the bread on the table": a landmark, not a destination
                 landmark = self.grounder.ground(_strip_det(words), THING + SOURCE)
                 if landmark.entity is not None and not landmark.entity.is_place:
@@ -834,6 +848,10 @@ class ClauseParser:
         text = " ".join(words)
         if tuple(words) in EVERYWHERE or tuple(_strip_det(words)) in EVERYWHERE:
             return Mention("everywhere", text=text)
+        if words and words[-1] in PRONOUNS | PLURAL_PRONOUNS and all(w in DETERMINERS | PRONOUNS | PLURAL_PRONOUNS for w in words):
+            mention = self._pronoun(what, text, False)  # "pick that up", "the one"
+            mention.plural = bool(set(words) & PLURAL_PRONOUNS)
+            return mention
         if all(w in ANY_WORDS or w in DETERMINERS or w in COPULAS or w == "else" for w in words):
             return Mention("any", text=text)
         if len(words) > 1 and words[-1] in ANY_WORDS - {"any", "all"}:
@@ -987,6 +1005,9 @@ class ClauseParser:
 # ---------------------------------------------------------------------------- helpers
 
 
+SUBJECTS = frozenset({"i", "we", "someone", "somebody", "they", "he", "she", "you", "my", "our", "your"})
+PUT_PAST = frozenset({"left", "put", "dropped", "placed", "stored", "kept", "forgot", "set", "stashed", "stuck"})
+AUXILIARIES = frozenset({"is", "are", "was", "were", "been", "has", "have", "had", "be", "being", "got", "get"})
 _TABLES = language()
 IDLE_PHRASES = sorted((tuple(p.split()) for p in _TABLES["idle_phrases"]), key=len, reverse=True)
 TRAILING_PARTICIPLES = frozenset(_TABLES["trailing_participles"])
@@ -1104,8 +1125,10 @@ def _is_desire(tokens: list[str]) -> bool:
     """"I want the soda on the table" (but not "I want you to ...")."""
     if tokens[:2] in (["i", "want"], ["i", "need"], ["we", "want"], ["we", "need"]):
         rest = tokens[2:]
-    elif tokens[:3] in (["i", "would", "like"], ["we", "would", "like"]):
+    elif tokens[:3] in (["i", "would", "like"], ["we", "would", "like"], ["i", "would", "love"], ["we", "would", "love"]):
         rest = tokens[3:]
+        if rest[:2] == ["to", "have"]:
+            rest = rest[2:]
     else:
         return False
     return bool(rest) and rest[0] not in ("you", "to", "it", "that")
