@@ -311,18 +311,22 @@ class GraftApp(App[None]):
             self.emit("synthesis_finished", {"kind": "never_valid", "attempts": 0, "reason": str(exc)})
             return
         outcome = await run_agent(self.session, agent, prompt, max_retries=self.settings.synth.max_retries,
-                                  on_event=self.emit)
+                                  on_event=self.emit, intent_check="warn" if self.settings.synth.intent_check else "off")
         if outcome.kind != "valid":
             return
         last = outcome.history[-1] if outcome.history else None
         self.show_plan(outcome.normalized or outcome.tree, outcome.tree_id, notes=outcome.notes,
-                       warnings=last.warnings if last else [], attempts=outcome.attempts)
+                       warnings=last.warnings if last else [], attempts=outcome.attempts,
+                       intent=outcome.intent.lines() if outcome.intent is not None else [])
 
     def show_plan(self, tree: Any, tree_id: str | None, notes: list[str] | None = None,
-                  warnings: list[dict[str, Any]] | None = None, attempts: int | None = None) -> None:
+                  warnings: list[dict[str, Any]] | None = None, attempts: int | None = None,
+                  intent: list[str] | None = None) -> None:
+        """The confirmation: ``intent`` holds the intent check's warnings (what does not match the
+        command, or that it was not cross-checked), shown before Execute."""
         self.plan = {"tree": tree, "tree_id": tree_id, "summary": summarize(tree, self.contract),
                      "notes": list(notes or []), "warnings": list(warnings or []), "synth": self.synth_name,
-                     "attempts": attempts}
+                     "attempts": attempts, "intent": list(intent or [])}
         self.emit("plan", self.plan)
 
     def decide(self, choice: str) -> None:

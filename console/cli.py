@@ -4,7 +4,7 @@
 agent loop, show the tree and what it will do, ask before anything moves (or ``--yes``), execute,
 stream node status, print the result and the world state. Exit codes:
 
-    0  executed and the tree succeeded      3  the agent refused the task
+    0  executed and the tree succeeded      3  refused: by the agent, or by the intent check
     1  executed and the tree did not succeed 4  no valid tree within the retries
     2  usage error / cannot reach the robot  5  the operator declined
 """
@@ -70,6 +70,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--log", type=Path, default=None, help="session log file (default: a new file in the user data dir)")
     run.add_argument("--no-log", action="store_true", help="do not write a session log")
     run.add_argument("--realtime", action="store_true", help="run the spawned robot's simulator in real time (demos)")
+    run.add_argument("--no-intent-check", action="store_true",
+                     help="do not cross-check the tree with the command (a mismatch is otherwise a refusal)")
     add_robot_options(run)
     evaluate = commands.add_parser("eval", help="measure Valid@1 and Success on task suites")
     evaluate.add_argument("suites", nargs="+", type=Path, metavar="SUITE.yaml")
@@ -84,8 +86,11 @@ def build_parser() -> argparse.ArgumentParser:
     evaluate.add_argument("--timeout", type=float, default=None, help="per-task execution timeout, seconds")
     evaluate.add_argument("--ray", nargs="?", const="local", default=None, metavar="ADDRESS",
                           help="run on Ray (optional extra graft[ray]): a cluster ADDRESS, or a local instance")
-    evaluate.add_argument("--robot", default="pyrobosim")
+    evaluate.add_argument("--robot", default=None,
+                          help="robot for every suite (default: each suite's environment; a mismatch is an error)")
     evaluate.add_argument("--world", default=None)
+    evaluate.add_argument("--intent-check", choices=("on", "off"), default=None,
+                          help="refuse trees that do not do what the prompt asked (default: on, off for --bts)")
     return parser
 
 
@@ -111,7 +116,7 @@ def eval_command(args: argparse.Namespace) -> int:
     """Run the suites (per method), print the tables, write the JSON record and the report."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from console.evaluation.harness import EvalConfig, dump_json, evaluate, plan
+    from console.evaluation.harness import EvalConfig, by_robot, dump_json, evaluate, plan
     from console.evaluation.report import print_report, write_markdown
     from console.evaluation.suite import load_suite
 
@@ -124,10 +129,16 @@ def eval_command(args: argparse.Namespace) -> int:
     methods = ["m-core", "b1"] if args.method == "both" else [args.method]
     runs: dict[str, list] = {}
     records = []
+    intent = None if args.intent_check is None else args.intent_check == "on"
     for method in methods:
         config = EvalConfig(method=method, synth=args.synth, retries=args.retries, workers=max(1, args.workers),
                             robot=args.robot, world=args.world, bts=str(args.bts) if args.bts else None,
-                            timeout_s=args.timeout, ray_address=args.ray)
+                            timeout_s=args.timeout, ray_address=args.ray, intent_check=intent)
+        try:
+            by_robot(suites, config)
+        except ValueError as exc:
+            out.print(f"[red]cannot evaluate:[/] {escape(str(exc))}")
+            return EXIT_USAGE
         total = len(plan(suites, config))
         columns = (TextColumn(f"[bold]{method}[/]"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                    TextColumn("{task.description}"))
@@ -135,7 +146,8 @@ def eval_command(args: argparse.Namespace) -> int:
             bar = progress.add_task("", total=total)
 
             def advance(result, bar=bar, progress=progress) -> None:
-                mark = "[green]✓[/]" if result.success else f"[red]✗ {result.failure}[/]"
+                mark = "[green]✓[/]" if result.success else (
+                    f"[bold red]✗ silent_wrong ({result.failure})[/]" if result.silent_wrong else f"[red]✗ {result.failure}[/]")
                 progress.update(bar, advance=1, description=f"{result.id} {mark}")
 
             try:
@@ -163,7 +175,7 @@ async def run_command(args: argparse.Namespace) -> int:
     out = Console(stderr=args.json, highlight=False, soft_wrap=True)
     quiet = args.json
     record: dict[str, Any] = {"prompt": args.prompt, "synth": None, "outcome": None, "reason": None, "attempts": 0,
-                              "tree": None, "result": None, "world_after": None}
+                              "tree": None, "intent": None, "result": None, "world_after": None}
     log = None if args.no_log else SessionLog(args.log)
     errlog = _server_errlog(log)
     show = _event_printer(out, quiet)
@@ -183,8 +195,13 @@ async def run_command(args: argparse.Namespace) -> int:
             record["synth"] = synth = args.synth or default_synth()
             emit("command", {"prompt": args.prompt, "synth": synth})
             agent = make_agent(synth, session.contract)
-            outcome = await run_agent(session, agent, args.prompt, max_retries=args.retries, on_event=emit)
+            outcome = await run_agent(session, agent, args.prompt, max_retries=args.retries, on_event=emit,
+                                      intent_check="off" if args.no_intent_check else "refuse")
             record.update(outcome=outcome.kind, reason=outcome.reason, attempts=outcome.attempts, tree=outcome.tree)
+            if outcome.intent is not None:
+                record["intent"] = {"cross_checked": outcome.intent.cross_checked,
+                                    "mismatches": [m.message for m in outcome.intent.mismatches],
+                                    "unread": outcome.intent.unread, "reason": outcome.intent.reason}
             if outcome.kind != "valid":
                 return _finish_without_tree(out, args, record, outcome)
             if not quiet:
@@ -236,6 +253,8 @@ def _show_plan(out: Console, outcome: AgentOutcome, session: RobotSession) -> No
         out.print("  " + escape(line))
     for note in outcome.notes:
         out.print(f"  [yellow]note:[/] {escape(note)}")
+    for line in outcome.intent.lines() if outcome.intent is not None else []:
+        out.print(f"  [bold yellow]warning:[/] {escape(line)}")
 
 
 def _confirm(out: Console) -> bool:

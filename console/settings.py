@@ -56,6 +56,9 @@ class SynthSettings(_Section):
     Claude key or an Ollama host is configured)."""
     max_retries: int = Field(default=5, ge=0, le=20)
     """Repairs allowed after a rejected tree."""
+    intent_check: bool = True
+    """Cross-check every tree with the command (console/agent/intent.py) and show what does not
+    match as a warning on the confirmation; False skips the check."""
 
 
 class ExecutionSettings(_Section):

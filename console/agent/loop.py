@@ -14,6 +14,12 @@ Two kinds of agents fit this loop:
 
 Nothing here executes a tree: in the console the operator confirms first, so ``send_to_robot``
 is offered to agents with execution held back.
+
+After the gate, the *intent check* (``console/agent/intent.py``) compares the valid tree with what
+the prompt grounds to and with the robot's world state, whatever agent wrote it. ``intent_check``
+says what a mismatch does: ``"refuse"`` turns the outcome into a refusal with the mismatches as its
+reason (``graft run``, ``graft eval``), ``"warn"`` keeps the tree and leaves the report on the
+outcome for the confirmation to show (the console), ``"off"`` skips the check.
 """
 
 from __future__ import annotations
@@ -24,10 +30,12 @@ from typing import Any, Literal, Protocol
 
 from pydantic import BaseModel, Field
 
+from console.agent.intent import IntentReport, cross_check
 from console.contract_view import ContractView
 from console.session import RobotError, RobotSession
 
 EventSink = Callable[[str, dict[str, Any]], None]
+IntentMode = Literal["refuse", "warn", "off"]
 
 #: Tools an agent may call while synthesizing. Execution, cancel and reset are the operator's.
 AGENT_TOOLS = ("get_skill_library", "get_bt_operators", "get_rootstocks", "get_world_vocabulary",
@@ -75,6 +83,8 @@ class AgentOutcome(BaseModel):
     synthesis_ms: float = 0.0
     usage: dict[str, int] = Field(default_factory=dict)
     history: list[Attempt] = Field(default_factory=list)
+    intent: IntentReport | None = None
+    """The intent check's verdict on the valid tree (None when it did not run)."""
 
 
 class RobotTools:
@@ -198,8 +208,9 @@ class TreeSynthesizerAgent:
 
 
 async def run_agent(session: RobotSession, agent: Agent, prompt: str, max_retries: int = 5,
-                    on_event: EventSink | None = None) -> AgentOutcome:
-    """One command through the loop. Never raises for a robot-side refusal or a bad tree."""
+                    on_event: EventSink | None = None, intent_check: IntentMode = "refuse") -> AgentOutcome:
+    """One command through the loop, then the intent check on its tree. Never raises for a
+    robot-side refusal or a bad tree."""
     sink = on_event or (lambda kind, data: None)
     if session.contract is None:
         session.contract = await session.fetch_contract()
@@ -212,10 +223,26 @@ async def run_agent(session: RobotSession, agent: Agent, prompt: str, max_retrie
         reply = AgentReply(text=str(exc))
     elapsed = round((time.perf_counter() - started) * 1000, 2)
     outcome = _outcome(prompt, agent.name, tools, reply, elapsed)
+    if outcome.kind == "valid" and intent_check != "off":
+        outcome = await check_outcome(outcome, tools, intent_check, sink)
     sink("synthesis_finished", {"kind": outcome.kind, "attempts": outcome.attempts, "tree_id": outcome.tree_id,
                                 "valid_at_1": outcome.valid_at_1, "reason": outcome.reason, "ms": elapsed,
                                 "usage": outcome.usage, "notes": outcome.notes})
     return outcome
+
+
+async def check_outcome(outcome: AgentOutcome, tools: RobotTools, mode: IntentMode, sink: EventSink) -> AgentOutcome:
+    """The intent check on a valid outcome's tree, against the robot's world state now. With
+    ``mode="refuse"`` a mismatch makes the outcome a refusal: the tree is kept for the record, its
+    tree_id dropped so that nothing executes it."""
+    world = await tools.world_state()
+    report = cross_check(outcome.prompt, tools.contract, outcome.normalized or outcome.tree, world)
+    sink("intent_checked", {"cross_checked": report.cross_checked, "mismatches": [m.message for m in report.mismatches],
+                            "unread": report.unread, "reason": report.reason, "mode": mode})
+    update: dict[str, Any] = {"intent": report}
+    if report.mismatches and mode == "refuse":
+        update.update(kind="refused", reason=report.refusal(), tree_id=None)
+    return outcome.model_copy(update=update)
 
 
 def _outcome(prompt: str, synth: str, tools: RobotTools, reply: AgentReply, elapsed_ms: float) -> AgentOutcome:

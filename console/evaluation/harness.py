@@ -4,6 +4,14 @@ Each task starts from a fresh world with its variant applied (``reset_world``), 
 the chosen backend (or read from a folder of trees written by anyone, ``--bts``), executed on the
 robot, and scored on the world state after. Tasks run in local worker processes
 (``concurrent.futures``), each holding its own warm robot session and server.
+
+The robot a suite runs on is its ``environment:`` key, unless the configuration names one (then a
+suite of another environment is an error, not a silent run on the wrong robot). Suites of several
+environments in one evaluation run one after another, each group on its own robot server.
+
+The agent loop's intent check (``console/agent/intent.py``) runs on every synthesized tree and
+refuses a tree that does not do what the prompt asked; ``intent_check=False`` switches it off (to
+measure it), and trees scored from files (``--bts``) are not cross-checked unless it is asked for.
 """
 
 from __future__ import annotations
@@ -19,13 +27,15 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, Field
 
-from console.agent.loop import AgentOutcome, Attempt, RobotTools, run_agent
+from console.agent.loop import AgentOutcome, Attempt, RobotTools, check_outcome, run_agent
 from console.evaluation.checks import structure_checks, unmet_conditions
 from console.evaluation.suite import Suite, Task
 from console.session import RobotError, RobotSession, RobotTarget
 
 Failure = Literal["never_valid", "runtime_failure", "goal_mismatch", "wrongly_refused", "not_refused"]
 Method = Literal["m-core", "b1"]
+ROBOTS_BY_DEFAULT = "pyrobosim"
+"""The environment of a suite that does not say."""
 
 
 class EvalConfig(BaseModel):
@@ -35,16 +45,22 @@ class EvalConfig(BaseModel):
     synth: str = "offline"
     retries: int = 5
     workers: int = 1
-    robot: str = "pyrobosim"
+    robot: str | None = Field(default=None, description="the robot for every suite; None: each suite's environment")
     world: str | None = None
     bts: str | None = Field(default=None, description="folder of trees to score instead of synthesizing")
     timeout_s: float | None = None
     server_command: list[str] = Field(default_factory=list)
     ray_address: str | None = Field(default=None, description="run on Ray: 'local' starts one here, else a cluster address")
+    intent_check: bool | None = Field(default=None, description="refuse trees the intent check finds do not do "
+                                                                "what was asked; None: on for synthesizers, off for --bts")
 
     def target(self) -> RobotTarget:
-        return RobotTarget(robot=self.robot, world=self.world, rootstocks=self.method == "m-core",
+        return RobotTarget(robot=self.robot or ROBOTS_BY_DEFAULT, world=self.world, rootstocks=self.method == "m-core",
                            command=list(self.server_command))
+
+    @property
+    def checks_intent(self) -> bool:
+        return self.intent_check if self.intent_check is not None else not self.bts
 
 
 class TaskResult(BaseModel):
@@ -59,6 +75,9 @@ class TaskResult(BaseModel):
     attempts: int = 0
     refused: bool = False
     success: bool = False
+    silent_wrong: bool = False
+    """The worst failure, across the classes: the tree ran to SUCCESS while the success checks fail
+    (goal_mismatch), or an out-of-contract task was not refused and its tree ran (not_refused)."""
     failure: Failure | None = None
     exec_status: str | None = None
     ticks: int = 0
@@ -68,6 +87,11 @@ class TaskResult(BaseModel):
     unmet: list[str] = Field(default_factory=list)
     struct: dict[str, bool] = Field(default_factory=dict)
     reason: str | None = None
+    robot: str | None = None
+    intent: list[str] = Field(default_factory=list)
+    """The intent check's mismatches (the reason of its refusal, or of nothing when it is off)."""
+    cross_checked: bool | None = None
+    """Whether the intent check could read the prompt (None: it did not run)."""
 
 
 class Scored(BaseModel):
@@ -93,6 +117,23 @@ def classify(task: Task, outcome_kind: str, exec_status: str | None, unmet: list
     return False, "goal_mismatch" if exec_status == "SUCCESS" else "runtime_failure"
 
 
+def is_silent_wrong(failure: Failure | None, exec_status: str | None) -> bool:
+    """A failure nobody is told about: the robot reported SUCCESS but the task's checks fail
+    (goal_mismatch), or a task it should have refused was not refused and its tree ran."""
+    return failure == "goal_mismatch" or (failure == "not_refused" and exec_status is not None)
+
+
+def robot_for(suite: Suite, requested: str | None) -> str:
+    """The robot a suite runs on: ``requested`` (``--robot``) must agree with its environment."""
+    environment = suite.environment or ROBOTS_BY_DEFAULT
+    if requested and requested != environment:
+        where = f" ({suite.path})" if suite.path else ""
+        raise ValueError(f"suite {suite.suite_name!r}{where} is written for the {environment} robot "
+                         f"(environment: {environment}), but --robot {requested} was given; drop --robot, "
+                         f"or give suites of that environment")
+    return requested or environment
+
+
 class TaskRunner:
     """One warm robot session that runs tasks one after another."""
 
@@ -111,7 +152,7 @@ class TaskRunner:
     async def run(self, item: Scored) -> TaskResult:
         task = item.task
         result = TaskResult(id=task.id, suite=item.suite, archetype=task.archetype, variation=task.variation,
-                            expect=task.expect)
+                            expect=task.expect, robot=self.config.robot)
         try:
             await self.session.call("reset_world", {"variant": task.world} if task.world else {})
             outcome = await self._synthesize(item)
@@ -122,6 +163,9 @@ class TaskRunner:
         result.refused, result.synthesis_ms = outcome.kind == "refused", outcome.synthesis_ms
         result.gate_ms = sum(a.ms for a in outcome.history)
         result.reason = outcome.reason
+        if outcome.intent is not None:
+            result.cross_checked = outcome.intent.cross_checked
+            result.intent = [m.message for m in outcome.intent.mismatches]
         world: dict[str, Any] = {}
         if outcome.kind == "valid":
             if task.required is not None:
@@ -137,6 +181,7 @@ class TaskRunner:
         result.unmet = unmet_conditions(task.success, world, self._vocabulary.get("spawn_parents", {}), rooms) \
             if outcome.kind == "valid" else []
         result.success, result.failure = classify(task, outcome.kind, result.exec_status, result.unmet)
+        result.silent_wrong = is_silent_wrong(result.failure, result.exec_status)
         return result
 
     async def _synthesize(self, item: Scored) -> AgentOutcome:
@@ -146,7 +191,8 @@ class TaskRunner:
 
         assert self.session.contract is not None
         agent = make_agent(self.config.synth, self.session.contract)
-        return await run_agent(self.session, agent, item.task.task_prompt, max_retries=self.config.retries)
+        return await run_agent(self.session, agent, item.task.task_prompt, max_retries=self.config.retries,
+                               intent_check="refuse" if self.config.checks_intent else "off")
 
     async def _submit_file(self, item: Scored) -> AgentOutcome:
         """Score a tree written by anyone: one submission, no repair (its Valid@1 is its validity)."""
@@ -163,8 +209,11 @@ class TaskRunner:
         common = dict(prompt=item.task.task_prompt, synth=f"file:{path.name}", attempts=1, valid_at_1=attempt.valid,
                       synthesis_ms=elapsed, history=[attempt], format=fmt)
         if attempt.valid:
-            return AgentOutcome(kind="valid", tree=attempt.tree, normalized=attempt.normalized,
-                                tree_id=attempt.tree_id, **common)
+            outcome = AgentOutcome(kind="valid", tree=attempt.tree, normalized=attempt.normalized,
+                                   tree_id=attempt.tree_id, **common)
+            if self.config.checks_intent:
+                outcome = await check_outcome(outcome, tools, "refuse", lambda kind, data: None)
+            return outcome
         return AgentOutcome(kind="never_valid", tree=attempt.tree, errors=attempt.errors, **common)
 
     async def _execute(self, tree_id: str | None, timeout_s: float) -> dict[str, Any]:
@@ -305,21 +354,46 @@ def run_on_ray(items: list[Scored], config: EvalConfig,
             ray.shutdown()
 
 
+def by_robot(suites: list[Suite], config: EvalConfig) -> list[tuple[str, list[Suite]]]:
+    """The suites grouped by the robot each runs on, in the order they were given. Raises
+    ValueError when ``config.robot`` contradicts a suite's environment, or when one world file
+    is given for suites of several robots."""
+    groups: dict[str, list[Suite]] = {}
+    for suite in suites:
+        groups.setdefault(robot_for(suite, config.robot), []).append(suite)
+    if config.world and len(groups) > 1:
+        raise ValueError(f"--world {config.world} is one robot's world, but the suites are for {', '.join(groups)}; "
+                         f"evaluate them in separate calls")
+    return list(groups.items())
+
+
 def evaluate(suites: list[Suite], config: EvalConfig,
              on_result: Callable[[TaskResult], None] | None = None) -> list[TaskResult]:
-    items = plan(suites, config)
-    if config.ray_address is not None:
-        return run_on_ray(items, config, on_result)
-    if config.workers > 1:
-        return run_parallel(items, config, on_result)
-    return asyncio.run(run_serial(items, config, on_result))
+    """Every task of the suites, each suite on its environment's robot; results in task order."""
+    order = {(item.suite, item.task.id): i for i, item in enumerate(plan(suites, config))}
+    results: list[TaskResult] = []
+    for robot, group in by_robot(suites, config):
+        scoped = config.model_copy(update={"robot": robot})
+        items = plan(group, scoped)
+        if scoped.ray_address is not None:
+            results += run_on_ray(items, scoped, on_result)
+        elif scoped.workers > 1:
+            results += run_parallel(items, scoped, on_result)
+        else:
+            results += asyncio.run(run_serial(items, scoped, on_result))
+    return sorted(results, key=lambda r: order.get((r.suite, r.id), 0))
 
 
 def dump_json(results: list[TaskResult], suites: list[Suite], config: EvalConfig) -> dict[str, Any]:
     """The JSON record of a run (keys as the published harness writes them, plus our extras)."""
     expecting_bt = [r for r in results if r.expect == "bt"]
     return {
+        "silent_wrong": sum(r.silent_wrong for r in results),
+        "silent_wrong_by_suite": {s.suite_name: sum(r.silent_wrong for r in results if r.suite == s.suite_name)
+                                  for s in suites},
         "suites": [s.suite_name for s in suites],
+        "robots": {s.suite_name: robot_for(s, config.robot) for s in suites},
+        "intent_check": config.checks_intent,
         "method": config.method,
         "synth": "files" if config.bts else config.synth,
         "count": len(results),

@@ -1,7 +1,9 @@
 """Reports like the paper's tables: overall Valid@1 and Success, by archetype, by variation, failures.
 
 Rendered as rich tables for the terminal and as a Markdown file with an SVG bar chart (success by
-archetype per method) drawn here, so no plotting library is needed.
+archetype per method) drawn here, so no plotting library is needed. Silent wrongs (the robot said
+SUCCESS, the task's checks fail; or an out-of-contract task ran) are the worst failure, so every
+table lists them first: a count across the paper's classes, not a class of its own.
 """
 
 from __future__ import annotations
@@ -17,6 +19,9 @@ from rich.table import Table
 from console.evaluation.harness import TaskResult
 
 FAILURES = ("never_valid", "runtime_failure", "goal_mismatch", "wrongly_refused", "not_refused")
+"""The paper's failure classes (TaskResult.failure)."""
+COLUMNS = ("silent_wrong", *FAILURES)
+"""The failure summary's columns: silent wrongs first (TaskResult.silent_wrong, across the classes)."""
 Runs = dict[str, list[TaskResult]]  # method -> results
 
 
@@ -60,12 +65,30 @@ def failure_rows(runs: Runs) -> list[list[str]]:
     rows = []
     for method, results in runs.items():
         for suite, items in _groups(results, lambda r: r.suite).items():
-            rows.append([method, suite] + [f"{sum(r.failure == f for r in items)}/{len(items)}" for f in FAILURES])
+            rows.append([method, suite, f"{sum(r.silent_wrong for r in items)}/{len(items)}"]
+                        + [f"{sum(r.failure == f for r in items)}/{len(items)}" for f in FAILURES])
     return rows
+
+
+def silent_rows(runs: Runs) -> list[list[str]]:
+    """One row per silent wrong: what ran, and which check it failed."""
+    return [[m, r.suite, r.id, r.failure or "", r.exec_status or "", "; ".join(r.unmet) or (r.reason or "")]
+            for m, results in runs.items() for r in results if r.silent_wrong]
 
 
 def print_report(runs: Runs, console: Console | None = None) -> None:
     console = console or Console()
+    silent = silent_rows(runs)
+    if silent:
+        worst = Table(title=f"Silent wrong: {len(silent)} (the robot said SUCCESS or ran an out-of-contract task)",
+                      title_style="bold red")
+        for column in ("method", "suite", "task", "failure", "status", "why"):
+            worst.add_column(column)
+        for row in silent:
+            worst.add_row(*row)
+        console.print(worst)
+    else:
+        console.print("[bold]Silent wrong: 0[/]")
     table = Table(title="Valid@1 and Success")
     for column in ("method", "suite", "N", "Valid@1", "Success"):
         table.add_column(column)
@@ -84,7 +107,7 @@ def print_report(runs: Runs, console: Console | None = None) -> None:
             breakdown.add_row(*row)
         console.print(breakdown)
     failures = Table(title="Failure summary")
-    for column in ("method", "suite", *FAILURES):
+    for column in ("method", "suite", *COLUMNS):
         failures.add_column(column)
     for row in failure_rows(runs):
         failures.add_row(*row)
@@ -128,16 +151,23 @@ def write_markdown(runs: Runs, path: Path, title: str = "Graft evaluation") -> N
     """The Markdown report, with the chart written next to it as an SVG file."""
     chart = path.with_suffix(".svg")
     chart.write_text(success_chart_svg(runs), encoding="utf-8")
-    sections = [f"# {title}", "", _markdown_table(["method", "suite", "N", "Valid@1", "Success"], overall_rows(runs)), "",
-                f"![success by archetype]({chart.name})", ""]
+    silent = silent_rows(runs)
+    sections = [f"# {title}", "", f"**Silent wrong: {len(silent)}** (the robot said SUCCESS while the task's checks "
+                "fail, or ran a tree for an out-of-contract task)", ""]
+    if silent:
+        sections += [_markdown_table(["method", "suite", "task", "failure", "status", "why"], silent), ""]
+    sections += [_markdown_table(["method", "suite", "N", "Valid@1", "Success"], overall_rows(runs)), "",
+                 f"![success by archetype]({chart.name})", ""]
     for heading, key in (("Success by archetype", lambda r: r.archetype), ("Success by variation", lambda r: r.variation)):
         methods, rows = breakdown_rows(runs, key)
         if rows:
             sections += [f"## {heading}", "", _markdown_table([heading.split()[-1], *methods], rows), ""]
-    sections += ["## Failure summary", "", _markdown_table(["method", "suite", *FAILURES], failure_rows(runs)), ""]
+    sections += ["## Failure summary", "", _markdown_table(["method", "suite", *COLUMNS], failure_rows(runs)), ""]
     failed = [(m, r) for m, results in runs.items() for r in results if not r.success]
+    failed.sort(key=lambda pair: not pair[1].silent_wrong)  # silent wrongs first
     if failed:
         sections += ["## Failed tasks", "", _markdown_table(
             ["method", "task", "failure", "status", "why"],
-            [[m, r.id, r.failure or "", r.exec_status or "", "; ".join(r.unmet) or (r.reason or "")] for m, r in failed]), ""]
+            [[m, r.id, ("silent_wrong: " if r.silent_wrong else "") + (r.failure or ""), r.exec_status or "",
+              "; ".join(r.unmet) or (r.reason or "")] for m, r in failed]), ""]
     path.write_text("\n".join(sections), encoding="utf-8")

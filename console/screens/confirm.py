@@ -1,6 +1,8 @@
 """The confirmation modal: what the robot will do, in plain words, and Execute / Edit / Cancel.
 
-Nothing moves without Execute. In replay the modal is shown as it was, but its buttons do nothing:
+The intent check's warnings (a step the command asked for that the tree lacks, or that the tree
+was not cross-checked with the command) stand on lines of their own above the notes. Nothing moves
+without Execute. In replay the modal is shown as it was, but its buttons do nothing:
 the recorded decision closes it.
 """
 
@@ -39,6 +41,8 @@ class ConfirmScreen(ModalScreen[str | None]):
             yield Label("The robot will:" if self.interactive else "The robot will:  (replay)", id="confirm-title")
             with VerticalScroll(id="confirm-body"):
                 yield Static(self._summary(), id="confirm-summary")
+            if plan.get("intent"):
+                yield Static(self._intent(), id="confirm-intent")
             if plan.get("notes") or plan.get("warnings"):
                 yield Static(self._notes(), id="confirm-notes")
             yield Static(Text(f"tree_id {plan.get('tree_id')}  ·  {plan.get('synth', '')}  ·  "
@@ -58,6 +62,17 @@ class ConfirmScreen(ModalScreen[str | None]):
             if index:
                 text.append("\n")
             text.append(line)
+        return text
+
+    def _intent(self) -> Text:
+        """The intent check's warnings: what in the tree does not match the command (or that the
+        tree was not cross-checked), each on a line of its own, above everything else."""
+        theme = self.app.current_theme
+        text = Text()
+        for line in self.plan.get("intent") or []:
+            text.append("warning: ", style=f"bold {theme.error}")
+            text.append(str(line) + "\n", style="bold")
+        text.rstrip()
         return text
 
     def _notes(self) -> Text:

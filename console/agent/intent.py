@@ -1,0 +1,1273 @@
+"""The intent check: does the final tree do what the command asked?
+
+A stage of its own, after synthesis and the gate, on the tree of *every* synthesizer (offline,
+Claude, Ollama, Claude Code): the gate proves that a tree is grounded in the contract, this checks
+it against the command. :func:`read_intent` reads what the prompt grounds to, with the shared
+pipeline stages (``offline/normalize.py``: tokens and typo corrections; ``offline/grounding.py``:
+vocabulary names and the contract's aliases):
+
+* the places it names, which of them is the last stop ("... and finally the office"), the
+  operator's own place ("I am in the office, bring me ...") and the robot's ("come back here");
+* the objects it names (things to handle; for a mobile base, the detection classes it watches for);
+* what it excludes: a place, an object or a skill in the scope of "not", "do not", "never",
+  "without", "except", "skip", "avoid", "anything but", "instead of", "leave X alone";
+* counts ("two sodas", "both", "all the waste", "twice", "3 laps"), durations ("30 seconds",
+  "half a minute", "wait a moment"), distances and angles ("one metre", "90 degrees"), and
+  condition words ("if", "until", "whenever"; an else-branch: "otherwise", "if you can not";
+  a loop: "forever", "keep patrolling").
+
+:func:`check_intent` compares that :class:`Intent` with the final tree (PyTrees JSON, BT.CPP XML,
+or JSON with BT.CPP names, parsed with ``robot.formats``) and the robot's world state as it arrives
+over MCP (``get_world_state``): every named place is visited, the last stop is the last one driven
+to, no excluded place, object or skill appears, every named object is handled, every count,
+duration, distance and condition appears in the tree, a count the world cannot honour ("two
+sodas" with one soda in the world) is said back, a pick while the gripper is full has a put-down
+before it, and nothing is taken from closed furniture without opening it.
+
+It is conservative on purpose: a false mismatch turns a correct tree into a refusal. A place
+counts as visited by any step whose parameter names it, one of its spawns or its location, or —
+for a room — anything in the room; a count by a repeat or retry decorator, an unrolled repetition
+or enough picks; a duration by any number of the tree (seconds, or milliseconds) equal to it; a
+condition by any check, fallback, decorator or perception step. What the reader could not read is
+listed (``Intent.unread``), and a prompt in which nothing grounded is reported as *not
+cross-checked* instead of passing silently.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+from collections.abc import Iterable, Iterator
+from functools import lru_cache
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, Field, PrivateAttr
+
+from console.contract_view import ContractView, VocabularyView
+from robot.formats import btcpp_xml, json_spec
+from robot.ir import Action, Composite, Condition, Decorator, Node, Param, Tree
+
+INTENT_FILE = Path(__file__).with_name("intent.yaml")
+PLACE_KINDS = ("room", "location", "spawn", "waypoint", "hallway")
+THING_KINDS = ("object", "category", "detection_class")
+DETERMINERS = frozenset({"the", "a", "an", "some", "any", "my", "your", "our", "this", "that", "these", "those",
+                         "its", "their", "his", "her", "each", "every", "all", "both", "other", "same"})
+TWO_PI = 2 * math.pi
+
+
+@lru_cache(maxsize=1)
+def english() -> dict[str, Any]:
+    """The tables of ``intent.yaml`` (read once per process)."""
+    return yaml.safe_load(INTENT_FILE.read_text(encoding="utf-8"))
+
+
+# --- what the prompt grounds to ----------------------------------------------------------------
+
+
+class Mention(BaseModel):
+    """A vocabulary name the command uses, and how."""
+
+    name: str
+    kind: str
+    words: str
+    role: Literal["place", "destination", "source", "end", "operator", "robot", "object", "landmark"] = "place"
+
+
+class Excluded(BaseModel):
+    """Something the command rules out: a place, an object, a skill, or a skill at a place."""
+
+    name: str | None = None
+    kind: str | None = None
+    skill: str | None = None
+    words: str
+
+
+class Count(BaseModel):
+    """How many: of an object (``what``), or of the whole task (``what`` None: 'twice', '3 laps')."""
+
+    n: int | None = Field(description="None: all of them")
+    what: str | None = None
+    kind: str | None = None
+    words: str
+
+
+class Quantity(BaseModel):
+    """A duration (s), a distance (m) or an angle (rad); ``value`` None is a wait of no stated length."""
+
+    dimension: Literal["seconds", "metres", "radians"]
+    value: float | None = None
+    upper: float | None = None
+    words: str
+
+
+class ConditionWord(BaseModel):
+    kind: Literal["condition", "alternative", "loop"]
+    words: str
+
+
+class Intent(BaseModel):
+    """What a command grounds to, as far as the reader could read it."""
+
+    prompt: str
+    read: bool = True
+    reason: str | None = None
+    places: list[Mention] = Field(default_factory=list)
+    objects: list[Mention] = Field(default_factory=list)
+    excluded: list[Excluded] = Field(default_factory=list)
+    counts: list[Count] = Field(default_factory=list)
+    quantities: list[Quantity] = Field(default_factory=list)
+    conditions: list[ConditionWord] = Field(default_factory=list)
+    unread: list[str] = Field(default_factory=list)
+    """Words that carry meaning (a number, a negation) the reader could not place: not checked."""
+    corrections: list[tuple[str, str]] = Field(default_factory=list)
+    _contract: ContractView | None = PrivateAttr(default=None)
+
+    @property
+    def checkable(self) -> bool:
+        return bool(self.places or self.objects or self.excluded or self.counts or self.quantities or self.conditions)
+
+
+class Mismatch(BaseModel):
+    """One way the tree does not do what the command asked."""
+
+    rule: Literal["place", "end", "excluded_place", "excluded_object", "excluded_skill", "object", "count",
+                  "world_count", "repeat", "duration", "wait", "distance", "angle", "condition", "alternative",
+                  "loop", "gripper", "closed"]
+    message: str
+
+
+class IntentReport(BaseModel):
+    """The check's verdict on one tree: the loop refuses (graft run, graft eval) or warns (console)."""
+
+    cross_checked: bool
+    mismatches: list[Mismatch] = Field(default_factory=list)
+    unread: list[str] = Field(default_factory=list)
+    reason: str | None = None
+    """Why the tree was not cross-checked."""
+
+    @property
+    def ok(self) -> bool:
+        return not self.mismatches
+
+    def refusal(self) -> str:
+        return "the tree does not do what was asked: " + "; ".join(m.message for m in self.mismatches)
+
+    def lines(self) -> list[str]:
+        """What the operator reads before Execute: one line per mismatch, and what was not checked."""
+        lines = [m.message for m in self.mismatches]
+        if not self.cross_checked:
+            lines.append(f"the tree was not cross-checked with the command: {self.reason or 'it could not be read'}")
+        elif self.unread:
+            lines.append("not cross-checked: " + ", ".join(f"'{w}'" for w in self.unread))
+        return lines
+
+
+# --- reading the prompt ----------------------------------------------------------------------------
+
+
+def _phrases(items: Iterable[str]) -> list[tuple[str, ...]]:
+    return sorted({tuple(p.split()) for p in items}, key=len, reverse=True)
+
+
+def _match(tokens: list[str], i: int, phrases: list[tuple[str, ...]]) -> tuple[str, ...] | None:
+    for phrase in phrases:
+        if tuple(tokens[i : i + len(phrase)]) == phrase:
+            return phrase
+    return None
+
+
+def _lemmas(word: str) -> list[str]:
+    out = [word]
+    for suffix, repl in (("ing", ""), ("ing", "e"), ("ed", ""), ("ed", "e"), ("es", ""), ("s", "")):
+        if word.endswith(suffix) and len(word) > len(suffix) + 2:
+            stem = word[: -len(suffix)] + repl
+            out.append(stem)
+            if len(stem) > 3 and stem[-1] == stem[-2]:
+                out.append(stem[:-1])
+    return out
+
+
+class _Span:
+    __slots__ = ("start", "end", "entities")
+
+    def __init__(self, start: int, end: int, entities: list[Any]) -> None:
+        self.start, self.end, self.entities = start, end, entities
+
+
+class IntentReader:
+    """Reads commands for one contract: its vocabulary, aliases and skill verbs."""
+
+    def __init__(self, contract: ContractView) -> None:
+        from console.agent.offline.grounding import Grounder
+        from console.agent.offline.normalize import Normalizer
+
+        self.contract = contract
+        vocab = contract.vocabulary
+        self.vocab = vocab
+        self.kind_of: dict[str, str] = {}
+        for kind, names in (("object", vocab.objects), ("category", vocab.categories),
+                            ("detection_class", vocab.detection_classes), ("hallway", vocab.hallways),
+                            ("spawn", vocab.spawns), ("location", vocab.locations), ("waypoint", vocab.waypoints),
+                            ("room", vocab.rooms)):
+            for name in names:
+                self.kind_of[name] = kind
+        # The grounder indexes rooms, locations, spawns, objects and categories; a base's
+        # waypoints and detection classes are read as locations and categories, and mapped back.
+        grounded = VocabularyView(rooms=vocab.rooms, locations=[*vocab.locations, *vocab.waypoints, *vocab.hallways],
+                                  spawns=vocab.spawns, objects=vocab.objects,
+                                  categories=[*vocab.categories, *vocab.detection_classes],
+                                  spawn_parents=vocab.spawn_parents, location_rooms=vocab.location_rooms,
+                                  aliases=vocab.aliases)
+        table = english()
+        self.words = table
+        skill_words = {w for skill in contract.skills.values() for verb in skill.hints.verbs for w in verb.split()}
+        own = {w for value in table.values() for w in _flatten_words(value)}
+        self.grounder = Grounder(grounded, protected=frozenset(skill_words | own))
+        names = set(self.kind_of) | set(vocab.aliases)
+        contract_words = {w for name in names for w in re.split(r"[_\s]+", name.lower()) if w} | skill_words
+        self.normalizer = Normalizer(contract_words, own_words=own | _language_words())
+        self._classify_skills(table)
+        p = _phrases
+        self.negations = p(table["negations"])
+        self.absent = p(table["absent"])
+        self.end_markers = p(table["end_markers"])
+        self.operator_place = p(table["operator_place"])
+        self.operator_wants = p(table["operator_wants"])
+        self.robot_place = p(table["robot_place"])
+        self.not_names = p(table["not_names"])
+        self.dest_preps = p(table["destination_prepositions"])
+        self.source_preps = p(table["source_prepositions"])
+        self.landmark_preps = p(table["landmark_prepositions"])
+        self.numbers = {tuple(k.split()): float(v) for k, v in table["numbers"].items()}
+        self.number_phrases = sorted(self.numbers, key=len, reverse=True)
+        self.article_numbers = set(p(table["article_numbers"]))
+        self.repeat_words = {tuple(k.split()): int(v) for k, v in table["repeat_words"].items()}
+        self.all_words = p(table["all_words"])
+        self.both_words = p(table["both_words"])
+        self.conditions = p(table["conditions"])
+        self.polite = p(table["polite_conditions"])
+        self.alternatives = p(table["alternatives"])
+        self.loops = p(table["loops"])
+        self.wait_verbs = p(table["wait_verbs"])
+        self.vague = p(table["vague_durations"])
+        self.clause_words = set(table["clause_words"])
+        self.ends = set(table["sentence_ends"])
+
+    # ------------------------------------------------------------------ the contract's skills
+
+    def _classify_skills(self, table: dict[str, Any]) -> None:
+        """Which skills drive, grasp, release, open; which parameters name places and things."""
+        self.place_params: dict[str, set[str]] = {}
+        self.thing_params: dict[str, set[str]] = {}
+        self.nav_skills: set[str] = set()
+        self.grasp_skills: set[str] = set()
+        self.release_skills: set[str] = set()
+        self.open_skills: set[str] = set()
+        self.verb_skills: dict[tuple[str, ...], set[str]] = {}
+        grasp, release, opening = (set(_phrases(table[k])) for k in ("grasp_verbs", "release_verbs", "open_verbs"))
+        for name, skill in self.contract.skills.items():
+            verbs = set(_phrases(skill.hints.verbs))
+            for verb in verbs:
+                self.verb_skills.setdefault(verb, set()).add(name)
+            for param, spec in skill.params.items():
+                vocab = set(spec.vocabulary)
+                if vocab & set(PLACE_KINDS):
+                    self.place_params.setdefault(name, set()).add(param)
+                    if vocab & {"room", "waypoint"}:
+                        self.nav_skills.add(name)
+                if vocab & set(THING_KINDS):
+                    self.thing_params.setdefault(name, set()).add(param)
+            required_thing = any(spec.required and set(spec.vocabulary) & set(THING_KINDS)
+                                 for spec in skill.params.values())
+            if verbs & grasp and required_thing:
+                self.grasp_skills.add(name)
+            elif verbs & release and not required_thing:
+                self.release_skills.add(name)
+            if verbs & opening and name not in self.grasp_skills:
+                self.open_skills.add(name)
+        self.verb_phrases = sorted(self.verb_skills, key=len, reverse=True)
+        self.motion_verbs = {v for v, skills in self.verb_skills.items() if skills & self.nav_skills}
+
+    # ------------------------------------------------------------------ entry point
+
+    def read(self, prompt: str) -> Intent:
+        normalized = self.normalizer.normalize(prompt)
+        tokens = list(normalized.tokens)
+        intent = Intent(prompt=prompt, corrections=list(normalized.corrections))
+        intent._contract = self.contract
+        masked = self._mask(tokens)
+        spans = self._spans(tokens, masked)
+        segments = self._segments(tokens)
+        covered = {i for span in spans for i in range(span.start, span.end)}
+        excluded_spans, absent_spans = self._negations(tokens, spans, segments, intent, masked)
+        self._mentions(tokens, spans, segments, excluded_spans, absent_spans, intent)
+        self._numbers(tokens, spans, covered, segments, intent, masked)
+        self._conditions(tokens, segments, intent, masked)
+        ruled_out = {e.name for e in intent.excluded if e.name is not None and e.skill is None}
+        intent.places = [p for p in intent.places if p.name not in ruled_out]  # "... skipping the lab": not a stop
+        intent.objects = [o for o in intent.objects if o.name not in ruled_out]
+        if not intent.checkable:
+            intent.read = False
+            intent.reason = "nothing in the command grounded to the robot's contract"
+        return intent
+
+    # ------------------------------------------------------------------ tokens
+
+    def _mask(self, tokens: list[str]) -> set[int]:
+        """Positions inside polite phrases ("if you can") and non-names ("to start"): read as nothing."""
+        masked: set[int] = set()
+        i = 0
+        while i < len(tokens):
+            hit = _match(tokens, i, self.polite) or _match(tokens, i, self.not_names)
+            if hit:
+                masked.update(range(i, i + len(hit)))
+                i += len(hit)
+            else:
+                i += 1
+        return masked
+
+    def _spans(self, tokens: list[str], masked: set[int]) -> list[_Span]:
+        spans: list[_Span] = []
+        i = 0
+        while i < len(tokens):
+            if i in masked or tokens[i] in self.ends:
+                i += 1
+                continue
+            hit = self.grounder.longest(tokens, i)
+            if hit is None:
+                i += 1
+                continue
+            length, entities = hit
+            if tokens[i] in DETERMINERS and length == 1:
+                i += 1
+                continue
+            spans.append(_Span(i, i + length, entities))
+            i += length
+        return spans
+
+    def _segments(self, tokens: list[str]) -> list[int]:
+        """Segment number of every token: a new one at punctuation and in front of clause words."""
+        out: list[int] = []
+        number = 0
+        for i, token in enumerate(tokens):
+            if token in self.ends:
+                number += 1
+                out.append(number)
+                number += 1
+                continue
+            if token in self.clause_words and i > 0:
+                number += 1
+            out.append(number)
+        return out
+
+    def _entity(self, span: _Span, want: tuple[str, ...]) -> tuple[str, str] | None:
+        """The span's vocabulary name of a wanted class: (name, kind)."""
+        for entity in span.entities:
+            kind = self.kind_of.get(entity.name)
+            if kind in want:
+                return entity.name, kind
+        return None
+
+    def _best(self, tokens: list[str], span: _Span) -> tuple[str, str] | None:
+        """Place or thing, by the word in front ("to the trash" is a place, "grab the trash" a thing)."""
+        before = self._word_before(tokens, span.start)
+        prefer_place = before is not None and (before in {"to", "into", "onto", "in", "at", "from", "towards", "toward",
+                                                          "via", "through", "past", "inside", "visit", "reach"})
+        order = (PLACE_KINDS + THING_KINDS) if prefer_place else (THING_KINDS + PLACE_KINDS)
+        return self._entity(span, order)
+
+    @staticmethod
+    def _word_before(tokens: list[str], i: int, skip: frozenset[str] = DETERMINERS) -> str | None:
+        j = i - 1
+        while j >= 0 and tokens[j] in skip:
+            j -= 1
+        return tokens[j] if j >= 0 else None
+
+    def _preceded_by(self, tokens: list[str], i: int, phrases: list[tuple[str, ...]], reach: int = 3) -> bool:
+        """Is one of ``phrases`` among the few words before ``i`` (determiners skipped)?"""
+        j = i
+        steps = 0
+        while j > 0 and steps < reach:
+            j -= 1
+            if tokens[j] in self.ends:
+                return False
+            for phrase in phrases:
+                if tuple(tokens[j - len(phrase) + 1 : j + 1]) == phrase:
+                    return True
+            if tokens[j] not in DETERMINERS:
+                steps += 1
+        return False
+
+    # ------------------------------------------------------------------ negation
+
+    def _negations(self, tokens: list[str], spans: list[_Span], segments: list[int], intent: Intent,
+                   masked: set[int]) -> tuple[set[int], set[int]]:
+        """Read every negation: what it excludes. Returns the spans (by start) excluded and absent."""
+        table = self.words
+        statement = set(table["statement_before_not"])
+        cancel = set(table["cancel_negation"])
+        idle = set(_phrases(table["idle_negation"]))
+        conditional = {"if", "unless", "whether", "when", "whenever", "until", "till", "once", "otherwise", "case"}
+        by_start = {span.start: span for span in spans}
+        excluded: set[int] = set()
+        absent: set[int] = set()
+        i = 0
+        while i < len(tokens):
+            if i in masked:
+                i += 1
+                continue
+            gone = _match(tokens, i, self.absent)
+            if gone is not None:
+                for span in self._scope(tokens, i + len(gone), spans, segments):
+                    absent.add(span.start)
+                i += len(gone)
+                continue
+            if tokens[i] == "leave":  # "leave the soda alone"
+                j = i + 1
+                while j < len(tokens) and j - i <= 6 and tokens[j] not in self.ends and tokens[j] != "alone":
+                    j += 1
+                if j < len(tokens) and tokens[j] == "alone":
+                    for span in spans:
+                        if i < span.start < j:
+                            self._exclude(tokens, span, None, intent, f"leave {' '.join(tokens[span.start:span.end])} alone")
+                            excluded.add(span.start)
+                    i = j + 1
+                    continue
+            cue = _match(tokens, i, self.negations)
+            if cue is None:
+                i += 1
+                continue
+            start = i + len(cue)
+            segment = segments[i]
+            before = tokens[i - 1] if i > 0 else ""
+            in_condition = any(tokens[k] in conditional for k in range(len(tokens[:i])) if segments[k] == segment)
+            if cue == ("not",) and before in statement or in_condition or (cue == ("without",) and before == "or"):
+                i = start
+                continue
+            if start < len(tokens) and tokens[start] in cancel:
+                i = start + 1
+                continue
+            scope = self._scope(tokens, start, spans, segments)
+            verb = self._verb_at(tokens, start)
+            words = " ".join(tokens[i : (scope[-1].end if scope else min(len(tokens), start + 3))])
+            if scope:
+                for span in scope:
+                    self._exclude(tokens, span, verb, intent, words)
+                    excluded.add(span.start)
+            elif verb is not None and self.verb_skills.get(verb[0]):
+                for skill in sorted(self.verb_skills[verb[0]]):
+                    intent.excluded.append(Excluded(skill=skill, words=words))
+            elif verb is not None and verb[0] in idle or start >= len(tokens) or tokens[start] in self.ends:
+                pass
+            else:
+                intent.unread.append(words)
+            i = start
+        del by_start
+        return excluded, absent
+
+    def _scope(self, tokens: list[str], start: int, spans: list[_Span], segments: list[int]) -> list[_Span]:
+        """The spans a negation reaches: up to the end of its clause; across 'and'/'or' only into a list
+        of names ("not the kitchen or the office")."""
+        if start >= len(tokens):
+            return []
+        segment = segments[start] if tokens[start] not in self.ends else -1
+        out: list[_Span] = []
+        j = start
+        while j < len(tokens) and segments[j] == segment:
+            if out and tokens[j] in ("for", "with", "to", "from", "in", "on", "at", "into", "onto"):
+                break  # "except the pantry for snacks": the negation is over
+            if tokens[j] in ("and", "or", "nor"):
+                k = j + 1
+                while k < len(tokens) and tokens[k] in DETERMINERS:
+                    k += 1
+                if not any(span.start == k for span in spans):
+                    break
+            span = next((s for s in spans if s.start == j), None)
+            if span is not None:
+                out.append(span)
+                j = span.end
+                continue
+            j += 1
+        return out
+
+    def _verb_at(self, tokens: list[str], i: int) -> tuple[tuple[str, ...], int] | None:
+        """The contract verb at ``i`` (inflected or split: "opening", "put it down"): (phrase, length)."""
+        if i >= len(tokens):
+            return None
+        for phrase in self.verb_phrases:
+            first = phrase[0]
+            if tokens[i] != first and first not in _lemmas(tokens[i]):
+                continue
+            if len(phrase) == 1:
+                return phrase, 1
+            rest = list(phrase[1:])
+            k = i + 1
+            if k < len(tokens) and tokens[k] in ("it", "them", "him", "her", "this", "that", "anything", "something"):
+                k += 1
+            if tokens[k : k + len(rest)] == rest or tokens[i + 1 : i + 1 + len(rest)] == rest:
+                return phrase, k + len(rest) - i
+        for lemma in _lemmas(tokens[i]):
+            if lemma in self.words["idle_negation"]:
+                return (lemma,), 1
+        return None
+
+    def _exclude(self, tokens: list[str], span: _Span, verb: tuple[tuple[str, ...], int] | None, intent: Intent,
+                 words: str) -> None:
+        entity = self._best(tokens, span)
+        if entity is None:
+            return
+        name, kind = entity
+        skills = self.verb_skills.get(verb[0], set()) if verb else set()
+        if kind in PLACE_KINDS and skills and not (skills & self.nav_skills):
+            for skill in sorted(skills):  # "do not open the fridge": that skill there, not the place
+                intent.excluded.append(Excluded(name=name, kind=kind, skill=skill, words=words))
+            return
+        intent.excluded.append(Excluded(name=name, kind=kind, words=words))
+
+    # ------------------------------------------------------------------ places and things
+
+    def _mentions(self, tokens: list[str], spans: list[_Span], segments: list[int], excluded: set[int],
+                  absent: set[int], intent: Intent) -> None:
+        text_segments: dict[int, list[int]] = {}
+        for i, seg in enumerate(segments):
+            text_segments.setdefault(seg, []).append(i)
+        operator: Mention | None = None
+        for span in spans:
+            if span.start in excluded or span.start in absent:
+                continue
+            entity = self._best(tokens, span)
+            if entity is None:
+                continue
+            name, kind = entity
+            words = " ".join(tokens[span.start : span.end])
+            if kind in THING_KINDS:
+                role = "landmark" if self._preceded_by(tokens, span.start, self.landmark_preps, reach=1) else "object"
+                intent.objects.append(Mention(name=name, kind=kind, words=words, role=role))
+                continue
+            if self._preceded_by(tokens, span.start, self.operator_place, reach=2):
+                operator = Mention(name=name, kind=kind, words=words, role="operator")
+                continue
+            role = "place"
+            seg_tokens = [i for i in text_segments.get(segments[span.start], []) if i < span.start]
+            if self._end_marker_in(tokens, seg_tokens):
+                role = "end"
+            elif self._preceded_by(tokens, span.start, self.dest_preps) or self._word_before(tokens, span.start) in (
+                    "back", "visit", "reach"):
+                role = "destination"
+            elif self._preceded_by(tokens, span.start, self.source_preps, reach=2):
+                role = "source"
+            intent.places.append(Mention(name=name, kind=kind, words=words, role=role))
+        if operator is not None and any(_match(tokens, i, self.operator_wants) for i in range(len(tokens))):
+            intent.places.append(operator.model_copy(update={"role": "destination"}))
+        for i in range(len(tokens)):
+            hit = _match(tokens, i, self.robot_place)
+            if hit:
+                intent.places.append(Mention(name="", kind="robot", words=" ".join(hit), role="robot"))
+
+    def _end_marker_in(self, tokens: list[str], positions: list[int]) -> bool:
+        not_before = set(self.words["end_marker_not_before"])
+        for i in positions:
+            hit = _match(tokens, i, self.end_markers)
+            if hit and (i + len(hit) >= len(tokens) or tokens[i + len(hit)] not in not_before):
+                return True
+        return False
+
+    # ------------------------------------------------------------------ numbers
+
+    def _number_at(self, tokens: list[str], i: int) -> tuple[float, int, bool] | None:
+        """(value, length, is an article such as 'a') of the number at ``i``."""
+        token = tokens[i]
+        if re.fullmatch(r"\d+(?:\.\d+)?", token):
+            return float(token), 1, False
+        for phrase in self.number_phrases:
+            if tuple(tokens[i : i + len(phrase)]) == phrase:
+                value, length = self.numbers[phrase], len(phrase)
+                if value >= 20 and i + length < len(tokens):  # "twenty five"
+                    unit = self.numbers.get((tokens[i + length],))
+                    if unit is not None and 1 <= unit < 10:
+                        value, length = value + unit, length + 1
+                return value, length, phrase in self.article_numbers
+        return None
+
+    def _numbers(self, tokens: list[str], spans: list[_Span], covered: set[int], segments: list[int],
+                 intent: Intent, masked: set[int]) -> None:
+        table = self.words
+        seconds, metres = table["seconds"], table["metres"]
+        degrees = set(table["degrees"])
+        repeat_nouns = set(table["repeat_nouns"])
+        fillers = set(table["count_fillers"]) | DETERMINERS
+        span_at = {span.start: span for span in spans}
+        i = 0
+        while i < len(tokens):
+            if i in covered or i in masked:
+                i += 1
+                continue
+            vague = _match(tokens, i, self.vague)
+            if vague is not None:
+                seg = segments[i]
+                waits = any(_match(tokens, k, self.wait_verbs) for k in range(i) if segments[k] == seg)
+                if waits:
+                    intent.quantities.append(Quantity(dimension="seconds", words=" ".join(tokens[i : i + len(vague)])))
+                    i += len(vague)
+                    continue
+            hit = _match(tokens, i, list(self.repeat_words))
+            if hit is not None:
+                intent.counts.append(Count(n=self.repeat_words[hit], words=" ".join(hit)))
+                i += len(hit)
+                continue
+            quantifier = _match(tokens, i, self.all_words) or _match(tokens, i, self.both_words)
+            if quantifier is not None:
+                j = i + len(quantifier)
+                while j < len(tokens) and tokens[j] in fillers and j not in span_at:
+                    j += 1
+                span = span_at.get(j)
+                thing = self._entity(span, ("object", "category")) if span is not None else None
+                is_both = quantifier in self.both_words
+                if thing is not None and not (is_both and span.end < len(tokens) and tokens[span.end] == "and"):
+                    intent.counts.append(Count(n=2 if is_both else None, what=thing[0], kind=thing[1],
+                                               words=" ".join(tokens[i : span.end])))
+                i = j if thing is None else span.end
+                continue
+            number = self._number_at(tokens, i)
+            if number is None:
+                i += 1
+                continue
+            value, length, article = number
+            j = i + length
+            unit = tokens[j] if j < len(tokens) else ""
+            words = " ".join(tokens[i : j + 1])
+            follows_name = j + 1 < len(tokens) and (j + 1) in span_at and unit in ("second",)
+            if unit in seconds and not follows_name:
+                total, end = value * seconds[unit], j + 1
+                if tokens[end : end + 3] == ["and", "a", "half"]:
+                    total, end = total + 0.5 * seconds[unit], end + 3
+                upper = None
+                if i >= 2 and tokens[i - 1] in ("to", "or", "-"):
+                    pass
+                low = self._range_low(tokens, i)
+                if low is not None:
+                    upper, total = total, low * seconds[unit]
+                intent.quantities.append(Quantity(dimension="seconds", value=total, upper=upper,
+                                                  words=" ".join(tokens[i:end])))
+                i = end
+                continue
+            if unit in metres:
+                intent.quantities.append(Quantity(dimension="metres", value=value * metres[unit], words=words))
+                i = j + 1
+                continue
+            if unit in degrees:
+                intent.quantities.append(Quantity(dimension="radians", value=math.radians(value), words=words))
+                i = j + 1
+                continue
+            noun = j if unit in repeat_nouns else j + 1 if j + 1 < len(tokens) and tokens[j + 1] in repeat_nouns else None
+            if noun is not None and value >= 2 and value == int(value):  # "3 laps", "three failed tries"
+                intent.counts.append(Count(n=int(value), words=" ".join(tokens[i : noun + 1])))
+                i = noun + 1
+                continue
+            k = j
+            while k < len(tokens) and tokens[k] in fillers and k not in span_at:
+                k += 1
+            span = span_at.get(k)
+            thing = self._entity(span, ("object", "category")) if span is not None else None
+            if thing is not None and not article and value >= 2 and value == int(value):
+                intent.counts.append(Count(n=int(value), what=thing[0], kind=thing[1], words=" ".join(tokens[i:span.end])))
+                i = span.end
+                continue
+            if not article and value >= 2 and not self._range_next(tokens, j):
+                after = tokens[j] if j < len(tokens) and tokens[j] not in self.ends else ""
+                intent.unread.append(" ".join(tokens[i:j] + ([after] if after else [])))
+            i = j
+
+    def _range_low(self, tokens: list[str], i: int) -> float | None:
+        """In "10 to 20 seconds", at '20': 10."""
+        if i >= 2 and tokens[i - 1] in ("to", "or", "-"):
+            low = self._number_at(tokens, i - 2)
+            if low is not None and not low[2]:
+                return low[0]
+        return None
+
+    def _range_next(self, tokens: list[str], j: int) -> bool:
+        return j + 1 < len(tokens) and tokens[j] in ("to", "or", "-") and self._number_at(tokens, j + 1) is not None
+
+    # ------------------------------------------------------------------ conditions
+
+    def _conditions(self, tokens: list[str], segments: list[int], intent: Intent, masked: set[int]) -> None:
+        not_after = set(_phrases(self.words["condition_not_after"]))
+        i = 0
+        while i < len(tokens):
+            if i in masked:
+                i += 1
+                continue
+            alternative = _match(tokens, i, self.alternatives)
+            if alternative is not None and not (alternative == ("else",) and i > 0 and tokens[i - 1] in _ELSE_NOUNS):
+                intent.conditions.append(ConditionWord(kind="alternative", words=" ".join(alternative)))
+                i += len(alternative)
+                continue
+            loop = _match(tokens, i, self.loops)
+            if loop is not None:
+                intent.conditions.append(ConditionWord(kind="loop", words=" ".join(loop)))
+                i += len(loop)
+                continue
+            condition = _match(tokens, i, self.conditions)
+            if condition is not None:
+                after = tuple(tokens[i + len(condition) : i + len(condition) + 2])
+                if condition == ("whether",) or after in not_after:
+                    i += len(condition)
+                    continue
+                intent.conditions.append(ConditionWord(kind="condition", words=" ".join(condition)))
+                i += len(condition)
+                continue
+            i += 1
+
+
+_ELSE_NOUNS = frozenset({"somewhere", "anywhere", "anything", "something", "nothing", "everything", "someone",
+                         "anyone", "nowhere", "everywhere", "what", "who", "where", "everyone", "nobody",
+                         "somebody", "anybody", "no", "one"})
+
+
+def _flatten_words(value: Any) -> Iterator[str]:
+    if isinstance(value, str):
+        yield from (w for w in value.split() if w.isalpha())
+    elif isinstance(value, dict):
+        for key in value:
+            yield from _flatten_words(str(key))
+    elif isinstance(value, list):
+        for item in value:
+            yield from _flatten_words(item)
+
+
+def _language_words() -> set[str]:
+    """The pipeline's own English (language.yaml), known to the normalizer as words, not typos."""
+    try:
+        from console.agent.offline.normalize import language
+
+        return set(_flatten_words(language()))
+    except Exception:  # noqa: BLE001 - the shared table is being rewritten; our own words suffice
+        return set()
+
+
+_READERS: dict[int, tuple[ContractView, IntentReader]] = {}
+
+
+def reader_for(contract: ContractView) -> IntentReader:
+    """One reader per contract (building the grounder's index is the costly part)."""
+    cached = _READERS.get(id(contract))
+    if cached is not None and cached[0] is contract:
+        return cached[1]
+    reader = IntentReader(contract)
+    if len(_READERS) > 8:
+        _READERS.clear()
+    _READERS[id(contract)] = (contract, reader)
+    return reader
+
+
+def read_intent(prompt: str, contract: ContractView) -> Intent:
+    """What ``prompt`` grounds to in ``contract``. Never raises: an unreadable prompt is ``read=False``."""
+    try:
+        return reader_for(contract).read(prompt)
+    except Exception as exc:  # noqa: BLE001 - a reader bug must not refuse a tree; it is reported
+        return Intent(prompt=prompt, read=False, reason=f"the command could not be read ({type(exc).__name__}: {exc})")
+
+
+# --- checking a tree ---------------------------------------------------------------------------------
+
+
+def parse_tree(tree: Any) -> Tree | None:
+    """A tree as the robot or a synthesizer gives it: IR, a JSON dict or text, or BT.CPP XML text."""
+    if isinstance(tree, Tree):
+        return tree
+    if isinstance(tree, str):
+        text = tree.strip()
+        if text.startswith("<"):
+            parsed, _ = btcpp_xml.parse(text)
+            return parsed
+        try:
+            tree = json.loads(text)
+        except json.JSONDecodeError:
+            return None
+    if isinstance(tree, dict):
+        parsed, _ = json_spec.parse(tree)
+        return parsed
+    return None
+
+
+def _literal(param: Param) -> Any:
+    if param.source == "literal":
+        return param.value
+    return param.default if param.has_default else None
+
+
+def _number(value: Any) -> float | None:
+    if isinstance(value, bool):
+        return None
+    if isinstance(value, (int, float)):
+        return float(value)
+    if isinstance(value, str):
+        try:
+            return float(value)
+        except ValueError:
+            return None
+    return None
+
+
+def _op(node: Node) -> str:
+    return node.operator.lower()
+
+
+def _is_fallback(node: Node) -> bool:
+    op = _op(node)
+    return isinstance(node, Composite) and ("fallback" in op or "selector" in op or op.startswith("ifthen")
+                                            or op.startswith("whiledo") or op.startswith("switch"))
+
+
+_REPEAT_FIELDS = ("num_success", "num_cycles")
+_RETRY_FIELDS = ("num_failures", "num_attempts")
+
+
+class _Facts:
+    """What a tree does, read once: its steps, places, things, numbers and constructs."""
+
+    def __init__(self, tree: Tree, reader: IntentReader, world: dict[str, Any] | None) -> None:
+        self.tree, self.reader, self.world = tree, reader, world or {}
+        self.actions = tree.actions()
+        self.nav_targets: list[str] = []
+        self.place_literals: list[str] = []
+        self.thing_literals: list[str] = []
+        self.numbers: list[float] = []
+        self.time_numbers: list[float] = []
+        self.sums: dict[str, float] = {}
+        for node in tree.walk():
+            fields = getattr(node, "fields", {}) or {}
+            for key, value in fields.items():
+                number = _number(value)
+                if number is not None:
+                    self.numbers.append(number)
+                    if _timey(key):
+                        self.time_numbers.append(number)
+            if not isinstance(node, Action):
+                if isinstance(node, Condition):
+                    number = _number(node.value)
+                    if number is not None:
+                        self.numbers.append(number)
+                continue
+            for key, param in node.params.items():
+                value = _literal(param)
+                number = _number(value) if not isinstance(value, str) or re.fullmatch(r"-?\d+(\.\d+)?", value) else None
+                if number is not None:
+                    self.numbers.append(number)
+                    self.sums[f"{node.skill}.{key}"] = self.sums.get(f"{node.skill}.{key}", 0.0) + abs(number)
+                    if _timey(key):
+                        self.time_numbers.append(number)
+                if not isinstance(value, str):
+                    continue
+                if key in reader.place_params.get(node.skill, set()):
+                    self.place_literals.append(value)
+                    if node.skill in reader.nav_skills:
+                        self.nav_targets.append(value)
+                if key in reader.thing_params.get(node.skill, set()):
+                    self.thing_literals.append(value)
+        self.objects: dict[str, dict[str, Any]] = {k: v for k, v in (self.world.get("objects") or {}).items()
+                                                    if isinstance(v, dict)}
+
+    # -- relations of names
+
+    def parent(self, name: str) -> str:
+        return self.reader.vocab.spawn_parents.get(name, name)
+
+    def room_of(self, name: str) -> str | None:
+        return self.reader.vocab.location_rooms.get(self.parent(name))
+
+    def same_place(self, a: str, b: str) -> bool:
+        return a == b or self.parent(a) == b or self.parent(b) == a or (self.parent(a) == self.parent(b) != a)
+
+    def covers(self, literal: str, named: str, kind: str, rooms: bool = True) -> bool:
+        """Does a step's place ``literal`` reach the named place?"""
+        if self.same_place(literal, named):
+            return True
+        return rooms and kind == "room" and self.room_of(literal) == named
+
+    def category(self, name: str) -> str | None:
+        obj = self.objects.get(name)
+        if obj is not None:
+            return obj.get("category")
+        match = re.fullmatch(r"(.+?)[_-]?\d+", name)
+        return match.group(1) if match else None
+
+    def same_thing(self, literal: str, named: str) -> bool:
+        return literal == named or self.category(literal) == named or self.category(named) == literal
+
+    def here(self) -> str | None:
+        return self.world.get("robot_location") or self.world.get("robot_room")
+
+
+def _timey(key: str) -> bool:
+    key = key.lower()
+    return any(w in key for w in ("sec", "msec", "duration", "timeout", "delay", "time", "wait"))
+
+
+def check_intent(intent: Intent, tree: Any, world_state: dict[str, Any] | None,
+                 contract: ContractView | None = None) -> list[Mismatch]:
+    """Every way ``tree`` does not do what ``intent`` asked, given the world now; empty when it does.
+
+    ``contract`` defaults to the one the intent was read with (its skills say which steps drive,
+    grasp, release and open, and which parameters name places and things)."""
+    parsed = parse_tree(tree)
+    contract = contract or intent._contract
+    if parsed is None or contract is None or not intent.read:
+        return []
+    reader = reader_for(contract)
+    world = world_state.get("world", world_state) if isinstance(world_state, dict) else None
+    facts = _Facts(parsed, reader, world)
+    out: list[Mismatch] = []
+    _check_places(intent, facts, out)
+    _check_exclusions(intent, facts, out)
+    _check_objects(intent, facts, out)
+    _check_counts(intent, facts, out)
+    _check_quantities(intent, facts, out)
+    _check_conditions(intent, facts, out)
+    _check_flow(intent, facts, out)
+    seen: set[str] = set()
+    return [m for m in out if not (m.message in seen or seen.add(m.message))]
+
+
+def _label(name: str) -> str:
+    return f"'{name}'"
+
+
+def _named(name: str, words: str) -> str:
+    """'pantry', or 'table' ('the dining table') when the operator said it otherwise."""
+    return _label(name) if words.replace(" ", "_") == name else f"{_label(name)} ('{words}')"
+
+
+def _check_places(intent: Intent, facts: _Facts, out: list[Mismatch]) -> None:
+    here = facts.here()
+    moves = bool(facts.nav_targets)
+    for place in intent.places:
+        if place.role == "robot":
+            if here is None:
+                continue
+            if moves and not any(facts.covers(t, here, facts.reader.kind_of.get(here, "")) for t in facts.nav_targets):
+                out.append(Mismatch(rule="place", message=f"the command says '{place.words}' ({here}), but the tree "
+                                                          f"drives away and never comes back"))
+            continue
+        reached = any(facts.covers(lit, place.name, place.kind) for lit in facts.place_literals)
+        if not reached:
+            at_start = here is not None and facts.covers(here, place.name, place.kind)
+            if at_start and (place.role in ("source", "place") or not moves):
+                continue  # the robot is there already
+            out.append(Mismatch(rule="place", message=f"the command names {_named(place.name, place.words)}, "
+                                                      f"but the tree never goes there"))
+    ends = [p for p in intent.places if p.role == "end"]
+    if ends and facts.nav_targets:
+        last, final = ends[-1], facts.nav_targets[-1]
+        if not facts.covers(final, last.name, last.kind):
+            out.append(Mismatch(rule="end", message=f"the command ends at {_named(last.name, last.words)}, but "
+                                                    f"the tree's last stop is {_label(final)}"))
+
+
+def _check_exclusions(intent: Intent, facts: _Facts, out: list[Mismatch]) -> None:
+    reader = facts.reader
+    for item in intent.excluded:
+        if item.name is None and item.skill is not None:
+            steps = [a for a in facts.actions if a.skill == item.skill]
+            if steps:
+                out.append(Mismatch(rule="excluded_skill", message=f"the command says '{item.words}', but the tree "
+                                                                   f"has a {item.skill} step"))
+        elif item.skill is not None:
+            continue  # a skill at a place: read by the flow
+        elif item.kind in PLACE_KINDS:
+            if any(facts.covers(lit, item.name, item.kind) for lit in facts.place_literals):
+                out.append(Mismatch(rule="excluded_place", message=f"the command excludes {_label(item.name)} "
+                                                                   f"('{item.words}'), but the tree goes there"))
+        elif item.kind in ("object", "category"):
+            for action in facts.actions:
+                if action.skill not in reader.grasp_skills:
+                    continue
+                if any(facts.same_thing(str(_literal(p)), item.name) for k, p in action.params.items()
+                       if k in reader.thing_params.get(action.skill, set()) and isinstance(_literal(p), str)):
+                    out.append(Mismatch(rule="excluded_object", message=f"the command excludes {_label(item.name)} "
+                                                                        f"('{item.words}'), but the tree picks it up"))
+                    break
+
+
+def _check_objects(intent: Intent, facts: _Facts, out: list[Mismatch]) -> None:
+    for thing in intent.objects:
+        if thing.role == "landmark":
+            continue
+        if not any(facts.same_thing(lit, thing.name) for lit in facts.thing_literals):
+            out.append(Mismatch(rule="object", message=f"the command names {_named(thing.name, thing.words)}, "
+                                                       f"but no step of the tree handles it"))
+
+
+def _multiplicity(node: Node, counted: Any) -> float:
+    """How many times the steps ``counted`` accepts run at most: sequences add, fallbacks take the
+    largest branch, repeats multiply (a repeat forever is infinite)."""
+    if isinstance(node, Action):
+        return 1.0 if counted(node) else 0.0
+    if isinstance(node, Condition):
+        return 0.0
+    if isinstance(node, Decorator):
+        inner = _multiplicity(node.child, counted) if node.child is not None else 0.0
+        times = _repeat_times(node)
+        return inner * times if inner else 0.0
+    if _is_fallback(node):
+        return max((_multiplicity(c, counted) for c in node.children), default=0.0)
+    return sum(_multiplicity(c, counted) for c in node.children)
+
+
+def _repeat_times(node: Decorator) -> float:
+    op = _op(node)
+    if "keeprunning" in op:
+        return math.inf
+    if "repeat" in op or "loop" in op:
+        for key in _REPEAT_FIELDS:
+            value = _number(node.fields.get(key))
+            if value is not None:
+                return math.inf if value < 0 else value
+        return math.inf if "loop" in op else 1.0
+    if "retry" in op:
+        for key in _RETRY_FIELDS:
+            value = _number(node.fields.get(key))
+            if value is not None and value < 0:
+                return 1.0
+    return 1.0
+
+
+def _check_counts(intent: Intent, facts: _Facts, out: list[Mismatch]) -> None:
+    reader = facts.reader
+    for count in intent.counts:
+        if count.what is None:
+            if not _repeats(count.n or 0, facts):
+                out.append(Mismatch(rule="repeat", message=f"the command asks for '{count.words}' ({count.n} times), "
+                                                           f"but nothing in the tree runs {count.n} times"))
+            continue
+        if not reader.grasp_skills:
+            continue
+        in_world = [name for name, obj in facts.objects.items()
+                    if name == count.what or obj.get("category") == count.what]
+        ends = [p for p in intent.places if p.role in ("destination", "end")]
+        if count.n is None:
+            needed = [n for n in in_world if not any(
+                facts.covers(str(facts.objects[n].get("location") or ""), p.name, p.kind) for p in ends)]
+            if facts.world and not in_world:
+                out.append(Mismatch(rule="world_count", message=f"the command asks for all the {count.what} "
+                                                                f"('{count.words}'), but the world has none"))
+                continue
+            wanted = len(needed)
+        else:
+            wanted = count.n
+            if facts.world and len(in_world) < count.n:
+                have = len(in_world)
+                out.append(Mismatch(rule="world_count", message=f"the command asks for {count.n} {count.what} "
+                                                                f"('{count.words}'), but the world has only {have}"))
+                continue
+        handled = _multiplicity(facts.tree.root, lambda a, what=count.what: a.skill in reader.grasp_skills and any(
+            isinstance(_literal(p), str) and facts.same_thing(_literal(p), what) for k, p in a.params.items()
+            if k in reader.thing_params.get(a.skill, set())))
+        if handled < wanted:
+            times = "never" if handled == 0 else f"only {int(handled)}" + (" time" if handled == 1 else " times")
+            out.append(Mismatch(rule="count", message=f"the command asks for {wanted} {count.what} ('{count.words}'), "
+                                                      f"but the tree picks {count.what} {times}"))
+
+
+def _repeats(n: int, facts: _Facts) -> bool:
+    for node in facts.tree.walk():
+        if isinstance(node, Decorator):
+            op = _op(node)
+            for key, value in node.fields.items():
+                number = _number(value)
+                if number is None:
+                    continue
+                if key in _REPEAT_FIELDS or "repeat" in op or "loop" in op:
+                    if number == n or number < 0:
+                        return True
+                if key in _RETRY_FIELDS or "retry" in op:
+                    if abs(number - n) <= 1 or number < 0:
+                        return True
+    signatures: dict[str, int] = {}
+    for action in facts.actions:
+        key = action.skill + json.dumps({k: _literal(p) for k, p in sorted(action.params.items())}, default=str)
+        signatures[key] = signatures.get(key, 0) + 1
+    if any(c >= n for c in signatures.values()):
+        return True
+    return any(abs(abs(v) - n * TWO_PI) < 0.1 for v in facts.numbers)
+
+
+def _close(a: float, b: float, tolerance: float) -> bool:
+    return abs(a - b) <= tolerance
+
+
+def _check_quantities(intent: Intent, facts: _Facts, out: list[Mismatch]) -> None:
+    for q in intent.quantities:
+        if q.dimension == "seconds":
+            if q.value is None:
+                if not facts.time_numbers:
+                    out.append(Mismatch(rule="wait", message=f"the command asks to wait ('{q.words}'), but the tree "
+                                                             f"never waits"))
+                continue
+            low, high = q.value, q.upper if q.upper is not None else q.value
+            hits = [v for v in facts.numbers if low - 0.05 * low - 0.01 <= v <= high + 0.05 * high + 0.01
+                    or low * 1000 - 1 <= v <= high * 1000 + 1]
+            if not hits:
+                out.append(Mismatch(rule="duration", message=f"the command asks for {_seconds(low, high)} "
+                                                             f"('{q.words}'), but no step of the tree lasts or times "
+                                                             f"out after that long"))
+        elif q.dimension == "metres":
+            value = q.value or 0.0
+            ok = any(_close(abs(v), value, 0.02 + 0.02 * value) for v in facts.numbers) or any(
+                _close(total, value, 0.02 + 0.02 * value) for total in facts.sums.values())
+            if not ok:
+                out.append(Mismatch(rule="distance", message=f"the command asks for {value:g} m ('{q.words}'), but "
+                                                             f"no step of the tree goes that far"))
+        else:
+            value = q.value or 0.0
+            degrees = math.degrees(value)
+            ok = any(_close(abs(v), value, 0.06) or _close(abs(v), degrees, 0.5) for v in facts.numbers)
+            if not ok:
+                out.append(Mismatch(rule="angle", message=f"the command asks for {degrees:g} degrees ('{q.words}'), "
+                                                          f"but no step of the tree turns that far"))
+
+
+def _seconds(low: float, high: float) -> str:
+    return f"{low:g} s" if low == high else f"{low:g}-{high:g} s"
+
+
+def _check_conditions(intent: Intent, facts: _Facts, out: list[Mismatch]) -> None:
+    reader = facts.reader
+    nodes = list(facts.tree.walk())
+    checks = any(isinstance(n, (Condition, Decorator)) or (isinstance(n, Composite) and (
+        _is_fallback(n) or "reactive" in _op(n) or "parallel" in _op(n))) for n in nodes) or any(
+        a.skill in reader.thing_params for a in facts.actions)
+    alternative = any(_is_fallback(n) or (isinstance(n, Decorator) and any(
+        w in _op(n) for w in ("inverter", "force", "retry", "failure_is", "success_is"))) for n in nodes)
+    loop = any(isinstance(n, Decorator) and _repeat_times(n) > 1 or (isinstance(n, Decorator) and any(
+        w in _op(n) for w in ("retry", "keeprunning", "loop"))) for n in nodes) or any(
+        "direction" in a.params for a in facts.actions)
+    for word in intent.conditions:
+        if word.kind == "condition" and not checks:
+            out.append(Mismatch(rule="condition", message=f"the command has a condition ('{word.words}'), but the "
+                                                          f"tree checks nothing"))
+        elif word.kind == "alternative" and not alternative:
+            out.append(Mismatch(rule="alternative", message=f"the command says what to do otherwise "
+                                                            f"('{word.words}'), but the tree has no fallback"))
+        elif word.kind == "loop" and not loop:
+            out.append(Mismatch(rule="loop", message=f"the command asks to repeat ('{word.words}'), but nothing in "
+                                                     f"the tree repeats"))
+
+
+class _State:
+    """The robot as the tree leaves it on one path: where it is, what it holds, what is open."""
+
+    __slots__ = ("at", "holding", "opened")
+
+    def __init__(self, at: str | None, holding: frozenset[bool], opened: frozenset[str]) -> None:
+        self.at, self.holding, self.opened = at, holding, opened
+
+    @staticmethod
+    def merge(states: list[_State], fallback: _State) -> _State:
+        if not states:
+            return fallback
+        at = states[0].at if all(s.at == states[0].at for s in states) else None
+        holding = frozenset().union(*(s.holding for s in states))
+        opened = frozenset.intersection(*(s.opened for s in states))
+        return _State(at, holding, opened)
+
+
+def _check_flow(intent: Intent, facts: _Facts, out: list[Mismatch]) -> None:
+    """Walk the tree with the robot's state: a pick with a full gripper, closed furniture, a skill
+    the command ruled out at a place."""
+    reader = facts.reader
+    world = facts.world
+    held = world.get("held_object") if world else None
+    if not world or "held_object" not in world:
+        holding: frozenset[bool] = frozenset({True, False})
+    else:
+        holding = frozenset({bool(held)})
+    closed = set(world.get("closed_locations") or []) if world else set()
+    banned = [(e.skill, e.name, e.kind or "", e.words) for e in intent.excluded if e.skill and e.name]
+    start = _State(world.get("robot_location") if world else None, holding, frozenset())
+
+    def place_of(action: Action, state: _State) -> str | None:
+        for key in sorted(reader.place_params.get(action.skill, set())):
+            param = action.params.get(key)
+            if param is not None and isinstance(_literal(param), str):
+                return _literal(param)
+        return state.at
+
+    def thing_of(action: Action) -> str:
+        for key in sorted(reader.thing_params.get(action.skill, set())):
+            param = action.params.get(key)
+            if param is not None and isinstance(_literal(param), str):
+                return str(_literal(param))
+        return "something"
+
+    def step(action: Action, state: _State) -> _State:
+        at, holding, opened = state.at, state.holding, state.opened
+        if action.skill in reader.nav_skills:
+            target = place_of(action, state)
+            return _State(target, holding, opened)
+        where = place_of(action, state)
+        for skill, name, kind, words in banned:
+            if action.skill == skill and where is not None and facts.covers(where, name, kind):
+                out.append(Mismatch(rule="excluded_skill", message=f"the command says '{words}', but the tree has a "
+                                                                   f"{skill} step at {_label(where)}"))
+        if action.skill in reader.open_skills:
+            return _State(at, holding, opened | ({facts.parent(where)} if where else frozenset()))
+        touches = action.skill in reader.grasp_skills or action.skill in reader.release_skills or (
+            action.skill in reader.thing_params and action.skill not in reader.nav_skills)
+        if touches and where is not None and facts.parent(where) in closed and facts.parent(where) not in opened:
+            out.append(Mismatch(rule="closed", message=f"{_label(facts.parent(where))} is closed, and the tree "
+                                                       f"reaches into it without opening it first"))
+        if action.skill in reader.grasp_skills:
+            if holding == frozenset({True}):
+                what = held if held and state is not None else "an object"
+                out.append(Mismatch(rule="gripper", message=f"the robot's gripper is full ({what}) when the tree picks "
+                                                            f"{thing_of(action)}; it must put it down first"))
+            return _State(at, frozenset({True}), opened)
+        if action.skill in reader.release_skills:
+            return _State(at, frozenset({False}), opened)
+        return state
+
+    def run(node: Node, state: _State) -> _State:
+        if isinstance(node, Action):
+            return step(action=node, state=state)
+        if isinstance(node, Condition):
+            return state
+        if isinstance(node, Decorator):
+            if node.child is None:
+                return state
+            after = run(node.child, state)
+            if _repeat_times(node) > 1:
+                after = _State.merge([after, run(node.child, after)], after)
+            return after
+        if _is_fallback(node):
+            return _State.merge([run(child, state) for child in node.children], state)
+        for child in node.children:
+            state = run(child, state)
+        return state
+
+    run(facts.tree.root, start)
+
+
+# --- the stage ----------------------------------------------------------------------------------------
+
+
+def cross_check(prompt: str, contract: ContractView, tree: Any, world_state: dict[str, Any] | None) -> IntentReport:
+    """Read the prompt and check the tree: the verdict the agent loop acts on. Never raises."""
+    intent = read_intent(prompt, contract)
+    if not intent.read:
+        return IntentReport(cross_checked=False, reason=intent.reason, unread=intent.unread)
+    try:
+        mismatches = check_intent(intent, tree, world_state, contract)
+    except Exception as exc:  # noqa: BLE001 - a checker bug must not refuse a tree; it is reported
+        return IntentReport(cross_checked=False, reason=f"the check failed ({type(exc).__name__}: {exc})")
+    if parse_tree(tree) is None:
+        return IntentReport(cross_checked=False, reason="the tree could not be read")
+    return IntentReport(cross_checked=True, mismatches=mismatches, unread=intent.unread)
+
+
+__all__ = ["Count", "ConditionWord", "Excluded", "Intent", "IntentReport", "Mention", "Mismatch", "Quantity",
+           "check_intent", "cross_check", "read_intent"]

@@ -1,0 +1,297 @@
+"""The intent check, rule by rule, on sentences and trees written for these tests (not from any suite).
+
+Each rule gets a tree that breaks it and a tree that keeps it: a correct tree must pass, since a
+false mismatch turns a correct tree into a refusal. The contracts are the real ones, as the
+console receives them over MCP; world states are written as ``get_world_state`` returns them.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from console.agent.intent import check_intent, cross_check, read_intent
+from console.contract_view import ContractView
+from robot.contract import load_contract
+from tests.trees import act, deco, sel, seq, tree
+
+KITCHEN = {"bread0": {"category": "bread", "location": "pantry_storage", "room": "kitchen"},
+           "butter0": {"category": "butter", "location": "fridge_storage", "room": "kitchen"},
+           "snacks0": {"category": "snacks", "location": "pantry_storage", "room": "kitchen"},
+           "soda0": {"category": "soda", "location": "fridge_storage", "room": "kitchen"},
+           "waste0": {"category": "waste", "location": "desk_desktop", "room": "office"},
+           "waste1": {"category": "waste", "location": "bin_disposal", "room": "office"}}
+
+
+def world(**overrides: Any) -> dict[str, Any]:
+    base = {"robot_room": "dining", "robot_location": None, "held_object": None, "held_category": None,
+            "objects": KITCHEN, "open_locations": ["bin", "desk", "dumpster", "fridge", "pantry", "table"],
+            "closed_locations": [], "closed_hallways": []}
+    return {**base, **overrides}
+
+
+BASE = {"robot_room": None, "robot_location": "nrg_entrance", "held_object": None, "objects": {},
+        "open_locations": [], "closed_locations": [], "mobile_base": {"home": "nrg_entrance",
+                                                                       "current_waypoint": "nrg_entrance"}}
+
+
+@pytest.fixture(scope="module")
+def arm(vocabulary) -> ContractView:
+    c = load_contract("pyrobosim").model_dump()
+    return ContractView(robot="pyrobosim", skills=c["skills"],
+                        operators={k: o for k, o in c["operators"].items() if o["permitted"]},
+                        vocabulary={**vocabulary.model_dump(), "aliases": c["aliases"]})
+
+
+@pytest.fixture(scope="module")
+def base() -> ContractView:
+    from robot.backends.panther import PantherBackend
+
+    contract = load_contract("panther")
+    c = contract.model_dump()
+    return ContractView(robot="panther", format="xml", skills=c["skills"],
+                        operators={k: o for k, o in c["operators"].items() if o["permitted"]},
+                        vocabulary={**PantherBackend().vocabulary().model_dump(), "aliases": c["aliases"]})
+
+
+def fetch(place: str, thing: str) -> dict[str, Any]:
+    return seq(act("navigate", target_location=place), act("detect", object=thing), act("pick", object=thing))
+
+
+def deliver(place: str) -> list[dict[str, Any]]:
+    return [act("navigate", target_location=place), act("place")]
+
+
+def xml(body: str) -> str:
+    return f'<root BTCPP_format="4" main_tree_to_execute="MainTree"><BehaviorTree ID="MainTree">{body}</BehaviorTree></root>'
+
+
+def rules(prompt: str, contract: ContractView, doc: Any, state: dict[str, Any]) -> list[str]:
+    report = cross_check(prompt, contract, doc, state)
+    assert report.cross_checked, report
+    return [m.rule for m in report.mismatches]
+
+
+# --- places --------------------------------------------------------------------------------------
+
+
+def test_a_tree_that_skips_a_named_destination_is_a_mismatch(arm: ContractView) -> None:
+    prompt = "Carry the butter over to the desk in the office, please."
+    skipped = tree(fetch("fridge", "butter"))
+    report = cross_check(prompt, arm, skipped, world())
+    assert [m.rule for m in report.mismatches] == ["place", "place"]  # neither the desk nor the office
+    assert "the command names 'desk', but the tree never goes there" in report.refusal()
+    assert rules(prompt, arm, tree(seq(fetch("fridge", "butter"), *deliver("desk"))), world()) == []
+
+
+def test_a_place_is_reached_through_its_spawn_its_location_or_anything_in_its_room(arm: ContractView) -> None:
+    assert rules("Leave the soda on the kitchen table, ta.", arm,
+                 tree(seq(fetch("fridge", "soda"), *deliver("table_tabletop"))), world()) == []
+    assert rules("Fetch me the bread from somewhere in the kitchen.", arm, tree(fetch("pantry_storage", "bread")),
+                 world()) == []
+
+
+def test_the_last_stop_must_be_the_place_the_command_ends_at(arm: ContractView) -> None:
+    prompt = "Drop the snacks off on the table and wind up in the closet."
+    wrong = tree(seq(act("navigate", target_location="closet"), fetch("pantry", "snacks"), *deliver("table")))
+    assert rules(prompt, arm, wrong, world()) == ["end"]
+    right = tree(seq(fetch("pantry", "snacks"), *deliver("table"), act("navigate", target_location="closet")))
+    assert rules(prompt, arm, right, world()) == []
+
+
+def test_the_operator_s_own_place_is_where_to_bring_it(arm: ContractView) -> None:
+    prompt = "I'm sitting in the office - could you bring me some bread?"
+    assert rules(prompt, arm, tree(fetch("pantry", "bread")), world()) == ["place"]
+    assert rules(prompt, arm, tree(seq(fetch("pantry", "bread"), act("navigate", target_location="office"))),
+                 world()) == []
+    # where the operator is, without "me", is no destination
+    assert rules("I am in the office. Put the soda on the table.", arm,
+                 tree(seq(fetch("fridge", "soda"), *deliver("table"))), world()) == []
+
+
+def test_where_the_robot_started_is_read_from_its_world_state(base: ContractView) -> None:
+    prompt = "Head out to the elevator, then return to where you started."
+    assert rules(prompt, base, xml('<Navigate goal="elevator"/>'), BASE) == ["place"]
+    back = xml('<Sequence><Navigate goal="elevator"/><Navigate goal="nrg_entrance"/></Sequence>')
+    assert rules(prompt, base, back, BASE) == []
+
+
+def test_a_typo_is_read_as_the_contract_word_it_stands_for(arm: ContractView) -> None:
+    intent = read_intent("Bring the buttr to the tabel", arm)
+    assert [p.name for p in intent.places] == ["table"] and [o.name for o in intent.objects] == ["butter"]
+    assert ("tabel", "table") in intent.corrections
+    assert [m.rule for m in check_intent(intent, tree(fetch("fridge", "butter")), world())] == ["place"]
+
+
+# --- exclusions -----------------------------------------------------------------------------------
+
+
+def test_an_excluded_place_must_not_be_visited(arm: ContractView, base: ContractView) -> None:
+    prompt = "Look for waste everywhere except the bin, then throw it in the dumpster."
+    visits = tree(seq(sel(fetch("desk", "waste"), fetch("bin", "waste")), *deliver("dumpster")))
+    report = cross_check(prompt, arm, visits, world())
+    assert [m.rule for m in report.mismatches] == ["excluded_place"] and "'bin'" in report.mismatches[0].message
+    keeps = tree(seq(sel(fetch("desk", "waste"), fetch("table", "waste")), *deliver("dumpster")))
+    assert rules(prompt, arm, keeps, world()) == []
+    tour = "Do a round of the lab entrance, the vending machine and the elevator, skipping the vending machine."
+    assert rules(tour, base, xml('<Sequence><Navigate goal="lab_entrance"/><Navigate goal="vending_machine"/>'
+                                 '<Navigate goal="elevator"/></Sequence>'), BASE) == ["excluded_place"]
+    assert rules(tour, base, xml('<Sequence><Navigate goal="lab_entrance"/><Navigate goal="elevator"/></Sequence>'),
+                 BASE) == []
+
+
+def test_put_it_at_one_place_not_at_another(arm: ContractView) -> None:
+    prompt = "Move the bread onto the desk, not the table."
+    assert rules(prompt, arm, tree(seq(fetch("pantry", "bread"), *deliver("table"))), world()) == [
+        "place", "excluded_place"]
+    assert rules(prompt, arm, tree(seq(fetch("pantry", "bread"), *deliver("desk"))), world()) == []
+
+
+def test_an_excluded_object_and_an_excluded_skill(arm: ContractView) -> None:
+    prompt = "Take the butter out of the fridge but leave the soda alone."
+    assert rules(prompt, arm, tree(seq(fetch("fridge", "butter"), *deliver("table"), fetch("fridge", "soda"))),
+                 world()) == ["excluded_object"]
+    assert rules(prompt, arm, tree(fetch("fridge", "butter")), world()) == []
+    hold = "Ferry the snacks to the closet and do not put them down."
+    assert rules(hold, arm, tree(seq(fetch("pantry", "snacks"), *deliver("closet"))), world()) == ["excluded_skill"]
+    assert rules(hold, arm, tree(seq(fetch("pantry", "snacks"), act("navigate", target_location="closet"))),
+                 world()) == []
+
+
+def test_a_negation_inside_a_condition_excludes_nothing(arm: ContractView) -> None:
+    prompt = "Check the pantry for bread; if it isn't there, try the fridge."
+    assert rules(prompt, arm, tree(sel(fetch("pantry", "bread"), fetch("fridge", "bread"))), world()) == []
+    assert read_intent(prompt, arm).excluded == []
+
+
+# --- counts, durations, conditions ------------------------------------------------------------
+
+
+def test_a_dropped_count_is_a_mismatch(arm: ContractView) -> None:
+    prompt = "Grab two pieces of waste and dump them in the dumpster."
+    once = tree(seq(fetch("desk", "waste"), *deliver("dumpster")))
+    assert rules(prompt, arm, once, world()) == ["count"]
+    twice = tree(deco("repeat", seq(sel(fetch("desk", "waste"), fetch("bin", "waste")), *deliver("dumpster")),
+                      num_success=2))
+    assert rules(prompt, arm, twice, world()) == []
+    unrolled = tree(seq(fetch("desk", "waste0"), *deliver("dumpster"), fetch("bin", "waste1"), *deliver("dumpster")))
+    assert rules(prompt, arm, unrolled, world()) == []
+
+
+def test_a_count_the_world_cannot_honour_is_said_back(arm: ContractView) -> None:
+    report = cross_check("Bring three cans of soda to the desk.", arm,
+                         tree(seq(fetch("fridge", "soda"), *deliver("desk"))), world())
+    assert [m.rule for m in report.mismatches] == ["world_count"]
+    assert "3 soda" in report.mismatches[0].message and "only 1" in report.mismatches[0].message
+
+
+def test_all_of_a_kind_counts_what_the_world_holds(arm: ContractView) -> None:
+    prompt = "Collect every bit of litter and dump it on the table."
+    one = tree(seq(fetch("desk", "waste0"), *deliver("table")))
+    assert rules(prompt, arm, one, world()) == ["count"]
+    both = tree(seq(fetch("desk", "waste0"), *deliver("table"), fetch("bin", "waste1"), *deliver("table")))
+    assert rules(prompt, arm, both, world()) == []
+
+
+def test_a_repetition_appears_as_a_repeat_or_unrolled(base: ContractView) -> None:
+    prompt = "Patrol between the staircase and the elevator three times."
+    lap = '<Sequence><Navigate goal="staircase"/><Navigate goal="elevator"/></Sequence>'
+    assert rules(prompt, base, xml(lap), BASE) == ["repeat"]
+    assert rules(prompt, base, xml(f'<Repeat num_cycles="3">{lap}</Repeat>'), BASE) == []
+    assert rules(prompt, base, xml(f"<Sequence>{lap}{lap}{lap}</Sequence>"), BASE) == []
+
+
+def test_a_dropped_wait_is_a_mismatch(base: ContractView) -> None:
+    prompt = "Roll over to the vending machine and linger there for 45 seconds before heading home."
+    rushed = '<Sequence><Navigate goal="vending_machine"/><Navigate goal="nrg_entrance"/></Sequence>'
+    assert rules(prompt, base, xml(rushed), BASE) == ["duration"]
+    waits = '<Sequence><Navigate goal="vending_machine"/><Wait seconds="45"/><Navigate goal="nrg_entrance"/></Sequence>'
+    assert rules(prompt, base, xml(waits), BASE) == []
+    brief = "Pause briefly at the lab entrance, then carry on to the elevator."
+    assert rules(brief, base, xml('<Sequence><Navigate goal="lab_entrance"/><Navigate goal="elevator"/></Sequence>'),
+                 BASE) == ["wait"]
+    assert rules(brief, base, xml('<Sequence><Navigate goal="lab_entrance"/><Wait seconds="3"/>'
+                                  '<Navigate goal="elevator"/></Sequence>'), BASE) == []
+
+
+def test_a_wait_with_a_time_limit_and_an_else_branch(base: ContractView) -> None:
+    prompt = "Watch for a backpack for up to 20 seconds; if none turns up, drive to the kitchen."
+    bare = cross_check(prompt, base, xml('<Navigate goal="kitchen_entrance"/>'), BASE)
+    assert sorted(m.rule for m in bare.mismatches) == ["alternative", "duration", "object"]
+    right = xml('<Fallback><WaitForDetection class="backpack" timeout="20"/><Navigate goal="kitchen_entrance"/></Fallback>')
+    assert rules(prompt, base, right, BASE) == []
+    # milliseconds of a BT.CPP Timeout count as the same duration
+    timed = xml('<Fallback><Timeout msec="20000"><WaitForDetection class="backpack"/></Timeout>'
+                '<Navigate goal="kitchen_entrance"/></Fallback>')
+    assert rules(prompt, base, timed, BASE) == []
+
+
+def test_a_condition_and_a_loop_must_appear(base: ContractView) -> None:
+    until = "Sit tight until somebody walks by, then head to the staircase."
+    assert rules(until, base, xml('<Navigate goal="staircase"/>'), BASE) == ["object", "condition"]
+    assert rules(until, base, xml('<Sequence><WaitForDetection class="person"/><Navigate goal="staircase"/></Sequence>'),
+                 BASE) == []
+    loop = "Shuttle between the lab entrance and the elevator forever."
+    shuttle = '<Sequence><Navigate goal="lab_entrance"/><Navigate goal="elevator"/></Sequence>'
+    assert rules(loop, base, xml(shuttle), BASE) == ["loop"]
+    assert rules(loop, base, xml(f'<Repeat num_cycles="-1">{shuttle}</Repeat>'), BASE) == []
+
+
+def test_politeness_is_not_a_condition(base: ContractView) -> None:
+    assert rules("Head to the elevator if you can, thanks!", base, xml('<Navigate goal="elevator"/>'), BASE) == []
+
+
+def test_distances_and_angles(base: ContractView) -> None:
+    prompt = "Creep forward two metres, then turn 90 degrees."
+    assert rules(prompt, base, xml('<Sequence><MoveForward distance="1"/><Spin angle="1.57"/></Sequence>'), BASE) == [
+        "distance"]
+    assert rules(prompt, base, xml('<Sequence><MoveForward distance="2"/><Spin angle="1.57"/></Sequence>'), BASE) == []
+
+
+# --- the robot's state --------------------------------------------------------------------------
+
+
+def test_a_pick_with_a_full_gripper_needs_a_put_down_first(arm: ContractView) -> None:
+    holding = world(held_object="bread0", held_category="bread")
+    prompt = "Get hold of the soda in the fridge."
+    report = cross_check(prompt, arm, tree(fetch("fridge", "soda")), holding)
+    assert [m.rule for m in report.mismatches] == ["gripper"] and "bread0" in report.mismatches[0].message
+    assert rules(prompt, arm, tree(seq(*deliver("table"), fetch("fridge", "soda"))), holding) == []
+    assert rules(prompt, arm, tree(fetch("fridge", "soda")), world()) == []
+    twice = tree(seq(fetch("fridge", "soda"), fetch("pantry", "bread")))
+    assert "gripper" in rules("Get the soda from the fridge and the bread from the pantry.", arm, twice, world())
+
+
+def test_closed_furniture_is_opened_before_the_tree_reaches_into_it(arm: ContractView) -> None:
+    shut = world(closed_locations=["fridge"], open_locations=["bin", "desk", "dumpster", "pantry", "table"])
+    prompt = "Get hold of the soda in the fridge."
+    assert rules(prompt, arm, tree(fetch("fridge", "soda")), shut) == ["closed"]
+    opened = tree(seq(act("navigate", target_location="fridge"), act("open"), act("detect", object="soda"),
+                      act("pick", object="soda")))
+    assert rules(prompt, arm, opened, shut) == []
+
+
+# --- what could not be read ----------------------------------------------------------------------
+
+
+def test_a_prompt_nothing_grounds_in_is_not_cross_checked(arm: ContractView) -> None:
+    report = cross_check("Do the usual, you know what I mean.", arm, tree(fetch("pantry", "bread")), world())
+    assert not report.cross_checked and report.ok
+    assert any("not cross-checked" in line for line in report.lines())
+
+
+def test_a_number_the_reader_cannot_place_is_said_back(arm: ContractView) -> None:
+    report = cross_check("Take the bread to the table 7.", arm, tree(seq(fetch("pantry", "bread"), *deliver("table"))),
+                         world())
+    assert report.cross_checked and report.ok and report.unread == ["7"]
+    assert report.lines() == ["not cross-checked: '7'"]
+
+
+def test_json_with_bt_cpp_names_reads_as_the_xml_does(base: ContractView) -> None:
+    prompt = "Drive to the lab entrance and wait 5 seconds."
+    as_json = {"root": {"type": "Sequence", "children": [
+        {"type": "action", "action": "Navigate", "params": {"goal": "lab_entrance"}},
+        {"type": "action", "action": "Wait", "params": {"seconds": 5}}]}}
+    assert rules(prompt, base, as_json, BASE) == []
+    assert rules(prompt, base, {"root": as_json["root"]["children"][0]}, BASE) == ["duration"]
