@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from rapidfuzz.distance import OSA
 
 from console.agent.offline.english import lemma_candidates
+from console.agent.offline.normalize import is_common_english
 from console.contract_view import VocabularyView
 
 KINDS = ("room", "location", "spawn", "object", "category")
@@ -147,6 +148,8 @@ class Grounder:
             return None
         if any(form in self.protected for form in lemma_candidates(word)):
             return None  # "closed" is the verb "close", not a typo of "closet"
+        if is_common_english(word):
+            return None  # "test" is a word of its own, not a typo of "rest"
         hits = {target for target in self._typo_targets
                 if abs(len(target) - len(word)) <= 1 and OSA.distance(word, target, score_cutoff=1) <= 1}
         hits.discard(word)

@@ -67,6 +67,11 @@ def _english() -> Any:
     return SpellChecker(language="en", distance=1).word_frequency
 
 
+def is_common_english(word: str) -> bool:
+    """An English word common enough never to be taken for a typo of another."""
+    return _english()[word] >= RARE_WORD
+
+
 @dataclass
 class Normalized:
     """The cleaned command: tokens in order, and what was changed on the way."""

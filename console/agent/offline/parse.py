@@ -222,6 +222,7 @@ class ClauseParser:
                 _refuse_questions(sentence)
             clauses += self._sentence(condition or sentence.tokens, number, condition is not None)
         self._judge_unread(clauses)
+        _announcements(clauses)
         if not any(c.role not in (None, "noop") for c in clauses):
             raise Refusal("I found nothing for the robot to do in that command")
         return clauses
@@ -455,7 +456,7 @@ class ClauseParser:
         "I want the soda on the table", "... once you have them", "you will find it in the fridge"."""
         if _is_desire(tokens) and (sense := self._place_sense()) is not None:
             clause.verb, clause.role, clause.desire = sense, sense.role, True
-            more = self._arguments(clause, tokens[3 if tokens[1] == "would" else 2 :])
+            more = self._arguments(clause, _desire_object(tokens))
             return [clause] + (self.parse_chunk(Chunk({"and"}, more), clause.sentence, clause) if more else [])
         held = _possession(tokens)
         if held is not None:
@@ -761,8 +762,9 @@ class ClauseParser:
             else:
                 split.append((prep, words))  # "pick up the trash *there*", "bring it *here*"
         for prep, words in split:
+            keep_first = _ordinal(words) is not None  # "the first one" is a pick from a list
             words = [w for w in words if w not in FILLERS or w in ("first",)]
-            words = [w for w in words if w != "first"]
+            words = [w for w in words if w != "first" or keep_first]
             if not words:
                 continue
             if prep == "with" and words in (["you"], ["yourself"], ["you", "back"]):
@@ -1121,6 +1123,25 @@ def _strip_goal(tokens: list[str]) -> list[str] | None:
     return None
 
 
+def _announcements(clauses: list[Clause]) -> None:
+    """"I need the snacks and the soda. Put the first one on my desk and bring the second one to
+    me": a wish without a destination whose things later clauses each dispose of only announces
+    them; it is not an errand of its own."""
+    for i, clause in enumerate(clauses):
+        if not clause.desire or clause.args.get("to") or clause.args.get("at") or clause.recipient:
+            continue
+        wanted = {n for m in clause.direct for n in m.names}
+        later = {n for c in clauses[i + 1 :] if c.role not in (None, "noop", "belief") for m in c.direct for n in m.names}
+        if wanted and wanted <= later:
+            clause.role = "noop"
+
+
+def _desire_object(tokens: list[str]) -> list[str]:
+    """What "I want ...", "I'd like ...", "I'd love to have ..." asks for."""
+    rest = tokens[3:] if tokens[1] == "would" else tokens[2:]
+    return rest[2:] if rest[:2] == ["to", "have"] else rest
+
+
 def _is_desire(tokens: list[str]) -> bool:
     """"I want the soda on the table" (but not "I want you to ...")."""
     if tokens[:2] in (["i", "want"], ["i", "need"], ["we", "want"], ["we", "need"]):
@@ -1128,7 +1149,7 @@ def _is_desire(tokens: list[str]) -> bool:
     elif tokens[:3] in (["i", "would", "like"], ["we", "would", "like"], ["i", "would", "love"], ["we", "would", "love"]):
         rest = tokens[3:]
         if rest[:2] == ["to", "have"]:
-            rest = rest[2:]
+            return len(rest) > 2  # "I'd love to have it here"
     else:
         return False
     return bool(rest) and rest[0] not in ("you", "to", "it", "that")
