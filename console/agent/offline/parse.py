@@ -168,6 +168,8 @@ class Clause:
     """"I'd like the soda (on the table)": the operator wants the thing."""
     goal: bool = False
     """"Make sure the bread ends up on the table": a state to bring about, not a fact."""
+    with_you: bool = False
+    """"bring the bread with you": carried along on the trip the clause before describes."""
     inherited: bool = False
     """The clause had no verb of its own and repeats the previous one ("then the office")."""
 
@@ -223,6 +225,7 @@ class ClauseParser:
             clauses += self._sentence(condition or sentence.tokens, number, condition is not None)
         self._judge_unread(clauses)
         _announcements(clauses)
+        _carried_along(clauses)
         if not any(c.role not in (None, "noop") for c in clauses):
             raise Refusal("I found nothing for the robot to do in that command")
         return clauses
@@ -753,6 +756,7 @@ class ClauseParser:
                 default_want: tuple[str, ...] | None) -> list[str]:
         split: list[tuple[str, list[str]]] = []
         last_place: str | None = None
+        landmark_only = ""
         toward = "to" if clause.verb is not None and clause.verb.transfer else "at"
         for prep, words in segments:
             while len(words) > 1 and words[-1] in TRAILING:
@@ -768,12 +772,14 @@ class ClauseParser:
             if not words:
                 continue
             if prep == "with" and words in (["you"], ["yourself"], ["you", "back"]):
+                clause.with_you = True
                 continue  # "bring the bread with you": the robot carries it
             if prep == "near":  # "next to the bread on the table": a landmark, not a destination
                 landmark = self.grounder.ground(_strip_det(words), THING + SOURCE)
                 if landmark.entity is not None and not landmark.entity.is_place:
                     self.notes.append(f"ignored '{' '.join(words)}' as a landmark: the robot places "
                                       "at a spawn, not next to an object")
+                    landmark_only = landmark_only or " ".join(words)
                     continue
                 prep = "at"
             want, what = self._want(clause, prep)
@@ -789,6 +795,10 @@ class ClauseParser:
                 self.notes.append(f"read '{' '.join(words)}' as where {last_place} is")
                 self.discourse.places = [last_place]  # "... and set it down there": at that place
                 continue
+            other_room = self._other_room(mentions, last_place) if prep == "at" and last_place else None
+            if other_room is not None:
+                raise Refusal(f"{last_place} is in the {other_room}, not in the {mentions[0].names[0]}: "
+                              "say which place you mean")
             if prep == "":
                 scopes = [place for m in mentions if m.kind == "thing" for place in m.scope]
                 if scopes:  # "the desk trash": the trash on the desk
@@ -797,7 +807,18 @@ class ClauseParser:
             bucket.extend(mentions)
             places = [m for m in mentions if m.kind == "place" and len(m.names) == 1]
             last_place = places[-1].names[0] if places else last_place
+        if landmark_only and not clause.args.get("to") and not clause.args.get("at") and clause.role == "place":
+            raise Refusal(f"I do not know where '{landmark_only}' is, so I can not put it next to it: name the place")
         return []
+
+    def _other_room(self, mentions: list[Mention], place: str) -> str | None:
+        """The room a place really stands in, when the command puts it in another one ("the bin in
+        the trash room" while the bin is in the office)."""
+        if len(mentions) != 1 or mentions[0].kind != "place" or mentions[0].entity_kinds != ["room"]:
+            return None
+        vocab = self.grounder.vocab
+        actual = vocab.location_rooms.get(vocab.spawn_parents.get(place, place))
+        return actual if actual is not None and actual != mentions[0].names[0] else None
 
     def _room_of_place(self, mentions: list[Mention], place: str) -> bool:
         """"the charger *in the storage closet*": a room named right after a place that stands in it
@@ -1121,6 +1142,17 @@ def _strip_goal(tokens: list[str]) -> list[str] | None:
         if tuple(tokens[:n]) == lead and len(tokens) > n and tokens[n] not in ("to", "you", "not"):
             return tokens[n:]
     return None
+
+
+def _carried_along(clauses: list[Clause]) -> None:
+    """"Come find me in the closet, and bring the bread with you": the thing is fetched first and
+    carried on that trip — the bringing clause becomes the trip's "with"."""
+    for before, clause in zip(clauses, clauses[1:]):
+        if clause.with_you and before.role == "navigate" and clause.direct and not clause.args.get("to"):
+            before.args.setdefault("with", []).extend(m for m in clause.direct if m.kind == "thing")
+            if clause.args.get("from"):
+                before.args.setdefault("from", []).extend(clause.args["from"])
+            clause.role = "noop"
 
 
 def _announcements(clauses: list[Clause]) -> None:

@@ -490,9 +490,10 @@ class Planner:
             self._forbid("pick", c)
             return
         thing_m = [m for m in c.direct if m.kind == "thing"]
-        sources = [m for m in c.mentions("from", "at") if m.kind != "thing"]
+        back_at = c.back and not c.mentions("to")  # "keep it with you back in the dining room"
+        sources = [m for m in c.mentions("from", *(() if back_at else ("at",))) if m.kind != "thing"]
         sources += [m for m in c.direct if m.kind in ("place", "everywhere")]
-        dests = [m for m in c.mentions("to") if m.kind != "thing"]
+        dests = [m for m in c.mentions("to", *(("at",) if back_at else ())) if m.kind != "thing"]
         dests += [m for m in c.direct if m.kind in ("here", "operator")]  # "bring it here"
         if c.recipient:
             dests.append(Mention("operator"))
