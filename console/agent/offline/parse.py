@@ -441,6 +441,9 @@ class ClauseParser:
         if clause.inherited and previous is not None and "otherwise" in clause.markers \
                 and not clause.args.get("to") and not clause.args.get("at") and previous.args.get("to"):
             clause.args["to"] = list(previous.args["to"])  # "..., if there is none, the snacks will do"
+        if clause.role == "detect" and clause.recipient and not clause.direct and (sense := self._go_sense()):
+            clause.verb, clause.role = sense, "navigate"  # "come find me in the closet": go to the operator
+            clause.args.setdefault("to", []).append(Mention("operator", text="me"))
         new_place = clause.args.get("at") or clause.args.get("to")
         if clause.inherited and previous is not None and "except" in clause.args and not clause.direct and new_place:
             key = "to" if "to" in previous.args else "at"  # "put it in the kitchen - not in the fridge, in the pantry"
@@ -558,6 +561,10 @@ class ClauseParser:
             return None
         hits = [h for h in self.lex.verb_heads if abs(len(h) - len(word)) <= 1 and OSA.distance(word, h) <= 1]
         return hits[0] if len(hits) == 1 else None
+
+    def _go_sense(self) -> VerbSense | None:
+        """The contract verb for going somewhere."""
+        return next((v for v in self.lex.verbs.values() if v.role == "navigate" and not v.transfer and not v.back), None)
 
     def _place_sense(self) -> VerbSense | None:
         """The contract verb for putting things down, for statements that mean it."""
