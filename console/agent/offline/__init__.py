@@ -94,6 +94,7 @@ class OfflineSynthesizer:
             planner = Planner(self.lexicon, self.grounder, parser.notes, start=self.world.place)
             self.composer.state = self.world
             items = planner.plan(order_clauses(clauses))
+            self.composer.closed = set(planner.closed) if "open" not in planner.forbidden else set()
             tree = self.composer.compose(items)
             self._check_operators(tree)
         except Refusal as refusal:

@@ -117,6 +117,21 @@ def _errands(parts: list[Part]) -> list[Part]:
     return out
 
 
+def _deliveries(parts: list[Any]) -> list[Deliver]:
+    """Every delivery of a plan, inside branches and errands too."""
+    out: list[Deliver] = []
+    for part in parts:
+        if isinstance(part, Errand):
+            out.append(part.deliver)
+        elif isinstance(part, Deliver):
+            out.append(part)
+        elif isinstance(part, Branch):
+            out += _deliveries(part.primary) + _deliveries(part.fallback)
+        elif isinstance(part, Always):
+            out += _deliveries(part.primary) + _deliveries(part.after)
+    return out
+
+
 def _always(a: Always) -> Part:
     """"..., either way end up in X" after a lone fetch is the errand's own finish_at_destination."""
     after = a.after
@@ -145,12 +160,17 @@ class Composer:
         self.rootstocks: dict[str, RootstockView] = dict(sorted(contract.rootstocks.items()))
         self.used: list[str] = []
         self.state = RobotState()
+        self.closed: set[str] = set()
+        """Places the operator said are closed."""
         """The robot as the command is given: closed furniture is opened before it is searched."""
 
     def compose(self, items: list[Item]) -> dict[str, Any]:
         self.used = []
         parts = normalize(items)
         root = self._list("task", parts)
+        prelude = self._open_first(parts)
+        if root is not None and prelude:
+            root = self._seq("task", [*prelude, root])
         if root is None:
             raise Refusal("I found nothing for the robot to do in that command")
         return {"root": root}
@@ -215,7 +235,6 @@ class Composer:
         s, d = e.search, e.deliver
         search = self._sel(f"search for {s.thing}", [self._try(s, p) for p in s.candidates])
         steps = [search, self._nav(d.dest)]  # type: ignore[arg-type]
-        steps += self._open_if_closed(d.dest) if d.mode == "place" else []
         if d.mode == "place":
             steps.append(self._act("place", None, f"place {s.thing} at {d.dest}"))
         children = [self._seq(f"fetch and deliver {s.thing}", steps)]
@@ -231,14 +250,18 @@ class Composer:
             return None
         if d.mode == "return":
             return self._nav(d.dest)
-        return self._seq(f"deliver to {d.dest}", [self._nav(d.dest), *self._open_if_closed(d.dest),
-                                                  self._act("place", None, f"place at {d.dest}")])
+        return self._seq(f"deliver to {d.dest}", [self._nav(d.dest), self._act("place", None, f"place at {d.dest}")])
 
-    def _open_if_closed(self, place: str | None) -> list[Node]:
-        """An open step where the robot is about to put something into closed furniture."""
-        if place is None or "open" not in self.lex.skills or not self.state.is_closed(place, self.contract.vocabulary.spawn_parents):
+    def _open_first(self, parts: list[Part]) -> list[Node]:
+        """Closed furniture that something will be put into is opened before anything is picked
+        up: a robot with an object in its gripper cannot open a door."""
+        if "open" not in self.lex.skills:
             return []
-        return [self._act("open", place)]
+        parents = self.contract.vocabulary.spawn_parents
+        dests = [d.dest for d in _deliveries(parts) if d.mode == "place" and d.dest is not None]
+        closed = [p for p in dict.fromkeys(dests)
+                  if self.state.is_closed(p, parents) or p in self.closed or parents.get(p) in self.closed]
+        return [self._seq(f"open {p} first", [self._nav(p), self._act("open", p)]) for p in closed]
 
     # ------------------------------------------------------------------ nodes
 
