@@ -372,7 +372,8 @@ class ClauseParser:
         second clause. Recognised when the first clause has a verb and a prepositional phrase, and
         what follows is a thing with its own prepositional phrase (or just a prepositional phrase)."""
         start = _skip_lead_ins(current, 0)
-        if start >= len(current) or self.lex.match_verb(current, start) is None:
+        statement = any(t in GOAL_VERBS or t == "goes" for t in current[start:])  # "the bread goes in the fridge"
+        if start >= len(current) or (self.lex.match_verb(current, start) is None and not statement):
             return False
         if not any(_match_prep(current, k) for k in range(start + 1, len(current))):
             return False
@@ -389,6 +390,8 @@ class ClauseParser:
 
     def begins_clause(self, tokens: list[str], i: int) -> bool:
         """Whether a new clause (a verb, a statement, an out-of-contract request) starts at i."""
+        if i < len(tokens) and tokens[i] in ("i", "we") and i + 1 < len(tokens) and tokens[i + 1] not in ("mean",):
+            return True  # "..., I want to nibble on those": the operator speaks of themself
         i = _skip_lead_ins(tokens, i)
         if i < len(tokens) and (tokens[i] in ("not", "never", "without", "avoid")
                                 or tokens[i : i + 2] == ["do", "not"]):
@@ -512,6 +515,9 @@ class ClauseParser:
             if tokens and (hit := self.lex.match_verb(tokens, 0)) is not None:
                 clause.verb, clause.role = hit[0], hit[0].role
                 return tokens[hit[1]:]
+        if _lemma_in(tokens[0], SWAP_VERBS) and len(tokens) > 1:
+            clause.role = "swap"  # "swap the bread and the butter", "switch it with the snacks"
+            return [t for t in tokens[1:] if t not in ("around", "round", "over", "places")]
         ooc = _ooc_verb(tokens, 0)
         if ooc is not None and not (ooc[1] == 1 and self.grounder.is_name_start(tokens, 0)):
             word, _, capability = ooc
@@ -589,6 +595,7 @@ class ClauseParser:
         verbs = COPULAS | GOAL_VERBS  # "the bread goes in the fridge", "it ends up on the table"
         for p in range(1, min(len(tokens), 8)):
             if tokens[p] in verbs and self._looks_like_subject(tokens[:p]):
+                clause.goal |= tokens[p] in GOAL_VERBS and tokens[p] not in COPULAS  # "the bread goes in ..."
                 return self._belief(clause, tokens[p + 1 :], subject=tokens[:p])
         return None
 
@@ -682,6 +689,8 @@ class ClauseParser:
             if prep == "":
                 return THING, "thing"
             return (PLACE, "place") if prep == "to" else (SOURCE, "place")
+        if role == "swap":
+            return (THING, "thing") if prep in ("", "with") else (SOURCE, "place")
         if role in ("open", "close"):
             return SOURCE, "place"
         return THING + SOURCE, "thing"
@@ -1035,6 +1044,7 @@ class ClauseParser:
 # ---------------------------------------------------------------------------- helpers
 
 
+SWAP_VERBS = {"swap", "switch", "exchange", "trade", "interchange"}
 SUBJECTS = frozenset({"i", "we", "someone", "somebody", "they", "he", "she", "you", "my", "our", "your"})
 PUT_PAST = frozenset({"left", "put", "dropped", "placed", "stored", "kept", "forgot", "set", "stashed", "stuck"})
 AUXILIARIES = frozenset({"is", "are", "was", "were", "been", "has", "have", "had", "be", "being", "got", "get"})

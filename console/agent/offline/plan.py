@@ -178,6 +178,8 @@ class Planner:
         self.pending_negative = False
         self.pending: list[Search] = []
         self.closed: set[str] = set()
+        self.swaps: list[tuple[list[str], str]] = []
+        """Swaps whose places the command did not give: later clauses must deliver both things."""
         self.avoid: set[str] = set()
         self.spawn_locations = _spawn_locations(self.vocab.spawn_parents, self.vocab.locations)
 
@@ -538,6 +540,33 @@ class Planner:
         else:
             self._place_here(thing)
 
+    def _role_swap(self, c: Clause) -> None:
+        """"Swap the butter and the snacks": each goes where the other is. Where each one is comes
+        from the command (its own phrase, what was said of it, or the one place the clause names);
+        when that is not said, the swap must be spelled out by later clauses ("the bread goes in the
+        fridge and the butter in the pantry"), else it is refused at the end."""
+        mentions = [m for m in c.mentions("", "with") if m.kind == "thing"]
+        things = list(dict.fromkeys(n for m in mentions for n in m.names))
+        if len(things) != 2:
+            raise Refusal(f"a swap needs two things, '{c.text}' names {len(things)}")
+        named = self._sources([m for m in c.mentions("at", "from") if m.kind == "place"], c)
+        where: dict[str, str] = {}
+        for m in mentions:
+            for name in m.names:
+                known = m.scope or self.beliefs.get(name, [])
+                if len(known) == 1:
+                    where[name] = known[0]
+        missing = [t for t in things if t not in where]
+        if len(missing) == 1 and len(named) == 1 and named[0] not in where.values():
+            where[missing[0]] = named[0]  # "swap it with the snacks in the pantry"
+        if len(where) < 2:
+            self.swaps.append((things, c.text))
+            return
+        a, b = things
+        for thing, home, there in ((a, where[a], where[b]), (b, where[b], where[a])):
+            self._acquire(thing, [home])
+            self._deliver(thing, Mention("place", [there]), c, placing=True)
+
     def _role_open(self, c: Clause) -> None:
         self._door(c, "open")
 
@@ -783,6 +812,11 @@ class Planner:
             self.avoid |= set(excluded)
 
     def _finish(self) -> None:
+        delivered = {i.thing for i in _walk(self.items) if isinstance(i, Search) and i.pick}
+        for things, text in self.swaps:
+            if not set(things) <= delivered:
+                raise Refusal(f"to swap the {things[0]} and the {things[1]} ('{text}') I need to know where "
+                              "each one is now: say where they are")
         if self.pending:
             names = [p.thing for p in self.pending]
             raise Refusal(f"the robot holds one object at a time: say where to put "
