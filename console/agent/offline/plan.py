@@ -247,6 +247,12 @@ class Planner:
         places = self._places(named, c) if c.role == "navigate" else self._sources(named, c)
         things = self._things([m for m in c.mentions("", "for") if not m.pronoun])
         s = self.last_search
+        believed = self.last_thing if self.last_thing in self.beliefs else None
+        if s is None and believed is not None and places and not things and c.role in ("detect", "navigate") \
+                and not (c.verb is not None and c.verb.back):
+            self.beliefs[believed] = [*self.beliefs[believed], *(p for p in places if p not in self.beliefs[believed])]
+            self.notes.append(f"if the {believed} is not at the first place, the robot looks at {', '.join(places)}")
+            return True  # "The soda should be in the fridge, but if it isn't, check the pantry."
         if s is not None and places and not things and c.role in ("belief", "detect") and s.guessed:
             self._narrow(s, places)  # "Look for the bread. If it is not in the pantry, ..."
             self.pending_negative = True
