@@ -95,6 +95,7 @@ class OfflineSynthesizer:
             self.composer.state = self.world
             items = planner.plan(order_clauses(clauses))
             self.composer.closed = set(planner.closed) if "open" not in planner.forbidden else set()
+            self.composer.retries = dict(parser.retries)
             tree = self.composer.compose(items)
             self._check_operators(tree)
         except Refusal as refusal:
@@ -110,7 +111,7 @@ class OfflineSynthesizer:
         for op in self.contract.operators.values():
             permitted.update(op.aliases)
         for node in _walk(tree["root"]):
-            kind = node.get("type")
+            kind = node.get("decorator") if node.get("type") == "decorator" else node.get("type")
             if kind not in permitted:
                 raise Refusal(f"this robot does not permit the '{kind}' operator, which this task needs")
 

@@ -162,6 +162,8 @@ class Composer:
         self.state = RobotState()
         self.closed: set[str] = set()
         """Places the operator said are closed."""
+        self.retries: dict[str, int] = {}
+        """Role -> attempts the operator allowed ("if the grab fails, try again")."""
         """The robot as the command is given: closed furniture is opened before it is searched."""
 
     def compose(self, items: list[Item]) -> dict[str, Any]:
@@ -171,6 +173,8 @@ class Composer:
         prelude = self._open_first(parts)
         if root is not None and prelude:
             root = self._seq("task", [*prelude, root])
+        if root is not None and self.retries:
+            root = self._with_retries(root)
         if root is None:
             raise Refusal("I found nothing for the robot to do in that command")
         return {"root": root}
@@ -251,6 +255,19 @@ class Composer:
         if d.mode == "return":
             return self._nav(d.dest)
         return self._seq(f"deliver to {d.dest}", [self._nav(d.dest), self._act("place", None, f"place at {d.dest}")])
+
+    def _with_retries(self, node: Node) -> Node:
+        """Every action of a role the operator allowed retries for, in a retry decorator."""
+        skills = {self.lex.skills[role]: n for role, n in self.retries.items() if role in self.lex.skills}
+        if node.get("type") == "action" and node.get("action") in skills:
+            n = skills[node["action"]]
+            return {"type": "decorator", "decorator": "retry", "name": f"{node.get('name', node['action'])}, up to {n} tries",
+                    "num_failures": n, "child": node}
+        if "children" in node:
+            node["children"] = [self._with_retries(c) for c in node["children"]]
+        if "child" in node:
+            node["child"] = self._with_retries(node["child"])
+        return node
 
     def _open_first(self, parts: list[Part]) -> list[Node]:
         """Closed furniture that something will be put into is opened before anything is picked

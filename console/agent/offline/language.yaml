@@ -197,3 +197,15 @@ trailing_participles: [sitting, lying, kept, stored, located, left, placed, wait
 # "the first one", "the latter": a pick from the list of names the command gave just before.
 ordinals: {first: 0, former: 0, second: 1, third: 2, fourth: 3, fifth: 4, last: -1, latter: -1,
            final: -1}
+
+# Numbers as words (counts, attempts, laps); "a couple" is two.
+numbers: {one: 1, two: 2, three: 3, four: 4, five: 5, six: 6, seven: 7, eight: 8, nine: 9, ten: 10,
+          once: 1, twice: 2, thrice: 3, a couple: 2, a few: 3, couple: 2, several: 3}
+
+# Trying a step again: "if the grab fails just try again (two or three goes is fine)".
+retry_phrases: [try again, retry, try once more, try it again, have another go, give it another go,
+                another go, another try, have another try, keep trying, try a second time, redo it,
+                attempt it again, try that again]
+failure_words: [fails, fail, failed, slips, slipped, misses, missed, drops, dropped, does not work,
+                did not work, goes wrong, went wrong, is unsuccessful]
+attempt_words: [goes, tries, attempts, times, shots]

@@ -57,6 +57,8 @@ from console.agent.offline.english import (
 from console.agent.offline.lexicon import Lexicon, VerbSense
 from console.agent.offline.normalize import language
 
+_TABLES_EARLY = language()
+
 
 class Refusal(Exception):
     """The command asks for something outside the contract; the message says what is missing."""
@@ -217,11 +219,21 @@ class ClauseParser:
         clauses: list[Clause] = []
         self.unread: list[tuple[list[str], Refusal]] = []
         self.last_verbal: Clause | None = None
+        self.retries: dict[str, int] = {}
+        self.retry_role: str | None = None
+        self.next_aside: list[str] = []
+        self.consumed_aside: list[str] | None = None
         for number, sentence in enumerate(sentences):
             last = number == len(sentences) - 1
             condition = _existence_question(sentence) if not last else None
             if condition is None:
                 _refuse_questions(sentence)
+            following = sentences[number + 1].tokens if number + 1 < len(sentences) else []
+            self.next_aside = following if _counts_attempts(following) else []
+            if sentence.tokens is self.consumed_aside:
+                continue
+            if self.next_aside and self._retry_sentence(sentence.tokens):
+                self.consumed_aside = following
             clauses += self._sentence(condition or sentence.tokens, number, condition is not None)
         self._judge_unread(clauses)
         _announcements(clauses)
@@ -293,6 +305,8 @@ class ClauseParser:
         for chunk in self.split_clauses(tokens):
             if condition and not out:
                 chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
+            if self._retry(chunk, tokens):
+                continue
             chunk = _absence_condition(chunk)
             chunk.tokens = _leave_alone(_drop_idle(_drop_acceptance(chunk.tokens)))
             if not chunk.tokens:
@@ -958,6 +972,42 @@ class ClauseParser:
             return "places: " + ", ".join([*v.rooms, *v.locations])
         return "objects: " + ", ".join(v.categories)
 
+    def _retry(self, chunk: Chunk, sentence: list[str]) -> bool:
+        """Clauses about trying a step again: "if the grab fails" (which step) and "just try again
+        (two or three goes is fine)" (how often). They become ``self.retries``: role -> attempts."""
+        tokens = chunk.tokens
+        if "if" in chunk.markers and _has_phrase(tokens, FAILURE_WORDS):
+            role = self._role_named(tokens)
+            if role is not None:
+                self.retry_role = role
+                if not _has_phrase(tokens, RETRY_PHRASES):
+                    return True
+        if not _has_phrase(tokens, RETRY_PHRASES):
+            return False
+        role = self.retry_role or (self.last_verbal.role if self.last_verbal is not None else None)
+        if role is None:
+            return False
+        counts = [n for n in (_number(t) for t in [*tokens, *self._following_aside(sentence)]) if n]
+        attempts = max(counts) if counts else 2
+        self.retries[role] = max(attempts, 2)
+        self.notes.append(f"the robot tries each {role} up to {self.retries[role]} times")
+        return True
+
+    def _retry_sentence(self, tokens: list[str]) -> bool:
+        return _has_phrase(tokens, RETRY_PHRASES)
+
+    def _following_aside(self, sentence: list[str]) -> list[str]:
+        """The parenthesis right after the current sentence ("(two or three goes is fine)")."""
+        return self.next_aside
+
+    def _role_named(self, tokens: list[str]) -> str | None:
+        """The skill role a clause names by a verb or its noun ("the grab", "the pick-up")."""
+        for i in range(len(tokens)):
+            hit = self.lex.match_verb(tokens, i)
+            if hit is not None:
+                return hit[0].role
+        return None
+
     def _bare_list(self, tokens: list[str]) -> bool:
         """A clause that only lists names ("the desk, the charger, the dining table", "the fridge
         and the pantry") gives the list that "the first one", "the latter" pick from."""
@@ -1042,6 +1092,27 @@ class ClauseParser:
 
 
 # ---------------------------------------------------------------------------- helpers
+
+
+NUMBERS: dict[str, int] = _TABLES_EARLY["numbers"]
+RETRY_PHRASES = [tuple(p.split()) for p in _TABLES_EARLY["retry_phrases"]]
+FAILURE_WORDS = [tuple(p.split()) for p in _TABLES_EARLY["failure_words"]]
+ATTEMPT_WORDS = frozenset(_TABLES_EARLY["attempt_words"])
+
+
+def _has_phrase(tokens: list[str], phrases: list[tuple[str, ...]]) -> bool:
+    return any(tuple(tokens[i : i + len(p)]) == p for p in phrases for i in range(len(tokens) - len(p) + 1))
+
+
+def _number(token: str) -> int | None:
+    if token.isdigit():
+        return int(token)
+    return NUMBERS.get(token)
+
+
+def _counts_attempts(tokens: list[str]) -> bool:
+    """"two or three goes is fine": a remark that only says how many attempts are allowed."""
+    return any(_number(t) for t in tokens) and bool(set(tokens) & ATTEMPT_WORDS)
 
 
 SWAP_VERBS = {"swap", "switch", "exchange", "trade", "interchange"}
