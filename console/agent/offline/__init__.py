@@ -27,7 +27,7 @@ from console.agent.offline.lexicon import Lexicon
 from console.agent.offline.normalize import Normalizer, contract_words, english_words
 from console.agent.offline.parse import ClauseParser, Refusal
 from console.agent.offline.plan import Planner, order_clauses
-from console.agent.offline.reactive import ReactiveSynthesizer, is_btcpp
+from console.agent.offline.navigation import NavigationSynthesizer, is_btcpp
 from console.agent.offline.robot_state import RobotState
 from console.contract_view import ContractView
 
@@ -63,7 +63,7 @@ class OfflineSynthesizer:
         self.normalizer = Normalizer(contract_words(contract, self.lexicon), own_words=english_words())
         self.composer = Composer(contract, self.lexicon)
         self.world = RobotState()
-        self.reactive = ReactiveSynthesizer(contract) if is_btcpp(contract) else None
+        self.navigation = NavigationSynthesizer(contract) if is_btcpp(contract) else None
 
     def synthesize(self, prompt: str, feedback: list[dict[str, Any]] | None = None,
                    world: dict[str, Any] | None = None) -> Synthesis:
@@ -77,12 +77,12 @@ class OfflineSynthesizer:
         return result
 
     def _synthesize(self, prompt: str) -> Synthesis:
-        if self.reactive is not None:
+        if self.navigation is not None:
             try:
-                tree = self.reactive.synthesize(prompt)
+                tree = self.navigation.synthesize(prompt, start=self.world.place)
             except Refusal as refusal:
-                return Synthesis(refusal=str(refusal), notes=_unique(self.reactive.notes))
-            return Synthesis(tree=tree, notes=_unique(self.reactive.notes))
+                return Synthesis(refusal=str(refusal), notes=_unique(self.navigation.notes))
+            return Synthesis(tree=tree, notes=_unique(self.navigation.notes), rootstock=self.navigation.rootstock)
         if self.contract.format != "json":
             return Synthesis(refusal=f"the offline synthesizer writes PyTrees JSON trees; this robot "
                                      f"reads {self.contract.format}")

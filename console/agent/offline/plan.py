@@ -135,6 +135,8 @@ def _move_before_group(s: list[Clause]) -> None:
 # ---------------------------------------------------------------------------- planner
 
 
+ANYWHERE = "*"
+"""An untouchable thing's place when the command forbids touching it anywhere."""
 UNKNOWN = "?"
 """What the robot holds after a branch whose two sides end differently: something, or nothing."""
 
@@ -181,6 +183,8 @@ class Planner:
         self.swaps: list[tuple[list[str], str]] = []
         """Swaps whose places the command did not give: later clauses must deliver both things."""
         self.avoid: set[str] = set()
+        self.untouchable: dict[str, set[str]] = {}
+        """Thing -> places it must not be taken from (ANYWHERE: not at all)."""
         self.spawn_locations = _spawn_locations(self.vocab.spawn_parents, self.vocab.locations)
 
     # ------------------------------------------------------------------ driver
@@ -793,6 +797,16 @@ class Planner:
     # ------------------------------------------------------------------ constraints
 
     def _forbid(self, role: str, c: Clause) -> None:
+        things = self._things([m for m in c.direct if m.kind == "thing"])
+        if role == "pick" and things:
+            # "leave the one on the desk alone", "no need to touch the bread": those, not every pick
+            places = self._places([m for m in c.mentions("at", "from") if m.kind == "place"], c)
+            places += [p for m in c.direct for p in m.scope]
+            for thing in things:
+                self.untouchable.setdefault(thing, set()).update(places or {ANYWHERE})
+            self.notes.append(f"will not touch the {', '.join(things)}"
+                              + (f" at {', '.join(places)}" if places else "") + ", as you asked")
+            return
         self.forbidden.add(role)
         if role == "place":
             _carry_instead(self.items)
@@ -829,6 +843,12 @@ class Planner:
                           f"{', '.join(n for n in names[:-1] if n)} before it picks {names[-1]}")
         if self.avoid:
             _drop_candidates(self.items, self.avoid)
+        for item in _walk(self.items):
+            if isinstance(item, Search) and item.pick and item.thing in self.untouchable:
+                banned = self.untouchable[item.thing]
+                item.candidates = [p for p in item.candidates if p not in banned and ANYWHERE not in banned]
+                if not item.candidates:
+                    raise Refusal(f"the command both asks for the {item.thing} and says not to touch it there")
         if self.closed and "open" not in self.forbidden:
             for item in _walk(self.items):
                 if isinstance(item, Search):
