@@ -1,0 +1,218 @@
+"""The offline synthesizer's path for navigation + perception robots (BehaviorTree.CPP operators).
+
+One clause grammar, stage by stage, each its own module:
+
+1. ``normalize`` (shared): case, contractions, shorthand, emoji, arrows, typos towards the
+   contract's words (said back in a note); here also "than" typed for "then", and "the next" /
+   "the second" kept from being read as connectives ("the next visitor", "on the second lap");
+2. ``segment`` (shared): sentences and clauses at connectives; the clauses are aligned back to the
+   tokens so each keeps the exact connective words in front of it ("until" is not "when");
+3. ``navigation_entities``: waypoints, detection classes, the contract's aliases, groups,
+   references ("there", "back", "where you started");
+4. ``navigation_capabilities``: what no skill covers (speech, an arm, doors, elevators, other
+   floors, ...) is refused with the reason; ``navigation_frames``: one frame per clause (skill
+   from the contract's hint verbs; destinations, exclusions, counts, durations, conditions),
+   refusing any left-over word that carries meaning, quoted;
+5. ``navigation_plan``: the frames composed (sequence, fallback, reactive fallback, repeat,
+   timeout, wait-up-to with an else-branch, retries with give-up, exclusions, returns);
+6. ``navigation_tree``: the tree from the contract's skills and permitted operators, and
+   ``navigation_rootstocks``: the contract's rootstocks where they are that same tree (M-Core).
+
+The robot is learned only from its :class:`~console.contract_view.ContractView`; the trees are JSON
+specs with BT.CPP operator names, which the gate reads with the robot's semantics.
+
+    synth = NavigationSynthesizer(view)
+    tree = synth.synthesize("Patrol the lab and the kitchen twice, then come back", start="nrg_entrance")
+    synth.notes, synth.rootstock
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from console.agent.offline.navigation_capabilities import Capabilities
+from console.agent.offline.navigation_entities import EntityIndex
+from console.agent.offline.navigation_frames import ClauseReader, Frame, Span
+from console.agent.offline.navigation_lexicon import NavigationLexicon
+from console.agent.offline.navigation_plan import Planner
+from console.agent.offline.navigation_rootstocks import RootstockFitter
+from console.agent.offline.navigation_tree import TreeBuilder
+from console.agent.offline.parse import Refusal
+from console.agent.offline.normalize import PUNCTUATION, Normalizer, contract_words, english_words
+from console.agent.offline.segment import SENTENCE_ENDS, SOFT_CUTS, match_connective, split
+from console.contract_view import ContractView
+
+__all__ = ["BTCPP_CONTROLS", "NavigationSynthesizer", "is_btcpp"]
+
+BTCPP_CONTROLS = ("Sequence", "Fallback", "ReactiveSequence", "ReactiveFallback")
+"""Names that mark a contract's operators as BehaviorTree.CPP's."""
+
+GLUED_CONNECTIVES = (("the", "moment"), ("the", "minute"), ("the", "second"))
+
+
+def is_btcpp(contract: ContractView) -> bool:
+    """Whether the contract's operators are BehaviorTree.CPP's control nodes."""
+    return any(name in contract.operators for name in BTCPP_CONTROLS)
+
+
+class NavigationSynthesizer:
+    """Operator command -> JSON-spec tree with BT.CPP operators, or a Refusal naming what is missing."""
+
+    def __init__(self, contract: ContractView) -> None:
+        self.contract = contract
+        self.lexicon = NavigationLexicon(contract)
+        self.entities = EntityIndex(contract, self.lexicon)
+        self.reader = ClauseReader(self.lexicon, self.entities, extra_filler=[])
+        own = {w for w in self.reader.known if w.isalpha()}
+        self.normalizer = Normalizer(contract_words(contract), own_words=set(english_words()) | own)
+        self.normalizer.abbreviations = {**self.normalizer.abbreviations, **self.lexicon.data["abbreviations"]}
+        self.capabilities = Capabilities(self.lexicon, self.entities, contract)
+        self.builder = TreeBuilder(contract, self.lexicon)
+        self.fitter = RootstockFitter(contract)
+        self.subjects = frozenset(self.lexicon.data["subjects"]) | {
+            w for p in self.entities.things for w in p}
+        self.notes: list[str] = []
+        self.rootstock: str | None = None
+        self.frames: list[Frame] = []
+
+    def synthesize(self, prompt: str, start: str | None = None) -> dict[str, Any]:
+        """The tree for ``prompt``; ``start`` is the waypoint the robot stands at, if known."""
+        self.notes = []
+        self.rootstock = None
+        normalized = self.normalizer.normalize(prompt)
+        self.notes.extend(normalized.notes)
+        tokens = self._prepare(normalized.tokens)
+        spans = self.segment(tokens)
+        try:
+            self.capabilities.check(spans, self._remark)
+        except Refusal as missing:
+            place = self._unknown_place(spans)
+            raise Refusal(f"{place}; and {missing}" if place else str(missing)) from None
+        self.frames = [self.reader.read(span) for span in spans]
+        planner = Planner(self.lexicon, self.entities, start, self.notes)
+        steps = planner.plan(self.frames)
+        tree = self.builder.build(steps, planner.uses_start)
+        fitted = self.fitter.fit(tree)
+        used = list(dict.fromkeys(self.fitter.used))
+        self.notes.extend(f"used rootstock {name}" for name in used)
+        self.rootstock = used[0] if used else None
+        return fitted
+
+    def _unknown_place(self, spans: list[Span]) -> str | None:
+        """A place the map does not have, said in a request that is refused anyway (both are told)."""
+        for span in spans:
+            try:
+                self.reader.read(span)
+            except Refusal as refusal:
+                if "is not a waypoint" in str(refusal):
+                    return str(refusal)
+        return None
+
+    # ------------------------------------------------------------------ before segmenting
+
+    def _prepare(self, tokens: list[str]) -> list[str]:
+        """"than" typed for "then"; "the next visitor", "the second lap" kept in one piece."""
+        out: list[str] = []
+        confusables = self.lexicon.data.get("confusables", {})
+        for i, token in enumerate(tokens):
+            rule = confusables.get(token)
+            if rule is not None:
+                before = out[-1] if out else ""
+                if not (before in rule.get("unless_after", []) or before.endswith("er")):
+                    self.notes.append(f"read '{token}' as '{rule['read']}'")
+                    token = rule["read"]
+            out.append(token)
+        glued: list[str] = []
+        i = 0
+        while i < len(out):
+            pair = tuple(out[i : i + 2])
+            after = out[i + 2] if i + 2 < len(out) else ""
+            if pair == ("the", "next") or (pair in GLUED_CONNECTIVES and after and after not in self.subjects
+                                           and after not in PUNCTUATION):
+                glued.append("+".join(pair))
+                i += 2
+                continue
+            glued.append(out[i])
+            i += 1
+        return glued
+
+    # ------------------------------------------------------------------ segmenting
+
+    def segment(self, tokens: list[str]) -> list[Span]:
+        """Clauses with the exact words in front of each (aligned back onto the tokens)."""
+        clauses = split(tokens, self._starts_clause)
+        spans: list[Span] = []
+        cursor = 0
+        previous: Span | None = None
+        for index, clause in enumerate(clauses):
+            first = clause.tokens[0]
+            begin = next((k for k in range(cursor, len(tokens)) if tokens[k] == first), cursor)
+            k = begin
+            for word in clause.tokens:
+                while k < len(tokens) and tokens[k] != word:
+                    k += 1
+                k += 1
+            end = min(k, len(tokens))
+            gap = tokens[cursor:begin]
+            tail: list[str] = []
+            if previous is not None and gap:
+                cut = next((g for g, t in enumerate(gap) if t in SOFT_CUTS or t in SENTENCE_ENDS or t in "()"),
+                           None)
+                head = gap[:cut] if cut is not None else []
+                if head and match_connective(head, 0) and match_connective(head, 0)[0] in ("first",):
+                    tail = head
+                    gap = gap[len(head):]
+                previous.tail = tail
+            lead = [t for t in gap if t not in PUNCTUATION]
+            span = Span(index, lead, tokens[begin:end], set(clause.markers), clause.sentence, clause.aside)
+            spans.append(span)
+            previous = span
+            cursor = end
+        if previous is not None:
+            rest = [t for t in tokens[cursor:] if t not in PUNCTUATION]
+            previous.tail = rest
+        return spans
+
+    def _starts_clause(self, tokens: list[str], j: int) -> bool:
+        """Whether a new clause (a command, a condition, a remark) begins at ``tokens[j]``."""
+        k = j
+        while k < len(tokens) and tokens[k] in ("please", "just", "also", "then", "now", "kindly", "so"):
+            k += 1
+        for phrase in self.reader.modal:
+            if tuple(tokens[k : k + len(phrase)]) == phrase:
+                k += len(phrase)
+                break
+        if k >= len(tokens):
+            return False
+        word = tokens[k]
+        nxt = tokens[k + 1] if k + 1 < len(tokens) else ""
+        if word == "back":
+            return nxt in ("up", "off", "away")
+        if word in ("each", "every", "any") and nxt == "time" or word in ("should", "whenever"):
+            return True
+        if word in ("i", "we", "they", "he", "she", "it") and (nxt in self.reader.statement_verbs or nxt.endswith(
+                ("s", "ed"))):
+            return True
+        if word in ("do", "repeat", "try", "give", "keep", "retry", "skip", "avoid", "leave", "no", "stay",
+                    "have", "make", "take", "let", "tell", "say", "ask", "open", "pick", "grab", "bring",
+                    "follow", "count", "call", "snap", "send", "email", "wheel", "push", "climb", "turn"):
+            return True
+        for kind, table in self.reader.phrase_kinds:
+            if kind in ("in_place", "periodic", "pan", "each_time", "in_that_time", "in_way", "forever", "next_one",
+                        "bound"):
+                continue
+            if any(tuple(tokens[k : k + len(p)]) == p for p in table) and not (kind == "exclude" and word in (
+                    "not", "without", "except", "besides", "but")):
+                return True
+        verb = self.lexicon.verb_at(tokens, k)
+        if verb is not None and not self.reader._noun_use(tokens, k):
+            return True
+        return False
+
+    def _remark(self, tokens: list[str]) -> bool:
+        i = 0
+        for phrase in self.reader.modal:
+            if tuple(tokens[: len(phrase)]) == phrase:
+                i = len(phrase)
+                break
+        return self.reader._is_remark(tokens, i)

@@ -1,0 +1,979 @@
+"""Stage 4 of the navigation path: one clause -> a frame (what to do, with which roles filled).
+
+A clause is read in passes, each claiming the tokens it understands, longest phrase first:
+
+1. a *condition* at its front, when a conditional connective leads it ("if", "until", "as soon as",
+   "whenever", "should", "each time"): who or what is seen, has left, failed, or is done;
+2. prefixes that do not change a command ("could you", "I'd like you to", "please");
+3. a *remark* instead of a command ("it's been flaky", "someone left a bag by the lab"): kept only
+   for what its pronouns refer to;
+4. phrases: verbs (the contract's hint verbs and the operator's phrases for them), stop, resume,
+   retry, repeat, exclusions, "in place", "every so often", "left and right", ...;
+5. quantities: durations ("half a minute"), distances, angles, counts ("twice", "three laps"),
+   attempts ("2 tries max"), "on the second lap";
+6. places and things (``navigation_entities``), with the preposition in front of each;
+7. tour nouns ("the usual route", "one round = ..."), directions, speeds, "X first";
+8. filler (``language.yaml``'s and ``navigation.yaml``'s).
+
+Whatever is left is *coverage*: a left-over word that carries meaning — a negation, a number or
+unit, a place or thing, a condition word, an unknown word where a command or a destination should
+be — makes the frame stage refuse, quoting it. Other unknown words are ordinary English.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from console.agent.offline.navigation_entities import DETERMINERS, EntityIndex, Mention, Place, Thing
+from console.agent.offline.navigation_lexicon import NavigationLexicon, Phrase, Sense, forms
+from console.agent.offline.normalize import language
+from console.agent.offline.parse import Refusal
+
+NEGATIONS = frozenset({"not", "no", "never", "nobody", "none", "nothing", "without", "neither", "nor", "noone"})
+CONDITION_WORDS = frozenset({"if", "unless", "until", "till", "while", "whenever", "whilst"})
+CONDITIONAL_TAGS = frozenset({"if", "after", "while", "unless", "otherwise"})
+OPENERS: dict[Phrase, str] = {("should",): "if", ("each", "time"): "whenever", ("every", "time"): "whenever",
+                              ("any", "time"): "whenever", ("whenever",): "whenever", ("anytime",): "whenever"}
+REPEATING_LEADS = frozenset({"whenever", "each time", "every time", "any time", "anytime"})
+
+
+@dataclass
+class Span:
+    """A clause as segmented, with the connective words in front of it."""
+
+    index: int
+    lead: list[str]
+    body: list[str]
+    tags: set[str]
+    sentence: int
+    aside: bool = False
+    tail: list[str] = field(default_factory=list)
+
+
+@dataclass
+class Cond:
+    """A condition: seen | unseen | gone | failed | done | pro (the one before) | otherwise."""
+
+    kind: str
+    lead: str
+    thing: Thing | None = None
+    in_way: bool = False
+    repeat: bool = False
+    count: int | None = None
+    within: float | None = None
+    """Seconds; -1 for "in that time" (the time limit said before)."""
+    qualifier: str = ""
+    words: str = ""
+
+
+@dataclass
+class Verb:
+    sense: Sense
+    pos: int
+    end: int
+    gerund: bool = False
+    forever: bool = False
+    attempt: bool = False
+
+
+@dataclass
+class Tour:
+    """A tour noun: "three laps", "the usual east route", "one round = A, B"."""
+
+    noun: str
+    modifiers: list[str] = field(default_factory=list)
+    scope: Place | None = None
+    definition: bool = False
+
+
+@dataclass
+class Frame:
+    """What one clause asks for."""
+
+    span: Span
+    cond: Cond | None = None
+    verbs: list[Verb] = field(default_factory=list)
+    places: list[tuple[int, str, Place]] = field(default_factory=list)
+    """(position, preposition in front, place), in the order said."""
+    excluded: list[Place] = field(default_factory=list)
+    exclude_lap: int | None = None
+    things: list[tuple[int, Thing]] = field(default_factory=list)
+    count: int | None = None
+    count_over: bool = False
+    count_total: bool = False
+    count_more: bool = False
+    attempts: int | None = None
+    seconds: float | None = None
+    seconds_vague: bool = False
+    bounded: bool = False
+    metres: float | None = None
+    radians: float | None = None
+    direction: str | None = None
+    speed: str | None = None
+    forward: bool = False
+    backward: bool = False
+    flags: set[str] = field(default_factory=set)
+    """periodic, pan, in_place, stay_in_place, no_resume, next_one, each_time, in_way, in_that_time,
+    stop, resume, retry, repeat, repeat_all, forever, attempt, allow, first."""
+    tour: Tour | None = None
+    first_place: Place | None = None
+    relative: Cond | None = None
+    remark: bool = False
+    mentions: list[Mention] = field(default_factory=list)
+    """Everything named, remarks included (what pronouns may refer to)."""
+    unknown_nouns: list[str] = field(default_factory=list)
+    """Nouns no table knows that stand where a thing is named (a remark's subject: "my cat")."""
+    words: list[str] = field(default_factory=list)
+
+    @property
+    def text(self) -> str:
+        return " ".join(self.words)
+
+    @property
+    def acts(self) -> list[str]:
+        return [v.sense.act for v in self.verbs]
+
+    def has(self, flag: str) -> bool:
+        return flag in self.flags
+
+    @property
+    def destinations(self) -> list[Place]:
+        return [p for _, prep, p in self.places if prep not in ("from", "of")]
+
+    @property
+    def source(self) -> Place | None:
+        return next((p for _, prep, p in self.places if prep == "from"), None)
+
+    @property
+    def is_empty(self) -> bool:
+        return not (self.verbs or self.places or self.things or self.flags or self.tour or self.excluded
+                    or self.count or self.attempts or self.seconds or self.metres or self.radians)
+
+
+class ClauseReader:
+    """Reads clauses for one contract."""
+
+    def __init__(self, lexicon: NavigationLexicon, entities: EntityIndex, extra_filler: list[str]) -> None:
+        self.lx = lexicon
+        self.entities = entities
+        data = lexicon.data
+        table = language()
+        self.filler = {tuple(p.split()) for p in [*table.get("filler", []), *data.get("filler", []), *extra_filler]}
+        self.function_words = frozenset(table.get("function_words", [])) | frozenset(
+            w for p in table["connectives"].values() for s in p for w in s.split())
+        self.modal = sorted((tuple(p.split()) for p in data["modal_prefixes"]), key=len, reverse=True)
+        self.phrase_kinds: list[tuple[str, dict[Phrase, str]]] = [
+            (kind, lexicon.phrases(key)) for kind, key in (
+                ("no_resume", "no_resume"), ("stay_in_place", "stay_in_place"), ("next_one", "next_one"),
+                ("resume", "resume"), ("stop", "stop"), ("retry", "retry"), ("repeat", "repeat"),
+                ("exclude", "exclude"), ("in_place", "in_place"), ("periodic", "periodic"), ("pan", "pan"),
+                ("each_time", "each_time"), ("in_that_time", "in_that_time"), ("in_way", "in_the_way"),
+                ("forever", "forever"), ("attempt", "attempt"), ("allow", "allow"), ("bound", "bound"))]
+        self.numbers: dict[str, float] = {k: float(v) for k, v in data["numbers"].items()}
+        self.number_phrases = sorted((tuple(k.split()) for k in data["numbers"]), key=len, reverse=True)
+        self.units: dict[str, str] = {w: unit for unit, words in data["units"].items() for w in words}
+        self.vague = {tuple(k.split()): v for k, v in data["vague"].items()}
+        self.bound = sorted((tuple(p.split()) for p in data["bound"]), key=len, reverse=True)
+        self.total = {tuple(p.split()) for p in data["total"]}
+        self.more = frozenset(data["more"])
+        self.multiples = data["multiples"]
+        self.ordinals: dict[str, int] = data["ordinals"]
+        self.lap_nouns = frozenset(data["lap_nouns"])
+        self.tour_nouns = frozenset(data["tour_nouns"])
+        self.tour_modifiers = frozenset(data["tour_modifiers"])
+        self.directions = {tuple(w.split()): d for d, words in data["directions"].items() for w in words}
+        self.speeds = {tuple(w.split()): s for s, words in data["speeds"].items() for w in words}
+        self.prepositions = sorted((tuple(p.split()) for p in data["place_prepositions"]), key=len, reverse=True)
+        self.see = sorted((tuple(p.split()) for p in data["see_verbs"]), key=len, reverse=True)
+        self.appear = sorted((tuple(p.split()) for p in data["appear"]), key=len, reverse=True)
+        self.leave = sorted((tuple(p.split()) for p in data["leave"]), key=len, reverse=True)
+        self.fail = sorted((tuple(p.split()) for p in data["fail"]), key=len, reverse=True)
+        self.fail_subjects = sorted((tuple(p.split()) for p in data["fail_subjects"]), key=len, reverse=True)
+        self.done = sorted((tuple(p.split()) for p in data["done"]), key=len, reverse=True)
+        self.there_is = sorted((tuple(p.split()) for p in data["there_is"]), key=len, reverse=True)
+        self.in_the_way = sorted((tuple(p.split()) for p in data["in_the_way"]), key=len, reverse=True)
+        self.in_that_time = sorted((tuple(p.split()) for p in data["in_that_time"]), key=len, reverse=True)
+        self.statement_verbs = frozenset(data["statement_verbs"])
+        self.remark_subjects = frozenset(data["remark_subjects"])
+        self.definition_words = frozenset(data["definition_words"])
+        self.known = self._known_words()
+
+    def _known_words(self) -> frozenset[str]:
+        words: set[str] = set(self.function_words)
+        for value in self.lx.data.values():
+            if isinstance(value, list):
+                for item in value:
+                    if isinstance(item, str):
+                        words.update(item.split())
+            elif isinstance(value, dict):
+                for key, item in value.items():
+                    words.update(str(key).split())
+                    if isinstance(item, list):
+                        for entry in item:
+                            words.update(str(entry).split())
+        for phrase in self.lx.verbs:
+            words.update(phrase)
+        for phrase in self.filler:
+            words.update(phrase)
+        return frozenset(words)
+
+    # ------------------------------------------------------------------ the clause
+
+    def read(self, span: Span) -> Frame:
+        tokens = [w for t in span.body for w in t.split("+")]
+        frame = Frame(span, words=tokens)
+        self.used = [False] * len(tokens)
+        self.tokens = tokens
+        lead = [w for t in span.lead for w in t.split("+")]
+        start = 0
+        opener = self._opener(tokens)
+        if opener or (CONDITIONAL_TAGS & span.tags and self._conditional_lead(lead)):
+            frame.cond, start = self._condition(lead, tokens, opener)
+            self._claim(0, start)
+        start = self._prefixes(tokens, start)
+        if frame.cond is None and self._is_remark(tokens, start):
+            frame.remark = True
+            self._remark(frame, start)
+            return frame
+        self._relative(frame, start)
+        self._phrases(frame, start)
+        self._quantities(frame, start)
+        self._entities(frame, start)
+        self._rest(frame, start)
+        self._fillers(start)
+        for tail_word in span.tail:
+            if tail_word == "first" and frame.places and frame.first_place is None and frame.places[-1][0] >= len(tokens) - 1:
+                frame.first_place = frame.places[-1][2]
+                frame.places.pop()
+        self._coverage(frame, start)
+        return frame
+
+    # ------------------------------------------------------------------ helpers
+
+    def _claim(self, a: int, b: int) -> None:
+        for k in range(a, min(b, len(self.used))):
+            self.used[k] = True
+
+    def _free(self, a: int, b: int) -> bool:
+        return b <= len(self.used) and not any(self.used[a:b])
+
+    def _at(self, tokens: list[str], i: int, phrases) -> int:
+        """The length of the longest of ``phrases`` at ``tokens[i]`` (0 if none)."""
+        for phrase in phrases:
+            if tuple(tokens[i : i + len(phrase)]) == phrase:
+                return len(phrase)
+        return 0
+
+    # ------------------------------------------------------------------ conditions
+
+    def _opener(self, tokens: list[str]) -> str | None:
+        for phrase, kind in OPENERS.items():
+            if tuple(tokens[: len(phrase)]) == phrase:
+                return " ".join(phrase)
+        return None
+
+    @staticmethod
+    def _conditional_lead(lead: list[str]) -> bool:
+        return bool(lead) and not (set(lead) <= {"and", "but", "so", "then", ",", "or"})
+
+    def _condition(self, lead: list[str], tokens: list[str], opener: str | None) -> tuple[Cond, int]:
+        """The condition at the front of a clause, and where its action part starts."""
+        lead_text = " ".join(w for w in lead if w not in (",", "and", "but", "so"))
+        i = 0
+        if opener:
+            lead_text = opener
+            i = len(opener.split())
+        words = lead_text.split()
+        repeat = lead_text in REPEATING_LEADS or "whenever" in words
+        kind_of_lead = ("until" if words and words[-1] in ("until", "till") else
+                        "while" if words and words[-1] in ("while", "whilst") else
+                        "otherwise" if _otherwise(lead_text) else lead_text or "if")
+        # the lead may hold the condition's own words ("if you can not" + "get through")
+        joined = [*(w for w in lead if w not in (",",)), *tokens[i:]]
+        offset = len(joined) - len(tokens[i:])
+        cond, used = self._condition_words(joined, kind_of_lead, repeat)
+        if cond is None:
+            if kind_of_lead == "otherwise":
+                return Cond("otherwise", kind_of_lead), i
+            if lead_text in ("before", "after", "once", "when") and not tokens[i:i + 1] == ["you"]:
+                return Cond("done", kind_of_lead), i  # "after that", "once that is done" (read as then)
+            said = " ".join(tokens[i : i + 6])
+            raise Refusal(f"I did not understand the condition '{lead_text} {said}'".replace("  ", " "))
+        end = max(i, i + used - offset)
+        cond.words = " ".join(joined[:used])
+        return cond, end
+
+    def _condition_words(self, w: list[str], lead: str, repeat: bool) -> tuple[Cond | None, int]:
+        # skip the conditional words themselves
+        j = 0
+        while j < len(w) and (w[j] in ("if", "when", "once", "until", "till", "while", "whilst", "whenever", "unless",
+                                       "and", "but", "as", "soon", "moment", "minute", "second", "after",
+                                       "should", "in", "case", "to", "see", "whether", "provided", "that",
+                                       "each", "every", "any", "time", "otherwise", "else", "or", "so")
+                              or w[j] == "the" and w[j + 1 : j + 2] in (["moment"], ["minute"], ["second"])) \
+                and not self._subject_here(w, j):
+            j += 1
+        k = self._at(w, j, self.done)
+        if k:
+            return Cond("done", lead), j + k
+        if w[j : j + 1] == ["you"]:
+            j2 = j + 1
+            neg = False
+            while j2 < len(w) and w[j2] in ("have", "still", "do", "did", "can", "could", "not", "ever", "just",
+                                            "fail", "to", "will", "would"):
+                neg = neg or w[j2] == "not"
+                if w[j2] in ("do", "did") and (j2 + 1 >= len(w) or w[j2 + 1] in (",", "so")):
+                    return Cond("pro", lead, repeat=repeat), j2 + 1
+                j2 += 1
+            if w[j + 1 : j + 2] in (["do"], ["did"]) and not neg and self._at(w, j + 2, self.see) == 0:
+                return Cond("pro", lead, repeat=repeat), j + 2
+            k = self._at(w, j2, self.fail)
+            if k and (neg or w[j2] in ("fail", "fails", "failed") or "not" in w[j:j2 + k]):
+                return Cond("failed", lead), j2 + k
+            k = self._at(w, j2, self.see)
+            if k:
+                thing, end = self._thing(w, j2 + k)
+                if thing is not None:
+                    cond = Cond("unseen" if neg else "seen", lead, thing, repeat=repeat)
+                    return cond, self._cond_tail(w, end, cond)
+            if "not" in w[j:j2]:
+                k = self._at(w, j2, self.fail)
+                if k:
+                    return Cond("failed", lead), j2 + k
+            return None, j
+        k = self._at(w, j, self.there_is)
+        if k:
+            thing, end = self._thing(w, j + k)
+            if thing is not None:
+                cond = Cond("unseen" if thing.negated else "seen", lead, thing, repeat=repeat)
+                return cond, self._cond_tail(w, end, cond)
+        counted = self._failed_count(w, j)
+        if counted is not None:
+            return Cond("failed", lead, count=counted[0]), counted[1]
+        k = self._at(w, j, self.fail_subjects)
+        if k:
+            j2 = j + k
+            while j2 < len(w) and w[j2] in ("still", "all", "also", "then", "again"):
+                j2 += 1
+            k2 = self._at(w, j2, self.fail)
+            if k2:
+                return Cond("failed", lead), j2 + k2
+        thing, end = self._thing(w, j)
+        if thing is not None:
+            while end < len(w) and w[end] in ("still", "also", "finally", "again", "actually", "then"):
+                end += 1
+            qualifier = ""
+            if end < len(w) and w[end] in ("near", "by", "at", "next"):
+                mention = self.entities.mention(w, end + 1 + (w[end] == "next"))
+                if mention is not None and isinstance(mention.entity, Place):
+                    qualifier = " ".join(w[end : mention.end])
+                    end = mention.end
+            k = self._at(w, end, self.appear)
+            if k:
+                cond = Cond("unseen" if thing.negated else "seen", lead, thing, repeat=repeat, qualifier=qualifier)
+                return cond, self._cond_tail(w, end + k, cond)
+            k = self._at(w, end, self.leave)
+            if k:
+                return Cond("gone", lead, thing), end + k
+        return None, j
+
+    def _subject_here(self, w: list[str], j: int) -> bool:
+        """"the moment *you* see", "when *the time* is up": a condition word that begins the subject."""
+        if w[j] == "the" and j + 1 < len(w) and w[j + 1] in ("time",):
+            return True
+        if w[j] in ("any", "every", "each") and j + 1 < len(w) and w[j + 1] != "time":
+            return True
+        if w[j] == "that" and j + 1 < len(w) and w[j + 1] in ("fails", "failed", "does", "did", "is", "will"):
+            return True
+        return False
+
+    def _cond_tail(self, w: list[str], end: int, cond: Cond) -> int:
+        """"... in your way", "... in that time", "... within 30 seconds", "... again"."""
+        while end < len(w):
+            k = self._at(w, end, self.in_the_way)
+            if k:
+                cond.in_way = True
+                end += k
+                continue
+            k = self._at(w, end, self.in_that_time)
+            if k:
+                cond.within = -1
+                end += k
+                continue
+            if w[end] in ("within", "in", "for") and end + 1 < len(w):
+                quantity = self._quantity(w, end + 1)
+                if quantity and quantity[0] == "seconds":
+                    cond.within = quantity[1]
+                    end = quantity[2]
+                    continue
+            if w[end] in ("again", "still", "at", "all", "by", "to", "you", "too", "either"):
+                if w[end] == "to" and w[end + 1 : end + 2] != ["you"]:
+                    break
+                end += 1
+                continue
+            break
+        return end
+
+    def _failed_count(self, w: list[str], j: int) -> tuple[int, int] | None:
+        """"three failed tries", "3 unsuccessful attempts", "two tries"."""
+        number = self._number(w, j)
+        if number is None:
+            return None
+        value, k = number
+        while k < len(w) and w[k] in ("failed", "unsuccessful", "bad", "more"):
+            k += 1
+        if k < len(w) and self.units.get(w[k]) == "tries":
+            return int(value), k + 1
+        return None
+
+    def _thing(self, w: list[str], j: int) -> tuple[Thing | None, int]:
+        while j < len(w) and w[j] in ("still", "really", "actually"):
+            j += 1
+        mention = self.entities.mention(w, j)
+        if mention is not None and isinstance(mention.entity, Thing):
+            return mention.entity, mention.end
+        if mention is not None and isinstance(mention.entity, Place) and mention.entity.kind == "there":
+            return None, j
+        # an unknown noun said as the subject: "the printer", "a cat" (the plan refuses it)
+        k = j
+        while k < len(w) and w[k] in DETERMINERS:
+            k += 1
+        if k > j and k < len(w) and w[k] not in self.known and w[k].isalpha():
+            return Thing("unknown", w[k], said=" ".join(w[j : k + 1])), k + 1
+        return None, j
+
+    # ------------------------------------------------------------------ prefixes and remarks
+
+    def _prefixes(self, tokens: list[str], i: int) -> int:
+        changed = True
+        while changed and i < len(tokens):
+            changed = False
+            for phrase in self.modal:
+                if tuple(tokens[i : i + len(phrase)]) == phrase:
+                    self._claim(i, i + len(phrase))
+                    i += len(phrase)
+                    changed = True
+                    break
+            else:
+                k = self._at(tokens, i, sorted(self.filler, key=len, reverse=True))
+                if k and not self.lx.verb_at(tokens, i):
+                    self._claim(i, i + k)
+                    i += k
+                    changed = True
+        return i
+
+    def _is_remark(self, tokens: list[str], i: int) -> bool:
+        """A statement about the world ("it's been flaky"), not a command to the robot."""
+        if i >= len(tokens):
+            return False
+        if tokens[i] in ("you",):
+            return False
+        if tokens[i] in ("i", "we", "they", "he", "she", "it", "there") and i + 1 < len(tokens):
+            if tokens[i] == "there" and tokens[i + 1] not in ("is", "are", "was", "were"):
+                return False
+            return tokens[i + 1] in self.statement_verbs or tokens[i + 1].endswith(("s", "ed"))
+        j = i
+        if tokens[j] not in self.remark_subjects:
+            return False
+        mention = self.entities.mention(tokens, j)
+        if mention is not None:
+            j = mention.end
+        else:
+            while j < len(tokens) and tokens[j] in DETERMINERS:
+                j += 1
+            j += 1  # the head noun
+        return j < len(tokens) and tokens[j] in self.statement_verbs and not self.lx.verb_at(tokens, i)
+
+    def _remark(self, frame: Frame, start: int) -> None:
+        tokens = self.tokens
+        i = start
+        subject_done = False
+        while i < len(tokens):
+            mention = self.entities.mention(tokens, i)
+            if mention is not None:
+                frame.mentions.append(mention)
+                subject_done = True
+                i = mention.end
+                continue
+            word = tokens[i]
+            if not subject_done and word not in DETERMINERS and word not in self.known and word.isalpha():
+                frame.unknown_nouns.append(word)
+                subject_done = True
+            elif word in self.statement_verbs:
+                subject_done = True
+            i += 1
+
+    # ------------------------------------------------------------------ phrases and verbs
+
+    def _phrases(self, frame: Frame, start: int) -> None:
+        tokens = self.tokens
+        # phrases of several words that no verb reading may break up ("go *back and forth*")
+        for kind, table in self.phrase_kinds:
+            if kind not in ("pan", "periodic", "in_place", "each_time", "in_that_time", "in_way", "stay_in_place",
+                            "no_resume"):
+                continue
+            for i in range(start, len(tokens)):
+                k = self._at(tokens, i, sorted(table, key=len, reverse=True))
+                if k > 1 and self._free(i, i + k):
+                    self._claim(i, i + k)
+                    frame.flags.add(kind)
+        i = start
+        pending_forever = False
+        pending_attempt = False
+        while i < len(tokens):
+            if self.used[i]:
+                i += 1
+                continue
+            if tokens[i] in ("keep", "keeps") and i + 1 < len(tokens) and not any(
+                    self._at(tokens, i, sorted(table, key=len, reverse=True)) for _, table in self.phrase_kinds):
+                nxt = i + 2 if tokens[i + 1] == "on" else i + 1
+                verb = self.lx.verb_at(tokens, nxt)
+                if verb is not None and tokens[nxt].endswith("ing"):
+                    self._claim(i, nxt)
+                    pending_forever = True
+                    i = nxt
+                    continue
+            best: tuple[int, str, Sense | None] = (0, "", None)
+            verb = self.lx.verb_at(tokens, i) if not self._noun_use(tokens, i) else None
+            if verb is not None and self._verb_fits(verb[0], tokens, i + verb[1]):
+                best = (verb[1], "verb", verb[0])
+            for kind, table in self.phrase_kinds:
+                k = self._at(tokens, i, sorted(table, key=len, reverse=True))
+                if k > best[0] or (k == best[0] and k and kind in ("no_resume", "stay_in_place")):
+                    best = (k, kind, None)
+            length, kind, sense = best
+            if not length or not self._free(i, i + length):
+                i += 1
+                continue
+            self._claim(i, i + length)
+            if kind == "verb":
+                assert sense is not None
+                gerund = verb[2] if verb else False
+                frame.verbs.append(Verb(sense, i, i + length, gerund=gerund, forever=pending_forever,
+                                        attempt=pending_attempt))
+                pending_forever = pending_attempt = False
+            elif kind == "exclude":
+                self._exclusion(frame, i + length)
+            elif kind == "forever":
+                frame.flags.add("forever")
+            elif kind == "bound":
+                frame.bounded = True
+            elif kind == "attempt":
+                pending_attempt = True
+                frame.flags.add("attempt")
+            elif kind == "repeat":
+                frame.flags.add("repeat")
+                if "all" in tokens[i : i + length] or "whole" in tokens[i : i + length]:
+                    frame.flags.add("repeat_all")
+            else:
+                frame.flags.add(kind)
+            i += length
+
+    def _noun_use(self, tokens: list[str], i: int) -> bool:
+        """"a full *sweep*", "the *patrol*", "four patrol *rounds*": a tour noun, not a verb."""
+        word = tokens[i]
+        before = tokens[i - 1] if i > 0 else ""
+        if (before in self.numbers and before not in ("a", "an") or _is_number(before)) and word in self.units:
+            return True  # "two goes", "3 rounds"
+        if word not in self.tour_nouns:
+            return False
+        after = tokens[i + 1] if i + 1 < len(tokens) else ""
+        return (before in DETERMINERS or before in self.tour_modifiers or before in self.numbers
+                or before.isdigit() or after in self.tour_nouns or after == "of" and word != "patrol"
+                or before in ("do", "does", "doing", "did", "the"))
+
+    def _verb_fits(self, sense: Sense, tokens: list[str], after: int) -> bool:
+        """A facing phrase that ends in a preposition ("turn to", "look towards") needs someone after it."""
+        phrase_end = tokens[after - 1] if after > 0 else ""
+        if sense.role == "face" and phrase_end in ("to", "toward", "towards", "at", "on"):
+            if after >= len(tokens):
+                return False
+            mention = self.entities.mention(tokens, after)
+            if mention is not None and isinstance(mention.entity, Thing):
+                return True
+            return self.lx.verb_at(tokens, after) is not None and self.lx.verb_at(tokens, after)[0].role == "face"
+        return True
+
+    def _exclusion(self, frame: Frame, i: int) -> None:
+        tokens = self.tokens
+        while i < len(tokens):
+            if tokens[i] in ("and", "or", ",", "the", "also", "either", "nor", "both"):
+                i += 1
+                continue
+            lap = self._lap_ordinal(tokens, i)
+            if lap is not None:
+                frame.exclude_lap = lap[0]
+                self._claim(i, lap[1])
+                i = lap[1]
+                continue
+            mention = self.entities.mention(tokens, i)
+            if mention is not None and isinstance(mention.entity, Thing) and mention.entity.kind == "pronoun":
+                mention = None
+            if mention is None or not self._free(mention.start, mention.end):
+                if i < len(tokens) and tokens[i] in ("it", "that", "this", "them"):
+                    frame.excluded.append(Place("there", said=tokens[i]))
+                    self._claim(i, i + 1)
+                    i += 1
+                    continue
+                break
+            entity = mention.entity
+            if isinstance(entity, Thing):
+                break
+            frame.excluded.append(entity)
+            frame.mentions.append(mention)
+            self._claim(mention.start, mention.end)
+            i = mention.end
+        if not frame.excluded:
+            frame.flags.add("exclude_nothing")
+
+    def _lap_ordinal(self, tokens: list[str], i: int) -> tuple[int, int] | None:
+        """"on the second lap", "the last time round": (lap number, -1 for the last; end)."""
+        j = i
+        if j < len(tokens) and tokens[j] in ("on", "in", "during", "for"):
+            j += 1
+        if j < len(tokens) and tokens[j] == "the":
+            j += 1
+        if j < len(tokens) and tokens[j] in self.ordinals and j + 1 < len(tokens) and tokens[j + 1] in self.lap_nouns:
+            end = j + 2
+            if end < len(tokens) and tokens[end] in ("round", "around"):
+                end += 1
+            return self.ordinals[tokens[j]], end
+        return None
+
+    # ------------------------------------------------------------------ quantities
+
+    def _number(self, tokens: list[str], i: int) -> tuple[float, int] | None:
+        if i >= len(tokens):
+            return None
+        word = tokens[i]
+        try:
+            return float(word), i + 1
+        except ValueError:
+            pass
+        for phrase in self.number_phrases:
+            if tuple(tokens[i : i + len(phrase)]) == phrase:
+                value = self.numbers[" ".join(phrase)]
+                return value, i + len(phrase)
+        return None
+
+    def _quantity(self, tokens: list[str], i: int) -> tuple[str, float, int] | None:
+        """(unit kind, value, end) of a quantity at ``tokens[i]``: "half a minute" -> (seconds, 30)."""
+        for phrase, value in sorted(self.vague.items(), key=lambda kv: -len(kv[0])):
+            if tuple(tokens[i : i + len(phrase)]) == phrase:
+                kind, amount = next(iter(value.items()))
+                return f"vague:{','.join(f'{k}={v}' for k, v in value.items())}", float(amount), i + len(phrase)
+        number = self._number(tokens, i)
+        if number is None:
+            return None
+        value, j = number
+        if tokens[i] in ("a", "an", "single") and j < len(tokens) and self.units.get(tokens[j]) in (
+                "times", "laps", "tries") and tokens[j] not in ("lap", "round", "loop", "try", "go", "attempt", "time"):
+            return None
+        if j < len(tokens) and tokens[j] in ("and", "a") and tokens[j : j + 3] in (["and", "a", "half"],):
+            value += 0.5
+            j += 3
+        if value == 0.5 and j < len(tokens) and tokens[j] in ("a", "an"):
+            j += 1
+        k = j
+        while k < len(tokens) and k - j < 2 and tokens[k] in ("more", "full", "patrol", "extra", "whole", "complete",
+                                                               "failed", "unsuccessful", "further", "additional"):
+            k += 1
+        if k < len(tokens) and tokens[k] in self.units:
+            unit = self.units[tokens[k]]
+            end = k + 1
+            if end < len(tokens) and tokens[end : end + 2] == ["and", "a"] and tokens[end + 2 : end + 3] == ["half"]:
+                value += 0.5
+                end += 3
+            scale = {"minutes": 60.0, "hours": 3600.0, "centimetres": 0.01, "degrees": 3.14159265 / 180}
+            kind = {"seconds": "seconds", "minutes": "seconds", "hours": "seconds", "metres": "metres",
+                    "centimetres": "metres", "degrees": "radians", "radians": "radians"}.get(unit, unit)
+            return kind, value * scale.get(unit, 1.0), end
+        return None
+
+    def _quantities(self, frame: Frame, start: int) -> None:
+        tokens = self.tokens
+        i = start
+        while i < len(tokens):
+            if self.used[i]:
+                i += 1
+                continue
+            lap = self._lap_ordinal(tokens, i)
+            if lap is not None and self._free(i, lap[1]):
+                frame.exclude_lap = lap[0]
+                self._claim(i, lap[1])
+                i = lap[1]
+                continue
+            if tokens[i] in self.multiples and self._free(i, i + 1):
+                frame.count = int(self.multiples[tokens[i]])
+                end = i + 1
+                if end < len(tokens) and tokens[end] == "over":
+                    frame.count_over = True
+                    end += 1
+                self._claim(i, end)
+                i = end
+                continue
+            j = i
+            bounded = False
+            more = False
+            k = self._at(tokens, j, self.bound)
+            if k:
+                bounded = True
+                j += k
+            elif tokens[j] in ("for", "within", "after") or tokens[j : j + 3] in (["for", "the", "next"],
+                                                                                ["over", "the", "next"],
+                                                                                ["for", "the", "following"]):
+                j += 3 if tokens[j + 1 : j + 2] == ["the"] else 1
+                if tokens[i] == "within":
+                    bounded = True
+            if j < len(tokens) and tokens[j] in self.more:
+                more = True
+                j += 1
+            quantity = self._quantity(tokens, j)
+            if quantity is None or not self._free(i, quantity[2]):
+                i += 1
+                continue
+            kind, value, end = quantity
+            if end < len(tokens) and tokens[end] in self.more:
+                more = True
+                end += 1
+            k = self._at(tokens, end, self.bound)
+            if k and tokens[end] in ("max", "maximum", "tops", "at", "or"):
+                bounded = True
+                end += k
+            total = self._at(tokens, end, self.total)
+            if total:
+                end += total
+            if kind.startswith("vague:"):
+                parts = dict(p.split("=") for p in kind[6:].split(","))
+                if "seconds" in parts:
+                    frame.seconds = float(parts["seconds"])
+                    frame.seconds_vague = True
+                if "metres" in parts:
+                    frame.metres = float(parts["metres"])
+                frame.flags.add("vague")
+            elif kind == "seconds":
+                frame.seconds = value
+            elif kind == "metres":
+                frame.metres = value
+            elif kind == "radians":
+                frame.radians = value
+            elif kind in ("times", "laps"):
+                frame.count = int(value)
+                frame.count_total = bool(total)
+                frame.count_more = more
+                if kind == "laps":
+                    frame.tour = frame.tour or Tour(tokens[end - 1 - total] if end - 1 - total >= 0 else "lap")
+            elif kind == "tries":
+                frame.attempts = int(value)
+                frame.count_more = more
+            frame.bounded = frame.bounded or bounded
+            self._claim(i, end)
+            i = end
+
+    # ------------------------------------------------------------------ places and things
+
+    def _entities(self, frame: Frame, start: int) -> None:
+        tokens = self.tokens
+        i = start
+        while i < len(tokens):
+            if self.used[i]:
+                i += 1
+                continue
+            mention = self.entities.mention(tokens, i)
+            if mention is None or not self._free(mention.start, mention.end):
+                i += 1
+                continue
+            self._claim(mention.start, mention.end)
+            frame.mentions.append(mention)
+            if isinstance(mention.entity, Place):
+                frame.places.append((mention.start, self._preposition(tokens, mention.start), mention.entity))
+            else:
+                frame.things.append((mention.start, mention.entity))
+            i = mention.end
+
+    def _relative(self, frame: Frame, start: int) -> None:
+        """"face every person *you come across*", "anyone *who shows up*": a whenever-condition."""
+        tokens = self.tokens
+        for i in range(start, len(tokens)):
+            mention = self.entities.mention(tokens, i)
+            if mention is None:
+                continue
+            thing = mention.entity
+            if not isinstance(thing, Thing) or thing.kind != "class":
+                continue
+            if not (thing.quantifier in ("every", "each", "any") or thing.said.split()[0] in (
+                    "anyone", "anybody", "everyone", "everybody", "whoever")):
+                continue
+            j = mention.end
+            if j < len(tokens) and tokens[j] in ("who", "that", "which"):
+                j += 1
+            k = 0
+            if tokens[j : j + 1] == ["you"]:
+                k = self._at(tokens, j + 1, self.see)
+                if k:
+                    k += 1
+                    if tokens[j + k : j + k + 1] in (["across"], ["into"]):
+                        k += 1
+            else:
+                k = self._at(tokens, j, self.appear)
+            if k and self._free(j, j + k):
+                self._claim(mention.end, j + k)
+                frame.relative = Cond("seen", "whenever", thing, repeat=True, words=" ".join(tokens[mention.start:j + k]))
+                return
+
+    def _preposition(self, tokens: list[str], i: int) -> str:
+        for phrase in self.prepositions:
+            n = len(phrase)
+            if i - n >= 0 and tuple(tokens[i - n : i]) == phrase:
+                self._claim(i - n, i)
+                return " ".join(phrase)
+        if i >= 2 and tokens[i - 2] in ("from", "between") and tokens[i - 1] in ("here", "there"):
+            return ""
+        return ""
+
+    # ------------------------------------------------------------------ tours, directions, the rest
+
+    def _rest(self, frame: Frame, start: int) -> None:
+        tokens = self.tokens
+        for i in range(start, len(tokens)):
+            if self.used[i]:
+                continue
+            word = tokens[i]
+            if word in self.tour_nouns:
+                mods: list[str] = []
+                j = i - 1
+                while j >= start and not self.used[j] and (tokens[j] in self.tour_modifiers or tokens[j] not in self.known) \
+                        and tokens[j].isalpha():
+                    mods.insert(0, tokens[j])
+                    j -= 1
+                self._claim(j + 1, i + 1)
+                definition = (j >= start and tokens[j] in self.definition_words and j == start) or (
+                    j + 1 == start and False)
+                if j >= start and tokens[j] in self.definition_words and not self.used[j]:
+                    self._claim(j, j + 1)
+                    definition = j == start or all(self.used[start:j])
+                tour = frame.tour or Tour(word)
+                tour.noun, tour.modifiers, tour.definition = word, mods, definition
+                if i + 1 < len(tokens) and tokens[i + 1] == "of":
+                    self._claim(i + 1, i + 2)
+                    scope = next((p for pos, _, p in frame.places if pos >= i + 2), None)
+                    if scope is not None:
+                        tour.scope = scope
+                frame.tour = tour
+                continue
+            for phrase, direction in self.directions.items():
+                if tuple(tokens[i : i + len(phrase)]) == phrase and self._free(i, i + len(phrase)):
+                    frame.direction = direction
+                    self._claim(i, i + len(phrase))
+            for phrase, speed in self.speeds.items():
+                if tuple(tokens[i : i + len(phrase)]) == phrase and self._free(i, i + len(phrase)):
+                    frame.speed = speed
+                    self._claim(i, i + len(phrase))
+            if self.used[i]:
+                continue
+            if word in self.lx.words("forward_words"):
+                frame.forward = True
+                self._claim(i, i + 1)
+            elif word in self.lx.words("backward_words"):
+                frame.backward = True
+                self._claim(i, i + 1)
+            elif word == "first":
+                if frame.places and frame.places[-1][0] < i and all(self.used[frame.places[-1][0]:i]):
+                    frame.first_place = frame.places.pop()[2]
+                frame.flags.add("first")
+                self._claim(i, i + 1)
+            elif word in self.lx.words("back_words"):
+                nxt = next((k for k in range(i + 1, len(tokens)) if tokens[k] not in ("to", "at", "in", "over")), None)
+                follows_place = nxt is not None and any(pos == nxt for pos, _, _ in frame.places)
+                if not follows_place:
+                    frame.places.append((i, "", Place("back", said="back")))
+                    frame.places.sort(key=lambda p: p[0])
+                self._claim(i, i + 1)
+            elif word in ("again", "anyway", "instead", "there") and (frame.verbs or frame.places):
+                self._claim(i, i + 1)
+
+    def _fillers(self, start: int) -> None:
+        tokens = self.tokens
+        fillers = sorted(self.filler, key=len, reverse=True)
+        i = start
+        while i < len(tokens):
+            if not self.used[i]:
+                k = self._at(tokens, i, fillers)
+                if k and self._free(i, i + k):
+                    self._claim(i, i + k)
+                    i += k
+                    continue
+            i += 1
+
+    # ------------------------------------------------------------------ coverage
+
+    def _coverage(self, frame: Frame, start: int) -> None:
+        """Refuse a left-over word that carries meaning, quoting it."""
+        tokens = self.tokens
+        left = [i for i in range(start, len(tokens)) if not self.used[i] and tokens[i] not in ",:-->()"]
+        for i in left:
+            word = tokens[i]
+            if word in NEGATIONS:
+                raise Refusal(f"I did not understand '{_quote(tokens, i, 4)}'")
+            if word in self.numbers and word not in ("a", "an", "one", "single") or _is_number(word):
+                raise Refusal(f"I did not understand '{_quote(tokens, max(start, i - 1), 4)}'")
+            if word in self.units and word not in ("s", "m", "go", "time", "run", "pass", "trip", "patrol",
+                                                   "sweep", "round", "loop", "lap", "try", "shot", "cycle"):
+                raise Refusal(f"I did not understand '{_quote(tokens, max(start, i - 2), 4)}'")
+            if word in CONDITION_WORDS:
+                raise Refusal(f"I did not understand '{_quote(tokens, i, 5)}'")
+        # an unknown word where a destination should be: "drive to the cafeteria"
+        for i in left:
+            if i > start and self._after_place_preposition(tokens, i) and tokens[i] not in self.known \
+                    and tokens[i].isalpha() and not self.entities.is_place_word(tokens[i]):
+                words = [tokens[i]]
+                k = i + 1
+                while k < len(tokens) and not self.used[k] and tokens[k] not in self.known and tokens[k].isalpha():
+                    words.append(tokens[k])
+                    k += 1
+                raise Refusal(f"'{' '.join(words)}' is not a waypoint of this robot's map; it knows "
+                              f"{', '.join(self.entities.waypoints)}")
+        # an unknown word in command position: "wheel the chair into the kitchen"
+        head = next((i for i in range(start, len(tokens)) if tokens[i] not in ",:-"), None)
+        if head is not None and not self.used[head] and not frame.verbs and tokens[head].isalpha() \
+                and tokens[head] not in self.function_words and not self._verbless_ok(frame):
+            raise Refusal(f"I did not understand '{_quote(tokens, head, 4)}'")
+        if head is not None and not self.used[head] and not frame.verbs and tokens[head] not in self.known \
+                and tokens[head].isalpha() and (frame.places or frame.things) and not frame.tour:
+            raise Refusal(f"I did not understand '{_quote(tokens, head, 4)}'")
+
+    def _after_place_preposition(self, tokens: list[str], i: int) -> bool:
+        j = i - 1
+        while j >= 0 and tokens[j] in DETERMINERS and not self.used[j]:
+            j -= 1
+        if j < 0:
+            return False
+        return tokens[j] in ("to", "at", "by", "near", "into", "toward", "towards", "past", "via", "beside",
+                             "outside", "inside", "onto") and (j == 0 or tokens[j - 1] not in ("up", "how", "want",
+                                                                                                "like", "need", "have",
+                                                                                                "going", "used"))
+
+    def _verbless_ok(self, frame: Frame) -> bool:
+        """A clause without a verb is fine when it only names places, a tour, or a known phrase."""
+        return bool(frame.places or frame.tour or frame.flags or frame.excluded or frame.cond or frame.count
+                    or frame.attempts)
+
+
+def _otherwise(lead: str) -> bool:
+    spellings = language()["connectives"]["otherwise"]
+    return lead in spellings or any(lead.endswith(s) for s in ("otherwise", "else"))
+
+
+def _quote(tokens: list[str], i: int, n: int) -> str:
+    return " ".join(t for t in tokens[i : i + n] if t not in ",:;")
+
+
+def _is_number(word: str) -> bool:
+    try:
+        float(word)
+        return True
+    except ValueError:
+        return False
+
+
+__all__ = ["ClauseReader", "Cond", "Frame", "Span", "Tour", "Verb", "forms"]

@@ -1,0 +1,1308 @@
+"""Stage 5 of the navigation path: frames -> a plan (the steps of the tree, before operators).
+
+The frames of a command are read in order, sentence by sentence. Most add steps (drive, turn,
+wait, watch, face, drive straight); some change the steps before them:
+
+* a condition clause ("if", "when", "as soon as", "whenever", "should") takes the rest of its
+  sentence as its *reaction*. What the reaction does decides the shape: during a drive, "stop"
+  ends the drive when the class is seen, "carry on" pauses (or faces) and resumes; after a timed
+  watch it is the then-branch; "whenever" repeats it; otherwise the robot waits for the class;
+* "until ..." bounds the activity before it (a patrol, a turn, a hold);
+* "if nobody comes (in that time)", "otherwise" are the else-branch of the timed watch before;
+  "if you can't get through" is a recovery for the drive before, "try again" and a count of
+  attempts make it a retry, and "if it still fails", "after three failed tries" the give-up;
+* counts ("twice", "three laps", "do that two times in total"), durations ("for two minutes"),
+  exclusions ("skip the kitchen", "except", "on the second lap don't bother with the stairs"),
+  tours ("the usual route (A, B, C)", "one round = A, then B"), "finish at X", "kitchen first";
+* places by reference: "there", "back" (where the trip began: its "from", else the robot's
+  start), "where you started" / "here" (the robot's start), pronouns from the sentences before.
+
+Whatever the plan cannot honour is refused with the words that asked for it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Union
+
+from console.agent.offline.navigation_entities import EntityIndex, Place, Thing
+from console.agent.offline.navigation_frames import Cond, Frame, Verb
+from console.agent.offline.navigation_lexicon import NavigationLexicon
+from console.agent.offline.parse import Refusal
+
+START = "{start}"
+"""A destination read from the blackboard: where the robot stood when the tree started."""
+
+
+# ---------------------------------------------------------------------------- steps
+
+
+@dataclass
+class Go:
+    place: str
+
+
+@dataclass
+class Motion:
+    role: str
+    """spin | wait | forward | backup"""
+    params: dict[str, float | str] = field(default_factory=dict)
+    open: bool = False
+    """A turn whose angle was not said: it keeps turning when an "until" follows."""
+
+
+@dataclass
+class Pattern:
+    """Looking around while waiting: a periodic sweep or a pan, once or until halted."""
+
+    kind: str
+    forever: bool = False
+
+
+@dataclass
+class Stay:
+    """Standing by ("hold your position", "keep watch") until a later clause says for what."""
+
+    watch: bool = False
+    klass: str | None = None
+    timeout: float | None = None
+
+
+@dataclass
+class WaitFor:
+    klass: str
+    timeout: float | None = None
+
+
+@dataclass
+class WaitGone:
+    klass: str
+
+
+@dataclass
+class Face:
+    klass: str
+    seconds: float | None = None
+
+
+@dataclass
+class Loop:
+    body: list[Step]
+    count: int
+    """-1: forever (until something else ends it)."""
+
+
+@dataclass
+class Timed:
+    body: list[Step]
+    seconds: float
+
+
+@dataclass
+class Until:
+    klass: str
+    body: list[Step]
+
+
+@dataclass
+class IfSeen:
+    klass: str
+    then: list[Step]
+    otherwise: list[Step] = field(default_factory=list)
+
+
+@dataclass
+class Guard:
+    klass: str
+    legs: list[Go]
+    reaction: str
+    """face | wait"""
+    wait_s: float = 2.0
+
+
+@dataclass
+class Retry:
+    goal: Go
+    attempts: int
+    recovery: list[Step] = field(default_factory=list)
+    give_up: list[Step] | None = None
+    skip: bool = False
+    defaulted: bool = False
+    """The number of attempts was not said."""
+
+
+@dataclass
+class Branch:
+    test: WaitFor
+    then: list[Step] = field(default_factory=list)
+    otherwise: list[Step] = field(default_factory=list)
+
+
+@dataclass
+class PendingTour:
+    """"a sweep of the floor", "the usual route": the waypoints may follow in the next clauses."""
+
+    said: str
+    count: int | None
+    members: list[str] = field(default_factory=list)
+    defined: bool = False
+    known: bool = False
+    """The scope named waypoints ("the hallway", "every waypoint"), used if no list follows."""
+
+
+Step = Union[Go, Motion, Pattern, Stay, WaitFor, WaitGone, Face, Loop, Timed, Until, IfSeen, Guard, Retry,
+             Branch, PendingTour]
+
+INDEFINITE = (Stay, Pattern)
+
+
+class Planner:
+    """Frames -> steps, for one contract and one robot start."""
+
+    def __init__(self, lexicon: NavigationLexicon, entities: EntityIndex, start: str | None,
+                 notes: list[str]) -> None:
+        self.lx = lexicon
+        self.entities = entities
+        self.start = start if start in entities.waypoints else None
+        self.notes = notes
+        self.d = lexicon.defaults
+        self.top: list[Step] = []
+        self.places_said: list[str] = []
+        self.things_said: list[tuple[str, str]] = []
+        """(kind, name): kind person | thing | unknown."""
+        self.exclusions: list[tuple[Place, int | None, str]] = []
+        self.alternatives: list[Branch | Retry | IfSeen] = []
+        self.last_until: Until | None = None
+        self.pending: PendingTour | None = None
+        self.uses_start = False
+
+    # ------------------------------------------------------------------ the command
+
+    def plan(self, frames: list[Frame]) -> list[Step]:
+        sentences: list[list[Frame]] = []
+        for frame in frames:
+            if sentences and sentences[-1][0].span.sentence == frame.span.sentence:
+                sentences[-1].append(frame)
+            else:
+                sentences.append([frame])
+        for number, sentence in enumerate(sentences):
+            self._sentence(sentence, number)
+        self._finish()
+        return self.top
+
+    def _sentence(self, frames: list[Frame], number: int) -> None:
+        container = self.top
+        self.sentence_begin = len(container)
+        i = 0
+        while i < len(frames):
+            frame = frames[i]
+            if frame.remark:
+                self._remark(frame)
+                i += 1
+                continue
+            if self.pending is not None and self._absorb(frame):
+                i += 1
+                continue
+            self.pending = None if frame.verbs else self.pending
+            nxt = frames[i + 1] if i + 1 < len(frames) else None
+            if nxt is not None and nxt.cond is not None and nxt.cond.kind == "seen" and nxt.cond.lead == "while" \
+                    and self._is_reaction(frame):
+                end = self._group_end(frames, i + 2)
+                container = self._reaction(nxt, [frame, *frames[i + 2 : end]], container)
+                i = end
+                continue
+            if frame.relative is not None:
+                end = self._group_end(frames, i + 1)
+                container = self._seen(frame.relative, [frame, *frames[i + 1 : end]], container)
+                i = end
+                continue
+            cond = frame.cond
+            if cond is not None and cond.kind in ("seen", "unseen", "failed", "otherwise", "pro") \
+                    and cond.lead not in ("until",):
+                end = self._group_end(frames, i + 1)
+                container = self._reaction(frame, frames[i + 1 : end], container)
+                i = end
+                continue
+            if cond is not None and cond.lead == "until":
+                self._until(cond, container, frame)
+                if self._has_action(frame):
+                    self._action(frame, container)
+                i += 1
+                continue
+            if cond is not None and cond.kind == "gone":
+                self._gone(cond, container)
+            self._action(frame, container)
+            i += 1
+
+    def _group_end(self, frames: list[Frame], i: int) -> int:
+        while i < len(frames):
+            cond = frames[i].cond
+            if cond is not None and cond.kind in ("seen", "unseen", "failed", "otherwise", "pro") \
+                    and cond.lead not in ("until", "while"):
+                break
+            i += 1
+        return i
+
+    # ------------------------------------------------------------------ references
+
+    def _remark(self, frame: Frame) -> None:
+        named = []
+        for mention in frame.mentions:
+            entity = mention.entity
+            if isinstance(entity, Place) and entity.kind == "waypoint":
+                self.places_said.append(entity.name)
+                named.append(entity.said)
+            elif isinstance(entity, Thing) and entity.kind == "class":
+                self.things_said.append(("person" if entity.name == self.entities.person else "thing", entity.name))
+                named.append(entity.said)
+        for noun in frame.unknown_nouns:
+            self.things_said.append(("unknown", noun))
+        if named:
+            self.notes.append(f"read '{frame.text}' as a remark (no step of its own)")
+
+    def _thing(self, thing: Thing | None, frame: Frame | None = None) -> str:
+        """The detection class a thing names (a pronoun: the one said before)."""
+        if thing is None:
+            if frame is not None:
+                thing = next((t for _, t in frame.things), None)
+            if thing is None:
+                return self._person_default()
+        if thing.kind == "class":
+            self.things_said.append(("person" if thing.name == self.entities.person else "thing", thing.name))
+            return thing.name
+        if thing.kind == "unknown":
+            raise Refusal(f"'{thing.said}' is not something this robot can detect; it detects "
+                          f"{', '.join(self.entities.classes)}")
+        wanted = "person" if thing.name == "person" else "thing"
+        for kind, name in reversed(self.things_said):
+            if kind == "unknown" and (wanted == "person" or thing.said in ("it", "one")):
+                raise Refusal(f"'{name}' is not something this robot can detect; it detects "
+                              f"{', '.join(self.entities.classes)}")
+            if kind == wanted or (wanted == "thing" and kind == "person" and thing.said not in ("it",)):
+                return name
+        if wanted == "person":
+            return self._person_default()
+        raise Refusal(f"I did not understand what '{thing.said}' is; say what to look for "
+                      f"({', '.join(self.entities.classes)})")
+
+    def _person_default(self) -> str:
+        if self.entities.person is None:
+            raise Refusal("the request speaks of a person, but this robot's contract names no person class")
+        return self.entities.person
+
+    def _places(self, frame: Frame) -> list[str]:
+        """The waypoints a frame drives to, in order (references resolved)."""
+        places = [p for p in frame.destinations]
+        source = frame.source
+        if source is not None and source.kind == "waypoint" and source.name != self._end_place(self.top):
+            places.insert(0, source)  # "from the west end to the east end": start there
+        explicit = [p for p in places if p.kind == "waypoint"]
+        out: list[str] = []
+        for place in places:
+            if place.kind == "group" and explicit and all(p.name in place.members for p in explicit):
+                continue  # "walk the hallway from the west end to the east end"
+            out.extend(self._resolve(place, frame, len(places)))
+        return out
+
+    def _resolve(self, place: Place, frame: Frame, n: int) -> list[str]:
+        if place.kind == "waypoint":
+            self.places_said.append(place.name)
+            return [place.name]
+        if place.kind == "group":
+            if place.count is not None and place.count != len(place.members):
+                raise Refusal(f"'{place.said}' names {len(place.members)} waypoints "
+                              f"({', '.join(place.members)}), not {place.count}")
+            plural = place.name.endswith("s") or place.count or frame.tour or "patrol" in frame.acts \
+                or frame.has("pan") or frame.excluded == [] and False
+            if not plural and not self._tour_like(frame):
+                raise Refusal(f"'{place.said}' could be {' or '.join(place.members)}; say which one")
+            return list(place.members)
+        if place.kind == "all":
+            return list(place.members)
+        if place.kind == "there":
+            if not self.places_said:
+                raise Refusal(f"I did not understand where '{place.said}' is; name the waypoint")
+            return [self.places_said[-1]]
+        if place.kind == "previous":
+            visited = self._visited()
+            if len(visited) < 2:
+                raise Refusal(f"there is no '{place.said}' yet in the plan")
+            return [visited[-2]]
+        if place.kind == "back":
+            source = frame.source
+            if source is not None and source.kind == "waypoint":
+                return [source.name]
+            return [self._start_place(place)]
+        if place.kind == "start":
+            return [self._start_place(place)]
+        raise Refusal(f"I did not understand '{place.said}'")
+
+    def _start_place(self, place: Place) -> str:
+        if self.start is not None:
+            self.notes.append(f"'{place.said}' read as {self.start}, where the robot stands now")
+            return self.start
+        self.uses_start = True
+        return START
+
+    def _tour_like(self, frame: Frame) -> bool:
+        return bool(frame.tour) or any(a in ("patrol", "tour", "visit") for a in frame.acts) or frame.has("pan")
+
+    def _visited(self, steps: list[Step] | None = None) -> list[str]:
+        out: list[str] = []
+        for step in steps if steps is not None else self.top:
+            if isinstance(step, Go):
+                out.append(step.place)
+            elif isinstance(step, (Loop, Timed, Until)):
+                out.extend(self._visited(step.body))
+            elif isinstance(step, Guard):
+                out.extend(g.place for g in step.legs)
+            elif isinstance(step, Retry):
+                out.append(step.goal.place)
+            elif isinstance(step, PendingTour):
+                out.extend(step.members)
+        return out
+
+    # ------------------------------------------------------------------ plain actions
+
+    @staticmethod
+    def _has_action(frame: Frame) -> bool:
+        return bool(frame.verbs or frame.places or frame.tour or frame.flags - {"vague", "first", "attempt"})
+
+    def _is_reaction(self, frame: Frame) -> bool:
+        return frame.has("stop") or any(a in ("wait", "face", "greet") for a in frame.acts)
+
+    def _action(self, frame: Frame, container: list[Step]) -> None:
+        before = len(container)
+        steps = self._steps(frame, container)
+        lead = " ".join(frame.span.lead)
+        if lead in ("but first", "before that", "before you do that", "but before that") and self.last_frame:
+            index = self.last_frame
+            container[index:index] = steps
+        else:
+            container.extend(steps)
+        self.last_frame = before
+
+    last_frame = 0
+
+    def _steps(self, frame: Frame, container: list[Step]) -> list[Step]:
+        """The steps one frame adds (it may also change the steps before it)."""
+        acts = frame.acts
+        out: list[Step] = []
+        self._exclusions(frame)
+        if frame.first_place is not None:
+            self._first(frame, container)
+        if frame.has("no_resume") or frame.has("stop") and not (frame.seconds and not frame.places):
+            if frame.destinations and not acts:
+                pass  # "no need to carry on to the kitchen": nothing more to do
+            if not acts:
+                return out
+        if frame.has("stay_in_place"):
+            if any(isinstance(s, (Go, Loop)) for s in container[self.sentence_begin:]) and acts and "go" in acts:
+                raise Refusal(f"I did not understand '{frame.text}': it says not to drive")
+            if not acts:
+                return out
+        if frame.has("repeat") or frame.count_over:
+            if acts or frame.destinations:
+                # "stairwell then lift, twice over": this clause's own steps, then the repeat
+                count, frame.count = frame.count, None
+                flags = set(frame.flags)
+                frame.flags -= {"repeat", "repeat_all", "next_one"}
+                over, frame.count_over = frame.count_over, False
+                container.extend(self._steps(frame, container))
+                frame.count, frame.flags, frame.count_over = count, flags, over
+            self._repeat(frame, container)
+            return out
+        if frame.has("retry") and not acts:
+            return out
+        if frame.has("resume") and not acts and not frame.destinations:
+            return out
+        if frame.tour is not None and not acts or "tour" in acts or "patrol" in acts and frame.tour is not None:
+            return self._tour(frame, container)
+        if frame.has("attempt") and frame.attempts is None and frame.count is not None and not frame.tour:
+            frame.attempts, frame.count = frame.count, None
+        nav = [v for v in frame.verbs if v.sense.role == "navigate"]
+        other = [v for v in frame.verbs if v.sense.role != "navigate"]
+        if not frame.verbs:
+            if frame.has("allow"):
+                return self._allow(frame, container)
+            if frame.destinations:
+                return self._drive(frame, container)
+            if frame.seconds and frame.has("stop"):
+                return [self._wait(frame.seconds)]
+            if frame.attempts is not None and self._last_go(container) is not None:
+                self._attempts_on(self._last_go(container), frame, container)
+                return out
+            return out
+        if frame.has("allow"):
+            return self._allow(frame, container)
+        if nav and frame.forward:
+            return [self._straight("forward", frame)]
+        if nav and frame.backward:
+            return [self._straight("backup", frame)]
+        first = frame.verbs[0]
+        if nav and other and first.sense.role == "navigate":
+            # "go wait by the snack machine": drive there, then do the rest there
+            out.extend(self._drive(frame, container, verbs=nav))
+            frame.places = [p for p in frame.places if p[1] == "from"]
+        elif nav and not other:
+            return self._drive(frame, container)
+        if frame.span.aside and self._restates(frame, container):
+            return out
+        if not frame.things and any(v.sense.role == "face" for v in other) and (
+                frame.seconds is not None or any(p.kind == "there" for p in frame.destinations)):
+            # "watch another 15 seconds there": keep watch (there is no one to face yet)
+            watch = self.lx.verbs.get(("watch", "for"))
+            if watch is not None:
+                other = [Verb(watch, v.pos, v.end) if v.sense.role == "face" else v for v in other]
+                frame.verbs = [*nav, *other]
+        primary = [v for v in other if not v.gerund] or other
+        secondary = [v for v in other if v.gerund and v not in primary]
+        acts = [v.sense.act for v in primary]
+        station = self._station(frame)
+        if station is not None and not (out and isinstance(out[-1], Go) and out[-1].place == station):
+            out.append(Go(station))
+        if any(a in ("spin", "search", "pan", "half_turn") for a in acts) or (
+                "wait" in acts and any(v.sense.role == "spin" for v in secondary)):
+            spin_verb = next((v for v in [*primary, *secondary] if v.sense.role == "spin"))
+            out.extend(self._spin(frame, spin_verb.sense.act, secondary))
+            acts = [a for a in acts if a not in ("spin", "search", "pan", "half_turn", "wait")]
+        for act in dict.fromkeys(acts):
+            out.extend(self._other(act, frame, container, out))
+        if secondary and any(v.sense.role == "backup" for v in secondary) and frame.has("each_time"):
+            go = self._last_go(container)
+            if go is not None:
+                recovery = [self._straight("backup", frame)]
+                self._attempts_on(go, frame, container, recovery=recovery)
+        return out
+
+    def _restates(self, frame: Frame, container: list[Step]) -> bool:
+        """"look around (just turn in place)": an aside that says the same act again adds nothing."""
+        last = container[-1] if container else None
+        roles = {v.sense.role for v in frame.verbs}
+        if roles == {"spin"} and isinstance(last, (Motion, Pattern)) and (
+                not isinstance(last, Motion) or last.role == "spin"):
+            if isinstance(last, Motion):
+                if frame.direction:
+                    last.params.pop("angle", None) if False else None
+                if frame.speed == "slow":
+                    last.params["speed"] = self.d["slow_turn"]
+            return True
+        return False
+
+    def _other(self, act: str, frame: Frame, container: list[Step], out: list[Step]) -> list[Step]:
+        if act in ("wait",):
+            return [self._hold(frame)]
+        if act == "watch":
+            return [self._watch(frame)]
+        if act in ("face", "greet"):
+            return self._face(act, frame, container, out)
+        if act in ("forward", "approach"):
+            return [self._straight("forward", frame)]
+        if act == "backup":
+            return [self._straight("backup", frame)]
+        if act == "check":
+            if frame.destinations:
+                return self._drive(frame, container)
+            raise Refusal(f"I did not understand '{frame.text}'; this robot checks for "
+                          f"{', '.join(self.entities.classes)} while it does something else")
+        return []
+
+    # -- driving
+
+    def _drive(self, frame: Frame, container: list[Step], verbs=None) -> list[Step]:
+        acts = [v.sense.act for v in (verbs if verbs is not None else frame.verbs)]
+        places = self._places(frame)
+        if "finish" in acts:
+            end = self._end_place(container)
+            return [] if places and end == places[-1] else [Go(p) for p in places[-1:]]
+        if not places:
+            if "return" in acts:
+                places = [self._start_place(Place("back", said="back"))]
+            elif frame.has("resume") or frame.has("stay_in_place"):
+                return []
+            else:
+                raise Refusal(f"I did not understand where to go in '{frame.text}'; this robot drives to "
+                              f"{', '.join(self.entities.waypoints)}")
+        legs: list[Step] = [Go(p) for p in _dedupe(places)]
+        repeats = frame.count
+        forever = any(v.forever for v in frame.verbs) or frame.has("forever")
+        patrol = "patrol" in acts or frame.has("pan") or forever and len(legs) > 1
+        if frame.attempts is not None or frame.has("attempt") and frame.count is not None:
+            attempts = frame.attempts if frame.attempts is not None else frame.count
+            steps: list[Step] = list(legs[:-1])
+            last = legs[-1]
+            assert isinstance(last, Go)
+            steps.append(Retry(last, int(attempts or 1)))
+            self.alternatives.append(steps[-1])  # type: ignore[arg-type]
+            return steps
+        if repeats is not None and repeats != 1:
+            return [self._timed(frame, Loop(legs, repeats))]
+        if patrol and repeats is None:
+            loop = Loop(legs, -1)
+            return [self._timed(frame, loop)]
+        if frame.seconds and not frame.seconds_vague and patrol:
+            return [Timed([Loop(legs, -1)], frame.seconds)]
+        return legs
+
+    def _timed(self, frame: Frame, step: Loop) -> Step:
+        if frame.seconds and not frame.seconds_vague:
+            return Timed([step], frame.seconds)
+        return step
+
+    def _end_place(self, steps: list[Step]) -> str | None:
+        visited = self._visited(steps)
+        return visited[-1] if visited else self.start
+
+    def _last_go(self, container: list[Step]) -> Go | None:
+        for step in reversed(container):
+            if isinstance(step, Go):
+                return step
+            if isinstance(step, Retry):
+                return step.goal
+            if isinstance(step, (Loop, Timed, Until)):
+                found = self._last_go(step.body)
+                if found is not None:
+                    return found
+            if isinstance(step, Guard):
+                return step.legs[-1]
+        return None
+
+    def _station(self, frame: Frame) -> str | None:
+        for _, prep, place in frame.places:
+            if prep in ("at", "by", "near", "in", "in front of", "next to", "outside", "beside", "to", "over to"):
+                if place.kind == "start":
+                    return None  # "wait here"
+                if place.kind == "there":
+                    return None  # "watch another 15 seconds there": where it already is
+                resolved = self._resolve(place, frame, 1)
+                return resolved[0]
+        return None
+
+    def _straight(self, role: str, frame: Frame) -> Motion:
+        if not self.lx.has(role):
+            raise Refusal(f"this robot has no skill to drive {'forward' if role == 'forward' else 'backwards'}")
+        default = self.d["forward_m"] if role == "forward" else self.d["backup_m"]
+        return Motion(role, {"distance": frame.metres if frame.metres is not None else default})
+
+    def _wait(self, seconds: float) -> Motion:
+        return Motion("wait", {"seconds": seconds})
+
+    def _hold(self, frame: Frame) -> Step:
+        if frame.seconds is not None and not frame.bounded:
+            return self._wait(frame.seconds)
+        if frame.seconds is not None:
+            return Stay(watch=True, klass=None, timeout=frame.seconds)
+        return Stay()
+
+    def _watch(self, frame: Frame) -> Step:
+        thing = next((t for _, t in frame.things), None)
+        if thing is None and not frame.has("next_one"):
+            if frame.seconds is not None and frame.span.lead != ["another"] and not frame.count_more \
+                    and not self._watched():
+                return self._wait(frame.seconds)  # "wait for a bit"
+            klass = self._watched()
+            if klass is None:
+                return Stay(watch=True, timeout=frame.seconds)
+            return WaitFor(klass, frame.seconds)
+        if frame.has("next_one"):
+            return Stay(watch=True, klass=self._watched())
+        return WaitFor(self._thing(thing, frame), frame.seconds)
+
+    def _watched(self) -> str | None:
+        for kind, name in reversed(self.things_said):
+            if kind in ("person", "thing"):
+                return name
+        return None
+
+    def _face(self, act: str, frame: Frame, container: list[Step], out: list[Step]) -> list[Step]:
+        klass = self._thing(next((t for _, t in frame.things), None), frame)
+        seconds = frame.seconds
+        if seconds is None and (act == "greet" or frame.has("vague")):
+            seconds = self.d["brief_face_s"]
+        face = Face(klass, seconds)
+        previous = (out or container)[-1] if (out or container) else None
+        if isinstance(previous, Face) and previous.klass == klass:
+            if seconds is not None and previous.seconds is None:
+                previous.seconds = seconds
+            return []  # "turn toward them and keep facing them": one facing
+        if frame.relative is not None:
+            return [face]
+        return [face]
+
+    # -- turning
+
+    def _spin(self, frame: Frame, act: str, secondary) -> list[Step]:
+        if not self.lx.has("spin"):
+            raise Refusal("this robot has no skill to turn in place")
+        if frame.has("periodic"):
+            return [Pattern("sweep")]
+        if act == "pan" or frame.has("pan"):
+            return [Pattern("pan")]
+        speed = self.d["slow_turn"] if frame.speed == "slow" else self.d["fast_turn"] if frame.speed == "fast" else None
+        params: dict[str, float | str] = {}
+        if speed is not None:
+            params["speed"] = speed
+        sign = -1.0 if frame.direction == "right" else 1.0
+        thing = next((t for _, t in frame.things), None)
+        if act == "search" and thing is not None:
+            klass = self._thing(thing, frame)
+            params["direction"] = frame.direction or "left"
+            return [Until(klass, [Motion("spin", params)])]
+        if frame.radians is not None:
+            params["angle"] = round(sign * frame.radians, 2)
+            return [Motion("spin", params)]
+        if frame.seconds is not None and not frame.seconds_vague:
+            params["direction"] = frame.direction or "left"
+            return [Timed([Motion("spin", params)], frame.seconds)]
+        angle = self.d["half_turn"] if act == "half_turn" or (frame.count is None and "half" in frame.words) \
+            else self.d["full_turn"]
+        params["angle"] = round(sign * angle, 2)
+        motion = Motion("spin", params, open=act not in ("half_turn",))
+        if frame.count is not None and frame.count > 1:
+            return [Loop([motion], frame.count)]
+        return [motion]
+
+    # ------------------------------------------------------------------ tours, repeats, exclusions
+
+    def _tour(self, frame: Frame, container: list[Step]) -> list[Step]:
+        tour = frame.tour
+        places = self._places(frame) if frame.destinations else []
+        said = " ".join([*(tour.modifiers if tour else []), tour.noun if tour else "patrol"])
+        if tour is not None and tour.definition and self._defining(container, places):
+            return []
+        scope = [p for p in frame.destinations if p.kind in ("group", "all")]
+        if places and not (scope and len(places) == len(scope[0].members) and len(frame.destinations) == 1):
+            count = frame.count if frame.count is not None else (
+                -1 if "patrol" in frame.acts and frame.tour is None else 1)
+            if frame.has("forever"):
+                count = -1
+            step: Step = Loop([Go(p) for p in _dedupe(places)], count) if count != 1 else None  # type: ignore[assignment]
+            if step is None:
+                return [Go(p) for p in _dedupe(places)]
+            if frame.seconds and not frame.seconds_vague and isinstance(step, Loop):
+                step = Timed([step], frame.seconds)
+            return [step]
+        pending = PendingTour(said, frame.count, list(places), known=bool(places))
+        self.pending = pending
+        return [pending]
+
+    def _defining(self, container: list[Step], places: list[str]) -> bool:
+        """"One round = A, then B": the waypoints of the tour said just before."""
+        target = next((s for s in reversed(container) if isinstance(s, PendingTour)), None)
+        if target is None:
+            return False
+        target.members = list(places)
+        target.defined = True
+        self.pending = target
+        return True
+
+    def _absorb(self, frame: Frame) -> bool:
+        """A list of places straight after a tour that named none: the tour's waypoints."""
+        pending = self.pending
+        assert pending is not None
+        if frame.verbs or frame.cond is not None or not frame.destinations or frame.excluded:
+            if frame.tour is not None and frame.tour.definition and not frame.verbs:
+                places = self._places(frame)
+                pending.members = list(places)
+                pending.defined = True
+                return True
+            return False
+        places = self._places(frame)
+        if pending.defined or (pending.members and not pending.known):
+            pending.members.extend(places)
+        else:
+            pending.members = list(places)
+        pending.defined = True
+        if frame.count is not None and pending.count is None:
+            pending.count = frame.count
+        if frame.first_place is not None:
+            self._first(frame, [pending])
+        return True
+
+    def _repeat(self, frame: Frame, container: list[Step]) -> None:
+        if frame.has("repeat_all") or (frame.has("next_one") and frame.has("repeat") and "all" in frame.words):
+            scope_start = 0
+        elif frame.has("next_one"):
+            scope_start = next((k for k in range(len(container) - 1, -1, -1)
+                                if isinstance(container[k], (WaitFor, Until, Stay, Loop))), 0)
+            if isinstance(container[scope_start] if container else None, Loop) and container[scope_start].count == -1:
+                return  # already repeats for every visitor
+        else:
+            scope_start = self.sentence_begin if len(container) > self.sentence_begin else self._previous_sentence()
+        body = container[scope_start:]
+        if not body:
+            raise Refusal(f"I did not understand what to repeat in '{frame.text}'")
+        if frame.has("next_one") or frame.has("forever") or (frame.count is None and "again" not in frame.words
+                                                            and frame.has("repeat") and not frame.count_over
+                                                            and "for" in frame.words):
+            count = -1
+        elif frame.count is not None:
+            count = frame.count + (1 if frame.count_more else 0)
+        else:
+            count = 2
+        del container[scope_start:]
+        container.append(Loop(body, count))
+
+    def _previous_sentence(self) -> int:
+        return self.previous_begin if hasattr(self, "previous_begin") else 0
+
+    def _first(self, frame: Frame, container: list[Step]) -> None:
+        """"(kitchen first)": the loop (or list) before starts at that place."""
+        place = frame.first_place
+        assert place is not None
+        names = self._resolve(place, frame, 1)
+        for step in reversed(container):
+            body = step.body if isinstance(step, Loop) else step.members if isinstance(step, PendingTour) else None
+            if body is None:
+                continue
+            index = next((k for k, s in enumerate(body) if (s.place if isinstance(s, Go) else s) == names[0]), None)
+            if index is None:
+                raise Refusal(f"'{place.said} first' is not one of the places of the tour before")
+            body[:] = body[index:] + body[:index]
+            return
+        # the places of this frame itself
+        places = frame.places
+        order = [p for p in places if p[2].kind == "waypoint" and p[2].name == names[0]]
+        if not order and not any(isinstance(s, Go) and s.place == names[0] for s in container):
+            raise Refusal(f"'{place.said} first' is not one of the places said")
+
+    def _exclusions(self, frame: Frame) -> None:
+        lap = frame.exclude_lap
+        for place in frame.excluded:
+            self.exclusions.append((place, lap, frame.text))
+        if frame.has("exclude_nothing") and not frame.excluded:
+            raise Refusal(f"I did not understand what to leave out in '{frame.text}'")
+
+    # ------------------------------------------------------------------ conditions
+
+    def _reaction(self, cond_frame: Frame, rest: list[Frame], container: list[Step]) -> list[Step]:
+        """A condition and what to do then (the rest of its sentence)."""
+        cond = cond_frame.cond
+        assert cond is not None
+        frames = ([cond_frame] if self._has_action(cond_frame) else []) + rest
+        if cond.kind == "unseen":
+            branch = self._open_wait(container, cond)
+            return self._fill(branch.otherwise, frames)
+        if cond.kind == "otherwise":
+            target = self._alternative()
+            if target is None:
+                raise Refusal(f"I did not understand what 'otherwise' is the alternative to in "
+                              f"'{cond_frame.text}'")
+            if isinstance(target, Retry):
+                return self._give_up(target, frames)
+            return self._fill(target.otherwise, frames)
+        if cond.kind == "failed":
+            return self._failure(cond, frames, container)
+        if cond.kind == "pro" and self.last_until is not None:
+            return self._fill(container, frames)
+        if cond_frame is not None and cond.lead == "while" and frames and frames[0] is not cond_frame:
+            pass
+        return self._seen(cond, frames, container)
+
+    def _fill(self, target: list[Step], frames: list[Frame]) -> list[Step]:
+        for i, frame in enumerate(frames):
+            if frame.cond is not None and frame.cond.lead == "until":
+                self._until(frame.cond, target, frame)
+                if self._has_action(frame):
+                    self._action(frame, target)
+                continue
+            if frame.cond is not None and frame.cond.kind == "gone":
+                self._gone(frame.cond, target)
+            self._action(frame, target)
+        return target
+
+    def _open_wait(self, container: list[Step], cond: Cond) -> Branch:
+        """The timed watch an "if nobody comes" is the else-branch of (made a branch)."""
+        klass = self._thing(cond.thing) if cond.thing is not None and cond.thing.kind != "pronoun" else None
+        for branch in reversed(self.alternatives):
+            if isinstance(branch, Branch) and not branch.otherwise:
+                if cond.within and cond.within > 0 and branch.test.timeout is None:
+                    branch.test.timeout = cond.within
+                return branch
+        located = self._find_timed(self.top)
+        if located is not None:
+            holder, index = located
+            step = holder[index]
+            timeout = step.timeout if isinstance(step, (Stay, WaitFor)) else step.params["seconds"]  # type: ignore[union-attr]
+            test = WaitFor(klass or getattr(step, "klass", None) or self._person_default(), timeout)  # type: ignore[arg-type]
+            if cond.within and cond.within > 0:
+                test.timeout = cond.within
+            if test.timeout is None:
+                raise Refusal(f"'if {cond.words or 'nobody comes'}' needs a time limit for the watch before it; "
+                              f"say how long to wait")
+            branch = Branch(test)
+            holder[index] = branch
+            self.alternatives.append(branch)
+            return branch
+        if cond.within and cond.within > 0:
+            branch = Branch(WaitFor(klass or self._person_default(), cond.within))
+            container.append(branch)
+            self.alternatives.append(branch)
+            return branch
+        raise Refusal(f"I did not understand '{cond.words}': it needs a watch with a time limit before it "
+                      f"(say how long to wait)")
+
+    def _find_timed(self, steps: list[Step]) -> tuple[list[Step], int] | None:
+        """The last watch or wait with a time limit (searched into branches)."""
+        for index in range(len(steps) - 1, -1, -1):
+            step = steps[index]
+            if isinstance(step, (Stay, WaitFor)) and step.timeout is not None:
+                return steps, index
+            if isinstance(step, Motion) and step.role == "wait":
+                return steps, index
+            if isinstance(step, Branch):
+                inner = self._find_timed(step.otherwise) or self._find_timed(step.then)
+                if inner is not None:
+                    return inner
+        return None
+
+    def _alternative(self) -> Branch | Retry | IfSeen | None:
+        for target in reversed(self.alternatives):
+            if isinstance(target, Retry) and target.give_up is None:
+                return target
+            if isinstance(target, (Branch, IfSeen)) and not target.otherwise:
+                return target
+        return None
+
+    def _failure(self, cond: Cond, frames: list[Frame], container: list[Step]) -> list[Step]:
+        retry = next((a for a in reversed(self.alternatives) if isinstance(a, Retry) and a.give_up is None), None)
+        go = self._last_go(container)
+        latest = self.alternatives[-1] if self.alternatives else None
+        if retry is not None and (retry.goal is go or go is None or latest is retry):
+            said_retry = any(f.has("retry") for f in frames)
+            if not said_retry and (cond.count is not None or retry.recovery or retry.attempts > 1 or
+                                   "still" in cond.words or "all" in cond.words or "that" in cond.words):
+                if cond.count is not None:
+                    retry.attempts = cond.count
+                    retry.defaulted = False
+                return self._give_up(retry, frames)
+        if go is None:
+            raise Refusal(f"I did not understand what '{cond.words}' refers to: there is no drive before it")
+        recovery: list[Step] = []
+        retried = False
+        attempts: int | None = cond.count
+        after: list[Frame] = []
+        for frame in frames:
+            if retried and frame.attempts is not None and not frame.verbs and not frame.destinations:
+                attempts = frame.attempts  # "... and retry, up to 4 tries"
+                continue
+            if retried:
+                after.append(frame)
+                continue
+            if frame.has("retry") or frame.attempts is not None:
+                retried = retried or frame.has("retry") or frame.attempts is not None
+                attempts = frame.attempts if frame.attempts is not None else attempts
+                if frame.count is not None and frame.has("retry") and attempts is None:
+                    attempts = frame.count + 1 if frame.count_more else frame.count
+                steps = [s for s in self._steps(frame, recovery) if isinstance(s, Motion)]
+                recovery.extend(steps)
+                continue
+            steps = self._steps(frame, recovery)
+            if all(isinstance(s, (Motion, Stay)) for s in steps) and steps:
+                recovery.extend(self._pause(s) for s in steps)
+            else:
+                after.append(frame)
+        if not retried:
+            retry = self._retry_on(go, container, 1)
+            return self._give_up(retry, frames) if not recovery else self._give_up(retry, after)
+        defaulted = attempts is None
+        if attempts is None:
+            attempts = int(self.d["retries_when_unsaid"])
+        retry = self._retry_on(go, container, attempts)
+        retry.recovery = recovery
+        retry.defaulted = defaulted
+        if after:
+            return self._give_up(retry, after)
+        return container
+
+    def _pause(self, step: Step) -> Step:
+        if isinstance(step, Stay):
+            return self._wait(self.d["recovery_wait_s"])
+        return step
+
+    def _retry_on(self, go: Go, container: list[Step], attempts: int) -> Retry:
+        for target in reversed(self.alternatives):
+            if isinstance(target, Retry) and target.goal is go:
+                target.attempts = attempts if attempts > 1 else target.attempts
+                return target
+        retry = Retry(go, attempts)
+        if not _replace(self.top, go, retry):
+            raise Refusal("I did not understand which drive to retry")
+        self.alternatives.append(retry)
+        return retry
+
+    def _attempts_on(self, go: Go, frame: Frame, container: list[Step], recovery: list[Step] | None = None) -> None:
+        retry = self._retry_on(go, container, int(frame.attempts or frame.count or self.d["retries_when_unsaid"]))
+        if recovery:
+            retry.recovery = recovery
+
+    def _give_up(self, retry: Retry, frames: list[Frame]) -> list[Step]:
+        give_up: list[Step] = []
+        for frame in frames:
+            if frame.excluded and all(p.kind == "there" or p.kind == "waypoint" and p.name == retry.goal.place
+                                      for p in frame.excluded) and not frame.verbs:
+                retry.skip = True
+                continue
+            if frame.has("resume") and not frame.verbs:
+                retry.skip = True
+                continue
+            self._fill(give_up, [frame])
+        if give_up:
+            retry.give_up = give_up
+        elif retry.skip:
+            retry.give_up = []
+        return give_up
+
+    def _allow(self, frame: Frame, container: list[Step]) -> list[Step]:
+        """"give it 5 seconds" (a watch with a time limit), "give it two goes" (attempts)."""
+        if frame.attempts is not None or frame.count is not None and frame.seconds is None:
+            place = next((p for _, _, p in frame.places), None)
+            go = self._go_named(place) if place is not None else self._go_of_it(container)
+            if go is None:
+                raise Refusal(f"I did not understand what to try in '{frame.text}'")
+            self._retry_on(go, container, int(frame.attempts or frame.count or 1))
+            return []
+        if frame.seconds is not None:
+            thing = next((t for _, t in frame.things), None)
+            klass = self._thing(thing) if thing is not None and thing.kind != "pronoun" or (
+                thing is not None and thing.name == "person") else None
+            previous = container[-1] if container else None
+            if isinstance(previous, Stay):
+                container.pop()
+            return [Stay(watch=True, klass=klass, timeout=frame.seconds)]
+        raise Refusal(f"I did not understand '{frame.text}'")
+
+    def _go_named(self, place: Place) -> Go | None:
+        if place.kind == "there" and self.places_said:
+            name = self.places_said[-1]
+        elif place.kind == "waypoint":
+            name = place.name
+        else:
+            return None
+        return next((g for g in _gos(self.top) if g.place == name), None)
+
+    def _go_of_it(self, container: list[Step]) -> Go | None:
+        for name in reversed(self.places_said):
+            go = next((g for g in _gos(self.top) if g.place == name), None)
+            if go is not None:
+                return go
+        return self._last_go(container)
+
+    def _until(self, cond: Cond, container: list[Step], frame: Frame) -> None:
+        """"X until C": C ends the activity before it."""
+        if cond.kind == "gone":
+            self._gone(cond, container)
+            return
+        if cond.kind == "done":
+            return
+        if cond.kind != "seen":
+            raise Refusal(f"I did not understand 'until {cond.words}'")
+        klass = self._thing(cond.thing)
+        if cond.qualifier:
+            self.notes.append(f"the detector reports any {klass}; '{cond.qualifier}' is not checked")
+        if not container:
+            container.append(WaitFor(klass))
+            return
+        last = container[-1]
+        if isinstance(last, Stay):
+            container[-1] = WaitFor(klass, last.timeout)
+        elif isinstance(last, Motion) and last.role == "spin" and (last.open or "direction" in last.params):
+            params = {k: v for k, v in last.params.items() if k != "angle"}
+            if "direction" not in params:
+                params["direction"] = "right" if float(last.params.get("angle", 1)) < 0 else "left"
+            container[-1] = Until(klass, [Motion("spin", params)])
+        elif isinstance(last, Motion) and last.role == "wait":
+            container[-1] = WaitFor(klass, float(last.params["seconds"]))
+        elif isinstance(last, Pattern):
+            last.forever = True
+            container[-1] = Until(klass, [last])
+        elif isinstance(last, (Loop, Timed, Until, Guard)):
+            container[-1] = Until(klass, [last])
+        elif isinstance(last, Go):
+            k = len(container)
+            while k > self.sentence_begin and isinstance(container[k - 1], Go):
+                k -= 1
+            k = min(k, len(container) - 1)
+            body = container[k:]
+            del container[k:]
+            container.append(Until(klass, body))
+        else:
+            raise Refusal(f"I did not understand what to do 'until {cond.words}'")
+        if isinstance(container[-1], Until):
+            self.last_until = container[-1]  # type: ignore[assignment]
+
+    def _gone(self, cond: Cond, container: list[Step]) -> None:
+        """"until they leave" after facing them is how facing ends; after a wait, a wait till gone."""
+        last = container[-1] if container else None
+        if isinstance(last, Face):
+            last.seconds = None if last.seconds is None else last.seconds
+            return
+        if isinstance(last, (Stay,)) or isinstance(last, Motion) and last.role == "wait":
+            klass = self._thing(cond.thing)
+            container[-1] = WaitGone(klass)
+            return
+
+    def _seen(self, cond: Cond, frames: list[Frame], container: list[Step]) -> list[Step]:
+        klass = self._thing(cond.thing)
+        if cond.qualifier:
+            self.notes.append(f"the detector reports any {klass}; '{cond.qualifier}' is not checked")
+        repeat_said = False
+        for f in frames:
+            if f.has("next_one") or f.has("repeat") and f.count is None:
+                repeat_said = True
+                f.flags -= {"next_one", "repeat", "repeat_all"}
+        frames = [f for f in frames if not (f.has("next_one") is False and repeat_said and f.acts == ["watch"]
+                                            and not f.things and not f.places)]
+        stop = any(f.has("stop") or f.has("no_resume") for f in frames)
+        resume = any(f.has("resume") for f in frames) and not any(f.has("no_resume") for f in frames)
+        repeat = cond.repeat or repeat_said
+        reaction: list[Step] = []
+        self._fill(reaction, [f for f in frames if not (f.has("resume") and not f.verbs and not f.destinations)])
+        reaction = [s for s in reaction if not (isinstance(s, Loop) and s.count == -1 and not s.body)]
+        previous = container[-1] if container else None
+        if isinstance(previous, Branch) and not previous.then and not previous.otherwise:
+            previous = None
+        timed = previous if isinstance(previous, Stay) and previous.timeout is not None else None
+        if timed is not None:
+            branch = Branch(WaitFor(timed.klass or klass, timed.timeout), then=_faces_only(reaction))
+            container[-1] = branch
+            self.alternatives.append(branch)
+            return container
+        motion = self._motion(previous)
+        if motion and (resume or cond.lead == "while" or (repeat or cond.in_way) and not stop
+                       and isinstance(previous, (Loop, Timed, Guard))):
+            face = next((s for s in reaction if isinstance(s, Face)), None)
+            wait = next((s for s in reaction if isinstance(s, Motion) and s.role == "wait"), None)
+            container[-1] = self._guarded(previous, klass, "face" if face else "wait",
+                                          float(wait.params["seconds"]) if wait else self.d["pause_s"])
+            return container
+        if motion and (stop or cond.in_way):
+            container[-1] = Until(klass, [previous])
+            self.last_until = container[-1]  # type: ignore[assignment]
+            rest = [s for s in reaction if not isinstance(s, Stay)]
+            if rest and self._finite(previous):
+                container.append(IfSeen(klass, rest))
+            else:
+                container.extend(rest)
+            return container
+        if isinstance(previous, Stay) or isinstance(previous, Pattern) or (
+                isinstance(previous, Motion) and previous.role == "spin" and previous.open) or (
+                isinstance(previous, (Loop, Timed)) and not self._finite(previous)):
+            if isinstance(previous, Stay):
+                container.pop()
+                body: list[Step] = [WaitFor(klass)] + reaction
+            else:
+                self._until(Cond("seen", "until", cond.thing), container, Frame(span=None))  # type: ignore[arg-type]
+                body = [container.pop()] + reaction
+            if repeat:
+                container.append(Loop(body, -1))
+            else:
+                container.extend(body)
+            return container
+        if cond.lead in ("if", "in case", "should", "provided", "assuming", "if there") and not repeat:
+            check = IfSeen(klass, reaction)
+            container.append(check)
+            self.alternatives.append(check)
+            return container
+        body = [WaitFor(klass)] + [s for s in reaction if not isinstance(s, Stay)]
+        container.append(Loop(body, -1) if repeat else body[0])
+        if not repeat:
+            container.extend(body[1:])
+        return container
+
+    @staticmethod
+    def _motion(step: Step | None) -> bool:
+        if isinstance(step, Go):
+            return True
+        if isinstance(step, (Loop, Timed)):
+            return bool(step.body) and all(isinstance(s, Go) or isinstance(s, Loop) and all(
+                isinstance(g, Go) for g in s.body) for s in step.body)
+        return False
+
+    def _finite(self, step: Step | None) -> bool:
+        if isinstance(step, Loop):
+            return step.count != -1
+        if isinstance(step, Timed):
+            return True
+        if isinstance(step, Pattern):
+            return not step.forever
+        return not isinstance(step, (Stay,))
+
+    def _guarded(self, step: Step, klass: str, reaction: str, wait_s: float) -> Step:
+        if isinstance(step, Go):
+            return Guard(klass, [step], reaction, wait_s)
+        if isinstance(step, Loop):
+            return Loop([self._guarded(s, klass, reaction, wait_s) if not isinstance(s, Go) else s
+                         for s in step.body] if False else [Guard(klass, _gos(step.body), reaction, wait_s)],
+                        step.count)
+        if isinstance(step, Timed):
+            return Timed([self._guarded(s, klass, reaction, wait_s) for s in step.body], step.seconds)
+        return step
+
+    # ------------------------------------------------------------------ the end
+
+    def _finish(self) -> None:
+        self._tours(self.top)
+        self._exclude()
+        self._stays(self.top, top=True)
+        for retry in self.alternatives:
+            if isinstance(retry, Retry) and retry.defaulted:
+                self.notes.append(f"'try again' read as {retry.attempts} attempts at {retry.goal.place} in all "
+                                  f"(say how many for more)")
+        if not self.top:
+            raise Refusal("I found nothing for this robot to do in the request")
+
+    def _tours(self, steps: list[Step]) -> None:
+        for index, step in enumerate(list(steps)):
+            if isinstance(step, PendingTour):
+                if not step.members:
+                    raise Refusal(f"I do not know which waypoints '{step.said}' means; name them "
+                                  f"({', '.join(self.entities.waypoints)})")
+                legs: list[Step] = [Go(p) for p in _dedupe(step.members)]
+                count = step.count if step.count is not None else 1
+                steps[index] = Loop(legs, count) if count != 1 else Loop(legs, 1)
+        steps[:] = [s for step in steps for s in (step.body if isinstance(step, Loop) and step.count == 1
+                                                  else [step])]
+
+    def _exclude(self) -> None:
+        for place, lap, said in self.exclusions:
+            names = self._excluded_names(place)
+            if lap is not None:
+                self._exclude_lap(names, lap, said)
+                continue
+            found = _remove(self.top, set(names))
+            if not found:
+                self.notes.append(f"'{said}': {', '.join(names)} was not on the route anyway")
+        if not _gos(self.top) and not any(not isinstance(s, Go) for s in self.top):
+            raise Refusal("the exclusions leave no waypoint to visit")
+
+    def _excluded_names(self, place: Place) -> list[str]:
+        if place.kind == "waypoint":
+            return [place.name]
+        if place.kind in ("group", "all"):
+            if place.count is not None and place.count != len(place.members):
+                raise Refusal(f"'{place.said}' names {len(place.members)} waypoints ({', '.join(place.members)}), "
+                              f"not {place.count}")
+            return list(place.members)
+        if place.kind == "there" and self.places_said:
+            return [self.places_said[-1]]
+        raise Refusal(f"I did not understand what to leave out: '{place.said}'")
+
+    def _exclude_lap(self, names: list[str], lap: int, said: str) -> None:
+        for index, step in enumerate(self.top):
+            if isinstance(step, Loop) and step.count > 1 and any(isinstance(s, Go) and s.place in names
+                                                                 for s in step.body):
+                number = step.count if lap == -1 else lap
+                if number > step.count:
+                    raise Refusal(f"'{said}': there are only {step.count} laps")
+                laps: list[Step] = []
+                for k in range(1, step.count + 1):
+                    body = [s for s in step.body if not (k == number and isinstance(s, Go) and s.place in names)]
+                    laps.extend(body)
+                self.top[index:index + 1] = laps
+                return
+        raise Refusal(f"I did not understand '{said}': no repeated tour before it visits {', '.join(names)}")
+
+    def _stays(self, steps: list[Step], top: bool = False) -> None:
+        for index in range(len(steps) - 1, -1, -1):
+            step = steps[index]
+            if isinstance(step, Stay):
+                if step.timeout is not None and step.klass is None and step.watch:
+                    steps[index] = self._wait(step.timeout)
+                elif step.klass is not None:
+                    steps[index] = WaitFor(step.klass, step.timeout)
+                elif index == len(steps) - 1:
+                    del steps[index]  # standing by at the end: the robot stays where it is
+                else:
+                    self.notes.append(f"'wait' without a duration read as {self.d['pause_s']:g} s")
+                    steps[index] = self._wait(self.d["pause_s"])
+            elif isinstance(step, (Loop, Timed, Until)):
+                self._stays(step.body)
+            elif isinstance(step, (Branch,)):
+                self._stays(step.then)
+                self._stays(step.otherwise)
+            elif isinstance(step, IfSeen):
+                self._stays(step.then)
+                self._stays(step.otherwise)
+            elif isinstance(step, Retry):
+                self._stays(step.recovery)
+                if step.give_up:
+                    self._stays(step.give_up)
+
+
+def _faces_only(steps: list[Step]) -> list[Step]:
+    return [s for s in steps if not isinstance(s, Stay)]
+
+
+def _dedupe(names: list[str]) -> list[str]:
+    out: list[str] = []
+    for name in names:
+        if not out or out[-1] != name:
+            out.append(name)
+    return out
+
+
+def _gos(steps: list[Step]) -> list[Go]:
+    out: list[Go] = []
+    for step in steps:
+        if isinstance(step, Go):
+            out.append(step)
+        elif isinstance(step, (Loop, Timed, Until)):
+            out.extend(_gos(step.body))
+        elif isinstance(step, Guard):
+            out.extend(step.legs)
+        elif isinstance(step, Retry):
+            out.append(step.goal)
+            out.extend(_gos(step.recovery) + _gos(step.give_up or []))
+        elif isinstance(step, (Branch, IfSeen)):
+            out.extend(_gos(step.then) + _gos(step.otherwise))
+    return out
+
+
+def _replace(steps: list[Step], old: Step, new: Step) -> bool:
+    for index, step in enumerate(steps):
+        if step is old:
+            steps[index] = new
+            return True
+        for inner in _children(step):
+            if _replace(inner, old, new):
+                return True
+    return False
+
+
+def _children(step: Step) -> list[list[Step]]:
+    if isinstance(step, (Loop, Timed, Until)):
+        return [step.body]
+    if isinstance(step, (Branch, IfSeen)):
+        return [step.then, step.otherwise]
+    if isinstance(step, Retry):
+        return [step.recovery, step.give_up or []]
+    return []
+
+
+def _remove(steps: list[Step], names: set[str]) -> bool:
+    found = False
+    for index in range(len(steps) - 1, -1, -1):
+        step = steps[index]
+        if isinstance(step, Go) and step.place in names:
+            del steps[index]
+            found = True
+        elif isinstance(step, Guard):
+            kept = [g for g in step.legs if g.place not in names]
+            found = found or len(kept) != len(step.legs)
+            step.legs = kept
+            if not kept:
+                del steps[index]
+        elif isinstance(step, Retry) and step.goal.place in names:
+            del steps[index]
+            found = True
+        else:
+            for inner in _children(step):
+                found = _remove(inner, names) or found
+            if isinstance(step, (Loop, Timed, Until)) and not step.body:
+                del steps[index]
+    return found
+
+
+__all__ = ["START", "Branch", "Face", "Go", "Guard", "IfSeen", "Loop", "Motion", "Pattern", "Planner", "Retry",
+           "Stay", "Step", "Timed", "Until", "WaitFor", "WaitGone"]
