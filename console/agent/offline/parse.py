@@ -1176,17 +1176,32 @@ def _drop_acceptance(tokens: list[str]) -> list[str]:
     return tokens
 
 
+ABSENCE_FRAME = frozenset({"there", "is", "are", "was", "were", "not", "any", "none", "no", "it", "they", "that",
+                           "those", "these", "them", "left", "gone", "missing", "nothing", "neither", "either",
+                           "in", "found", "one", "ones", "more", "anymore", "available", "empty", "out", "all"})
+
+
 def _absence_condition(chunk: Chunk) -> Chunk:
     """"if there isn't any, the snacks will do", "if they're gone, come back": a condition that the
     thing sought is absent, with what to do then after the comma, is that errand's fallback."""
-    if "if" not in chunk.markers or "," not in chunk.tokens:
+    if "if" not in chunk.markers:
         return chunk
-    cut = chunk.tokens.index(",")
-    condition, rest = chunk.tokens[:cut], chunk.tokens[cut + 1 :]
-    if not rest or not _is_absence(condition) and not ({"not", "no"} & set(condition)):
+    if "," in chunk.tokens:
+        cut = chunk.tokens.index(",")
+        condition, rest = chunk.tokens[:cut], chunk.tokens[cut + 1 :]
+    else:  # "if it's in neither just come back to the dining room"
+        cut = next((k for k in range(2, len(chunk.tokens)) if chunk.tokens[k - 1] in ABSENCE | {"neither", "either"}), 0)
+        condition, rest = chunk.tokens[:cut], chunk.tokens[cut:]
+        if rest and rest[0] in ("just", "then", "simply"):
+            rest = rest[1:]
+        if rest and _match_prep(rest, 0) is not None:
+            return chunk  # "if there's nothing on the desk": the place belongs to the condition
+    if not rest or not _is_absence(condition) and not ({"not", "no", "neither"} & set(condition)):
         return chunk
     if not condition or condition[0] not in ("there", "it", "they", "that", "those", "these", "none", "nothing"):
         return chunk
+    if not set(condition) <= ABSENCE_FRAME:
+        return chunk  # "if there's nothing on the desk": a condition with a place, read by the planner
     return Chunk((chunk.markers - {"if"}) | {"otherwise"}, rest)
 
 
