@@ -276,8 +276,8 @@ class ClauseParser:
         """Whether a verb of the contract (or, with ``contract_only`` off, one no skill covers)
         stands somewhere in the words, outside a name."""
         for i in range(len(tokens)):
-            if self.grounder.is_name_start(tokens, i) or (i > 0 and tokens[i - 1] in AUXILIARIES):
-                continue  # "the bread is gone", "it has been taken": states, not orders
+            if self.grounder.is_name_start(tokens, i) or _after_auxiliary(tokens, i):
+                continue  # "the bread is gone", "you have only got one hand": states, not orders
             if self.lex.match_verb(tokens, i) is not None:
                 return True
             if not contract_only and _ooc_verb(tokens, i) is not None:
@@ -1098,6 +1098,17 @@ NUMBERS: dict[str, int] = _TABLES_EARLY["numbers"]
 RETRY_PHRASES = [tuple(p.split()) for p in _TABLES_EARLY["retry_phrases"]]
 FAILURE_WORDS = [tuple(p.split()) for p in _TABLES_EARLY["failure_words"]]
 ATTEMPT_WORDS = frozenset(_TABLES_EARLY["attempt_words"])
+
+
+ADVERBS = frozenset({"only", "just", "already", "still", "also", "never", "ever", "really", "since", "now"})
+
+
+def _after_auxiliary(tokens: list[str], i: int) -> bool:
+    """Whether the word at i follows an auxiliary ("is gone", "have only got"): a state, not an order."""
+    k = i - 1
+    while k >= 0 and tokens[k] in ADVERBS:
+        k -= 1
+    return k >= 0 and tokens[k] in AUXILIARIES
 
 
 def _has_phrase(tokens: list[str], phrases: list[tuple[str, ...]]) -> bool:
