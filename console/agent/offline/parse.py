@@ -307,6 +307,7 @@ class ClauseParser:
                 chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
             if self._retry(chunk, tokens):
                 continue
+            self._scan_list(chunk.tokens)
             chunk = _absence_condition(chunk)
             chunk.tokens = _leave_alone(_drop_idle(_drop_acceptance(chunk.tokens)))
             if not chunk.tokens:
@@ -778,6 +779,8 @@ class ClauseParser:
     def _verb_starts(self, tokens: list[str], i: int) -> bool:
         if tokens[i - 1] in DETERMINERS or self.grounder.is_name_start(tokens, i):
             return False
+        if i >= 2 and tokens[i - 2] in ("where", "wherever") and tokens[i - 1] in ("you", "i", "we", "it", "they"):
+            return False  # "to where you started": a place described by a clause, not a new order
         if self._inside_name(tokens, i):
             return False  # "a soft *drink*": part of a vocabulary phrase that began earlier
         return self.lex.match_verb(tokens, i) is not None or _ooc_verb(tokens, i) is not None
@@ -1008,6 +1011,31 @@ class ClauseParser:
                 return hit[0].role
         return None
 
+    def _scan_list(self, tokens: list[str]) -> None:
+        """Remember the names of any "A and B" / "A, B or C" in the words, whatever the clause turns
+        out to be ("I'll want the butter and the bread later. Leave the second one ...")."""
+        names: list[str] = []
+        i, expect_name = 0, True
+        while i < len(tokens):
+            token = tokens[i]
+            if token in DETERMINERS:
+                i += 1
+                continue
+            hit = self.grounder.longest(tokens, i) if expect_name else None
+            if hit is not None and token not in GENERIC_WORDS:
+                names.append(hit[1][0].name)
+                i, expect_name = i + hit[0], False
+                continue
+            if not expect_name and token in (",", "and", "or"):
+                i, expect_name = i + 1, True
+                continue
+            if len(names) > 1:
+                break
+            names, expect_name = [], True
+            i += 1
+        if len(names) > 1:
+            self.discourse.listed = names
+
     def _bare_list(self, tokens: list[str]) -> bool:
         """A clause that only lists names ("the desk, the charger, the dining table", "the fridge
         and the pantry") gives the list that "the first one", "the latter" pick from."""
@@ -1139,7 +1167,10 @@ LIST_WORDS = frozenset({"one", "ones", "of", "them", "those", "these", "two", "t
 
 
 def _drop_idle(tokens: list[str]) -> list[str]:
-    """Remove idle phrases ("all day", "heads up", "not sure which") wherever they stand."""
+    """Remove idle phrases ("all day", "heads up", "not sure which") wherever they stand, and a
+    self-correction's interjection at the end ("put it in the kitchen, no, ...")."""
+    while len(tokens) > 2 and tokens[-2] == "," and tokens[-1] in ("no", "sorry", "wait", "actually", "oops", "hmm"):
+        tokens = tokens[:-2]
     out: list[str] = []
     i = 0
     while i < len(tokens):

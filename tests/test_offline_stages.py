@@ -1,0 +1,190 @@
+"""The offline pipeline stage by stage, on sentences of our own that are in no suite.
+
+normalize (noise, contractions, typos) -> segment (clauses) -> the clause parser's triage of what it
+cannot read (chatter, remarks, refusals that quote the words) -> planning constructs (terse notes,
+lists and ordinals, swaps, retries, corrections, exclusions, the robot's own state). Every tree is
+validated by the real gate and run on the real PyRoboSim world.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from console.agent.offline import OfflineSynthesizer
+from console.agent.offline.normalize import Normalizer
+from console.agent.offline.segment import split
+from robot.backends.pyrobosim import PyRoboSimBackend
+from robot.contract import Contract
+from robot.gate import Gate
+from robot.world import WorldVariant, WorldVocabulary
+from tests.test_offline_synth import TaskRunner, make_view
+
+
+@pytest.fixture(scope="module")
+def synth(contract: Contract, vocabulary: WorldVocabulary) -> OfflineSynthesizer:
+    return OfflineSynthesizer(make_view(contract, vocabulary, True))
+
+
+@pytest.fixture(scope="module")
+def runner(shared_backend: PyRoboSimBackend, gate: Gate, vocabulary: WorldVocabulary) -> TaskRunner:
+    return TaskRunner(shared_backend, gate, vocabulary)
+
+
+def world_of(backend: PyRoboSimBackend, variant: dict[str, Any]) -> dict[str, Any]:
+    """The robot's state for a variant, as get_world_state sends it."""
+    backend.reset(WorldVariant(**variant))
+    return backend.world_state().model_dump()
+
+
+def run(synth: OfflineSynthesizer, runner: TaskRunner, prompt: str, success: dict[str, Any],
+        variant: dict[str, Any] | None = None) -> Any:
+    world = world_of(runner.backend, variant or {})
+    result = synth.synthesize(prompt, world=world)
+    task = {"id": "own", "task_prompt": prompt, "world": variant or {}, "success": success}
+    valid, ok, why = runner.score(task, result)
+    assert valid and ok, f"{prompt!r}: {why} (notes: {result.notes})"
+    return result
+
+
+def refused(synth: OfflineSynthesizer, prompt: str, quoting: str = "") -> str:
+    result = synth.synthesize(prompt)
+    assert result.tree is None and result.refusal, f"{prompt!r} made a tree: {result.tree}"
+    assert quoting in result.refusal, result.refusal
+    return result.refusal
+
+
+# ---------------------------------------------------------------------------- 1. normalize
+
+
+@pytest.fixture(scope="module")
+def normalizer() -> Normalizer:
+    return Normalizer({"butter", "fridge", "pantry", "dining", "table", "take", "put", "soda", "desk"},
+                      {"the", "to", "can", "you", "and", "please"})
+
+
+@pytest.mark.parametrize("text, tokens", [
+    ("Pls take the buttr to the desk!!! 🙏", ["please", "take", "the", "butter", "to", "the", "desk", "!"]),
+    ("The soda's still in the fridge; it's cold", ["the", "soda", "is", "still", "in", "the", "fridge", ";", "it", "is", "cold"]),
+    ("my brother's desk", ["my", "brother", "desk"]),
+    ("they're not here — don't wait", ["they", "are", "not", "here", "-", "do", "not", "wait"]),
+    ("butter → dinning table", ["butter", "->", "dining", "table"]),
+])
+def test_normalize_cleans_noise_and_contractions(normalizer: Normalizer, text: str, tokens: list[str]) -> None:
+    assert normalizer.normalize(text).tokens == tokens
+
+
+def test_typos_are_read_only_as_contract_words_and_said_back(normalizer: Normalizer) -> None:
+    result = normalizer.normalize("tkae the sdoa from the frige")
+    assert result.tokens == ["take", "the", "soda", "from", "the", "fridge"]
+    assert result.notes == ["read 'tkae' as 'take'", "read 'sdoa' as 'soda'", "read 'frige' as 'fridge'"]
+    # English words stay themselves even one edit from a contract word
+    assert normalizer.normalize("the stale bread tastes fine").tokens == ["the", "stale", "bread", "tastes", "fine"]
+
+
+# ---------------------------------------------------------------------------- 2. segment
+
+
+def test_segment_cuts_at_connectives_and_keeps_noun_lists(normalizer: Normalizer) -> None:
+    verbs = {"take", "put", "grab", "go"}
+    tokens = normalizer.normalize("Grab the soda and the butter first, then go to the desk (thanks); "
+                                  "otherwise put it next to the table").tokens
+    clauses = split(tokens, lambda t, i: t[i] in verbs)
+    assert [(c.text, sorted(c.markers), c.aside) for c in clauses] == [
+        ("grab the soda and the butter", ["first"], False),
+        ("go to the desk", ["then"], False),
+        ("thanks", [], True),
+        ("put it next to the table", ["otherwise"], False),
+    ]
+
+
+# ---------------------------------------------------------------------------- 3. triage
+
+
+def test_chatter_is_dropped_with_a_note_and_the_errand_runs(synth, runner) -> None:
+    result = run(synth, runner, "Morning! Lovely weather today. Could you carry the butter over to the desk?",
+                 {"must_place_category_at": {"category": "butter", "location": "desk"}})
+    assert any("ignored 'morning" in note or "lovely weather" in note for note in result.notes), result.notes
+
+
+def test_a_remark_about_named_things_is_context(synth, runner) -> None:
+    result = run(synth, runner, "My flatmate swears the soda tastes better warm. Put the soda on the desk.",
+                 {"must_place_category_at": {"category": "soda", "location": "desk"}})
+    assert any("as a remark" in note for note in result.notes), result.notes
+
+
+def test_a_meaningful_fragment_nobody_can_read_is_refused_with_its_words(synth) -> None:
+    refused(synth, "Put the soda on the desk and polish the mirror.", quoting="polish")
+
+
+# ---------------------------------------------------------------------------- 4. constructs
+
+
+def test_terse_note_without_a_verb(synth, runner) -> None:
+    run(synth, runner, "the waste from the desk -> the dumpster please",
+        {"must_place_category_at": {"category": "waste", "location": "dumpster"}})
+
+
+def test_an_ordinal_picks_from_the_list_just_given(synth, runner) -> None:
+    run(synth, runner, "I'll want the butter and the bread later. Leave the second one on the desk.",
+        {"must_place_category_at": {"category": "bread", "location": "desk"}})
+
+
+def test_swap_with_both_places_said(synth, runner) -> None:
+    run(synth, runner, "The soda is on the desk. Swap it with the snacks in the pantry.",
+        {"must_place_category_at": [{"category": "soda", "location": "pantry"}, {"category": "snacks", "location": "desk"}]},
+        variant={"move": {"soda": "desk_desktop"}})
+
+
+def test_swap_without_places_is_refused_with_the_reason(synth) -> None:
+    refused(synth, "Exchange the butter and the bread.", quoting="where")
+
+
+def test_retry_wraps_the_step_the_operator_named(synth, runner) -> None:
+    result = run(synth, runner, "Bring the bread to the desk; if the pick fails, have another go (up to 4 tries).",
+                 {"must_place_category_at": {"category": "bread", "location": "desk"}}, variant={"fail": {"pick": 2}})
+    retries = [n for n in _walk(result.tree["root"]) if n.get("decorator") == "retry"]
+    assert retries and all(n["num_failures"] == 4 and n["child"]["action"] == "pick" for n in retries)
+
+
+def test_a_correction_changes_where_to_put_it(synth, runner) -> None:
+    run(synth, runner, "Put the bread in the kitchen - no, not in the pantry, in the fridge.",
+        {"must_place_category_at": {"category": "bread", "location": "fridge"}})
+
+
+def test_leave_it_alone_forbids_that_thing_only(synth, runner) -> None:
+    result = run(synth, runner, "Leave the bread alone and take the butter to the table.",
+                 {"must_place_category_at": {"category": "butter", "location": "table"}})
+    assert "bread" not in str(result.tree)
+
+
+def test_closed_furniture_from_the_robot_state_is_opened_before_the_pick(synth, runner) -> None:
+    result = run(synth, runner, "Move the soda from the table into the pantry.",
+                 {"must_place_category_at": {"category": "soda", "location": "pantry"}},
+                 variant={"close": ["pantry"], "move": {"soda": "table_tabletop"}})
+    actions = [n["action"] for n in _walk(result.tree["root"]) if n.get("type") == "action"]
+    assert actions.index("open") < actions.index("pick")
+
+
+def test_where_you_started_is_the_robots_own_place(synth, runner) -> None:
+    start = world_of(runner.backend, {})["robot_room"]
+    run(synth, runner, "Drop the snacks off at the desk, then head back to where you started.",
+        {"must_place_category_at": {"category": "snacks", "location": "desk"}, "robot_at": start})
+
+
+@pytest.mark.parametrize("prompt, quoting", [
+    ("Move everything from the pantry onto the desk.", "everything"),
+    ("Put the bread back next to the butter.", "butter"),
+    ("Leave the soda on the desk in the kitchen.", "office"),
+])
+def test_what_the_tree_could_only_guess_is_refused(synth, prompt: str, quoting: str) -> None:
+    refused(synth, prompt, quoting=quoting)
+
+
+def _walk(node: dict[str, Any]):
+    yield node
+    for child in node.get("children", []):
+        yield from _walk(child)
+    if "child" in node:
+        yield from _walk(node["child"])
