@@ -64,6 +64,7 @@ class NavigationSynthesizer:
         self.entities = EntityIndex(contract, self.lexicon)
         self.reader = ClauseReader(self.lexicon, self.entities, extra_filler=[])
         own = {w for w in self.reader.known if w.isalpha()}
+        own |= {w + "s" for w in contract_words(contract) if w.isalpha()}  # "the entrances" is not a typo
         self.normalizer = Normalizer(contract_words(contract), own_words=set(english_words()) | own)
         self.normalizer.abbreviations = {**self.normalizer.abbreviations, **self.lexicon.data["abbreviations"]}
         self.capabilities = Capabilities(self.lexicon, self.entities, contract)

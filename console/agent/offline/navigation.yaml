@@ -540,6 +540,7 @@ appear:
   - come into view
   - comes into sight
   - turns up
+  - shows
   - turn up
   - turned up
   - walks up
@@ -575,6 +576,16 @@ appear:
   - steps in
   - steps up
   - crosses your path
+  - crosses in front of you
+  - blocks your path
+  - blocks the way
+  - blocks you
+  - gets in front of you
+  - stands in front of you
+  - is blocking your path
+  - is in the corridor
+  - is nearby
+  - is close by
   - gets in the way
   - gets in your way
   - stands in the way
@@ -728,7 +739,6 @@ units:
 # Durations and distances said without a number.
 vague:
   a moment: {seconds: 3}
-  a second: {seconds: 1}
   a sec: {seconds: 1}
   a bit: {seconds: 2, metres: 0.5}
   a little: {seconds: 2, metres: 0.5}
@@ -739,15 +749,9 @@ vague:
   a while: {seconds: 30}
   a short while: {seconds: 10}
   a few seconds: {seconds: 3}
-  a couple of seconds: {seconds: 2}
-  a minute: {seconds: 60}
-  a few minutes: {seconds: 180}
-  half a minute: {seconds: 30}
   a quarter of a minute: {seconds: 15}
-  an hour: {seconds: 3600}
   briefly: {seconds: 3}
   for a moment: {seconds: 3}
-  quickly: {seconds: 3}
 # "up to 20 seconds", "2 tries max": an upper bound (a time limit, the most attempts).
 bound: [up to, no longer, at most, max, maximum, tops, no more than, no longer than, not more than, not longer than,
         within, in under, under, or less, at the most, limit, a limit of, at max]

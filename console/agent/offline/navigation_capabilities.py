@@ -36,7 +36,19 @@ class Capabilities:
         own = [p for key in ("idioms", "in_place", "stay_in_place", "start_refs", "everywhere", "previous_refs",
                              "there_refs", "no_resume", "resume", "stop", "retry", "repeat") for p in lexicon.data[key]]
         self.idioms = sorted((tuple(p.split()) for p in own), key=len, reverse=True)
+        self.idioms_by_first: dict[str, list[Phrase]] = {}
+        for idiom in self.idioms:
+            self.idioms_by_first.setdefault(idiom[0], []).append(idiom)
         self.skills = ", ".join(contract.skills)
+        self.by_first: dict[str, list[tuple[Phrase, str, bool]]] = {}
+        for table, is_verb in ((self.verbs, True), (self.words, False)):
+            for phrase, capability in table.items():
+                heads = forms(phrase[0]) if is_verb else {phrase[0], phrase[0] + "s"} if len(phrase) == 1 \
+                    else {phrase[0]}
+                for head in heads:
+                    self.by_first.setdefault(head, []).append((phrase, capability, is_verb))
+        self.capability_words = {h for h, entries in self.by_first.items()
+                                 if any(is_verb and len(p) == 1 for p, _, is_verb in entries)}
 
     def check(self, spans: list[Span], is_remark) -> None:
         for span in spans:
@@ -48,42 +60,28 @@ class Capabilities:
             for i in range(len(tokens)):
                 if masked[i]:
                     continue
-                for table, is_verb in ((self.verbs, True), (self.words, False)):
+                for phrase, capability, is_verb in self.by_first.get(tokens[i], ()):
                     if is_verb and remark:
                         continue
-                    for phrase, capability in table.items():
-                        if len(phrase) > 1 and self._matches(tokens, i, phrase, is_verb) and not any(
-                                masked[i : i + len(phrase)]):
-                            self._refuse(capability, " ".join(tokens[i : i + len(phrase)]))
+                    if len(phrase) > 1 and tuple(tokens[i + 1 : i + len(phrase)]) == phrase[1:] and not any(
+                            masked[i : i + len(phrase)]):
+                        self._refuse(capability, " ".join(tokens[i : i + len(phrase)]))
             self._mask_known(tokens, masked)
             for i, word in enumerate(tokens):
                 if masked[i]:
                     continue
-                for table, is_verb in ((self.verbs, True), (self.words, False)):
+                for phrase, capability, is_verb in self.by_first.get(word, ()):
                     if is_verb and remark:
                         continue
-                    for phrase, capability in table.items():
-                        if len(phrase) == 1 and self._matches(tokens, i, phrase, is_verb):
-                            self._refuse(capability, word)
+                    if len(phrase) == 1:
+                        self._refuse(capability, word)
 
     def _refuse(self, capability: str, said: str) -> None:
         raise Refusal(f"this robot has no skill for {capability} ('{said}'); its skills are {self.skills}")
 
-    @staticmethod
-    def _matches(tokens: list[str], i: int, phrase: Phrase, is_verb: bool) -> bool:
-        if i + len(phrase) > len(tokens):
-            return False
-        first = tokens[i]
-        if is_verb:
-            if first not in forms(phrase[0]):
-                return False
-        elif first != phrase[0] and not (len(phrase) == 1 and first == phrase[0] + "s"):
-            return False
-        return tuple(tokens[i + 1 : i + len(phrase)]) == phrase[1:]
-
     def _mask_idioms(self, tokens: list[str], masked: list[bool]) -> None:
         for i in range(len(tokens)):
-            for idiom in self.idioms:
+            for idiom in self.idioms_by_first.get(tokens[i], ()):
                 if tuple(tokens[i : i + len(idiom)]) == idiom:
                     for k in range(i, i + len(idiom)):
                         masked[k] = True
@@ -102,4 +100,4 @@ class Capabilities:
             i += max(length, 1)
 
     def _is_capability_word(self, word: str) -> bool:
-        return any(len(p) == 1 and word in forms(p[0]) for p in self.verbs)
+        return word in self.capability_words

@@ -105,6 +105,8 @@ class Frame:
     attempts: int | None = None
     seconds: float | None = None
     seconds_vague: bool = False
+    seconds_prep: str = ""
+    """The word in front of the duration: "for", "after", "in", "within", "up to"."""
     bounded: bool = False
     metres: float | None = None
     radians: float | None = None
@@ -161,6 +163,7 @@ class ClauseReader:
         self.filler = {tuple(p.split()) for p in [*table.get("filler", []), *data.get("filler", []), *extra_filler]}
         self.function_words = frozenset(table.get("function_words", [])) | frozenset(
             w for p in table["connectives"].values() for s in p for w in s.split())
+        self.sorted_filler = sorted(self.filler, key=len, reverse=True)
         self.modal = sorted((tuple(p.split()) for p in data["modal_prefixes"]), key=len, reverse=True)
         self.phrase_kinds: list[tuple[str, dict[Phrase, str]]] = [
             (kind, lexicon.phrases(key)) for kind, key in (
@@ -169,12 +172,16 @@ class ClauseReader:
                 ("exclude", "exclude"), ("in_place", "in_place"), ("periodic", "periodic"), ("pan", "pan"),
                 ("each_time", "each_time"), ("in_that_time", "in_that_time"), ("in_way", "in_the_way"),
                 ("forever", "forever"), ("attempt", "attempt"), ("allow", "allow"), ("bound", "bound"))]
+        self.phrase_kinds = [(kind, {p: " ".join(p) for p in _inflected([" ".join(k) for k in table])}
+                              if kind in ("stop", "resume") else table) for kind, table in self.phrase_kinds]
+        self.sorted_kinds = [(kind, sorted(table, key=len, reverse=True)) for kind, table in self.phrase_kinds]
         self.numbers: dict[str, float] = {k: float(v) for k, v in data["numbers"].items()}
         self.number_phrases = sorted((tuple(k.split()) for k in data["numbers"]), key=len, reverse=True)
         self.units: dict[str, str] = {w: unit for unit, words in data["units"].items() for w in words}
         self.vague = {tuple(k.split()): v for k, v in data["vague"].items()}
+        self.sorted_vague = sorted(self.vague.items(), key=lambda kv: -len(kv[0]))
         self.bound = sorted((tuple(p.split()) for p in data["bound"]), key=len, reverse=True)
-        self.total = {tuple(p.split()) for p in data["total"]}
+        self.total = sorted((tuple(p.split()) for p in data["total"]), key=len, reverse=True)
         self.more = frozenset(data["more"])
         self.multiples = data["multiples"]
         self.ordinals: dict[str, int] = data["ordinals"]
@@ -185,8 +192,8 @@ class ClauseReader:
         self.speeds = {tuple(w.split()): s for s, words in data["speeds"].items() for w in words}
         self.prepositions = sorted((tuple(p.split()) for p in data["place_prepositions"]), key=len, reverse=True)
         self.see = sorted((tuple(p.split()) for p in data["see_verbs"]), key=len, reverse=True)
-        self.appear = sorted((tuple(p.split()) for p in data["appear"]), key=len, reverse=True)
-        self.leave = sorted((tuple(p.split()) for p in data["leave"]), key=len, reverse=True)
+        self.appear = _inflected(data["appear"])
+        self.leave = _inflected(data["leave"])
         self.fail = sorted((tuple(p.split()) for p in data["fail"]), key=len, reverse=True)
         self.fail_subjects = sorted((tuple(p.split()) for p in data["fail_subjects"]), key=len, reverse=True)
         self.done = sorted((tuple(p.split()) for p in data["done"]), key=len, reverse=True)
@@ -197,6 +204,8 @@ class ClauseReader:
         self.remark_subjects = frozenset(data["remark_subjects"])
         self.definition_words = frozenset(data["definition_words"])
         self.known = self._known_words()
+        self._indexes: dict[int, dict[str, list[Phrase]]] = {}
+        self._kept: list[object] = []
 
     def _known_words(self) -> frozenset[str]:
         words: set[str] = set(self.function_words)
@@ -239,6 +248,7 @@ class ClauseReader:
         self._phrases(frame, start)
         self._quantities(frame, start)
         self._entities(frame, start)
+        self._either(frame)
         self._rest(frame, start)
         self._fillers(start)
         for tail_word in span.tail:
@@ -257,9 +267,23 @@ class ClauseReader:
     def _free(self, a: int, b: int) -> bool:
         return b <= len(self.used) and not any(self.used[a:b])
 
+    def _starting(self, phrases, word: str) -> list[Phrase]:
+        """The phrases (longest first) that begin with ``word``."""
+        self._at([word], 0, phrases)  # builds the index
+        return self._indexes[id(phrases)].get(word, [])
+
     def _at(self, tokens: list[str], i: int, phrases) -> int:
-        """The length of the longest of ``phrases`` at ``tokens[i]`` (0 if none)."""
-        for phrase in phrases:
+        """The length of the longest of ``phrases`` (longest first) at ``tokens[i]`` (0 if none)."""
+        if i >= len(tokens):
+            return 0
+        index = self._indexes.get(id(phrases))
+        if index is None:
+            index = {}
+            for phrase in phrases:
+                index.setdefault(phrase[0], []).append(phrase)
+            self._indexes[id(phrases)] = index
+            self._kept.append(phrases)
+        for phrase in index.get(tokens[i], ()):
             if tuple(tokens[i : i + len(phrase)]) == phrase:
                 return len(phrase)
         return 0
@@ -291,6 +315,12 @@ class ClauseReader:
         # the lead may hold the condition's own words ("if you can not" + "get through")
         joined = [*(w for w in lead if w not in (",",)), *tokens[i:]]
         offset = len(joined) - len(tokens[i:])
+        if words and words[-1] in ("after", "in", "within") and self._quantity(tokens, i) is not None \
+                and self._quantity(tokens, i)[0] == "seconds":
+            return Cond("delay", words[-1]), i  # "after 20 seconds, go to the kitchen"
+        if "unless" in words or lead_text in ("except if", "except when"):
+            raise Refusal(f"I did not understand '{' '.join([*words, *tokens[i : i + 6]])}': say it with "
+                          f"'if' and what to do otherwise")
         cond, used = self._condition_words(joined, kind_of_lead, repeat)
         if cond is None:
             if kind_of_lead == "otherwise":
@@ -455,7 +485,7 @@ class ClauseReader:
                     changed = True
                     break
             else:
-                k = self._at(tokens, i, sorted(self.filler, key=len, reverse=True))
+                k = self._at(tokens, i, self.sorted_filler)
                 if k and not self.lx.verb_at(tokens, i):
                     self._claim(i, i + k)
                     i += k
@@ -507,13 +537,26 @@ class ClauseReader:
 
     def _phrases(self, frame: Frame, start: int) -> None:
         tokens = self.tokens
+        # references of several words ("the previous stop", "where you started"): places, not verbs
+        for i in range(start, len(tokens)):
+            if self._inside_phrase(tokens, i, start):
+                continue
+            for n in range(min(6, len(tokens) - i), 1, -1):
+                ref = self.entities.refs.get(tuple(tokens[i : i + n]))
+                if ref is not None and self._free(i, i + n):
+                    mention = self.entities.mention(tokens, i)
+                    if mention is not None:
+                        self._claim(mention.start, mention.end)
+                        frame.mentions.append(mention)
+                        frame.places.append((i, self._preposition(tokens, i), mention.entity))  # type: ignore[arg-type]
+                    break
         # phrases of several words that no verb reading may break up ("go *back and forth*")
-        for kind, table in self.phrase_kinds:
+        for kind, table in self.sorted_kinds:
             if kind not in ("pan", "periodic", "in_place", "each_time", "in_that_time", "in_way", "stay_in_place",
                             "no_resume"):
                 continue
             for i in range(start, len(tokens)):
-                k = self._at(tokens, i, sorted(table, key=len, reverse=True))
+                k = self._at(tokens, i, table)
                 if k > 1 and self._free(i, i + k):
                     self._claim(i, i + k)
                     frame.flags.add(kind)
@@ -525,7 +568,7 @@ class ClauseReader:
                 i += 1
                 continue
             if tokens[i] in ("keep", "keeps") and i + 1 < len(tokens) and not any(
-                    self._at(tokens, i, sorted(table, key=len, reverse=True)) for _, table in self.phrase_kinds):
+                    self._at(tokens, i, table) for _, table in self.sorted_kinds):
                 nxt = i + 2 if tokens[i + 1] == "on" else i + 1
                 verb = self.lx.verb_at(tokens, nxt)
                 if verb is not None and tokens[nxt].endswith("ing"):
@@ -535,14 +578,18 @@ class ClauseReader:
                     continue
             best: tuple[int, str, Sense | None] = (0, "", None)
             verb = self.lx.verb_at(tokens, i) if not self._noun_use(tokens, i) else None
-            if verb is not None and self._verb_fits(verb[0], tokens, i + verb[1]):
+            if verb is not None and self._verb_fits(verb[0], tokens, i + verb[1]) and self._free(i, i + verb[1]):
                 best = (verb[1], "verb", verb[0])
-            for kind, table in self.phrase_kinds:
-                k = self._at(tokens, i, sorted(table, key=len, reverse=True))
-                if k > best[0] or (k == best[0] and k and kind in ("no_resume", "stay_in_place")):
-                    best = (k, kind, None)
+            for kind, table in self.sorted_kinds:
+                for phrase in self._starting(table, tokens[i]):
+                    k = len(phrase)
+                    if tuple(tokens[i : i + k]) != phrase or not self._free(i, i + k):
+                        continue
+                    if k > best[0] or (k == best[0] and kind in ("no_resume", "stay_in_place")):
+                        best = (k, kind, None)
+                    break
             length, kind, sense = best
-            if not length or not self._free(i, i + length):
+            if not length:
                 i += 1
                 continue
             self._claim(i, i + length)
@@ -553,6 +600,9 @@ class ClauseReader:
                                         attempt=pending_attempt))
                 pending_forever = pending_attempt = False
             elif kind == "exclude":
+                if tokens[i] in ("everywhere", "anywhere", "all"):
+                    everything = Place("all", members=tuple(self.entities.waypoints), said=tokens[i])
+                    frame.places.append((i, "", everything))
                 self._exclusion(frame, i + length)
             elif kind == "forever":
                 frame.flags.add("forever")
@@ -569,6 +619,17 @@ class ClauseReader:
                 frame.flags.add(kind)
             i += length
 
+    def _inside_phrase(self, tokens: list[str], i: int, start: int) -> bool:
+        """"stop *where you are*", "turn *in place*": words of a longer phrase, not a place."""
+        for kind, table in self.sorted_kinds:
+            if kind not in ("stop", "in_place", "stay_in_place", "no_resume"):
+                continue
+            for back in (1, 2, 3):
+                k = i - back
+                if k >= start and self._at(tokens, k, table) > back:
+                    return True
+        return False
+
     def _noun_use(self, tokens: list[str], i: int) -> bool:
         """"a full *sweep*", "the *patrol*", "four patrol *rounds*": a tour noun, not a verb."""
         word = tokens[i]
@@ -577,6 +638,8 @@ class ClauseReader:
             return True  # "two goes", "3 rounds"
         if word not in self.tour_nouns:
             return False
+        if before and self.entities.is_place_word(before) and word not in ("patrol",):
+            return True  # "the lab and kitchen loop"
         after = tokens[i + 1] if i + 1 < len(tokens) else ""
         return (before in DETERMINERS or before in self.tour_modifiers or before in self.numbers
                 or before.isdigit() or after in self.tour_nouns or after == "of" and word != "patrol"
@@ -658,7 +721,7 @@ class ClauseReader:
 
     def _quantity(self, tokens: list[str], i: int) -> tuple[str, float, int] | None:
         """(unit kind, value, end) of a quantity at ``tokens[i]``: "half a minute" -> (seconds, 30)."""
-        for phrase, value in sorted(self.vague.items(), key=lambda kv: -len(kv[0])):
+        for phrase, value in self.sorted_vague:
             if tuple(tokens[i : i + len(phrase)]) == phrase:
                 kind, amount = next(iter(value.items()))
                 return f"vague:{','.join(f'{k}={v}' for k, v in value.items())}", float(amount), i + len(phrase)
@@ -705,6 +768,7 @@ class ClauseReader:
                 continue
             if tokens[i] in self.multiples and self._free(i, i + 1):
                 frame.count = int(self.multiples[tokens[i]])
+                frame.count_over = i > start and tokens[i - 1] == ","
                 end = i + 1
                 if end < len(tokens) and tokens[end] == "over":
                     frame.count_over = True
@@ -719,7 +783,7 @@ class ClauseReader:
             if k:
                 bounded = True
                 j += k
-            elif tokens[j] in ("for", "within", "after") or tokens[j : j + 3] in (["for", "the", "next"],
+            elif tokens[j] in ("for", "within", "after", "in") or tokens[j : j + 3] in (["for", "the", "next"],
                                                                                 ["over", "the", "next"],
                                                                                 ["for", "the", "following"]):
                 j += 3 if tokens[j + 1 : j + 2] == ["the"] else 1
@@ -753,12 +817,15 @@ class ClauseReader:
                 frame.flags.add("vague")
             elif kind == "seconds":
                 frame.seconds = value
+                frame.seconds_prep = " ".join(tokens[i:j]) if j > i else ""
             elif kind == "metres":
                 frame.metres = value
             elif kind == "radians":
                 frame.radians = value
             elif kind in ("times", "laps"):
                 frame.count = int(value)
+                if i > start and tokens[i - 1] == "," and kind == "times":
+                    frame.count_over = True  # "go to the lab and then the kitchen, twice"
                 frame.count_total = bool(total)
                 frame.count_more = more
                 if kind == "laps":
@@ -820,6 +887,15 @@ class ClauseReader:
                 self._claim(mention.end, j + k)
                 frame.relative = Cond("seen", "whenever", thing, repeat=True, words=" ".join(tokens[mention.start:j + k]))
                 return
+
+    def _either(self, frame: Frame) -> None:
+        """"the kitchen or the lab": a choice the operator did not make."""
+        tokens = self.tokens
+        places = [m for m in frame.mentions if isinstance(m.entity, Place)]
+        for a, b in zip(places, places[1:]):
+            between = [t for t in tokens[a.end : b.start] if t not in ("the", ",")]
+            if between in (["or"], ["or", "maybe"], ["or", "perhaps"], ["either"]):
+                frame.flags.add("either")
 
     def _preposition(self, tokens: list[str], i: int) -> str:
         for phrase in self.prepositions:
@@ -894,7 +970,7 @@ class ClauseReader:
 
     def _fillers(self, start: int) -> None:
         tokens = self.tokens
-        fillers = sorted(self.filler, key=len, reverse=True)
+        fillers = self.sorted_filler
         i = start
         while i < len(tokens):
             if not self.used[i]:
@@ -957,6 +1033,26 @@ class ClauseReader:
         """A clause without a verb is fine when it only names places, a tour, or a known phrase."""
         return bool(frame.places or frame.tour or frame.flags or frame.excluded or frame.cond or frame.count
                     or frame.attempts)
+
+
+def _inflected(phrases: list[str]) -> list[Phrase]:
+    """Predicates in every person and tense of their verb: "shows up" -> "show up", "showed up"."""
+    out: set[Phrase] = set()
+    for phrase in phrases:
+        words = tuple(phrase.split())
+        out.add(words)
+        head = words[0]
+        bases = {head}
+        if head in ("is", "are"):
+            bases = {"is", "are", "be", "was", "were"}
+        elif head.endswith("es") and len(head) > 3:
+            bases |= {head[:-2], head[:-1]}
+        elif head.endswith("s") and len(head) > 2:
+            bases.add(head[:-1])
+        for base in bases:
+            for form in forms(base) | {base}:
+                out.add((form, *words[1:]))
+    return sorted(out, key=len, reverse=True)
 
 
 def _otherwise(lead: str) -> bool:

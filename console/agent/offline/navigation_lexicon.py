@@ -101,8 +101,10 @@ class NavigationLexicon:
         self.verbs: dict[Phrase, Sense] = {}
         self._find_skills(contract)
         self._read_verbs(contract)
-        self.first_words = {p[0] for p in self.verbs}
-        self.longest_verb = max((len(p) for p in self.verbs), default=1)
+        self._by_form: dict[str, list[tuple[Phrase, Sense]]] = {}
+        for phrase, sense in self.verbs.items():
+            for form in forms(phrase[0]):
+                self._by_form.setdefault(form, []).append((phrase, sense))
 
     # -- skills
 
@@ -151,15 +153,13 @@ class NavigationLexicon:
         if i >= len(tokens):
             return None
         best: tuple[Sense, int, bool] | None = None
-        for phrase, sense in self.verbs.items():
+        for phrase, sense in self._by_form.get(tokens[i], ()):
             used = self._match_verb(phrase, tokens, i)
             if used and (best is None or used > best[1]):
                 best = (sense, used, tokens[i].endswith("ing") and not phrase[0].endswith("ing"))
         return best
 
     def _match_verb(self, phrase: Phrase, tokens: list[str], i: int) -> int:
-        if tokens[i] not in _forms_of(phrase[0]):
-            return 0
         j = i + 1
         for k, word in enumerate(phrase[1:]):
             if k == 0:
@@ -174,8 +174,7 @@ class NavigationLexicon:
 
     @property
     def _gap(self) -> frozenset[str]:
-        return frozenset(self.data["particles"]) | {"back", "them", "him", "her", "it", "yourself", "one", "that",
-                                                     "this", "person"}
+        return _gap_words(tuple(self.data["particles"]))
 
     # -- tables
 
@@ -200,9 +199,10 @@ def _connective_words() -> set[str]:
     return words - {"check", "wait"}
 
 
-@lru_cache(maxsize=256)
-def _forms_of(word: str) -> frozenset[str]:
-    return frozenset(forms(word))
+@lru_cache(maxsize=8)
+def _gap_words(particles: tuple[str, ...]) -> frozenset[str]:
+    """Words that may stand inside a verb phrase: "follow *them* with the camera", "finish *back* at"."""
+    return frozenset(particles) | {"back", "them", "him", "her", "it", "yourself", "one", "that", "this", "person"}
 
 
 def _role_of(spec: SkillView) -> str | None:

@@ -205,8 +205,15 @@ class Planner:
                 continue
             self.pending = None if frame.verbs else self.pending
             nxt = frames[i + 1] if i + 1 < len(frames) else None
-            if nxt is not None and nxt.cond is not None and nxt.cond.kind == "seen" and nxt.cond.lead == "while" \
-                    and self._is_reaction(frame):
+            if frame.cond is not None and frame.cond.kind == "delay":
+                self._delay(frame, container, trailing=i > 0 and not self._has_action(frame))
+                i += 1
+                continue
+            if nxt is not None and nxt.cond is not None and nxt.cond.kind == "seen" and self._is_reaction(frame) \
+                    and self._motion(container[-1] if container else None) and not frame.bounded \
+                    and nxt.cond.lead not in ("until",) and (nxt.cond.lead == "while" or not self._has_action(nxt) and (
+                        i + 2 >= len(frames) or {"then", "and"} & frames[i + 2].span.tags)):
+                # "stop if anyone gets in the way", "pause whenever a person is in front of you"
                 end = self._group_end(frames, i + 2)
                 container = self._reaction(nxt, [frame, *frames[i + 2 : end]], container)
                 i = end
@@ -233,6 +240,17 @@ class Planner:
                 self._gone(cond, container)
             self._action(frame, container)
             i += 1
+
+    def _delay(self, frame: Frame, container: list[Step], trailing: bool) -> None:
+        """"after 20 seconds, go ..." (a wait first); "go to the lab after 10 seconds" (a wait before it)."""
+        wait = self._wait(float(frame.seconds or 0))
+        if trailing and self.last_frame is not None and self.last_frame[0] is container:
+            container.insert(self.last_frame[1], wait)
+        else:
+            container.append(wait)
+        frame.seconds = None
+        if self._has_action(frame):
+            self._action(frame, container)
 
     def _group_end(self, frames: list[Frame], i: int) -> int:
         while i < len(frames):
@@ -374,20 +392,28 @@ class Planner:
     def _action(self, frame: Frame, container: list[Step]) -> None:
         before = len(container)
         steps = self._steps(frame, container)
-        lead = " ".join(frame.span.lead)
-        if lead in ("but first", "before that", "before you do that", "but before that") and self.last_frame:
-            index = self.last_frame
+        lead = " ".join(w for w in frame.span.lead if w not in ("and", ","))
+        if lead in ("but first", "before that", "before you do that", "but before that", "first") \
+                and self.last_frame is not None and self.last_frame[0] is container:
+            index = self.last_frame[1]
             container[index:index] = steps
         else:
             container.extend(steps)
-        self.last_frame = before
+        self.last_frame = (container, before)
 
-    last_frame = 0
+    last_frame: tuple[list[Step], int] | None = None
 
     def _steps(self, frame: Frame, container: list[Step]) -> list[Step]:
         """The steps one frame adds (it may also change the steps before it)."""
         acts = frame.acts
         out: list[Step] = []
+        if frame.has("either"):
+            raise Refusal(f"I did not understand '{frame.text}': say which place (or what to do if one of them "
+                          f"fails)")
+        if frame.count is not None and not frame.count_over and all(p.kind in ("back", "start")
+                                                                    for p in frame.destinations) and (
+                frame.destinations or "return" in acts):
+            frame.count_over = True  # "go to the lab and come back twice": the whole trip
         self._exclusions(frame)
         if frame.first_place is not None:
             self._first(frame, container)
@@ -413,6 +439,13 @@ class Planner:
             self._repeat(frame, container)
             return out
         if frame.has("retry") and not acts:
+            # "retry twice if it fails": more attempts at the drive before
+            go = self._last_go(container)
+            if go is not None and not any(isinstance(a, Retry) and a.goal is go for a in self.alternatives):
+                extra = frame.count if frame.count is not None else frame.attempts
+                attempts = (extra + 1) if extra is not None else int(self.d["retries_when_unsaid"])
+                retry = self._retry_on(go, container, attempts)
+                retry.defaulted = extra is None
             return out
         if frame.has("resume") and not acts and not frame.destinations:
             return out
@@ -435,6 +468,17 @@ class Planner:
             return out
         if frame.has("allow"):
             return self._allow(frame, container)
+        if frame.has("each_time") and all(v.sense.role in ("backup", "wait") for v in frame.verbs):
+            # "backing up a bit between attempts": the recovery after each failed try
+            go = self._last_go(container)
+            if go is not None:
+                recovery = [self._straight("backup", frame) if v.sense.role == "backup"
+                            else self._wait(frame.seconds or self.d["recovery_wait_s"]) for v in frame.verbs]
+                retry = self._retry_on(go, container, 1)
+                if retry.attempts == 1:
+                    retry.attempts, retry.defaulted = int(self.d["retries_when_unsaid"]), True
+                retry.recovery = recovery
+                return out
         if nav and frame.forward:
             return [self._straight("forward", frame)]
         if nav and frame.backward:
@@ -442,7 +486,7 @@ class Planner:
         first = frame.verbs[0]
         if nav and other and first.sense.role == "navigate":
             # "go wait by the snack machine": drive there, then do the rest there
-            out.extend(self._drive(frame, container, verbs=nav))
+            out.extend(self._drive(frame, container, verbs=nav, stay_there=False))
             frame.places = [p for p in frame.places if p[1] == "from"]
         elif nav and not other:
             return self._drive(frame, container)
@@ -458,7 +502,7 @@ class Planner:
         primary = [v for v in other if not v.gerund] or other
         secondary = [v for v in other if v.gerund and v not in primary]
         acts = [v.sense.act for v in primary]
-        station = self._station(frame)
+        station = self._station(frame) if "check" not in acts else None
         if station is not None and not (out and isinstance(out[-1], Go) and out[-1].place == station):
             out.append(Go(station))
         if any(a in ("spin", "search", "pan", "half_turn") for a in acts) or (
@@ -509,12 +553,19 @@ class Planner:
 
     # -- driving
 
-    def _drive(self, frame: Frame, container: list[Step], verbs=None) -> list[Step]:
+    def _drive(self, frame: Frame, container: list[Step], verbs=None, stay_there: bool = True) -> list[Step]:
         acts = [v.sense.act for v in (verbs if verbs is not None else frame.verbs)]
         places = self._places(frame)
+        if frame.seconds and frame.seconds_prep in ("in", "after"):
+            delay = frame.seconds
+            frame.seconds = None
+            return [self._wait(delay), *self._drive(frame, container, verbs)]
+        stay = [self._wait(frame.seconds)] if stay_there and frame.seconds and not frame.bounded and (
+            not frame.seconds_vague or "for" in frame.words) and not (
+            "patrol" in acts or frame.has("pan") or frame.count or frame.tour) else []
         if "finish" in acts:
             end = self._end_place(container)
-            return [] if places and end == places[-1] else [Go(p) for p in places[-1:]]
+            return ([] if places and end == places[-1] else [Go(p) for p in places[-1:]]) + stay
         if not places:
             if "return" in acts:
                 places = [self._start_place(Place("back", said="back"))]
@@ -542,7 +593,7 @@ class Planner:
             return [self._timed(frame, loop)]
         if frame.seconds and not frame.seconds_vague and patrol:
             return [Timed([Loop(legs, -1)], frame.seconds)]
-        return legs
+        return legs + stay  # "go to the kitchen for 5 minutes": stay there that long
 
     def _timed(self, frame: Frame, step: Loop) -> Step:
         if frame.seconds and not frame.seconds_vague:
@@ -569,7 +620,7 @@ class Planner:
 
     def _station(self, frame: Frame) -> str | None:
         for _, prep, place in frame.places:
-            if prep in ("at", "by", "near", "in", "in front of", "next to", "outside", "beside", "to", "over to"):
+            if prep in ("at", "by", "near", "in", "in front of", "next to", "outside", "beside", "to", "over to", ""):
                 if place.kind == "start":
                     return None  # "wait here"
                 if place.kind == "there":
@@ -667,6 +718,9 @@ class Planner:
     def _tour(self, frame: Frame, container: list[Step]) -> list[Step]:
         tour = frame.tour
         places = self._places(frame) if frame.destinations else []
+        if not places and tour is not None and tour.scope is not None:
+            places = self._resolve(tour.scope, frame, 1)  # "a tour of the hallway"
+            frame.places = [(0, "", tour.scope)]
         said = " ".join([*(tour.modifiers if tour else []), tour.noun if tour else "patrol"])
         if tour is not None and tour.definition and self._defining(container, places):
             return []
@@ -785,13 +839,19 @@ class Planner:
             return self._fill(branch.otherwise, frames)
         if cond.kind == "otherwise":
             target = self._alternative()
+            if target is None and self._find_timed(self.top) is not None:
+                target = self._open_wait(container, Cond("unseen", "otherwise"))
             if target is None:
                 raise Refusal(f"I did not understand what 'otherwise' is the alternative to in "
                               f"'{cond_frame.text}'")
             if isinstance(target, Retry):
                 return self._give_up(target, frames)
+            if isinstance(target, Branch) and target.otherwise and not target.then:
+                return self._fill(target.then, frames)  # "if nobody comes go home, otherwise face them"
             return self._fill(target.otherwise, frames)
         if cond.kind == "failed":
+            if not frames and any(isinstance(a, Retry) for a in self.alternatives):
+                return container  # "retry twice if it fails": said already
             return self._failure(cond, frames, container)
         if cond.kind == "pro" and self.last_until is not None:
             return self._fill(container, frames)
@@ -813,7 +873,8 @@ class Planner:
 
     def _open_wait(self, container: list[Step], cond: Cond) -> Branch:
         """The timed watch an "if nobody comes" is the else-branch of (made a branch)."""
-        klass = self._thing(cond.thing) if cond.thing is not None and cond.thing.kind != "pronoun" else None
+        klass = self._thing(cond.thing) if cond.thing is not None and cond.thing.kind != "pronoun" \
+            and cond.thing.said not in ("none", "nothing") else None
         for branch in reversed(self.alternatives):
             if isinstance(branch, Branch) and not branch.otherwise:
                 if cond.within and cond.within > 0 and branch.test.timeout is None:
@@ -824,7 +885,7 @@ class Planner:
             holder, index = located
             step = holder[index]
             timeout = step.timeout if isinstance(step, (Stay, WaitFor)) else step.params["seconds"]  # type: ignore[union-attr]
-            test = WaitFor(klass or getattr(step, "klass", None) or self._person_default(), timeout)  # type: ignore[arg-type]
+            test = WaitFor(getattr(step, "klass", None) or klass or self._person_default(), timeout)  # type: ignore[arg-type]
             if cond.within and cond.within > 0:
                 test.timeout = cond.within
             if test.timeout is None:
@@ -861,6 +922,8 @@ class Planner:
             if isinstance(target, Retry) and target.give_up is None:
                 return target
             if isinstance(target, (Branch, IfSeen)) and not target.otherwise:
+                return target
+            if isinstance(target, Branch) and not target.then:
                 return target
         return None
 
@@ -1062,15 +1125,23 @@ class Planner:
         previous = container[-1] if container else None
         if isinstance(previous, Branch) and not previous.then and not previous.otherwise:
             previous = None
-        timed = previous if isinstance(previous, Stay) and previous.timeout is not None else None
+        timed = previous if isinstance(previous, (Stay, WaitFor)) and previous.timeout is not None else None
         if timed is not None:
             branch = Branch(WaitFor(timed.klass or klass, timed.timeout), then=_faces_only(reaction))
             container[-1] = branch
             self.alternatives.append(branch)
             return container
+        if cond.within is not None and cond.within > 0:
+            # "if a person shows up within a minute, face them": a watch with that time limit
+            branch = Branch(WaitFor(klass, cond.within), then=_faces_only(reaction))
+            container.append(branch)
+            self.alternatives.append(branch)
+            return container
         motion = self._motion(previous)
+        pauses = any(isinstance(s, (Motion, Stay)) and (not isinstance(s, Motion) or s.role == "wait")
+                     for s in reaction)
         if motion and (resume or cond.lead == "while" or (repeat or cond.in_way) and not stop
-                       and isinstance(previous, (Loop, Timed, Guard))):
+                       and (isinstance(previous, (Loop, Timed, Guard)) or pauses)):
             face = next((s for s in reaction if isinstance(s, Face)), None)
             wait = next((s for s in reaction if isinstance(s, Motion) and s.role == "wait"), None)
             container[-1] = self._guarded(previous, klass, "face" if face else "wait",
@@ -1144,6 +1215,7 @@ class Planner:
     def _finish(self) -> None:
         self._tours(self.top)
         self._exclude()
+        _dedupe_steps(self.top)
         self._stays(self.top, top=True)
         for retry in self.alternatives:
             if isinstance(retry, Retry) and retry.defaulted:
@@ -1228,6 +1300,17 @@ class Planner:
                 self._stays(step.recovery)
                 if step.give_up:
                     self._stays(step.give_up)
+
+
+def _dedupe_steps(steps: list[Step]) -> None:
+    """"go to the lab and see who is there": one drive to the lab, not two in a row."""
+    for index in range(len(steps) - 1, 0, -1):
+        a, b = steps[index - 1], steps[index]
+        if isinstance(a, Go) and isinstance(b, Go) and a.place == b.place:
+            del steps[index]
+    for step in steps:
+        for inner in _children(step):
+            _dedupe_steps(inner)
 
 
 def _faces_only(steps: list[Step]) -> list[Step]:
