@@ -1,8 +1,11 @@
 """Offline synthesis latency over every suite prompt, in both configurations.
 
-Target: median under 20 ms per command. Each prompt is synthesized ``REPEATS`` times (fresh parse
-each time; nothing is cached between calls) and the best of the repeats is kept, so the numbers
-describe the synthesizer rather than scheduler noise. Also reports how long building the
+Targets: median under 20 ms per command, no command over 200 ms, and median under 50 ms on a
+generated world ten times the default's size (every room, location, spawn and object copied ten
+times under new names), so the cost of grounding is known as the vocabulary grows. The prompts are
+the project's suites and the blind suites. Each prompt is synthesized ``REPEATS`` times (fresh
+parse each time; nothing is cached between calls) and the best of the repeats is kept, so the
+numbers describe the synthesizer rather than scheduler noise. Also reports how long building the
 synthesizer from a contract takes (once per warm session).
 
     .venv/bin/python bench/bench_synth.py
@@ -28,8 +31,22 @@ from console.contract_view import ContractView  # noqa: E402
 from robot.backends.pyrobosim import PyRoboSimBackend  # noqa: E402
 from robot.contract import load_contract  # noqa: E402
 
-SUITES = ("core", "lang", "ooc", "stretch")
+SUITES = ("core", "lang", "ooc", "stretch", "blind/pyrobosim", "blind/ooc")
+TILES = 10
 REPEATS = 5
+
+
+def tiled(vocabulary: dict, copies: int) -> dict:
+    """The vocabulary of a world made of ``copies`` copies of this one (copy k's names end in _k)."""
+    out = {key: list(value) if isinstance(value, list) else dict(value) if isinstance(value, dict) else value
+           for key, value in vocabulary.items()}
+    for k in range(2, copies + 1):
+        rename = lambda name: f"{name}_{k}"  # noqa: E731
+        for key in ("rooms", "locations", "spawns", "objects", "openable", "hallways"):
+            out[key] += [rename(n) for n in vocabulary.get(key, [])]
+        out["spawn_parents"].update({rename(a): rename(b) for a, b in vocabulary.get("spawn_parents", {}).items()})
+        out["location_rooms"].update({rename(a): rename(b) for a, b in vocabulary.get("location_rooms", {}).items()})
+    return out
 
 
 def views() -> dict[str, ContractView]:
@@ -38,11 +55,11 @@ def views() -> dict[str, ContractView]:
     vocabulary = backend.vocabulary().model_dump()
     backend.shutdown()
     operators = {k: o for k, o in contract["operators"].items() if o["permitted"]}
-    vocab = {**vocabulary, "aliases": contract["aliases"]}
-    return {config: ContractView(robot="pyrobosim", skills=contract["skills"], operators=operators,
-                                 rootstocks=contract["rootstocks"] if config == "M-Core" else {},
-                                 vocabulary=vocab)
-            for config in ("M-Core", "B1")}
+    worlds = {"": vocabulary, f" x{TILES}": tiled(vocabulary, TILES)}
+    return {config + world: ContractView(robot="pyrobosim", skills=contract["skills"], operators=operators,
+                                         rootstocks=contract["rootstocks"] if config == "M-Core" else {},
+                                         vocabulary={**vocab, "aliases": contract["aliases"]})
+            for config in ("M-Core", "B1") for world, vocab in worlds.items()}
 
 
 def prompts() -> dict[str, list[str]]:
@@ -71,6 +88,7 @@ def main() -> None:
         table.add_column(column, justify="right" if column not in ("config", "suite") else "left")
     by_suite = prompts()
     overall: list[float] = []
+    large: list[float] = []
     for config, view in views().items():
         start = time.perf_counter()
         synth = OfflineSynthesizer(view)
@@ -84,12 +102,17 @@ def main() -> None:
         table.add_row(config, "[b]all[/b]", str(len(every)), f"[b]{statistics.median(every):.2f}[/b]",
                       f"{percentile(every, 0.95):.2f}", f"{max(every):.2f}", end_section=True)
         console.print(f"{config}: building the synthesizer from the contract took {build_ms:.1f} ms")
-        overall += every
+        (large if config.endswith(f"x{TILES}") else overall).extend(every)
     console.print(table)
     median = statistics.median(overall)
-    verdict = "OK" if median < 20.0 else "TOO SLOW"
-    console.print(f"median {median:.2f} ms, p95 {percentile(overall, 0.95):.2f} ms, "
-                  f"max {max(overall):.2f} ms over {len(overall)} syntheses — target < 20 ms median: {verdict}")
+    verdict = "OK" if median < 20.0 and max(overall) < 200.0 else "TOO SLOW"
+    console.print(f"default world: median {median:.2f} ms, p95 {percentile(overall, 0.95):.2f} ms, "
+                  f"max {max(overall):.2f} ms over {len(overall)} syntheses — target < 20 ms median, "
+                  f"none over 200 ms: {verdict}")
+    median = statistics.median(large)
+    verdict = "OK" if median < 50.0 else "TOO SLOW"
+    console.print(f"world x{TILES}: median {median:.2f} ms, p95 {percentile(large, 0.95):.2f} ms, "
+                  f"max {max(large):.2f} ms over {len(large)} syntheses — target < 50 ms median: {verdict}")
 
 
 if __name__ == "__main__":
