@@ -295,3 +295,92 @@ def test_json_with_bt_cpp_names_reads_as_the_xml_does(base: ContractView) -> Non
         {"type": "action", "action": "Wait", "params": {"seconds": 5}}]}}
     assert rules(prompt, base, as_json, BASE) == []
     assert rules(prompt, base, {"root": as_json["root"]["children"][0]}, BASE) == ["duration"]
+
+
+def test_every_word_of_the_english_table_is_a_string() -> None:
+    """YAML reads a bare on/off/yes/no as a bool: every phrase of intent.yaml must stay a string."""
+    from console.agent.intent import english
+
+    for key, value in english().items():
+        for item in value if isinstance(value, list) else list(value):
+            assert isinstance(item, str), (key, item)
+
+
+# --- what the command does with the things it names -----------------------------------------
+
+
+def test_a_thing_put_somewhere_is_put_down_there(arm: ContractView) -> None:
+    prompt = "Fetch the snacks and stick them on the desk."
+    carried = tree(seq(fetch("pantry", "snacks"), act("navigate", target_location="desk")))
+    report = cross_check(prompt, arm, carried, world())
+    assert [m.rule for m in report.mismatches] == ["put"] and "never puts anything down" in report.mismatches[0].message
+    assert rules(prompt, arm, tree(seq(fetch("pantry", "snacks"), *deliver("desk"))), world()) == []
+    # the thing put there must be the one named: here the bread lands on the desk and the snacks elsewhere
+    swapped = tree(seq(fetch("pantry", "bread"), *deliver("desk"), fetch("pantry", "snacks"), *deliver("table")))
+    assert "put" in rules("Move the snacks to the desk and the bread to the table.", arm, swapped, world())
+
+
+def test_carrying_to_a_room_keeps_it_in_the_gripper(arm: ContractView) -> None:
+    assert rules("Carry the butter into the closet.", arm,
+                 tree(seq(fetch("fridge", "butter"), act("navigate", target_location="closet"))), world()) == []
+
+
+def test_brought_to_the_operator_means_handed_over_not_put_down(arm: ContractView) -> None:
+    prompt = "I'm over in the closet, could you bring me the butter?"
+    dropped = tree(seq(fetch("fridge", "butter"), act("navigate", target_location="closet"), act("place")))
+    assert rules(prompt, arm, dropped, world()) == ["put"]
+    assert rules(prompt, arm, tree(seq(fetch("fridge", "butter"), act("navigate", target_location="closet"))),
+                 world()) == []
+
+
+def test_a_thing_to_fetch_is_picked_up_not_only_looked_at(arm: ContractView) -> None:
+    prompt = "Grab me the snacks from the pantry."
+    looked = tree(seq(act("navigate", target_location="pantry"), act("detect", object="snacks")))
+    assert rules(prompt, arm, looked, world()) == ["object"]
+    assert rules("Have a look in the pantry for the snacks.", arm, looked, world()) == []
+
+
+def test_the_same_place_is_the_place_named_before(arm: ContractView) -> None:
+    prompt = "Leave the soda on the desk, then put the butter in the same spot."
+    elsewhere = tree(seq(fetch("fridge", "soda"), *deliver("desk"), fetch("fridge", "butter"), *deliver("table")))
+    assert rules(prompt, arm, elsewhere, world()) == ["put"]
+    same = tree(seq(fetch("fridge", "soda"), *deliver("desk"), fetch("fridge", "butter"), *deliver("desk")))
+    assert rules(prompt, arm, same, world()) == []
+
+
+def test_there_and_back_comes_back(base: ContractView) -> None:
+    assert rules("Run out to the staircase and back.", base, xml('<Navigate goal="staircase"/>'), BASE) == ["place"]
+    assert rules("Run out to the staircase and back.", base,
+                 xml('<Sequence><Navigate goal="staircase"/><Navigate goal="nrg_entrance"/></Sequence>'), BASE) == []
+
+
+def test_each_time_means_again_and_again(base: ContractView) -> None:
+    prompt = "Stand at the lab entrance; each time somebody passes, face them."
+    once = '<Sequence><Navigate goal="lab_entrance"/><WaitForDetection class="person"/><HeadingController class="person"/></Sequence>'
+    assert rules(prompt, base, xml(once), BASE) == ["loop"]
+    again = ('<Sequence><Navigate goal="lab_entrance"/><Repeat num_cycles="-1"><Sequence><WaitForDetection class="person"/>'
+             '<HeadingController class="person"/></Sequence></Repeat></Sequence>')
+    assert rules(prompt, base, xml(again), BASE) == []
+
+
+def test_no_need_to_go_is_neither_required_nor_forbidden(base: ContractView) -> None:
+    prompt = "Drive to the elevator; no need to stop at the vending machine."
+    assert rules(prompt, base, xml('<Navigate goal="elevator"/>'), BASE) == []
+    assert rules(prompt, base, xml('<Sequence><Navigate goal="vending_machine"/><Navigate goal="elevator"/></Sequence>'),
+                 BASE) == []
+
+
+def test_leave_out_and_a_local_do_not(base: ContractView) -> None:
+    tour = "Visit the staircase, the lab and the elevator, but leave out the lab."
+    assert rules(tour, base, xml('<Sequence><Navigate goal="staircase"/><Navigate goal="lab_entrance"/>'
+                                 '<Navigate goal="elevator"/></Sequence>'), BASE) == ["excluded_place"]
+    scan = "Turn on the spot (do not drive anywhere) until a chair shows up, then roll over to the elevator."
+    right = xml('<Sequence><ReactiveFallback><CheckDetection class="chair"/><Spin direction="left"/></ReactiveFallback>'
+                '<Navigate goal="elevator"/></Sequence>')
+    assert rules(scan, base, right, BASE) == []
+
+
+def test_names_said_before_a_reference_by_position_are_not_required(arm: ContractView) -> None:
+    prompt = "Three places: the desk, the charger and the table. Put the bread on the second of them."
+    report = cross_check(prompt, arm, tree(seq(fetch("pantry", "bread"), *deliver("charger"))), world())
+    assert report.ok and report.cross_checked and "the second of them" in report.unread

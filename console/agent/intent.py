@@ -73,7 +73,12 @@ class Mention(BaseModel):
     name: str
     kind: str
     words: str
-    role: Literal["place", "destination", "source", "end", "operator", "robot", "object", "landmark"] = "place"
+    role: Literal["place", "destination", "put", "source", "end", "operator", "robot", "back", "object", "grasp",
+                  "landmark"] = "place"
+    things: list[str] = Field(default_factory=list)
+    """For a place things are put down at: the things the command puts there (empty: anything)."""
+    implied: bool = False
+    """Put down there because it is brought to a surface ("bring the soda to the desk"), not said."""
 
 
 class Excluded(BaseModel):
@@ -122,6 +127,8 @@ class Intent(BaseModel):
     conditions: list[ConditionWord] = Field(default_factory=list)
     unread: list[str] = Field(default_factory=list)
     """Words that carry meaning (a number, a negation) the reader could not place: not checked."""
+    to_operator: bool = False
+    """The command brings something to the operator ("bring me", "to me"): it ends in the gripper."""
     corrections: list[tuple[str, str]] = Field(default_factory=list)
     _contract: ContractView | None = PrivateAttr(default=None)
 
@@ -133,7 +140,7 @@ class Intent(BaseModel):
 class Mismatch(BaseModel):
     """One way the tree does not do what the command asked."""
 
-    rule: Literal["place", "end", "excluded_place", "excluded_object", "excluded_skill", "object", "count",
+    rule: Literal["place", "end", "put", "excluded_place", "excluded_object", "excluded_skill", "object", "count",
                   "world_count", "repeat", "duration", "wait", "distance", "angle", "condition", "alternative",
                   "loop", "gripper", "closed"]
     message: str
@@ -237,6 +244,14 @@ class IntentReader:
         self.operator_place = p(table["operator_place"])
         self.operator_wants = p(table["operator_wants"])
         self.robot_place = p(table["robot_place"])
+        self.relative = p(table["relative_words"])
+        self.not_verbs = p(table["not_verbs"])
+        self.put_preps = p(table["placement_prepositions"])
+        self.bare_back = p(table["bare_back"])
+        self.same_place = p(table["same_place"])
+        self.weak_negations = p(table["weak_negations"])
+        self.ordinals = p(table["ordinal_references"])
+        self.placement_preps = set(table["placement_prepositions"])
         self.not_names = p(table["not_names"])
         self.dest_preps = p(table["destination_prepositions"])
         self.source_preps = p(table["source_prepositions"])
@@ -250,10 +265,12 @@ class IntentReader:
         self.conditions = p(table["conditions"])
         self.polite = p(table["polite_conditions"])
         self.alternatives = p(table["alternatives"])
+        self.recurring = set(p(table["recurring_conditions"]))
         self.loops = p(table["loops"])
         self.wait_verbs = p(table["wait_verbs"])
         self.vague = p(table["vague_durations"])
         self.clause_words = set(table["clause_words"])
+        self.alone = p(table["leave_alone"])
         self.ends = set(table["sentence_ends"])
 
     # ------------------------------------------------------------------ the contract's skills
@@ -299,6 +316,7 @@ class IntentReader:
         intent = Intent(prompt=prompt, corrections=list(normalized.corrections))
         intent._contract = self.contract
         masked = self._mask(tokens)
+        self._masked = masked
         spans = self._spans(tokens, masked)
         segments = self._segments(tokens)
         covered = {i for span in spans for i in range(span.start, span.end)}
@@ -307,8 +325,26 @@ class IntentReader:
         self._numbers(tokens, spans, covered, segments, intent, masked)
         self._conditions(tokens, segments, intent, masked)
         ruled_out = {e.name for e in intent.excluded if e.name is not None and e.skill is None}
+        ruled_out |= self._not_needed
         intent.places = [p for p in intent.places if p.name not in ruled_out]  # "... skipping the lab": not a stop
         intent.objects = [o for o in intent.objects if o.name not in ruled_out]
+        ordinal = next((i for i in range(len(tokens)) if _match(tokens, i, self.ordinals)), None)
+        if ordinal is not None:  # "the last of them", "scratch the second one": which names count is not read
+            before = {" ".join(tokens[sp.start:sp.end]) for sp in spans
+                      if sp.start < ordinal and segments[sp.start] != segments[ordinal]}
+            dropped = [m for m in intent.places + intent.objects if m.words in before and m.role != "robot"]
+            intent.places = [m for m in intent.places if m not in dropped]
+            intent.objects = [m for m in intent.objects if m not in dropped]
+            if dropped:
+                intent.unread.append(" ".join(_match(tokens, ordinal, self.ordinals) or ()))
+            for place in intent.places:  # nor which of them goes where
+                place.things = []
+        asked = self._asked_skills(tokens, spans)
+        if any(p.role in ("destination", "end", "put") for p in intent.places):
+            asked |= self.nav_skills  # a drive is asked for elsewhere: "do not drive anywhere" was local
+        if any(p.role == "put" and not p.implied for p in intent.places):
+            asked |= self.release_skills
+        intent.excluded = [e for e in intent.excluded if not (e.name is None and e.skill in asked)]
         if not intent.checkable:
             intent.read = False
             intent.reason = "nothing in the command grounded to the robot's contract"
@@ -321,7 +357,9 @@ class IntentReader:
         masked: set[int] = set()
         i = 0
         while i < len(tokens):
-            hit = _match(tokens, i, self.polite) or _match(tokens, i, self.not_names)
+            name_like = i > 0 and (tokens[i - 1] in DETERMINERS or tokens[i - 1] == "of")  # "a can of pop out of"
+            hit = _match(tokens, i, self.polite) or (None if name_like else _match(tokens, i, self.not_names)) or \
+                _match(tokens, i, self.not_verbs)
             if hit:
                 masked.update(range(i, i + len(hit)))
                 i += len(hit)
@@ -365,10 +403,10 @@ class IntentReader:
 
     def _entity(self, span: _Span, want: tuple[str, ...]) -> tuple[str, str] | None:
         """The span's vocabulary name of a wanted class: (name, kind)."""
-        for entity in span.entities:
-            kind = self.kind_of.get(entity.name)
-            if kind in want:
-                return entity.name, kind
+        for wanted in want:
+            for entity in span.entities:
+                if self.kind_of.get(entity.name) == wanted:
+                    return entity.name, wanted
         return None
 
     def _best(self, tokens: list[str], span: _Span) -> tuple[str, str] | None:
@@ -409,9 +447,11 @@ class IntentReader:
         table = self.words
         statement = set(table["statement_before_not"])
         cancel = set(table["cancel_negation"])
-        idle = set(_phrases(table["idle_negation"]))
+        idle = set(_phrases(table["vague_negation"]))
+        harmless = set(table["idle_negation"])
         conditional = {"if", "unless", "whether", "when", "whenever", "until", "till", "once", "otherwise", "case"}
         by_start = {span.start: span for span in spans}
+        self._not_needed: set[str] = set()
         excluded: set[int] = set()
         absent: set[int] = set()
         i = 0
@@ -425,11 +465,20 @@ class IntentReader:
                     absent.add(span.start)
                 i += len(gone)
                 continue
-            if tokens[i] == "leave":  # "leave the soda alone"
+            weak = _match(tokens, i, self.weak_negations)
+            if weak is not None:  # "no need to go to the kitchen": not required, not forbidden either
+                for span in self._scope(tokens, i + len(weak), spans, segments):
+                    entity = self._best(tokens, span)
+                    if entity is not None:
+                        self._not_needed.add(entity[0])
+                    absent.add(span.start)
+                i += len(weak)
+                continue
+            if tokens[i] == "leave":  # "leave the soda alone", "leave the soda where it is"
                 j = i + 1
-                while j < len(tokens) and j - i <= 6 and tokens[j] not in self.ends and tokens[j] != "alone":
+                while j < len(tokens) and j - i <= 6 and tokens[j] not in self.ends and not _match(tokens, j, self.alone):
                     j += 1
-                if j < len(tokens) and tokens[j] == "alone":
+                if j < len(tokens) and _match(tokens, j, self.alone):
                     for span in spans:
                         if i < span.start < j:
                             self._exclude(tokens, span, None, intent, f"leave {' '.join(tokens[span.start:span.end])} alone")
@@ -450,10 +499,26 @@ class IntentReader:
             if start < len(tokens) and tokens[start] in cancel:
                 i = start + 1
                 continue
+            if start < len(tokens) and (tokens[start] in self.clause_words or any(
+                    lemma in harmless for lemma in _lemmas(tokens[start]))):
+                i = start  # "not before ...", "without dropping it": nothing the tree could show
+                continue
             scope = self._scope(tokens, start, spans, segments)
             verb = self._verb_at(tokens, start)
             words = " ".join(tokens[i : (scope[-1].end if scope else min(len(tokens), start + 3))])
-            if scope:
+            placing = (cue in (("not",), ("rather", "than"), ("instead", "of")) and start < len(tokens)
+                       and tokens[start] in self.placement_preps and self.release_skills)
+            if scope and placing:  # "put it away in the kitchen, not in the fridge": do not put it there
+                for span in scope:
+                    entity = self._best(tokens, span)
+                    if entity is not None and entity[1] in PLACE_KINDS:
+                        for skill in sorted(self.release_skills):
+                            intent.excluded.append(Excluded(name=entity[0], kind=entity[1], skill=skill, words=words))
+                        excluded.add(span.start)
+                    else:
+                        self._exclude(tokens, span, verb, intent, words)
+                        excluded.add(span.start)
+            elif scope:
                 for span in scope:
                     self._exclude(tokens, span, verb, intent, words)
                     excluded.add(span.start)
@@ -467,6 +532,26 @@ class IntentReader:
             i = start
         del by_start
         return excluded, absent
+
+    def _asked_skills(self, tokens: list[str], spans: list[_Span]) -> set[str]:
+        """Skills the command asks for outside any negation ("turn in place, do not drive anywhere,
+        then head to the lab": driving is asked for later, so the negation is local)."""
+        negated: set[int] = set()
+        for i in range(len(tokens)):
+            cue = _match(tokens, i, self.negations) or _match(tokens, i, self.weak_negations)
+            if cue is not None:
+                negated.update(range(i, min(len(tokens), i + len(cue) + 4)))
+        asked: set[str] = set()
+        for i in range(len(tokens)):
+            if i in negated:
+                continue
+            verb = self._verb_at(tokens, i)
+            if verb is not None and i + verb[1] < len(tokens):
+                rest = tokens[i + verb[1] : i + verb[1] + 4]
+                if any(sp.start in range(i + verb[1], i + verb[1] + 4) for sp in spans) or set(rest) & {
+                        "to", "into", "onto", "over", "back", "down", "up"}:
+                    asked |= self.verb_skills.get(verb[0], set())
+        return asked
 
     def _scope(self, tokens: list[str], start: int, spans: list[_Span], segments: list[int]) -> list[_Span]:
         """The spans a negation reaches: up to the end of its clause; across 'and'/'or' only into a list
@@ -510,7 +595,7 @@ class IntentReader:
             if tokens[k : k + len(rest)] == rest or tokens[i + 1 : i + 1 + len(rest)] == rest:
                 return phrase, k + len(rest) - i
         for lemma in _lemmas(tokens[i]):
-            if lemma in self.words["idle_negation"]:
+            if lemma in self.words["vague_negation"]:
                 return (lemma,), 1
         return None
 
@@ -535,6 +620,8 @@ class IntentReader:
         for i, seg in enumerate(segments):
             text_segments.setdefault(seg, []).append(i)
         operator: Mention | None = None
+        things: list[tuple[int, Mention]] = []  # objects by position: what "it" and "them" may be
+        places: list[tuple[int, Mention]] = []
         for span in spans:
             if span.start in excluded or span.start in absent:
                 continue
@@ -544,28 +631,139 @@ class IntentReader:
             name, kind = entity
             words = " ".join(tokens[span.start : span.end])
             if kind in THING_KINDS:
-                role = "landmark" if self._preceded_by(tokens, span.start, self.landmark_preps, reach=1) else "object"
-                intent.objects.append(Mention(name=name, kind=kind, words=words, role=role))
+                landmark = (self._preceded_by(tokens, span.start, self.landmark_preps, reach=1)
+                            or self._preceded_by(tokens, span.start, self.relative, reach=1)  # "wherever the bread is"
+                            or self._subject(tokens, span))  # "the bread is stale": a statement about it
+                role = "landmark" if landmark else "grasp" if self._governed_by(tokens, span, segments, "grasp") else "object"
+                mention = Mention(name=name, kind=kind, words=words, role=role)
+                intent.objects.append(mention)
+                if role != "landmark":
+                    things.append((span.start, mention))
+                continue
+            if self._describes(tokens, span, spans):  # "the chair near the lab", "the bin that is in the trash room"
                 continue
             if self._preceded_by(tokens, span.start, self.operator_place, reach=2):
                 operator = Mention(name=name, kind=kind, words=words, role="operator")
                 continue
-            role = "place"
-            seg_tokens = [i for i in text_segments.get(segments[span.start], []) if i < span.start]
-            if self._end_marker_in(tokens, seg_tokens):
-                role = "end"
-            elif self._preceded_by(tokens, span.start, self.dest_preps) or self._word_before(tokens, span.start) in (
-                    "back", "visit", "reach"):
-                role = "destination"
-            elif self._preceded_by(tokens, span.start, self.source_preps, reach=2):
-                role = "source"
-            intent.places.append(Mention(name=name, kind=kind, words=words, role=role))
-        if operator is not None and any(_match(tokens, i, self.operator_wants) for i in range(len(tokens))):
+            mention = self._place_role(tokens, span.start, name, kind, words, segments, text_segments, things)
+            places.append((span.start, mention))
+        taken = -1
+        for i in range(len(tokens)):  # "... then bring the snacks to the same place"
+            same = _match(tokens, i, self.same_place) if i > taken else None
+            earlier = [m for start, m in places if start < i]
+            if same is not None:
+                taken = i + len(same) - 1
+            if same is not None and earlier:
+                last = earlier[-1]
+                places.append((i, self._place_role(tokens, i, last.name, last.kind, " ".join(same), segments,
+                                                   text_segments, things)))
+        intent.places.extend(m for _, m in sorted(places, key=lambda pair: pair[0]))
+        wants = any(_match(tokens, i, self.operator_wants) for i in range(len(tokens)))
+        intent.to_operator = wants
+        if operator is not None and wants:
             intent.places.append(operator.model_copy(update={"role": "destination"}))
         for i in range(len(tokens)):
             hit = _match(tokens, i, self.robot_place)
             if hit:
                 intent.places.append(Mention(name="", kind="robot", words=" ".join(hit), role="robot"))
+                continue
+            back = _match(tokens, i, self.bare_back)
+            if back is not None:  # "the vending machine and back", "then come back": a round trip
+                nxt = tokens[i + len(back)] if i + len(back) < len(tokens) else "."
+                sentence = self._sentence(tokens, i)
+                if (nxt in self.ends or nxt in self.clause_words or nxt in self.words["back_followers"]) and not (
+                        set(sentence) & {"from"}) and self._word_before(tokens, i, frozenset()) not in self.words[
+                            "back_not_after"]:
+                    intent.places.append(Mention(name="", kind="robot", words=" ".join(back), role="back"))
+
+    def _place_role(self, tokens: list[str], start: int, name: str, kind: str, words: str, segments: list[int],
+                    text_segments: dict[int, list[int]], things: list[tuple[int, Mention]]) -> Mention:
+        """How a place is used: the last stop, where something is put down (and what), a
+        destination, a source, or a place the command names."""
+        probe = _Span(start, start + 1, [])
+        seg_tokens = [i for i in text_segments.get(segments[start], []) if i < start]
+        if self._end_marker_in(tokens, seg_tokens):
+            return Mention(name=name, kind=kind, words=words, role="end")
+        said = bool(self.release_skills) and self._preceded_by(tokens, start, self.put_preps, reach=1) and \
+            self._governed_by(tokens, probe, segments, "release")
+        carried = any(pos < start and segments[pos] == segments[start] for pos, _ in things) or bool(
+            {tokens[i] for i in seg_tokens} & {"it", "them"})  # something is brought along, not "move to the fridge"
+        implied = bool(self.release_skills) and not said and carried and kind in ("location", "spawn") and \
+            self._preceded_by(tokens, start, self.dest_preps, reach=1) and self._governed_by(tokens, probe, segments, "grasp")
+        if said or implied:  # "put it on the desk": something is put down there, and which things
+            mine = [m.name for pos, m in things if pos < start and segments[pos] == segments[start]]
+            seg_words = [tokens[i] for i in seg_tokens]
+            if not mine and set(seg_words) & {"it", "them"}:  # "put it on the desk": the thing said last
+                before = [m.name for pos, m in things if pos < start]
+                mine = before[-1:]
+            return Mention(name=name, kind=kind, words=words, role="put", things=list(dict.fromkeys(mine)),
+                           implied=implied)
+        if self._preceded_by(tokens, start, self.dest_preps) or self._word_before(tokens, start) in ("back", "visit", "reach"):
+            return Mention(name=name, kind=kind, words=words, role="destination")
+        if self._preceded_by(tokens, start, self.source_preps, reach=2):
+            return Mention(name=name, kind=kind, words=words, role="source")
+        return Mention(name=name, kind=kind, words=words, role="place")
+
+    def _sentence(self, tokens: list[str], i: int) -> list[str]:
+        start = i
+        while start > 0 and tokens[start - 1] not in (".", "!", "?", ";"):
+            start -= 1
+        end = i
+        while end < len(tokens) and tokens[end] not in (".", "!", "?", ";"):
+            end += 1
+        return tokens[start:end]
+
+    def _governed_by(self, tokens: list[str], span: _Span, segments: list[int], what: str) -> bool:
+        """Is the nearest verb before the mention, in its clause, one that grasps ("bring the soda")
+        or puts down ("leave it on the desk")? Conditions ("if there is soda") never are."""
+        skills = self.grasp_skills if what == "grasp" else self.release_skills
+        extra = self.words["grasp_verbs_extra" if what == "grasp" else "release_verbs_extra"]
+        if not skills:
+            return False
+        segment = segments[span.start]
+        j = span.start - 1
+        while j >= 0 and segments[j] == segment:
+            if tokens[j] in ("if", "whether", "unless", "until", "when", "whenever") or j in self._masked:
+                return False
+            verb = self._verb_at(tokens, j)
+            english = any(lemma in extra for lemma in _lemmas(tokens[j]))
+            if verb is not None and self.verb_skills.get(verb[0]):
+                return bool(self.verb_skills[verb[0]] & skills) or english  # "move the snacks": not a drive
+            if english:
+                return True
+            j -= 1
+        return False
+
+    def _subject(self, tokens: list[str], span: _Span) -> bool:
+        """Is the mention the subject of a statement ("the butter is on the table", "somebody has
+        lost a bag")? Then it says how the world is, not what to handle."""
+        nxt = tokens[span.end] if span.end < len(tokens) else ""
+        before = self._word_before(tokens, span.start)
+        starts = before is None or before in self.ends or before in self.clause_words or before in ("and",)
+        return starts and nxt in self.words["statement_verbs"]
+
+    def _describes(self, tokens: list[str], span: _Span, spans: list[_Span]) -> bool:
+        """A place that only describes something else: after a landmark preposition that follows a
+        thing ("the chair near the lab entrance"), or a location said to be in a room it is not in
+        ("the bin that is in the trash room": a description, not the name)."""
+        if self._preceded_by(tokens, span.start, self.landmark_preps, reach=1):
+            j = span.start - 1
+            while j >= 0 and tokens[j] in DETERMINERS:
+                j -= 1
+            j -= max((len(p) for p in self.landmark_preps if tuple(tokens[j - len(p) + 1 : j + 1]) == p), default=1)
+            owner = next((sp for sp in spans if sp.end == j + 1), None)
+            if owner is not None and self._entity(owner, THING_KINDS) is not None:
+                return True
+        name = self._best(tokens, span)
+        if name is None or name[1] not in ("location", "spawn"):
+            return False
+        k = span.end
+        while k < len(tokens) and k - span.end < 4 and tokens[k] in ("that", "which", "is", "in", "the", "inside", "over"):
+            k += 1
+        room_span = next((sp for sp in spans if sp.start == k and k > span.end and "in" in tokens[span.end:k]), None)
+        room = self._entity(room_span, ("room",)) if room_span is not None else None
+        parent = self.vocab.spawn_parents.get(name[0], name[0])
+        return room is not None and self.vocab.location_rooms.get(parent) not in (None, room[0])
 
     def _end_marker_in(self, tokens: list[str], positions: list[int]) -> bool:
         not_before = set(self.words["end_marker_not_before"])
@@ -644,6 +842,12 @@ class IntentReader:
                 total, end = value * seconds[unit], j + 1
                 if tokens[end : end + 3] == ["and", "a", "half"]:
                     total, end = total + 0.5 * seconds[unit], end + 3
+                while end < len(tokens):  # "1 minute 30 seconds", "a minute and 20 seconds"
+                    k = end + 1 if tokens[end] == "and" else end
+                    more = self._number_at(tokens, k) if k < len(tokens) else None
+                    if more is None or k + more[1] >= len(tokens) or tokens[k + more[1]] not in seconds:
+                        break
+                    total, end = total + more[0] * seconds[tokens[k + more[1]]], k + more[1] + 1
                 upper = None
                 if i >= 2 and tokens[i - 1] in ("to", "or", "-"):
                     pass
@@ -673,7 +877,10 @@ class IntentReader:
             span = span_at.get(k)
             thing = self._entity(span, ("object", "category")) if span is not None else None
             if thing is not None and not article and value >= 2 and value == int(value):
-                intent.counts.append(Count(n=int(value), what=thing[0], kind=thing[1], words=" ".join(tokens[i:span.end])))
+                stated = i >= 2 and tokens[i - 1] in ("are", "were", "is") and tokens[i - 2] in ("there", "here")
+                if not stated:  # "there are two bits of trash" says how the world is
+                    intent.counts.append(Count(n=int(value), what=thing[0], kind=thing[1],
+                                               words=" ".join(tokens[i:span.end])))
                 i = span.end
                 continue
             if not article and value >= 2 and not self._range_next(tokens, j):
@@ -702,6 +909,12 @@ class IntentReader:
                 i += 1
                 continue
             alternative = _match(tokens, i, self.alternatives)
+            if alternative == ("if", "not") and i + 2 < len(tokens) and tokens[i + 2] not in self.ends and \
+                    tokens[i + 2] not in self.words["if_not_else"]:
+                alternative = None  # "if not already open, open it" is a condition, not an else-branch
+                intent.conditions.append(ConditionWord(kind="condition", words="if not"))
+                i += 2
+                continue
             if alternative is not None and not (alternative == ("else",) and i > 0 and tokens[i - 1] in _ELSE_NOUNS):
                 intent.conditions.append(ConditionWord(kind="alternative", words=" ".join(alternative)))
                 i += len(alternative)
@@ -718,6 +931,8 @@ class IntentReader:
                     i += len(condition)
                     continue
                 intent.conditions.append(ConditionWord(kind="condition", words=" ".join(condition)))
+                if condition in self.recurring:  # "whenever someone comes by": again and again
+                    intent.conditions.append(ConditionWord(kind="loop", words=" ".join(condition)))
                 i += len(condition)
                 continue
             i += 1
@@ -839,6 +1054,10 @@ class _Facts:
         self.numbers: list[float] = []
         self.time_numbers: list[float] = []
         self.sums: dict[str, float] = {}
+        self.nav_from_blackboard = any(
+            node.skill in reader.nav_skills and any(p.source == "blackboard" for k, p in node.params.items()
+                                                    if k in reader.place_params.get(node.skill, set()))
+            for node in tree.walk() if isinstance(node, Action))
         for node in tree.walk():
             fields = getattr(node, "fields", {}) or {}
             for key, value in fields.items():
@@ -946,9 +1165,17 @@ def _check_places(intent: Intent, facts: _Facts, out: list[Mismatch]) -> None:
     here = facts.here()
     moves = bool(facts.nav_targets)
     for place in intent.places:
-        if place.role == "robot":
-            if here is None:
+        if place.role == "back":
+            targets = facts.nav_targets
+            if not moves or facts.nav_from_blackboard or len(set(targets)) < len(targets) or (
+                    here is not None and any(facts.covers(t, here, facts.reader.kind_of.get(here, "")) for t in targets)):
                 continue
+            out.append(Mismatch(rule="place", message=f"the command says '{place.words}', but the tree never comes "
+                                                      f"back from {_label(targets[-1])}"))
+            continue
+        if place.role == "robot":
+            if here is None or facts.nav_from_blackboard:
+                continue  # a drive to a remembered place ({start}) may well be the way back
             if moves and not any(facts.covers(t, here, facts.reader.kind_of.get(here, "")) for t in facts.nav_targets):
                 out.append(Mismatch(rule="place", message=f"the command says '{place.words}' ({here}), but the tree "
                                                           f"drives away and never comes back"))
@@ -994,8 +1221,16 @@ def _check_exclusions(intent: Intent, facts: _Facts, out: list[Mismatch]) -> Non
 
 
 def _check_objects(intent: Intent, facts: _Facts, out: list[Mismatch]) -> None:
+    reader = facts.reader
+    grasped = [str(_literal(p)) for a in facts.actions if a.skill in reader.grasp_skills
+               for k, p in a.params.items() if k in reader.thing_params.get(a.skill, set()) and isinstance(_literal(p), str)]
     for thing in intent.objects:
         if thing.role == "landmark":
+            continue
+        if thing.role == "grasp" and any(facts.same_thing(lit, thing.name) for lit in facts.thing_literals) and not any(
+                facts.same_thing(lit, thing.name) for lit in grasped):
+            out.append(Mismatch(rule="object", message=f"the command asks to take {_named(thing.name, thing.words)}, "
+                                                       f"but the tree never picks it up"))
             continue
         if not any(facts.same_thing(lit, thing.name) for lit in facts.thing_literals):
             out.append(Mismatch(rule="object", message=f"the command names {_named(thing.name, thing.words)}, "
@@ -1161,19 +1396,20 @@ def _check_conditions(intent: Intent, facts: _Facts, out: list[Mismatch]) -> Non
 class _State:
     """The robot as the tree leaves it on one path: where it is, what it holds, what is open."""
 
-    __slots__ = ("at", "holding", "opened")
+    __slots__ = ("at", "holding", "opened", "thing")
 
-    def __init__(self, at: str | None, holding: frozenset[bool], opened: frozenset[str]) -> None:
-        self.at, self.holding, self.opened = at, holding, opened
+    def __init__(self, at: str | None, holding: frozenset[bool], opened: frozenset[str], thing: str | None = None) -> None:
+        self.at, self.holding, self.opened, self.thing = at, holding, opened, thing
 
     @staticmethod
     def merge(states: list[_State], fallback: _State) -> _State:
         if not states:
             return fallback
         at = states[0].at if all(s.at == states[0].at for s in states) else None
+        thing = states[0].thing if all(s.thing == states[0].thing for s in states) else None
         holding = frozenset().union(*(s.holding for s in states))
         opened = frozenset.intersection(*(s.opened for s in states))
-        return _State(at, holding, opened)
+        return _State(at, holding, opened, thing)
 
 
 def _check_flow(intent: Intent, facts: _Facts, out: list[Mismatch]) -> None:
@@ -1208,14 +1444,14 @@ def _check_flow(intent: Intent, facts: _Facts, out: list[Mismatch]) -> None:
         at, holding, opened = state.at, state.holding, state.opened
         if action.skill in reader.nav_skills:
             target = place_of(action, state)
-            return _State(target, holding, opened)
+            return _State(target, holding, opened, state.thing)
         where = place_of(action, state)
         for skill, name, kind, words in banned:
             if action.skill == skill and where is not None and facts.covers(where, name, kind):
                 out.append(Mismatch(rule="excluded_skill", message=f"the command says '{words}', but the tree has a "
                                                                    f"{skill} step at {_label(where)}"))
         if action.skill in reader.open_skills:
-            return _State(at, holding, opened | ({facts.parent(where)} if where else frozenset()))
+            return _State(at, holding, opened | ({facts.parent(where)} if where else frozenset()), state.thing)
         touches = action.skill in reader.grasp_skills or action.skill in reader.release_skills or (
             action.skill in reader.thing_params and action.skill not in reader.nav_skills)
         if touches and where is not None and facts.parent(where) in closed and facts.parent(where) not in opened:
@@ -1226,8 +1462,10 @@ def _check_flow(intent: Intent, facts: _Facts, out: list[Mismatch]) -> None:
                 what = held if held and state is not None else "an object"
                 out.append(Mismatch(rule="gripper", message=f"the robot's gripper is full ({what}) when the tree picks "
                                                             f"{thing_of(action)}; it must put it down first"))
-            return _State(at, frozenset({True}), opened)
+            literal = thing_of(action)
+            return _State(at, frozenset({True}), opened, None if literal == "something" else literal)
         if action.skill in reader.release_skills:
+            placed.append((where, state.thing))
             return _State(at, frozenset({False}), opened)
         return state
 
@@ -1249,7 +1487,27 @@ def _check_flow(intent: Intent, facts: _Facts, out: list[Mismatch]) -> None:
             state = run(child, state)
         return state
 
-    run(facts.tree.root, start)
+    placed: list[tuple[str | None, str | None]] = []
+    end = run(facts.tree.root, start)
+    if not reader.release_skills or any(e.skill in reader.release_skills and e.name is None for e in intent.excluded):
+        return  # "bring it to the table but do not put it down"
+    puts = [p for p in intent.places if p.role == "put"]
+    for put in puts:
+        if not any(facts.covers(lit, put.name, put.kind) for lit in facts.place_literals):
+            continue  # never reached at all: said once, by the place rule
+        there = [thing for where, thing in placed if where is None or facts.covers(where, put.name, put.kind)]
+        if not there:
+            out.append(Mismatch(rule="put", message=f"the command puts it down at {_named(put.name, put.words)}, "
+                                                    f"but the tree never puts anything down there"))
+            continue
+        for wanted in put.things:
+            if not any(thing is None or facts.same_thing(thing, wanted) for thing in there):
+                out.append(Mismatch(rule="put", message=f"the command puts {_label(wanted)} down at "
+                                                        f"{_named(put.name, put.words)}, but the tree never puts it there"))
+    grasps = any(a.skill in reader.grasp_skills for a in facts.actions)
+    if intent.to_operator and not puts and grasps and end.holding == frozenset({False}):
+        out.append(Mismatch(rule="put", message="the command brings it to you, but the tree puts it down before "
+                                                "the end"))
 
 
 # --- the stage ----------------------------------------------------------------------------------------

@@ -35,10 +35,32 @@ negations:
   - stay out of
   - keep away from
   - keep out of
-  - no need to
-  - no need to go to
-# "leave X alone": X is excluded.
-leave_alone: [leave, alone]
+  - scratch
+  - forget about
+  - never mind
+  - cancel
+  - leave out
+  - omit
+  - omitting
+# "leave X alone", "leave X where it is": X is excluded.
+leave_alone: [alone, where it is, where they are, as it is, as they are, in place, untouched]
+# A negation that only says something is not needed ("no need to go to the kitchen"): what follows is
+# not required, and not forbidden either.
+weak_negations: [no need to, do not need to, do not have to, need not, no need for, not necessary to,
+                 do not bother to, do not bother going to, no point in, not needed]
+# A negation of where to put something ("not in the fridge"): it rules out putting it there, not
+# going there (the thing may have to be fetched from there).
+placement_prepositions: [in, "on", at, into, onto, inside]
+# After these an object only says where something is ("wherever the bread is kept").
+relative_words: [where, wherever, whereever]
+# A statement about a thing ("the bread is stale"): the thing is not one to handle by its mention.
+statement_verbs: [is, are, was, were, has, have, had, lost, left, dropped, forgot, seems, looks]
+# A reference by position to names said before ("the last of them", "scratch the second one"):
+# which of those names count is not read, so none of them is required.
+ordinal_references: [the first one, the second one, the third one, the last one, the other one,
+                     the first of them, the second of them, the third of them, the last of them,
+                     the first of those, the second of those, the last of those, the former, the latter,
+                     the middle one, the first two, the last two]
 # A negation directly after one of these is a statement or a question, not an order ("the bread is
 # not in the pantry", "if it is not there", "whether or not"): it excludes nothing.
 statement_before_not: [is, are, was, were, am, be, been, does, did, has, have, had, if, or, whether, why, could, would]
@@ -47,8 +69,12 @@ statement_before_not: [is, are, was, were, am, be, been, does, did, has, have, h
 absent: [there is no, there are no, there is not, there are not, is no, are no, no more]
 # Negated verbs that turn the negation around ("do not forget to go to the office").
 cancel_negation: [forget, fail, miss, neglect, hesitate, only, just, also, even]
-# Negated verbs that say nothing about the tree ("do not worry").
-idle_negation: [worry, hurry, rush, mind, bother, panic, be, go, stop, wait, take long, delay, linger]
+# Negated verbs that say nothing a tree could show ("do not worry", "without dropping it"): the
+# negation excludes nothing, whatever follows.
+idle_negation: [worry, hurry, rush, mind, bother, panic, drop, spill, break, bump, crash, knock, hit, damage,
+                hesitate, scare, startle, touch anything, fall, tip]
+# Negated verbs that exclude nothing when no name follows ("do not stop until ...", "do not go yet").
+vague_negation: [be, go, stop, wait, take long, delay, linger, move, leave, come]
 # These take a destination after them.
 destination_prepositions: [to, into, onto, toward, towards, inside]
 source_prepositions: [from, "off", out of]
@@ -68,8 +94,9 @@ operator_place: [i am in, i am at, i am by, i am near, i will be in, i will be a
 operator_wants: [bring me, to me, give me, fetch me, get me, hand me, for me, bring it back to me, back to me,
                  meet me, come to me, come find me, find me]
 # The robot's own place, read from its world state.
-robot_place: [back here, where you started, where you began, where you are now, where you were, where you are,
-              your starting point, the starting point, your start, starting position, starting spot]
+robot_place: [back here, return here, where you started, where you began, back to where you are,
+              back to where you were, your starting point, the starting point, your starting position,
+              your starting spot]
 
 # Phrases in which a word that is also an alias names nothing ("to start, go to the lab").
 not_names: [to start, to start with, for a start, start by, start with, pop over, pop by, pop into, pop in,
@@ -120,11 +147,30 @@ alternatives: [otherwise, else, or else, failing that, if not, if that fails, if
                if unsuccessful, if you can not, if it is not, if they are not, if there is no, if there are no,
                if nobody, if no one, if nothing, if none, in case it fails, if it fails, if you fail,
                if you do not]
+# "if not" is an else-branch when one of these (or punctuation) follows it ("if not found, ...").
+if_not_else: [found, there, available, present, successful, then, so, seen, spotted, visible, reachable]
 # Repetition without a count: the tree needs a loop.
 loops: [forever, indefinitely, repeatedly, over and over, again and again, continuously, nonstop, non stop,
-        endlessly, all day, on repeat, on a loop, in a loop, keep patrolling, keep circling, keep looping,
+        endlessly, on repeat, on a loop, in a loop, keep patrolling, keep circling, keep looping,
         keep going back and forth, keep touring]
 
+# "whenever ...": a condition met again and again, so the tree also needs a loop.
+recurring_conditions: [whenever, every time, each time]
+# A return with no place named ("the vending machine and back", "then come back"): the tree must come
+# back (to where it started, or to a place it already drove to).
+bare_back: [and back, then back, come back, go back, head back, get back, drive back, return, and return,
+            there and back]
+back_followers: [afterwards, afterward, again, later, after, here, home, now, soon, straight]
+back_not_after: [put, place, set, them, it, bring, give, hand, send, take, turn]
+# A place said again by reference ("bring the snacks to the same place"): the last place named.
+same_place: [the same place, the same spot, the same location, the same table, the same surface, same place,
+             same spot]
+# Phrases whose verb handles nothing ("take a look at the bread").
+not_verbs: [take a look, have a look, take a peek, have a peek, get a look, take a picture]
+# English verbs (beyond the contract's hints) that take a thing, and that put it down.
+grasp_verbs_extra: [bring, take, fetch, grab, get, carry, move, swap, switch, throw, toss, chuck, dump, hand, give,
+                    deliver, collect, retrieve, pick]
+release_verbs_extra: [throw, toss, chuck, dump, stash, stick, put, place, set, leave, drop, lay, stow, store]
 # Verbs of the skills that hold and release, read from the contract's hints.
 grasp_verbs: [pick, pick up, grab, grasp]
 release_verbs: [place, put, put down, drop, set down, release]
