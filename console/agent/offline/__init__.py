@@ -96,6 +96,7 @@ class OfflineSynthesizer:
             items = planner.plan(order_clauses(clauses))
             self.composer.closed = set(planner.closed) if "open" not in planner.forbidden else set()
             self.composer.retries = dict(parser.retries)
+            self.composer.time_limit = parser.time_limit
             tree = self.composer.compose(items)
             self._check_operators(tree)
         except Refusal as refusal:

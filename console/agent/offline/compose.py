@@ -163,6 +163,8 @@ class Composer:
         self.closed: set[str] = set()
         """Places the operator said are closed."""
         self.retries: dict[str, int] = {}
+        self.time_limit: float | None = None
+        """Seconds the whole task may take ("within two minutes"), or None."""
         """Role -> attempts the operator allowed ("if the grab fails, try again")."""
         """The robot as the command is given: closed furniture is opened before it is searched."""
 
@@ -175,6 +177,9 @@ class Composer:
             root = self._seq("task", [*prelude, root])
         if root is not None and self.retries:
             root = self._with_retries(root)
+        if root is not None and self.time_limit:
+            root = {"type": "decorator", "decorator": "timeout", "name": f"all within {self.time_limit:g} s",
+                    "duration": self.time_limit, "child": root}
         if root is None:
             raise Refusal("I found nothing for the robot to do in that command")
         return {"root": root}

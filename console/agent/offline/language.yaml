@@ -209,3 +209,10 @@ retry_phrases: [try again, retry, try once more, try it again, have another go, 
 failure_words: [fails, fail, failed, slips, slipped, misses, missed, drops, dropped, does not work,
                 did not work, goes wrong, went wrong, is unsuccessful]
 attempt_words: [goes, tries, attempts, times, shots]
+
+# A time limit on the whole task: "within two minutes", "give up after 90 seconds".
+time_limit_leads: [within, in under, in less than, no more than, at most, under, inside, before,
+                   give up after, stop after, you have, take no longer than, taking no longer than,
+                   no longer than, in no more than, a maximum of, max]
+time_units: {second: 1, seconds: 1, sec: 1, secs: 1, s: 1, minute: 60, minutes: 60, min: 60, mins: 60,
+             hour: 3600, hours: 3600}

@@ -128,7 +128,7 @@ class NavigationSynthesizer:
         while i < len(out):
             pair = tuple(out[i : i + 2])
             after = out[i + 2] if i + 2 < len(out) else ""
-            if pair == ("the", "next") or (pair in GLUED_CONNECTIVES and after and after not in self.subjects
+            if pair in (("the", "next"), ("once", "more"), ("once", "again")) or (pair in GLUED_CONNECTIVES and after and after not in self.subjects
                                            and after not in PUNCTUATION):
                 glued.append("+".join(pair))
                 i += 2

@@ -671,6 +671,13 @@ fail:
   - is still blocked
   - is not reachable
   - is unreachable
+  - is not accessible
+  - is inaccessible
+  - can not be reached
+  - can not be accessed
+  - does not go through
+  - does not succeed
+  - does not pan out
   - is no good
   - is still no good
   - all fail
@@ -686,6 +693,11 @@ fail:
 # Subjects a failure is said of.
 fail_subjects: [it, that, this, the trip, the drive, the attempt, the attempts, they, they all, all of them,
                 those, navigation, the navigation, you]
+# "until you succeed": the drive before is tried until it works.
+succeed: [you succeed, you make it, you get there, it works, you reach it, you have made it, you are there,
+          it succeeds, you manage, you manage it]
+# Verbs that turn by a quarter when a direction is said without an angle ("turn left").
+quarter_turn_verbs: [turn, pivot, swivel, veer]
 # The plan is done / the time is up.
 done:
   - you are finished
@@ -778,6 +790,7 @@ defaults:
   fast_turn: 0.8
   full_turn: 6.28
   half_turn: 3.14
+  quarter_turn: 1.57
   pan_angle: 1.0
   pan_speed: 0.4
   sweep_speed: 0.6

@@ -64,6 +64,8 @@ class Cond:
     """Seconds; -1 for "in that time" (the time limit said before)."""
     qualifier: str = ""
     words: str = ""
+    place: str = ""
+    """The waypoint a failure is said of ("if the elevator is blocked")."""
 
 
 @dataclass
@@ -197,6 +199,7 @@ class ClauseReader:
         self.fail = sorted((tuple(p.split()) for p in data["fail"]), key=len, reverse=True)
         self.fail_subjects = sorted((tuple(p.split()) for p in data["fail_subjects"]), key=len, reverse=True)
         self.done = sorted((tuple(p.split()) for p in data["done"]), key=len, reverse=True)
+        self.succeed = sorted((tuple(p.split()) for p in data["succeed"]), key=len, reverse=True)
         self.there_is = sorted((tuple(p.split()) for p in data["there_is"]), key=len, reverse=True)
         self.in_the_way = sorted((tuple(p.split()) for p in data["in_the_way"]), key=len, reverse=True)
         self.in_that_time = sorted((tuple(p.split()) for p in data["in_that_time"]), key=len, reverse=True)
@@ -245,6 +248,7 @@ class ClauseReader:
             self._remark(frame, start)
             return frame
         self._relative(frame, start)
+        self._each_one(frame, start)
         self._phrases(frame, start)
         self._quantities(frame, start)
         self._entities(frame, start)
@@ -318,6 +322,10 @@ class ClauseReader:
         if words and words[-1] in ("after", "in", "within") and self._quantity(tokens, i) is not None \
                 and self._quantity(tokens, i)[0] == "seconds":
             return Cond("delay", words[-1]), i  # "after 20 seconds, go to the kitchen"
+        verb = self.lx.verb_at(tokens, i) if i < len(tokens) else None
+        if words and words[-1] in ("after", "before") and verb is not None and verb[2]:
+            # "return home after visiting the kitchen": that is done first
+            return Cond("earlier" if words[-1] == "after" else "later", words[-1]), i
         if "unless" in words or lead_text in ("except if", "except when"):
             raise Refusal(f"I did not understand '{' '.join([*words, *tokens[i : i + 6]])}': say it with "
                           f"'if' and what to do otherwise")
@@ -343,9 +351,17 @@ class ClauseReader:
                               or w[j] == "the" and w[j + 1 : j + 2] in (["moment"], ["minute"], ["second"])) \
                 and not self._subject_here(w, j):
             j += 1
+        k = self._at(w, j, self.succeed)
+        if k and lead == "until":
+            return Cond("succeed", lead), j + k
         k = self._at(w, j, self.done)
         if k:
             return Cond("done", lead), j + k
+        mention = self.entities.mention(w, j)
+        if mention is not None and isinstance(mention.entity, Place) and mention.entity.kind == "waypoint":
+            k = self._at(w, mention.end, self.fail)
+            if k:  # "if the elevator is not reachable"
+                return Cond("failed", lead, place=mention.entity.name), mention.end + k
         if w[j : j + 1] == ["you"]:
             j2 = j + 1
             neg = False
@@ -567,6 +583,15 @@ class ClauseReader:
             if self.used[i]:
                 i += 1
                 continue
+            if tokens[i] in ("keep", "keeps") and tokens[i + 1 : i + 2] in (["trying"], ["attempting"]):
+                self._claim(i, i + 2)
+                frame.flags |= {"attempt", "forever"}
+                pending_attempt = True
+                i += 2
+                if i < len(tokens) and tokens[i] == "to":
+                    self._claim(i, i + 1)
+                    i += 1
+                continue
             if tokens[i] in ("keep", "keeps") and i + 1 < len(tokens) and not any(
                     self._at(tokens, i, table) for _, table in self.sorted_kinds):
                 nxt = i + 2 if tokens[i + 1] == "on" else i + 1
@@ -577,8 +602,11 @@ class ClauseReader:
                     i = nxt
                     continue
             best: tuple[int, str, Sense | None] = (0, "", None)
-            verb = self.lx.verb_at(tokens, i) if not self._noun_use(tokens, i) else None
-            if verb is not None and self._verb_fits(verb[0], tokens, i + verb[1]) and self._free(i, i + verb[1]):
+            verb = None
+            if not self._noun_use(tokens, i):
+                verb = next((v for v in self.lx.verbs_at(tokens, i)
+                             if self._free(i, i + v[1]) and self._verb_fits(v[0], tokens, i + v[1])), None)
+            if verb is not None:
                 best = (verb[1], "verb", verb[0])
             for kind, table in self.sorted_kinds:
                 for phrase in self._starting(table, tokens[i]):
@@ -866,10 +894,10 @@ class ClauseReader:
             if mention is None:
                 continue
             thing = mention.entity
-            if not isinstance(thing, Thing) or thing.kind != "class":
+            if not isinstance(thing, Thing) or not (thing.kind == "class" or thing.said in ("whoever", "whomever")):
                 continue
             if not (thing.quantifier in ("every", "each", "any") or thing.said.split()[0] in (
-                    "anyone", "anybody", "everyone", "everybody", "whoever")):
+                    "anyone", "anybody", "everyone", "everybody", "whoever", "whomever")):
                 continue
             j = mention.end
             if j < len(tokens) and tokens[j] in ("who", "that", "which"):
@@ -887,6 +915,10 @@ class ClauseReader:
                 self._claim(mention.end, j + k)
                 frame.relative = Cond("seen", "whenever", thing, repeat=True, words=" ".join(tokens[mention.start:j + k]))
                 return
+            if thing.quantifier in ("every", "each") or thing.said.split()[0] in ("everyone", "everybody"):
+                # "greet every visitor", "face each one": each one that comes
+                frame.relative = Cond("seen", "whenever", thing, repeat=True, words=thing.said)
+                return
 
     def _either(self, frame: Frame) -> None:
         """"the kitchen or the lab": a choice the operator did not make."""
@@ -896,6 +928,17 @@ class ClauseReader:
             between = [t for t in tokens[a.end : b.start] if t not in ("the", ",")]
             if between in (["or"], ["or", "maybe"], ["or", "perhaps"], ["either"]):
                 frame.flags.add("either")
+
+    def _each_one(self, frame: Frame, start: int) -> None:
+        """"face each one": each of the ones said before."""
+        tokens = self.tokens
+        for i in range(start, len(tokens) - 1):
+            if tokens[i] in ("each", "every") and tokens[i + 1] == "one" and self._free(i, i + 2) \
+                    and frame.relative is None:
+                self._claim(i, i + 2)
+                thing = Thing("pronoun", "person", quantifier=tokens[i], said=f"{tokens[i]} one")
+                frame.things.append((i, thing))
+                frame.relative = Cond("seen", "whenever", thing, repeat=True, words=thing.said)
 
     def _preposition(self, tokens: list[str], i: int) -> str:
         for phrase in self.prepositions:
@@ -928,6 +971,15 @@ class ClauseReader:
                 if j >= start and tokens[j] in self.definition_words and not self.used[j]:
                     self._claim(j, j + 1)
                     definition = j == start or all(self.used[start:j])
+                # "do 2 laps", "do a full sweep", "run four patrol rounds": the light verb in front
+                k = j
+                while k >= start and (self.used[k] or tokens[k] in DETERMINERS) and tokens[k] not in (
+                        "do", "does", "doing", "make", "complete", "run"):
+                    k -= 1
+                if k >= start and tokens[k] in ("do", "does", "doing", "make", "complete", "run") \
+                        and not self.used[k]:
+                    self._claim(k, k + 1)
+                    definition = False
                 tour = frame.tour or Tour(word)
                 tour.noun, tour.modifiers, tour.definition = word, mods, definition
                 if i + 1 < len(tokens) and tokens[i + 1] == "of":
@@ -1009,13 +1061,10 @@ class ClauseReader:
                     k += 1
                 raise Refusal(f"'{' '.join(words)}' is not a waypoint of this robot's map; it knows "
                               f"{', '.join(self.entities.waypoints)}")
-        # an unknown word in command position: "wheel the chair into the kitchen"
-        head = next((i for i in range(start, len(tokens)) if tokens[i] not in ",:-"), None)
-        if head is not None and not self.used[head] and not frame.verbs and tokens[head].isalpha() \
-                and tokens[head] not in self.function_words and not self._verbless_ok(frame):
-            raise Refusal(f"I did not understand '{_quote(tokens, head, 4)}'")
-        if head is not None and not self.used[head] and not frame.verbs and tokens[head] not in self.known \
-                and tokens[head].isalpha() and (frame.places or frame.things) and not frame.tour:
+        # an unknown word in command position: "wheel the chair into the kitchen", "then leave"
+        head = next((i for i in range(start, len(tokens)) if tokens[i] not in ",:-" and (
+            self.used[i] or tokens[i] not in self.function_words or tokens[i] in self.lx.first_verb_words)), None)
+        if head is not None and not self.used[head] and tokens[head].isalpha():
             raise Refusal(f"I did not understand '{_quote(tokens, head, 4)}'")
 
     def _after_place_preposition(self, tokens: list[str], i: int) -> bool:

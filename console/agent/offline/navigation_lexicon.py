@@ -101,6 +101,9 @@ class NavigationLexicon:
         self.verbs: dict[Phrase, Sense] = {}
         self._find_skills(contract)
         self._read_verbs(contract)
+        self.first_verb_words = frozenset({"leave", "take", "get", "make", "go", "come", "do", "have", "give", "put",
+                                           "keep", "let", "set", "move", "turn", "look", "run", "drop", "stop"})
+        """Common words that are verbs when they begin a command (so an unknown use is refused)."""
         self._by_form: dict[str, list[tuple[Phrase, Sense]]] = {}
         for phrase, sense in self.verbs.items():
             for form in forms(phrase[0]):
@@ -158,6 +161,17 @@ class NavigationLexicon:
             if used and (best is None or used > best[1]):
                 best = (sense, used, tokens[i].endswith("ing") and not phrase[0].endswith("ing"))
         return best
+
+    def verbs_at(self, tokens: list[str], i: int) -> list[tuple[Sense, int, bool]]:
+        """Every verb phrase at ``tokens[i]``, longest first."""
+        if i >= len(tokens):
+            return []
+        found = []
+        for phrase, sense in self._by_form.get(tokens[i], ()):
+            used = self._match_verb(phrase, tokens, i)
+            if used:
+                found.append((sense, used, tokens[i].endswith("ing") and not phrase[0].endswith("ing")))
+        return sorted(found, key=lambda f: -f[1])
 
     def _match_verb(self, phrase: Phrase, tokens: list[str], i: int) -> int:
         j = i + 1

@@ -205,6 +205,22 @@ class Planner:
                 continue
             self.pending = None if frame.verbs else self.pending
             nxt = frames[i + 1] if i + 1 < len(frames) else None
+            if frame.cond is not None and frame.cond.kind in ("earlier", "later"):
+                # "return home after visiting the kitchen": this clause comes first
+                steps = self._steps(frame, container)
+                if frame.cond.kind == "earlier" and self.last_frame is not None and self.last_frame[0] is container:
+                    container[self.last_frame[1]:self.last_frame[1]] = steps
+                else:
+                    container.extend(steps)
+                i += 1
+                continue
+            if self._only_quantity(frame):
+                # "for 30 seconds, spin slowly": a duration said in a clause of its own
+                target = nxt if nxt is not None and nxt.cond is None else None
+                if target is not None:
+                    _merge_quantity(frame, target)
+                    i += 1
+                    continue
             if frame.cond is not None and frame.cond.kind == "delay":
                 self._delay(frame, container, trailing=i > 0 and not self._has_action(frame))
                 i += 1
@@ -240,6 +256,11 @@ class Planner:
                 self._gone(cond, container)
             self._action(frame, container)
             i += 1
+
+    @staticmethod
+    def _only_quantity(frame: Frame) -> bool:
+        return frame.cond is None and not frame.verbs and not frame.places and not frame.things and not frame.tour \
+            and (frame.seconds is not None or frame.count is not None) and not (frame.flags - {"vague"})
 
     def _delay(self, frame: Frame, container: list[Step], trailing: bool) -> None:
         """"after 20 seconds, go ..." (a wait first); "go to the lab after 10 seconds" (a wait before it)."""
@@ -402,6 +423,7 @@ class Planner:
         self.last_frame = (container, before)
 
     last_frame: tuple[list[Step], int] | None = None
+    _in_reaction = False
 
     def _steps(self, frame: Frame, container: list[Step]) -> list[Step]:
         """The steps one frame adds (it may also change the steps before it)."""
@@ -418,8 +440,11 @@ class Planner:
         if frame.first_place is not None:
             self._first(frame, container)
         if frame.has("no_resume") or frame.has("stop") and not (frame.seconds and not frame.places):
-            if frame.destinations and not acts:
-                pass  # "no need to carry on to the kitchen": nothing more to do
+            named = [p for p in frame.destinations if p.kind == "waypoint"]
+            if named and frame.has("stop") and not frame.has("no_resume") and not acts:
+                if frame.span.lead and self._in_reaction:
+                    raise Refusal(f"I did not understand '{frame.text}'")
+                return self._drive(frame, container)  # "stop at the vending machine": a visit
             if not acts:
                 return out
         if frame.has("stay_in_place"):
@@ -492,6 +517,12 @@ class Planner:
             return self._drive(frame, container)
         if frame.span.aside and self._restates(frame, container):
             return out
+        if any(v.sense.role == "face" for v in other) and frame.things and frame.things[0][0] > 0 \
+                and frame.words[frame.things[0][0] - 1] == "for" and self.lx.verbs.get(("watch", "for")):
+            # "watch the entrance for visitors": waiting for them, not facing them
+            watch = self.lx.verbs[("watch", "for")]
+            other = [Verb(watch, v.pos, v.end) if v.sense.role == "face" else v for v in other]
+            frame.verbs = [*nav, *other]
         if not frame.things and any(v.sense.role == "face" for v in other) and (
                 frame.seconds is not None or any(p.kind == "there" for p in frame.destinations)):
             # "watch another 15 seconds there": keep watch (there is no one to face yet)
@@ -578,12 +609,16 @@ class Planner:
         repeats = frame.count
         forever = any(v.forever for v in frame.verbs) or frame.has("forever")
         patrol = "patrol" in acts or frame.has("pan") or forever and len(legs) > 1
+        if frame.count is not None and frame.bounded and frame.attempts is None:
+            frame.attempts, frame.count = frame.count, None  # "go to the kitchen 3 times max"
+        if frame.has("attempt") and frame.has("forever") and frame.attempts is None:
+            frame.attempts = -1  # "keep trying to reach the elevator"
         if frame.attempts is not None or frame.has("attempt") and frame.count is not None:
             attempts = frame.attempts if frame.attempts is not None else frame.count
             steps: list[Step] = list(legs[:-1])
             last = legs[-1]
             assert isinstance(last, Go)
-            steps.append(Retry(last, int(attempts or 1)))
+            steps.append(Retry(last, int(attempts if attempts is not None else 1)))
             self.alternatives.append(steps[-1])  # type: ignore[arg-type]
             return steps
         if repeats is not None and repeats != 1:
@@ -639,6 +674,10 @@ class Planner:
         return Motion("wait", {"seconds": seconds})
 
     def _hold(self, frame: Frame) -> Step:
+        thing = next((t for _, t in frame.things), None)
+        if thing is not None:
+            # "wait up to 2 minutes for a chair to appear"
+            return WaitFor(self._thing(thing, frame), frame.seconds)
         if frame.seconds is not None and not frame.bounded:
             return self._wait(frame.seconds)
         if frame.seconds is not None:
@@ -705,8 +744,13 @@ class Planner:
         if frame.seconds is not None and not frame.seconds_vague:
             params["direction"] = frame.direction or "left"
             return [Timed([Motion("spin", params)], frame.seconds)]
-        angle = self.d["half_turn"] if act == "half_turn" or (frame.count is None and "half" in frame.words) \
-            else self.d["full_turn"]
+        verb_words = {frame.words[v.pos] for v in frame.verbs if v.sense.role == "spin" and v.pos < len(frame.words)}
+        if act == "half_turn" or (frame.count is None and "half" in frame.words):
+            angle = self.d["half_turn"]
+        elif frame.direction and verb_words & set(self.lx.words("quarter_turn_verbs")):
+            angle = self.d["quarter_turn"]  # "turn left": a quarter turn
+        else:
+            angle = self.d["full_turn"]
         params["angle"] = round(sign * angle, 2)
         motion = Motion("spin", params, open=act not in ("half_turn",))
         if frame.count is not None and frame.count > 1:
@@ -841,6 +885,8 @@ class Planner:
             target = self._alternative()
             if target is None and self._find_timed(self.top) is not None:
                 target = self._open_wait(container, Cond("unseen", "otherwise"))
+            if target is None and self._last_go(container) is not None:
+                return self._failure(Cond("failed", "otherwise", words=cond.words), frames, container)
             if target is None:
                 raise Refusal(f"I did not understand what 'otherwise' is the alternative to in "
                               f"'{cond_frame.text}'")
@@ -891,7 +937,9 @@ class Planner:
             if test.timeout is None:
                 raise Refusal(f"'if {cond.words or 'nobody comes'}' needs a time limit for the watch before it; "
                               f"say how long to wait")
-            branch = Branch(test)
+            # "wait up to 2 minutes for a chair, then head home; if none appears, ...": the then-branch
+            branch = Branch(test, then=holder[index + 1:])
+            del holder[index + 1:]
             holder[index] = branch
             self.alternatives.append(branch)
             return branch
@@ -930,6 +978,12 @@ class Planner:
     def _failure(self, cond: Cond, frames: list[Frame], container: list[Step]) -> list[Step]:
         retry = next((a for a in reversed(self.alternatives) if isinstance(a, Retry) and a.give_up is None), None)
         go = self._last_go(container)
+        if cond.place:
+            go = next((g for g in reversed(_gos(self.top)) if g.place == cond.place), None)
+            if go is None:
+                raise Refusal(f"'{cond.words}': there is no drive to {cond.place} before it")
+            if retry is not None and retry.goal is not go:
+                retry = None
         latest = self.alternatives[-1] if self.alternatives else None
         if retry is not None and (retry.goal is go or go is None or latest is retry):
             said_retry = any(f.has("retry") for f in frames)
@@ -952,11 +1006,15 @@ class Planner:
             if retried:
                 after.append(frame)
                 continue
+            if frame.has("attempt") and not frame.verbs and not frame.destinations:
+                frame.flags.add("retry")  # "... back up and try once more"
             if frame.has("retry") or frame.attempts is not None:
                 retried = retried or frame.has("retry") or frame.attempts is not None
                 attempts = frame.attempts if frame.attempts is not None else attempts
                 if frame.count is not None and frame.has("retry") and attempts is None:
-                    attempts = frame.count + 1 if frame.count_more else frame.count
+                    attempts = frame.count + 1 if frame.count_more or "more" in frame.words else frame.count
+                elif frame.has("retry") and attempts is None and ("more" in frame.words or "again" in frame.words):
+                    attempts = 2
                 steps = [s for s in self._steps(frame, recovery) if isinstance(s, Motion)]
                 recovery.extend(steps)
                 continue
@@ -986,7 +1044,7 @@ class Planner:
     def _retry_on(self, go: Go, container: list[Step], attempts: int) -> Retry:
         for target in reversed(self.alternatives):
             if isinstance(target, Retry) and target.goal is go:
-                target.attempts = attempts if attempts > 1 else target.attempts
+                target.attempts = attempts if attempts > 1 or attempts == -1 else target.attempts
                 return target
         retry = Retry(go, attempts)
         if not _replace(self.top, go, retry):
@@ -1058,6 +1116,12 @@ class Planner:
             return
         if cond.kind == "done":
             return
+        if cond.kind == "succeed":
+            go = self._last_go(container)
+            if go is None:
+                raise Refusal(f"I did not understand what to try 'until {cond.words}'")
+            self._retry_on(go, container, -1)
+            return
         if cond.kind != "seen":
             raise Refusal(f"I did not understand 'until {cond.words}'")
         klass = self._thing(cond.thing)
@@ -1120,7 +1184,11 @@ class Planner:
         resume = any(f.has("resume") for f in frames) and not any(f.has("no_resume") for f in frames)
         repeat = cond.repeat or repeat_said
         reaction: list[Step] = []
-        self._fill(reaction, [f for f in frames if not (f.has("resume") and not f.verbs and not f.destinations)])
+        self._in_reaction = True
+        try:
+            self._fill(reaction, [f for f in frames if not (f.has("resume") and not f.verbs and not f.destinations)])
+        finally:
+            self._in_reaction = False
         reaction = [s for s in reaction if not (isinstance(s, Loop) and s.count == -1 and not s.body)]
         previous = container[-1] if container else None
         if isinstance(previous, Branch) and not previous.then and not previous.otherwise:
@@ -1156,6 +1224,9 @@ class Planner:
             else:
                 container.extend(rest)
             return container
+        if isinstance(previous, WaitFor) and previous.timeout is None and previous.klass == klass:
+            previous = Stay(watch=True, klass=klass)  # "watch for visitors and face each one"
+            container[-1] = previous
         if isinstance(previous, Stay) or isinstance(previous, Pattern) or (
                 isinstance(previous, Motion) and previous.role == "spin" and previous.open) or (
                 isinstance(previous, (Loop, Timed)) and not self._finite(previous)):
@@ -1300,6 +1371,15 @@ class Planner:
                 self._stays(step.recovery)
                 if step.give_up:
                     self._stays(step.give_up)
+
+
+def _merge_quantity(source: Frame, target: Frame) -> None:
+    if source.seconds is not None and target.seconds is None:
+        target.seconds, target.seconds_vague, target.seconds_prep = source.seconds, source.seconds_vague, \
+            source.seconds_prep
+        target.bounded = target.bounded or source.bounded
+    if source.count is not None and target.count is None:
+        target.count, target.count_over, target.count_total = source.count, source.count_over, source.count_total
 
 
 def _dedupe_steps(steps: list[Step]) -> None:

@@ -186,7 +186,8 @@ class TreeBuilder:
         if step.recovery:
             body = self.comp("Fallback", [body, self.deco("ForceFailure",
                                                           self.seq([self.node(s) for s in step.recovery]))])
-        node = self.deco("RetryUntilSuccessful", body, num_attempts=step.attempts) if step.attempts > 1 else body
+        node = self.deco("RetryUntilSuccessful", body, num_attempts=step.attempts) \
+            if step.attempts > 1 or step.attempts == -1 else body
         if step.give_up:
             return self.comp("Fallback", [node, self.seq([self.node(s) for s in step.give_up])],
                              name=f"reach {step.goal.place} or give up")

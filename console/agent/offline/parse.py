@@ -220,6 +220,7 @@ class ClauseParser:
         self.unread: list[tuple[list[str], Refusal]] = []
         self.last_verbal: Clause | None = None
         self.retries: dict[str, int] = {}
+        self.time_limit: float | None = None
         self.retry_role: str | None = None
         self.next_aside: list[str] = []
         self.consumed_aside: list[str] | None = None
@@ -308,6 +309,9 @@ class ClauseParser:
             if self._retry(chunk, tokens):
                 continue
             self._scan_list(chunk.tokens)
+            chunk.tokens = self._time_limit(chunk.tokens)
+            if not chunk.tokens:
+                continue
             chunk = _absence_condition(chunk)
             chunk.tokens = _leave_alone(_drop_idle(_drop_acceptance(chunk.tokens)))
             if not chunk.tokens:
@@ -345,7 +349,8 @@ class ClauseParser:
             hit = match_marker(tokens, i)
             if token == "," or (hit and hit[0] in ("and", "or")):
                 j, tags = self._skip_markers(tokens, i)
-                if (tags & STRONG) or self.begins_clause(tokens, j) or self._gapped(current.tokens, tokens, j):
+                if (tags & STRONG) or self.begins_clause(tokens, j) or self._gapped(current.tokens, tokens, j) \
+                        or self._ellipsis(current.tokens, tokens, j, comma=token == "," or "," in tokens[i:j]):
                     if current.tokens or current.markers:
                         chunks.append(current)
                     current = Chunk(tags, [])
@@ -403,6 +408,24 @@ class ClauseParser:
         k += hit[0]
         return k < len(tokens) and _match_prep(tokens, k) is not None
 
+    def _ellipsis(self, current: list[str], tokens: list[str], j: int, comma: bool) -> bool:
+        """"Take the bread to the table, and the butter too": a thing alone after a clause that has
+        a verb and a destination repeats that clause for it (the verb and the place left out)."""
+        rest = [t for t in tokens[j:] if t not in DETERMINERS]
+        marked = False
+        while rest and rest[-1] in ("too", "also", "well", "as", "please"):
+            marked |= rest[-1] in ("too", "also", "well")
+            rest = rest[:-1]
+        if not rest or not (marked or comma):
+            return False
+        start = _skip_lead_ins(current, 0)
+        if start >= len(current) or self.lex.match_verb(current, start) is None:
+            return False
+        if not any(_match_prep(current, k) and _match_prep(current, k)[0] in ("to", "at") for k in range(start + 1, len(current))):
+            return False
+        hit = self.grounder.longest(rest, 0)
+        return hit is not None and hit[0] == len(rest) and any(e.kind in THING for e in hit[1])
+
     def begins_clause(self, tokens: list[str], i: int) -> bool:
         """Whether a new clause (a verb, a statement, an out-of-contract request) starts at i."""
         if i < len(tokens) and tokens[i] in ("i", "we") and i + 1 < len(tokens) and tokens[i + 1] not in ("mean",):
@@ -456,9 +479,12 @@ class ClauseParser:
                 return statement
         rest = self._verb(clause, tokens, previous)
         more = self._arguments(clause, rest)
-        if clause.inherited and previous is not None and "otherwise" in clause.markers \
-                and not clause.args.get("to") and not clause.args.get("at") and previous.args.get("to"):
-            clause.args["to"] = list(previous.args["to"])  # "..., if there is none, the snacks will do"
+        if clause.inherited and previous is not None and not clause.args.get("to") and not clause.args.get("at") \
+                and any(m.kind == "thing" and not m.pronoun for m in clause.direct):
+            # "take the bread to the table, and the butter too"; "if there is none, the snacks will do"
+            key = "to" if previous.args.get("to") else "at" if previous.role == "place" and previous.args.get("at") else None
+            if key is not None:
+                clause.args[key] = [m for m in previous.args[key] if m.kind != "thing"]
         if clause.role == "detect" and clause.recipient and not clause.direct and (sense := self._go_sense()):
             clause.verb, clause.role = sense, "navigate"  # "come find me in the closet": go to the operator
             clause.args.setdefault("to", []).append(Mention("operator", text="me"))
@@ -1011,6 +1037,26 @@ class ClauseParser:
                 return hit[0].role
         return None
 
+    def _time_limit(self, tokens: list[str]) -> list[str]:
+        """Take "within two minutes", "give up after 90 seconds" out of a clause as the task's time
+        limit (``self.time_limit``, seconds); the rest of the clause is read as usual."""
+        for i in range(len(tokens)):
+            lead = next((p for p in TIME_LEADS if tuple(tokens[i : i + len(p)]) == p), None)
+            if lead is None:
+                continue
+            k = i + len(lead)
+            if k < len(tokens) and tokens[k] in ("a", "an", "one") and k + 1 < len(tokens) and tokens[k + 1] in TIME_UNITS:
+                amount, unit_at = 1.0, k + 1
+            elif k + 1 < len(tokens) and (_number(tokens[k]) or _is_decimal(tokens[k])) and tokens[k + 1] in TIME_UNITS:
+                amount, unit_at = float(_number(tokens[k]) or tokens[k]), k + 1
+            else:
+                continue
+            seconds = amount * TIME_UNITS[tokens[unit_at]]
+            self.time_limit = min(seconds, self.time_limit or seconds)
+            self.notes.append(f"the whole task stops after {seconds:g} s, as you asked")
+            return _trim_commas(tokens[:i] + tokens[unit_at + 1 :])
+        return tokens
+
     def _scan_list(self, tokens: list[str]) -> None:
         """Remember the names of any "A and B" / "A, B or C" in the words, whatever the clause turns
         out to be ("I'll want the butter and the bread later. Leave the second one ...")."""
@@ -1137,6 +1183,14 @@ def _after_auxiliary(tokens: list[str], i: int) -> bool:
     while k >= 0 and tokens[k] in ADVERBS:
         k -= 1
     return k >= 0 and tokens[k] in AUXILIARIES
+
+
+TIME_LEADS = sorted((tuple(p.split()) for p in _TABLES_EARLY["time_limit_leads"]), key=len, reverse=True)
+TIME_UNITS: dict[str, int] = _TABLES_EARLY["time_units"]
+
+
+def _is_decimal(token: str) -> bool:
+    return token.replace(".", "", 1).isdigit()
 
 
 def _has_phrase(tokens: list[str], phrases: list[tuple[str, ...]]) -> bool:
