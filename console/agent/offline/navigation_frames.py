@@ -254,6 +254,7 @@ class ClauseReader:
         self._entities(frame, start)
         self._either(frame)
         self._rest(frame, start)
+        self._light_verb(frame, start)
         self._fillers(start)
         for tail_word in span.tail:
             if tail_word == "first" and frame.places and frame.first_place is None and frame.places[-1][0] >= len(tokens) - 1:
@@ -1019,6 +1020,17 @@ class ClauseReader:
                 self._claim(i, i + 1)
             elif word in ("again", "anyway", "instead", "there") and (frame.verbs or frame.places):
                 self._claim(i, i + 1)
+
+    def _light_verb(self, frame: Frame, start: int) -> None:
+        """"do 2 laps", "do a full sweep", "make three rounds": the verb of a tour noun."""
+        if frame.tour is None:
+            return
+        for i in range(start, len(self.tokens)):
+            if not self.used[i] and self.tokens[i] in ("do", "does", "doing", "make", "complete", "run", "go"):
+                self._claim(i, i + 1)
+                return
+            if not self.used[i] and self.tokens[i] not in DETERMINERS:
+                return
 
     def _fillers(self, start: int) -> None:
         tokens = self.tokens
