@@ -188,3 +188,18 @@ def _walk(node: dict[str, Any]):
         yield from _walk(child)
     if "child" in node:
         yield from _walk(node["child"])
+
+
+def test_put_it_back_where_it_was_is_the_first_place_it_was_taken_from(synth, runner) -> None:
+    result = run(synth, runner, "Fetch the bread from the pantry and put it on the desk for a moment. "
+                                "Then put it back where it was.",
+                 {"must_place_category_at": {"category": "bread", "location": "pantry"}})
+    places = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    assert places[-1] == "pantry" and "desk" in places
+
+
+def test_a_time_limit_bounds_the_whole_task(synth, runner) -> None:
+    result = run(synth, runner, "Get the snacks onto the desk in under 3 minutes.",
+                 {"must_place_category_at": {"category": "snacks", "location": "desk"}})
+    root = result.tree["root"]
+    assert root["decorator"] == "timeout" and root["duration"] == 180

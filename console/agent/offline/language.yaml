@@ -181,7 +181,7 @@ function_words: [the, a, an, to, from, in, "on", at, of, for, with, into, onto, 
 
 # Time and manner phrases that say nothing the robot does ("sitting out *all day*"); removed
 # wherever they stand.
-idle_phrases: [one at a time, one by one, in this order, in that order, all day, all morning, all afternoon, at the moment, for now, right now, lately,
+idle_phrases: [for a moment, for a bit, for a sec, briefly, one at a time, one by one, in this order, in that order, all day, all morning, all afternoon, at the moment, for now, right now, lately,
                this morning, this afternoon, tonight, today, yesterday, as usual, as always,
                for a while, for ages, at once, real quick, in a bit, when you get a chance,
                if you get a chance, when you can, if you can, heads up, just so you know, fyi,

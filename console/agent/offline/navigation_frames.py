@@ -239,10 +239,21 @@ class ClauseReader:
         lead = [w for t in span.lead for w in t.split("+")]
         start = 0
         opener = self._opener(tokens)
+        core = [w for w in lead if w not in ("and", "but", "so", ",")]
+        k = self._at([*core, *tokens], 0, self.sorted_filler) if core else 0
+        if k >= len(core) > 0:
+            # "when you get a chance", "if you can": politeness, not a condition
+            start = k - len(core)
+            self._claim(0, start)
+            lead, opener = [], None
+            span = Span(span.index, [], span.body, set(), span.sentence, span.aside, span.tail)
+            frame.span = span
         if opener or (CONDITIONAL_TAGS & span.tags and self._conditional_lead(lead)):
             frame.cond, start = self._condition(lead, tokens, opener)
             self._claim(0, start)
         start = self._prefixes(tokens, start)
+        if start >= len(tokens) and frame.cond is None:
+            return frame  # only politeness
         if frame.cond is None and self._is_remark(tokens, start):
             frame.remark = True
             self._remark(frame, start)
@@ -584,6 +595,14 @@ class ClauseReader:
             if self.used[i]:
                 i += 1
                 continue
+            if tokens[i] in ("give", "allow") and i + 1 < len(tokens):
+                mention = self.entities.mention(tokens, i + 1)
+                if mention is not None and isinstance(mention.entity, Thing) and mention.entity.kind == "class" \
+                        and self._quantity(tokens, mention.end + (tokens[mention.end : mention.end + 2] == ["up", "to"]) * 2):
+                    self._claim(i, i + 1)  # "give a visitor up to 5 seconds"
+                    frame.flags.add("allow")
+                    i += 1
+                    continue
             if tokens[i] in ("keep", "keeps") and tokens[i + 1 : i + 2] in (["trying"], ["attempting"]):
                 self._claim(i, i + 2)
                 frame.flags |= {"attempt", "forever"}

@@ -55,7 +55,7 @@ from console.agent.offline.english import (
     match_marker,
 )
 from console.agent.offline.lexicon import Lexicon, VerbSense
-from console.agent.offline.normalize import language
+from console.agent.offline.normalize import is_common_english, language
 
 _TABLES_EARLY = language()
 
@@ -604,8 +604,9 @@ class ClauseParser:
 
     def _typo_head(self, word: str) -> str | None:
         """The one verb (first word of a verb phrase) that ``word`` is an edit or a swap away from."""
-        if len(word) < 4 or not word.isalpha() or self.grounder.known(word) or _ooc_verb([word], 0):
-            return None
+        if len(word) < 4 or not word.isalpha() or self.grounder.known(word) or _ooc_verb([word], 0) \
+                or is_common_english(word):
+            return None  # "show" is a word of its own, not a typo of "stow"
         hits = [h for h in self.lex.verb_heads if abs(len(h) - len(word)) <= 1 and OSA.distance(word, h) <= 1]
         return hits[0] if len(hits) == 1 else None
 
@@ -762,6 +763,11 @@ class ClauseParser:
                 prep, current = hit[0], []
                 clause.back |= tokens[i] == "back"
                 i += hit[1]
+                continue
+            if token in ("where", "wherever") and current and prep == "":
+                segments.append((prep, current))  # "put it back *where you found it*": a place
+                prep, current = "to", [token]
+                i += 1
                 continue
             if token in OPERATOR_WORDS and not current and prep in ("", "to", "for"):
                 clause.recipient = True
@@ -957,6 +963,8 @@ class ClauseParser:
             core = core[:-1]  # "the rubbish sitting (on the desk)"
         if core[0] in ("whichever", "whatever") and len(core) > 1 and core[1] in ("you", "one", "of", "it"):
             return self._pronoun(what, text, False)  # "bring whichever you get to me"
+        if _names_origin(core):
+            return Mention("origin", text=text)  # "put it back where it was"
         if _names_start(core):
             if self.start is None:
                 raise Refusal(f"I do not know where '{text}' is: the robot did not say where it stands")
@@ -1302,6 +1310,15 @@ def _absence_condition(chunk: Chunk) -> Chunk:
 
 
 START_WORDS = frozenset({"start", "started", "starting", "began", "begin", "beginning", "origin", "original"})
+
+
+def _names_origin(core: list[str]) -> bool:
+    """"where it was", "where you found it", "where it came from", "its old spot": the place the
+    thing was taken from."""
+    if core[:1] in (["where"], ["wherever"]) and len(core) <= 5:
+        rest = set(core[1:])
+        return bool(rest & {"was", "were", "found", "came", "got", "belongs", "belong", "lives", "live"}) and not rest & {"i", "we"}
+    return core[:1] in (["its"], ["their"]) and bool(set(core[1:]) & {"place", "spot", "home", "old", "original", "usual"})
 
 
 def _names_start(core: list[str]) -> bool:

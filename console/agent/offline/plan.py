@@ -183,6 +183,8 @@ class Planner:
         self.swaps: list[tuple[list[str], str]] = []
         """Swaps whose places the command did not give: later clauses must deliver both things."""
         self.avoid: set[str] = set()
+        self.origins: dict[str, str | None] = {}
+        """Thing -> where it was first picked (None: one of several places searched)."""
         self.untouchable: dict[str, set[str]] = {}
         """Thing -> places it must not be taken from (ANYWHERE: not at all)."""
         self.spawn_locations = _spawn_locations(self.vocab.spawn_parents, self.vocab.locations)
@@ -527,6 +529,12 @@ class Planner:
         thing_m = [m for m in c.direct if m.kind == "thing"]
         dests = [m for m in c.mentions("to", "at") if m.kind != "thing"]
         dests += [m for m in c.direct if m.kind in ("here", "operator")]
+        if any(m.kind == "origin" for m in dests):  # "put it back where you found it"
+            thing = (self._things(thing_m) or [self.state.holding or self.last_thing])[0]
+            origin = self.origins.get(thing) if thing else None
+            if origin is None:
+                raise Refusal(f"I do not know where the {thing or 'thing'} was before ('{c.text}'): name the place")
+            dests = [Mention("place", [origin], text="where it was")]
         sources = [m for m in c.mentions("from") if m.kind != "thing"]
         if (c.recipient or c.desire) and not dests:
             dests.append(Mention("operator"))  # "give me the soda", "I'd like a soda"
@@ -713,6 +721,8 @@ class Planner:
         self.last_thing = s.thing
         self.state.here = s.candidates[0] if len(s.candidates) == 1 else None
         self.last_pick_source = self.state.here
+        if s.thing is not None:
+            self.origins.setdefault(s.thing, self.state.here)  # where it was before the command moved it
 
     def _emit_search(self, search: Search) -> None:
         self.target.append(search)
