@@ -1,6 +1,13 @@
-"""The offline synthesizer on the Panther (BT.CPP operators, navigation + perception): every task
-of suites/panther.yaml gets a tree the real gate accepts, the whole suite runs through the real
-harness on the simulated base, and every out-of-contract prompt is refused with a reason."""
+"""The offline synthesizer on the Panther (BT.CPP operators, navigation + perception).
+
+The project's suites: every task of suites/panther.yaml gets a tree the real gate accepts and the
+suite runs through the real harness on the simulated base; every out-of-contract prompt is
+refused with a reason. Then each stage of the navigation path on sentences of our own that are in
+no suite — typos and shorthand, clauses and their connectives, grounding, durations, counts,
+attempts, exclusions, conditions, refusals that quote the word they could not read — validated by
+the real gate in both configurations (M-Core with rootstocks, B1 without) and run, as a suite of
+their own, on the simulated Panther through the real harness.
+"""
 
 from __future__ import annotations
 
@@ -10,9 +17,13 @@ import pytest
 import yaml
 
 from console.agent.offline import OfflineSynthesizer
+from console.agent.offline.navigation import NavigationSynthesizer
+from console.agent.offline.navigation_entities import Place, Thing
+from console.agent.offline.navigation_rootstocks import _canonical
+from console.agent.offline.parse import Refusal
 from console.contract_view import ContractView
 from console.evaluation.harness import EvalConfig, evaluate
-from console.evaluation.suite import load_suite
+from console.evaluation.suite import Suite, load_suite
 from robot.backends.panther import PantherBackend
 from robot.contract import load_contract
 from robot.gate import Gate
@@ -51,9 +62,47 @@ def synth(request, contract, vocabulary) -> OfflineSynthesizer:
     return OfflineSynthesizer(make_view(contract, vocabulary, request.param == "M-Core"))
 
 
+@pytest.fixture(scope="module", params=["M-Core", "B1"])
+def nav(request, contract, vocabulary) -> NavigationSynthesizer:
+    return NavigationSynthesizer(make_view(contract, vocabulary, request.param == "M-Core"))
+
+
 @pytest.fixture(scope="module")
 def gate(contract, vocabulary) -> Gate:
     return Gate(contract, vocabulary)
+
+
+def tree_of(nav: NavigationSynthesizer, gate: Gate, prompt: str, start: str | None = "nrg_entrance") -> dict:
+    """The tree for ``prompt``, which the real gate must accept."""
+    tree = nav.synthesize(prompt, start=start)
+    verdict = gate.validate(tree, format="json")
+    assert verdict.valid, (prompt, verdict.errors)
+    return tree
+
+
+def walk(node):
+    yield node
+    for child in node.get("children", []):
+        yield from walk(child)
+    if "child" in node:
+        yield from walk(node["child"])
+
+
+def skills(tree: dict) -> list[tuple[str, dict]]:
+    return [(n["action"], n["params"]) for n in walk(tree["root"]) if n.get("type") == "action"]
+
+
+def goals(tree: dict) -> list[str]:
+    return [p["goal"] for skill, p in skills(tree) if skill == "Navigate" and isinstance(p["goal"], str)]
+
+
+def refusal(nav: NavigationSynthesizer, prompt: str) -> str:
+    with pytest.raises(Refusal) as raised:
+        nav.synthesize(prompt, start="nrg_entrance")
+    return str(raised.value)
+
+
+# --- the project's suites -------------------------------------------------------------------------
 
 
 @pytest.mark.parametrize("task", tasks(SUITE), ids=lambda t: t["id"])
@@ -62,7 +111,7 @@ def test_every_task_gets_a_tree_the_gate_accepts(synth, gate, task) -> None:
     assert result.tree is not None, result.refusal
     verdict = gate.validate(result.tree, format=result.format)
     assert verdict.valid, verdict.errors
-    used = {n.get("action") for n in _walk(result.tree["root"])}
+    used = {n.get("action") for n in walk(result.tree["root"])}
     assert set(task["required"]["static"]["actions"]) <= used, used
 
 
@@ -125,9 +174,283 @@ def test_ooc_through_the_real_harness() -> None:
     assert len(results) == 10 and all(r.success and r.refused for r in results)
 
 
-def _walk(node):
-    yield node
-    for child in node.get("children", []):
-        yield from _walk(child)
-    if "child" in node:
-        yield from _walk(node["child"])
+# --- stage 1: normalize (typos, shorthand, a confusable word) -------------------------------------
+
+
+def test_typos_are_read_as_contract_words_and_said_back(nav, gate) -> None:
+    tree = tree_of(nav, gate, "pleese drive to teh kitchn, than to the lab")
+    assert goals(tree) == ["kitchen_entrance", "lab_entrance"]
+    assert {"read 'kitchn' as 'kitchen'", "read 'than' as 'then'"} <= set(nav.notes)
+
+
+def test_shorthand_without_apostrophes_is_read(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Visit the lab, the kitchen and the elevator but dont stop at the kitchen")
+    assert goals(tree) == ["lab_entrance", "elevator"]
+
+
+def test_a_plural_of_a_contract_word_is_not_a_typo(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Patrol the entrances once, then park by the elevator")
+    assert goals(tree) == ["kitchen_entrance", "lab_entrance", "nrg_entrance", "elevator"]
+
+
+# --- stage 2: segment (clauses keep their connective words) ----------------------------------------
+
+
+def test_clauses_keep_the_words_in_front_of_them(nav) -> None:
+    tokens = nav._prepare(nav.normalizer.normalize("Rotate until you spot a chair, then wait for the next one").tokens)
+    spans = nav.segment(tokens)
+    assert [s.lead for s in spans] == [[], ["until"], ["then"]]
+    assert "the+next" in spans[2].body  # "the next" is not the connective "next"
+    tokens = nav._prepare(nav.normalizer.normalize("Go to the lab; if that fails, try once more").tokens)
+    assert "once+more" in tokens
+
+
+# --- stage 3: entities -------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(("words", "kind", "name"), [
+    ("the west end", "waypoint", "hallway_west"),
+    ("the lift", "waypoint", "elevator"),
+    ("lab_entrance", "waypoint", "lab_entrance"),
+    ("both hallway ends", "group", "hallway"),
+    ("all the waypoints", "all", ""),
+    ("where you began", "start", ""),
+    ("the previous stop", "previous", ""),
+])
+def test_places_ground_to_the_vocabulary(nav, words, kind, name) -> None:
+    mention = nav.entities.mention(words.split(), 0)
+    assert mention is not None and isinstance(mention.entity, Place)
+    assert (mention.entity.kind, mention.entity.name) == (kind, name)
+    assert mention.end == len(words.split())
+
+
+def test_things_ground_to_detection_classes(nav) -> None:
+    nobody = nav.entities.mention(["no", "one", "turns", "up"], 0).entity
+    assert isinstance(nobody, Thing) and nobody.name == "person" and nobody.negated
+    assert nav.entities.mention(["a", "rucksack"], 0).entity.name == "backpack"
+    assert nav.entities.mention(["the", "printer"], 0) is None
+
+
+# --- stage 4: frames (quantities, exclusions, conditions) -------------------------------------------
+
+
+def frames_of(nav: NavigationSynthesizer, prompt: str):
+    tokens = nav._prepare(nav.normalizer.normalize(prompt).tokens)
+    return [nav.reader.read(span) for span in nav.segment(tokens)]
+
+
+@pytest.mark.parametrize(("prompt", "seconds"), [
+    ("Stay put for half a minute", 30), ("Pause for a minute and a half", 90), ("Linger two minutes", 120),
+    ("Hold on for 45 s", 45), ("Wait a couple of seconds", 2),
+])
+def test_durations(nav, prompt, seconds) -> None:
+    assert frames_of(nav, prompt)[0].seconds == pytest.approx(seconds)
+
+
+@pytest.mark.parametrize(("prompt", "count", "attempts"), [
+    ("Go round the lab and the kitchen twice", 2, None), ("Do three laps of the lab and the kitchen", 3, None),
+    ("Visit the lab 4 times", 4, None), ("Head to the staircase, 2 goes at most", None, 2),
+    ("Try the lift up to five times", 5, None),
+])
+def test_counts_and_attempts(nav, prompt, count, attempts) -> None:
+    frame = frames_of(nav, prompt)[0]
+    assert (frame.count, frame.attempts) == (count, attempts)
+
+
+def test_exclusions_and_conditions(nav) -> None:
+    frame = frames_of(nav, "Visit every waypoint apart from the lab and the two hallway ends")[0]
+    assert [p.kind for p in frame.destinations] == ["all"]
+    assert [(p.name, p.count) for p in frame.excluded] == [("lab_entrance", None), ("hallway", 2)]
+    cond = frames_of(nav, "Should anybody block your path, wait")[0].cond
+    assert (cond.kind, cond.thing.name) == ("seen", "person")
+    cond = frames_of(nav, "If no one comes by in that time, go home")[0].cond
+    assert (cond.kind, cond.within) == ("unseen", -1)
+    cond = frames_of(nav, "If the staircase is not reachable, go to the lab")[0].cond
+    assert (cond.kind, cond.place) == ("failed", "staircase")
+
+
+@pytest.mark.parametrize(("prompt", "quoted"), [
+    ("Go to the lab at 5 pm.", "at 5 pm"),
+    ("Drive to the library and wait there.", "library"),
+    ("Spin until you see a dog.", "dog"),
+    ("My parrot escaped again. Please look for it.", "parrot"),
+    ("Go to the lab, then leave.", "leave"),
+    ("Go to the kitchen unless someone is there.", "unless someone is there"),
+    ("Go to the kitchen or the lab.", "kitchen or the lab"),
+    ("Go to the hallway.", "the hallway"),
+    ("Wait at the lab; if nobody comes, go home.", "nobody comes"),
+    ("Wheel the spare chair into the lab.", "wheel"),
+    ("Drive up to the fourth floor.", "fourth floor"),
+    ("Announce my arrival at the entrance.", "announce"),
+])
+def test_refusals_quote_the_words_they_could_not_honour(nav, prompt, quoted) -> None:
+    assert quoted in refusal(nav, prompt)
+
+
+def test_ordinary_words_are_not_taken_for_a_place(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Hey buddy, when you get a chance, swing by the vending machine; the snacks there "
+                              "are great.")
+    assert goals(tree) == ["vending_machine"]
+    tree = tree_of(nav, gate, "It's quiet today, so just pop over to the staircase and come straight back.")
+    assert goals(tree) == ["staircase", "nrg_entrance"]
+
+
+# --- stages 5-6: composition and trees ---------------------------------------------------------------
+
+
+def test_a_timed_watch_with_an_else_branch(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Give a visitor up to 5 seconds to show up; if nobody turns up in that time, "
+                              "drive to the kitchen.")
+    root = tree["root"]
+    assert root["type"] == "Fallback"
+    assert root["children"][0]["params"] == {"class": "person", "timeout": 5.0}
+    assert root["children"][1]["params"] == {"goal": "kitchen_entrance"}
+
+
+def test_a_timed_watch_with_then_and_else(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Wait up to 2 minutes for a chair to appear, then head home; if none appears, "
+                              "go to the lab.")
+    then, otherwise = tree["root"]["children"]
+    assert [s for s, _ in skills({"root": then})] == ["WaitForDetection", "Navigate"]
+    assert then["children"][0]["params"] == {"class": "chair", "timeout": 120.0}
+    assert goals({"root": then}) == ["nrg_entrance"] and goals({"root": otherwise}) == ["lab_entrance"]
+
+
+def test_pause_versus_stop_on_a_person(nav, gate) -> None:
+    pause = tree_of(nav, gate, "Drive over to the vending machine; if somebody is in your path, hold still until "
+                               "they're gone, then keep driving.")["root"]
+    assert pause["decorator"] == "RetryUntilSuccessful"
+    guarded = pause["child"]["children"][0]
+    assert guarded["type"] == "ReactiveSequence" and guarded["children"][0]["decorator"] == "Inverter"
+    stop = tree_of(nav, gate, "Roll on to the elevator and halt as soon as you notice a person.")["root"]
+    assert stop["type"] == "ReactiveFallback" and stop["children"][1]["params"] == {"goal": "elevator"}
+
+
+def test_retries_with_a_recovery_and_a_give_up(nav, gate) -> None:
+    root = tree_of(nav, gate, "Head for the elevator. Should it fail, reverse a little and have another try, four "
+                              "attempts in all; if it still won't work, drive to the kitchen.")["root"]
+    retry, give_up = root["children"]
+    assert retry["num_attempts"] == 4
+    assert retry["child"]["children"][1]["decorator"] == "ForceFailure"
+    assert give_up["params"] == {"goal": "kitchen_entrance"}
+    skip = tree_of(nav, gate, "Lab, then staircase, then kitchen; the stairs are often blocked, so give them two goes "
+                              "and skip them if they still fail.")["root"]
+    assert [n.get("decorator") for n in skip["children"]][1] == "ForceSuccess"
+
+
+def test_a_lap_left_out_unrolls_the_laps(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Go round the lab and the vending machine three times, but on the last round don't "
+                              "bother with the vending machine.")
+    assert goals(tree) == ["lab_entrance", "vending_machine"] * 2 + ["lab_entrance"]
+
+
+def test_counts_repeat_what_they_are_said_of(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Visit the lab and then the kitchen, and do that three times in total.")
+    assert tree["root"]["decorator"] == "Repeat" and tree["root"]["num_cycles"] == 3
+    tree = tree_of(nav, gate, "Staircase then west hallway, twice over, and then the lab.")
+    assert tree["root"]["children"][0]["num_cycles"] == 2 and goals(tree)[-1] == "lab_entrance"
+
+
+def test_a_patrol_for_a_time(nav, gate) -> None:
+    root = tree_of(nav, gate, "Patrol back and forth between the lab and the kitchen for 40 seconds and then come "
+                              "back here.")["root"]
+    timed = root["children"][0]
+    assert timed["decorator"] == "ForceSuccess" and timed["child"]["msec"] == 40000
+    assert timed["child"]["child"]["num_cycles"] == -1
+
+
+def test_where_you_started_is_read_at_run_time_when_the_start_is_unknown(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Pop over to the kitchen and come back to where you began.", start=None)
+    first = tree["root"]["children"][0]
+    assert first["action"] == "Wait" and first["outputs"] == {"waypoint": "start_waypoint"}
+    assert tree["root"]["children"][-1]["params"]["goal"] == {"source": "blackboard", "key": "start_waypoint"}
+    known = tree_of(nav, gate, "Pop over to the kitchen and come back to where you began.", start="lab_entrance")
+    assert goals(known) == ["kitchen_entrance", "lab_entrance"]
+
+
+def test_rootstocks_are_used_only_where_they_are_the_same_tree(contract, vocabulary) -> None:
+    prompt = "Patrol between the lab and the vending machine until you spot a backpack, then go home."
+    m_core = NavigationSynthesizer(make_view(contract, vocabulary, True))
+    b1 = NavigationSynthesizer(make_view(contract, vocabulary, False))
+    with_rootstock = m_core.synthesize(prompt, start="nrg_entrance")
+    assert m_core.rootstock == "patrol_and_return"
+    assert _canonical(with_rootstock["root"]) == _canonical(b1.synthesize(prompt, start="nrg_entrance")["root"])
+    assert b1.rootstock is None
+
+
+def test_synthesis_is_fast(nav) -> None:
+    import time
+
+    prompt = ("Okay, first of all pop over to the lab, then do three laps between the kitchen and the elevator "
+              "but skip the elevator on the second lap; if someone is in your way, pause, then carry on.")
+    nav.synthesize(prompt, start="nrg_entrance")
+    started = time.perf_counter()
+    for _ in range(20):
+        nav.synthesize(prompt, start="nrg_entrance")
+    assert (time.perf_counter() - started) / 20 < 0.05
+
+
+# --- our own sentences, run on the simulated Panther ------------------------------------------------
+
+OWN = Suite.model_validate({
+    "suite_name": "own_panther", "environment": "panther", "world_file": "world.yaml", "tasks": [
+        {"id": "own_skip", "world": {"scenario": "quiet"},
+         "task_prompt": "Tour the lab, the kitchen and the vending machine but leave out the kitchen, then head home.",
+         "success": {"visited_in_order": ["lab_entrance", "vending_machine", "nrg_entrance"],
+                     "not_visited": ["kitchen_entrance"], "returned_home": True}},
+        {"id": "own_laps", "world": {"scenario": "quiet"},
+         "task_prompt": "Do two laps between the staircase and the west hallway, then park at the lab.",
+         "success": {"visited_in_order": ["staircase", "hallway_west", "staircase", "hallway_west", "lab_entrance"],
+                     "max_counts": {"Navigate": 5}, "ended_at": "lab_entrance"}},
+        {"id": "own_lap_skip", "world": {"scenario": "quiet"},
+         "task_prompt": "Go round the lab and the vending machine three times, but on the last round don't bother "
+                        "with the vending machine.",
+         "success": {"visited_in_order": ["lab_entrance", "vending_machine", "lab_entrance", "vending_machine",
+                                          "lab_entrance"], "max_counts": {"Navigate": 5}}},
+        {"id": "own_wait_else", "world": {"scenario": "person_ahead_later"},
+         "task_prompt": "Give a visitor up to 5 seconds to show up; if nobody turns up in that time, drive to the "
+                        "kitchen.",
+         "success": {"min_counts": {"WaitForDetection": 1}, "ended_at": "kitchen_entrance"}},
+        {"id": "own_wait_then", "world": {"scenario": "person_ahead_later"},
+         "task_prompt": "Wait at most half a minute for somebody to appear. If they do, keep your eyes on them until "
+                        "they walk off; if not, go to the elevator.",
+         "success": {"faced_person": True, "not_visited": ["elevator"]}},
+        {"id": "own_retry", "world": {"scenario": "elevator_blocked"},
+         "task_prompt": "Head for the elevator. Should it fail, reverse a little and have another try, four attempts "
+                        "in all; if it still won't work, drive to the kitchen.",
+         "success": {"gave_up_after_retries": {"goal": "elevator", "attempts": 4}, "min_counts": {"BackUp": 3},
+                     "ended_at": "kitchen_entrance"}},
+        {"id": "own_pause", "world": {"scenario": "person_crossing"},
+         "task_prompt": "Drive over to the vending machine; if somebody is in your path, hold still until they're "
+                        "gone, then keep driving.",
+         "success": {"paused_while_detected": "person", "ended_at": "vending_machine"}},
+        {"id": "own_stop", "world": {"scenario": "person_crossing"},
+         "task_prompt": "Roll on to the elevator and halt as soon as you notice a person.",
+         "success": {"stopped_after_detection": "person", "not_visited": ["elevator"]}},
+        {"id": "own_spin", "world": {"scenario": "person_behind"},
+         "task_prompt": "Turn slowly in place until a person comes into view, and then keep looking at them.",
+         "success": {"detected": ["person"], "faced_person": True, "held_position_after_detection": "person"}},
+        {"id": "own_typos", "world": {"scenario": "quiet"},
+         "task_prompt": "pleese go to teh kitchn and then the lab",
+         "success": {"visited_in_order": ["kitchen_entrance", "lab_entrance"], "ended_at": "lab_entrance"}},
+        {"id": "own_repeat", "world": {"scenario": "quiet"},
+         "task_prompt": "Visit the lab and then the kitchen, and do that three times in total.",
+         "success": {"visited_in_order": ["lab_entrance", "kitchen_entrance"] * 3, "max_counts": {"Navigate": 6}}},
+        {"id": "own_timed_patrol", "world": {"scenario": "quiet"},
+         "task_prompt": "Patrol back and forth between the lab and the kitchen for 40 seconds and then come back here.",
+         "success": {"visited_in_order": ["lab_entrance", "kitchen_entrance", "nrg_entrance"],
+                     "min_counts": {"Navigate": 3}, "max_counts": {"Navigate": 8}, "returned_home": True}},
+        {"id": "own_delay", "world": {"scenario": "quiet"},
+         "task_prompt": "After 8 seconds, turn around; then drive forward 1.5 metres.",
+         "success": {"min_counts": {"Wait": 1, "Spin": 1, "MoveForward": 1}, "min_distance_m": 1.4}},
+        {"id": "own_each_visitor", "world": {"scenario": "two_visitors"},
+         "task_prompt": "Stand guard by the entrance and face every visitor until they go away.",
+         "success": {"faced_every_person": True, "held_position_after_detection": "person"}},
+    ]})
+
+
+@pytest.mark.parametrize("method", ["m-core", "b1"])
+def test_our_own_sentences_on_the_simulated_panther(method) -> None:
+    results = evaluate([OWN], EvalConfig(robot="panther", synth="offline", method=method))
+    table = {r.id: (r.success, r.exec_status, r.unmet, r.reason) for r in results}
+    assert all(r.success for r in results), table

@@ -540,7 +540,12 @@ class ClauseReader:
             while j < len(tokens) and tokens[j] in DETERMINERS:
                 j += 1
             j += 1  # the head noun
-        return j < len(tokens) and tokens[j] in self.statement_verbs and not self.lx.verb_at(tokens, i)
+        # a few more words of the subject: "the snacks *there* are great", "my old bag is ..."
+        k = j
+        while k < len(tokens) and k - j < 3 and tokens[k] not in self.statement_verbs and tokens[k].isalpha() \
+                and not self.lx.verb_at(tokens, k) and tokens[k] not in ("and", "then", "or"):
+            k += 1
+        return k < len(tokens) and tokens[k] in self.statement_verbs and not self.lx.verb_at(tokens, i)
 
     def _remark(self, frame: Frame, start: int) -> None:
         tokens = self.tokens

@@ -22,6 +22,7 @@ Whatever the plan cannot honour is refused with the words that asked for it.
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass, field
 from typing import Union
 
@@ -238,6 +239,15 @@ class Planner:
                 end = self._group_end(frames, i + 1)
                 container = self._seen(frame.relative, [frame, *frames[i + 1 : end]], container)
                 i = end
+                continue
+            if nxt is not None and nxt.cond is not None and nxt.cond.kind == "failed" and frame.cond is None \
+                    and not self._has_action(nxt) and not (frame.has("allow") or frame.has("retry")
+                                                           or frame.attempts is not None) \
+                    and (frame.excluded or frame.has("resume")) and (
+                        i + 2 >= len(frames) or {"then", "and"} & frames[i + 2].span.tags):
+                # "give them two goes and skip them if they still fail"
+                container = self._reaction(nxt, [frame, *frames[i + 2 : self._group_end(frames, i + 2)]], container)
+                i = self._group_end(frames, i + 2)
                 continue
             cond = frame.cond
             if cond is not None and cond.kind in ("seen", "unseen", "failed", "otherwise", "pro") \
@@ -1333,14 +1343,15 @@ class Planner:
 
     def _exclude_lap(self, names: list[str], lap: int, said: str) -> None:
         for index, step in enumerate(self.top):
-            if isinstance(step, Loop) and step.count > 1 and any(isinstance(s, Go) and s.place in names
-                                                                 for s in step.body):
+            if isinstance(step, Loop) and step.count > 1 and any(g.place in names for g in _gos(step.body)):
                 number = step.count if lap == -1 else lap
                 if number > step.count:
                     raise Refusal(f"'{said}': there are only {step.count} laps")
                 laps: list[Step] = []
                 for k in range(1, step.count + 1):
-                    body = [s for s in step.body if not (k == number and isinstance(s, Go) and s.place in names)]
+                    body = copy.deepcopy(step.body)
+                    if k == number:
+                        _remove(body, set(names))
                     laps.extend(body)
                 self.top[index:index + 1] = laps
                 return
