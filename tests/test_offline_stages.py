@@ -203,3 +203,9 @@ def test_a_time_limit_bounds_the_whole_task(synth, runner) -> None:
                  {"must_place_category_at": {"category": "snacks", "location": "desk"}})
     root = result.tree["root"]
     assert root["decorator"] == "timeout" and root["duration"] == 180
+
+
+def test_a_heading_and_its_body_read_as_one(synth, runner) -> None:
+    run(synth, runner, "snacks: pantry -> desk", {"must_place_category_at": {"category": "snacks", "location": "desk"}})
+    run(synth, runner, "These go on the desk: the soda and the bread.",
+        {"must_place_category_at": [{"category": "soda", "location": "desk"}, {"category": "bread", "location": "desk"}]})

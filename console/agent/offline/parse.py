@@ -213,7 +213,7 @@ class ClauseParser:
         and judged at the end (``_judge_unread``): chatter is dropped with a note, a clause that
         only restates what the rest of the command already names is read as context, and anything
         else that carries meaning refuses the whole command with the words quoted."""
-        sentences = tokenize(text)
+        sentences = self._merge_headings(tokenize(text))
         if not sentences:
             raise Refusal("the command is empty: say what the robot should do")
         clauses: list[Clause] = []
@@ -242,6 +242,59 @@ class ClauseParser:
         if not any(c.role not in (None, "noop") for c in clauses):
             raise Refusal("I found nothing for the robot to do in that command")
         return clauses
+
+    def _merge_headings(self, sentences: list[Sentence]) -> list[Sentence]:
+        """A sentence ending in a colon and the one after it read as one:
+        "butter: fridge to pantry" (a thing, then where from and to) is moving it; "everything
+        edible goes on the table: the bread, the snacks and the butter" (a vague phrase, then a
+        list) is those things."""
+        out: list[Sentence] = []
+        i = 0
+        while i < len(sentences):
+            sentence = sentences[i]
+            following = sentences[i + 1] if i + 1 < len(sentences) else None
+            merged = self._merged(sentence, following) if sentence.heading and following is not None else None
+            if merged is not None:
+                out.append(merged)
+                i += 2
+                continue
+            out.append(sentence)
+            i += 1
+        return out
+
+    def _merged(self, heading: Sentence, body: Sentence) -> Sentence | None:
+        head = [t for t in heading.tokens if t not in DETERMINERS]
+        thing = self.grounder.longest(head, 0) if head else None
+        if thing is not None and thing[0] == len(head) and any(e.kind in THING for e in thing[1]) \
+                and "to" in body.tokens and self.lex.match_verb(body.tokens, 0) is None:
+            rest = body.tokens if body.tokens[0] == "from" else ["from", *body.tokens]
+            return Sentence(["move", *heading.tokens, *rest], question=body.question)  # "butter: fridge to pantry"
+        vague = next((k for k, t in enumerate(heading.tokens) if t in VAGUE_WORDS), None)
+        names = self._list_names(body.tokens)
+        if vague is None or not names:
+            return None
+        end = vague + 1
+        while end < len(heading.tokens) and heading.tokens[end] not in ("from", "in", "on", "at", "to", "into", "onto", "goes", "go", "should", "must", "need", "needs", "belong", "belongs"):
+            end += 1  # "everything edible", "these things"
+        listed = [w for k, n in enumerate(names) for w in ([",", n] if k and k < len(names) - 1 else (["and", n] if k else [n]))]
+        return Sentence([*heading.tokens[:vague], *listed, *heading.tokens[end:]], question=body.question)
+
+    def _list_names(self, tokens: list[str]) -> list[str]:
+        """The thing names of a clause that is only a list of things, else []."""
+        groups: list[list[str]] = [[]]
+        for token in tokens:
+            if token in (",", "and", "or"):
+                groups.append([])
+            elif token not in DETERMINERS:
+                groups[-1].append(token)
+        groups = [g for g in groups if g]
+        names: list[str] = []
+        for group in groups:
+            hit = self.grounder.longest(group, 0)
+            if hit is None or hit[0] != len(group) or not any(e.kind in THING for e in hit[1]):
+                return []
+            names.append(group[0] if len(group) == 1 else "_".join(group) if False else " ".join(group))
+        return names if len(names) > 1 else []
 
     def _judge_unread(self, clauses: list[Clause]) -> None:
         named = {name for c in clauses for m in c.mentions("", *c.args) for name in m.names}
@@ -635,7 +688,7 @@ class ClauseParser:
         if tokens[0] == "there" and len(tokens) > 1 and tokens[1] in COPULAS:
             return self._belief(clause, tokens[2:], subject=None)
         verbs = COPULAS | GOAL_VERBS  # "the bread goes in the fridge", "it ends up on the table"
-        for p in range(1, min(len(tokens), 8)):
+        for p in range(1, min(len(tokens), 14)):
             if tokens[p] in verbs and self._looks_like_subject(tokens[:p]):
                 clause.goal |= tokens[p] in GOAL_VERBS and tokens[p] not in COPULAS  # "the bread goes in ..."
                 return self._belief(clause, tokens[p + 1 :], subject=tokens[:p])
@@ -649,7 +702,11 @@ class ClauseParser:
             return True
         if self.lex.match_verb(tokens, 0) is not None:
             return False
-        return self.grounder.ground(words, THING + PLACE).entity is not None
+        if "from" in words:
+            words = words[: words.index("from")]  # "the bread from the kitchen goes ..."
+        if len(self._list_names(words)) > 1:
+            return True  # "the bread, the snacks and the butter go on the table"
+        return bool(words) and self.grounder.ground(words, THING + PLACE).entity is not None
 
     def _operator_at(self, clause: Clause, tokens: list[str]) -> list[Clause]:
         clause.role = "operator_at"
@@ -1216,6 +1273,7 @@ def _counts_attempts(tokens: list[str]) -> bool:
     return any(_number(t) for t in tokens) and bool(set(tokens) & ATTEMPT_WORDS)
 
 
+VAGUE_WORDS = frozenset({"everything", "these", "those", "all", "them", "the following", "things", "stuff", "items"})
 SWAP_VERBS = {"swap", "switch", "exchange", "trade", "interchange"}
 SUBJECTS = frozenset({"i", "we", "someone", "somebody", "they", "he", "she", "you", "my", "our", "your"})
 PUT_PAST = frozenset({"left", "put", "dropped", "placed", "stored", "kept", "forgot", "set", "stashed", "stuck"})
