@@ -594,6 +594,17 @@ appear:
   - are there
   - are in view
   - are in the way
+  - stays
+  - remains
+  - stays there
+  - stays in view
+  - remains in view
+  - stays in sight
+  - remains in sight
+  - stays around
+  - sticks around
+  - hangs around
+  - is still there
   - does
   - do
 # "there is X in your way": a class (or none) after "there is/are".

@@ -326,7 +326,7 @@ class ClauseReader:
         words = lead_text.split()
         repeat = lead_text in REPEATING_LEADS or "whenever" in words
         kind_of_lead = ("until" if words and words[-1] in ("until", "till") else
-                        "while" if words and words[-1] in ("while", "whilst") else
+                        "while" if words and words[-1] in ("while", "whilst") or lead_text.endswith("as long as") else
                         "otherwise" if _otherwise(lead_text) else lead_text or "if")
         # the lead may hold the condition's own words ("if you can not" + "get through")
         joined = [*(w for w in lead if w not in (",",)), *tokens[i:]]
@@ -357,7 +357,7 @@ class ClauseReader:
         # skip the conditional words themselves
         j = 0
         while j < len(w) and (w[j] in ("if", "when", "once", "until", "till", "while", "whilst", "whenever", "unless",
-                                       "and", "but", "as", "soon", "moment", "minute", "second", "after",
+                                       "and", "but", "as", "soon", "long", "moment", "minute", "second", "after",
                                        "should", "in", "case", "to", "see", "whether", "provided", "that",
                                        "each", "every", "any", "time", "otherwise", "else", "or", "so")
                               or w[j] == "the" and w[j + 1 : j + 2] in (["moment"], ["minute"], ["second"])) \

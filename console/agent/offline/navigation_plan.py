@@ -174,6 +174,8 @@ class Planner:
         self.exclusions: list[tuple[Place, int | None, str]] = []
         self.alternatives: list[Branch | Retry | IfSeen] = []
         self.last_until: Until | None = None
+        self.used_values: set[float] = set()
+        """Numbers honoured in ways the final plan does not show (laps unrolled)."""
         self.pending: PendingTour | None = None
         self.uses_start = False
 
@@ -189,7 +191,34 @@ class Planner:
         for number, sentence in enumerate(sentences):
             self._sentence(sentence, number)
         self._finish()
+        self._honoured(frames)
         return self.top
+
+    def _honoured(self, frames: list[Frame]) -> None:
+        """Every number the operator said is in the plan (a count, a duration, a distance, an angle) —
+        else it was read but not honoured, and the command is refused, quoting it."""
+        values = set(self.used_values)
+        _numbers(self.top, values)
+        for frame in frames:
+            if frame.remark:
+                continue
+            said: list[tuple[float, str]] = []
+            if frame.seconds is not None and not frame.seconds_vague:
+                said.append((frame.seconds, "duration"))
+            if frame.count is not None and frame.count > 1:
+                said.append((frame.count, "count"))
+            if frame.attempts is not None and frame.attempts > 1:
+                said.append((frame.attempts, "attempts"))
+            if frame.metres is not None and not frame.has("vague"):
+                said.append((frame.metres, "distance"))
+            if frame.radians is not None:
+                said.append((frame.radians, "angle"))
+            for value, kind in said:
+                alternatives = {value, -value, round(value, 2), round(-value, 2)}
+                if kind == "count" and frame.count_more:
+                    alternatives.add(value + 1)
+                if not any(abs(a - v) < 0.011 for a in alternatives for v in values):
+                    raise Refusal(f"I did not understand how to honour the {kind} in '{frame.text}'")
 
     def _sentence(self, frames: list[Frame], number: int) -> None:
         container = self.top
@@ -558,6 +587,11 @@ class Planner:
             if go is not None:
                 recovery = [self._straight("backup", frame)]
                 self._attempts_on(go, frame, container, recovery=recovery)
+        if frame.count is not None and frame.count > 1 and not frame.count_over and out \
+                and not any(isinstance(s, Loop) and s.count == frame.count for s in out):
+            # "back up 3 times", "greet them twice": the act that many times (at the place it is done)
+            head = [s for s in out[:1] if isinstance(s, Go) and station is not None]
+            out = head + [Loop(out[len(head):], frame.count)]
         return out
 
     def _restates(self, frame: Frame, container: list[Step]) -> bool:
@@ -911,6 +945,10 @@ class Planner:
             return self._failure(cond, frames, container)
         if cond.kind == "pro" and self.last_until is not None:
             return self._fill(container, frames)
+        last = container[-1] if container else None
+        if cond.kind == "seen" and cond.lead == "while" and not frames and isinstance(last, Face) \
+                and last.klass == self._thing(cond.thing):
+            return container  # "face them while they stay": facing lasts while they are in view
         if cond_frame is not None and cond.lead == "while" and frames and frames[0] is not cond_frame:
             pass
         return self._seen(cond, frames, container)
@@ -1345,6 +1383,7 @@ class Planner:
         for index, step in enumerate(self.top):
             if isinstance(step, Loop) and step.count > 1 and any(g.place in names for g in _gos(step.body)):
                 number = step.count if lap == -1 else lap
+                self.used_values.add(float(step.count))
                 if number > step.count:
                     raise Refusal(f"'{said}': there are only {step.count} laps")
                 laps: list[Step] = []
@@ -1382,6 +1421,25 @@ class Planner:
                 self._stays(step.recovery)
                 if step.give_up:
                     self._stays(step.give_up)
+
+
+def _numbers(steps: list[Step], out: set[float]) -> None:
+    """Every number in a plan."""
+    for step in steps:
+        for value in vars(step).values():
+            if isinstance(value, bool):
+                continue
+            if isinstance(value, (int, float)):
+                out.add(float(value))
+            elif isinstance(value, dict):
+                out.update(float(v) for v in value.values() if isinstance(v, (int, float)) and not isinstance(v, bool))
+            elif isinstance(value, WaitFor):
+                if value.timeout is not None:
+                    out.add(float(value.timeout))
+            elif isinstance(value, Go):
+                continue
+            elif isinstance(value, list):
+                _numbers([v for v in value if not isinstance(v, str)], out)
 
 
 def _merge_quantity(source: Frame, target: Frame) -> None:
