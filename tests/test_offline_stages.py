@@ -174,7 +174,6 @@ def test_where_you_started_is_the_robots_own_place(synth, runner) -> None:
 
 
 @pytest.mark.parametrize("prompt, quoting", [
-    ("Move everything from the pantry onto the desk.", "everything"),
     ("Put the bread back next to the butter.", "butter"),
     ("Leave the soda on the desk in the kitchen.", "office"),
 ])
@@ -209,3 +208,13 @@ def test_a_heading_and_its_body_read_as_one(synth, runner) -> None:
     run(synth, runner, "snacks: pantry -> desk", {"must_place_category_at": {"category": "snacks", "location": "desk"}})
     run(synth, runner, "These go on the desk: the soda and the bread.",
         {"must_place_category_at": [{"category": "soda", "location": "desk"}, {"category": "bread", "location": "desk"}]})
+
+
+def test_unnamed_objects_are_tried_category_by_category(synth, runner) -> None:
+    result = run(synth, runner, "Grab any one thing from the fridge, not the soda, and leave it on the desk.",
+                 {"must_place_category_at": {"category": "butter", "location": "desk"}})
+    detects = {n["params"].get("object") for n in _walk(result.tree["root"]) if n.get("action") == "detect"}
+    assert "soda" not in detects and "butter" in detects
+    run(synth, runner, "Carry everything in the fridge over to the desk.",
+        {"must_place_category_at": [{"category": "butter", "location": "desk"}, {"category": "soda", "location": "desk"}]})
+    refused(synth, "Bring me everything.", quoting="everything")

@@ -991,8 +991,7 @@ class ClauseReader:
                     mods.insert(0, tokens[j])
                     j -= 1
                 self._claim(j + 1, i + 1)
-                definition = (j >= start and tokens[j] in self.definition_words and j == start) or (
-                    j + 1 == start and False)
+                definition = j >= start and tokens[j] in self.definition_words and j == start
                 if j >= start and tokens[j] in self.definition_words and not self.used[j]:
                     self._claim(j, j + 1)
                     definition = j == start or all(self.used[start:j])

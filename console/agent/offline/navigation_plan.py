@@ -222,6 +222,7 @@ class Planner:
 
     def _sentence(self, frames: list[Frame], number: int) -> None:
         container = self.top
+        self.previous_begin = getattr(self, "sentence_begin", 0)
         self.sentence_begin = len(container)
         i = 0
         while i < len(frames):
@@ -391,7 +392,7 @@ class Planner:
                 raise Refusal(f"'{place.said}' names {len(place.members)} waypoints "
                               f"({', '.join(place.members)}), not {place.count}")
             plural = place.name.endswith("s") or place.count or frame.tour or "patrol" in frame.acts \
-                or frame.has("pan") or frame.excluded == [] and False
+                or frame.has("pan")
             if not plural and not self._tour_like(frame):
                 raise Refusal(f"'{place.said}' could be {' or '.join(place.members)}; say which one")
             return list(place.members)
@@ -463,6 +464,8 @@ class Planner:
 
     last_frame: tuple[list[Step], int] | None = None
     _in_reaction = False
+    sentence_begin = 0
+    previous_begin = 0
 
     def _steps(self, frame: Frame, container: list[Step]) -> list[Step]:
         """The steps one frame adds (it may also change the steps before it)."""
@@ -600,11 +603,8 @@ class Planner:
         roles = {v.sense.role for v in frame.verbs}
         if roles == {"spin"} and isinstance(last, (Motion, Pattern)) and (
                 not isinstance(last, Motion) or last.role == "spin"):
-            if isinstance(last, Motion):
-                if frame.direction:
-                    last.params.pop("angle", None) if False else None
-                if frame.speed == "slow":
-                    last.params["speed"] = self.d["slow_turn"]
+            if isinstance(last, Motion) and frame.speed == "slow":
+                last.params["speed"] = self.d["slow_turn"]
             return True
         return False
 
@@ -759,8 +759,6 @@ class Planner:
             if seconds is not None and previous.seconds is None:
                 previous.seconds = seconds
             return []  # "turn toward them and keep facing them": one facing
-        if frame.relative is not None:
-            return [face]
         return [face]
 
     # -- turning
@@ -886,7 +884,7 @@ class Planner:
         container.append(Loop(body, count))
 
     def _previous_sentence(self) -> int:
-        return self.previous_begin if hasattr(self, "previous_begin") else 0
+        return self.previous_begin
 
     def _first(self, frame: Frame, container: list[Step]) -> None:
         """"(kitchen first)": the loop (or list) before starts at that place."""
@@ -949,8 +947,6 @@ class Planner:
         if cond.kind == "seen" and cond.lead == "while" and not frames and isinstance(last, Face) \
                 and last.klass == self._thing(cond.thing):
             return container  # "face them while they stay": facing lasts while they are in view
-        if cond_frame is not None and cond.lead == "while" and frames and frames[0] is not cond_frame:
-            pass
         return self._seen(cond, frames, container)
 
     def _fill(self, target: list[Step], frames: list[Frame]) -> list[Step]:
@@ -1322,9 +1318,7 @@ class Planner:
         if isinstance(step, Go):
             return Guard(klass, [step], reaction, wait_s)
         if isinstance(step, Loop):
-            return Loop([self._guarded(s, klass, reaction, wait_s) if not isinstance(s, Go) else s
-                         for s in step.body] if False else [Guard(klass, _gos(step.body), reaction, wait_s)],
-                        step.count)
+            return Loop([Guard(klass, _gos(step.body), reaction, wait_s)], step.count)
         if isinstance(step, Timed):
             return Timed([self._guarded(s, klass, reaction, wait_s) for s in step.body], step.seconds)
         return step

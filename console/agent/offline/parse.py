@@ -141,6 +141,10 @@ class Mention:
     text: str = ""
     scope: list[str] = field(default_factory=list)
     """Places named as part of a thing's phrase ("the desk trash"): where to look for it."""
+    count: int | None = None
+    """An unnamed quantity ("two things": 2, "something": 1); None with kind "any" is all of them."""
+    exclude: list[str] = field(default_factory=list)
+    """Things an unnamed quantity leaves out ("anything but the bread")."""
 
 
 @dataclass
@@ -190,6 +194,8 @@ class Discourse:
     thing_kinds: list[str] = field(default_factory=list)
     places: list[str] = field(default_factory=list)
     operator_at: str | None = None
+    unnamed: bool = False
+    """The last thing mentioned was an unnamed one ("any one thing"): "it" is what the robot holds."""
     listed: list[str] = field(default_factory=list)
     """The names of the last list the command gave ("the desk, the charger, the table")."""
 
@@ -531,7 +537,10 @@ class ClauseParser:
             if statement is not None:
                 return statement
         rest = self._verb(clause, tokens, previous)
+        antecedent = (list(self.discourse.things), list(self.discourse.thing_kinds), self.discourse.unnamed)
         more = self._arguments(clause, rest)
+        if clause.negated:  # "grab any one thing, not the soda, and leave *it* on the desk"
+            self.discourse.things, self.discourse.thing_kinds, self.discourse.unnamed = antecedent
         if clause.inherited and previous is not None and not clause.args.get("to") and not clause.args.get("at") \
                 and any(m.kind == "thing" and not m.pronoun for m in clause.direct):
             # "take the bread to the table, and the butter too"; "if there is none, the snacks will do"
@@ -715,6 +724,11 @@ class ClauseParser:
             hit = _match_prep(rest, i)
             if hit and hit[0] == "at":
                 np, more = self._np_until_verb(rest[i + hit[1] :])
+                inner = next((k for k in range(1, len(np)) if np[k] in ("in", "on", "at")), None)
+                if inner is not None:  # "at the desk in the office": the desk, which is in the office
+                    first = self.grounder.ground(_strip_det(np[:inner]), PLACE)
+                    if first.entity is not None:
+                        np = np[:inner]
                 mention = self._ground_np(np, PLACE, "place")
                 if mention is not None and mention.kind == "place":
                     self.discourse.operator_at = mention.names[0]
@@ -993,10 +1007,17 @@ class ClauseParser:
         text = " ".join(words)
         if tuple(words) in EVERYWHERE or tuple(_strip_det(words)) in EVERYWHERE:
             return Mention("everywhere", text=text)
+        if set(words) & QUANTITY_WORDS or any(_number(w) for w in words[:2]):
+            vague = self._vague(words, text)  # "any one thing", "two things": before "the thing" as a pronoun
+            if vague is not None:
+                return vague
         if words and words[-1] in PRONOUNS | PLURAL_PRONOUNS and all(w in DETERMINERS | PRONOUNS | PLURAL_PRONOUNS for w in words):
             mention = self._pronoun(what, text, False)  # "pick that up", "the one"
             mention.plural = bool(set(words) & PLURAL_PRONOUNS)
             return mention
+        vague = self._vague(words, text)
+        if vague is not None:
+            return vague
         if all(w in ANY_WORDS or w in DETERMINERS or w in COPULAS or w == "else" for w in words):
             return Mention("any", text=text)
         if len(words) > 1 and words[-1] in ANY_WORDS - {"any", "all"}:
@@ -1185,6 +1206,34 @@ class ClauseParser:
         kind = "place" if kinds and kinds[0] in PLACE else "thing"
         return self._remember(Mention(kind, [name], kinds[:1], text=text))
 
+    def _vague(self, words: list[str], text: str) -> Mention | None:
+        """"two things", "something", "everything edible", "anything but the bread", "both of the
+        things in there": an unnamed quantity of objects, with what it leaves out."""
+        exclude: list[str] = []
+        for cut in ("but", "except", "besides"):
+            if cut in words and words.index(cut) > 0:
+                k = words.index(cut)
+                left = self.grounder.ground(_strip_det([w for w in words[k + 1 :] if w != "not"]), THING)
+                if left.entity is None:
+                    return None
+                exclude, words = [left.entity.name], words[:k]
+        core = [w for w in words if w not in DETERMINERS or w in ("one", "all", "both", "every", "each", "any")]
+        if not core or not set(core) & VAGUE_HEADS or _ordinal(words) is not None:
+            return None
+        if any(self.grounder.is_name_start(core, i) and core[i] not in GENERIC_WORDS for i in range(len(core))):
+            return None  # names a thing after all ("all the waste")
+        numbers = [n for n in (_number(w) for w in core) if n]
+        if numbers:
+            count: int | None = numbers[0]
+        elif set(core) & {"everything", "all", "every", "each", "whatever"}:
+            count = None
+        elif "both" in core:
+            count = 2
+        else:
+            count = 1  # "something", "anything", "a thing", "one item"
+        self.discourse.unnamed = count == 1
+        return Mention("any", text=text, count=count, exclude=exclude)
+
     def _modifier_places(self, core: list[str]) -> list[str]:
         """Places named in front of a thing's head word ("the *desk* trash", "the *fridge* soda"):
         where that thing is. A place name may not be dropped as a mere adjective."""
@@ -1204,6 +1253,7 @@ class ClauseParser:
 
     def _remember(self, mention: Mention) -> Mention:
         if mention.kind == "thing":
+            self.discourse.unnamed = False
             self.discourse.things = list(mention.names)
             self.discourse.thing_kinds = list(mention.entity_kinds)
         elif mention.kind == "place":
@@ -1215,6 +1265,8 @@ class ClauseParser:
             if not self.discourse.places:
                 raise Refusal(f"I do not know which place '{text}' means")
             return Mention("place", list(self.discourse.places), pronoun=True, text=text)
+        if self.discourse.unnamed:
+            return Mention("held", pronoun=True, text=text)  # whatever "any one thing" turned out to be
         if not self.discourse.things:
             raise Refusal(f"I do not know what '{text}' refers to: name the object")
         return Mention("thing", list(self.discourse.things), list(self.discourse.thing_kinds),
@@ -1273,6 +1325,10 @@ def _counts_attempts(tokens: list[str]) -> bool:
     return any(_number(t) for t in tokens) and bool(set(tokens) & ATTEMPT_WORDS)
 
 
+QUANTITY_WORDS = frozenset({"any", "some", "every", "all", "both", "each", "whatever", "anything", "something",
+                            "everything", "couple", "few", "several"})
+VAGUE_HEADS = frozenset({"thing", "things", "item", "items", "stuff", "object", "objects", "everything", "anything",
+                         "something", "whatever", "one", "all", "both", "edible", "food"})
 VAGUE_WORDS = frozenset({"everything", "these", "those", "all", "them", "the following", "things", "stuff", "items"})
 SWAP_VERBS = {"swap", "switch", "exchange", "trade", "interchange"}
 SUBJECTS = frozenset({"i", "we", "someone", "somebody", "they", "he", "she", "you", "my", "our", "your"})

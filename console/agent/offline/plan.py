@@ -71,7 +71,22 @@ class Always:
     after: list[Item] = field(default_factory=list)
 
 
-Item = Goto | Search | Deliver | Door | Branch | Always
+@dataclass
+class Unnamed:
+    """Objects the command did not name ("two things from the pantry", "everything in the fridge
+    but the butter"): each category of the world is tried at the places in turn; ``count`` of them
+    (None: every category) are delivered. Expanded into searches when the plan is finished, so
+    that "leave the soda where it is" said later still counts."""
+
+    count: int | None
+    sources: list[str]
+    deliver: Deliver | None
+    """None: picked and held for a later clause ("grab any one thing, and leave it on the desk")."""
+    exclude: set[str] = field(default_factory=set)
+    text: str = ""
+
+
+Item = Goto | Search | Deliver | Door | Branch | Always | Unnamed
 
 GROUP_TAGS = frozenset({"then", "if", "unless", "otherwise", "always", "if_needed", "after", "before"})
 
@@ -183,6 +198,8 @@ class Planner:
         self.swaps: list[tuple[list[str], str]] = []
         """Swaps whose places the command did not give: later clauses must deliver both things."""
         self.avoid: set[str] = set()
+        self.holding_unnamed = False
+        """The gripper holds whatever an unnamed pick ("any one thing") found."""
         self.origins: dict[str, str | None] = {}
         """Thing -> where it was first picked (None: one of several places searched)."""
         self.untouchable: dict[str, set[str]] = {}
@@ -220,9 +237,9 @@ class Planner:
     def _clause(self, c: Clause) -> None:
         self._operator_in(c)
         vague = [m for m in c.direct if m.kind == "any"]
-        if vague and c.role in ("pick", "place") or vague and c.verb is not None and c.verb.transfer:
-            raise Refusal(f"I can not tell which objects '{vague[0].text}' means: the robot learns what "
-                          "is at a place only by looking, so name the objects to move")
+        if vague and (c.role in ("pick", "place") or c.verb is not None and c.verb.transfer):
+            self._unnamed(c, vague[0])
+            return
         if c.empty_handed:
             self.end_empty = True
         if "always" in c.markers:
@@ -547,6 +564,10 @@ class Planner:
                 not dests or all(m.pronoun or m.kind == "here" for m in dests)):
             self.notes.append(f"leaving the {thing} alone")  # "but leave the snacks there"
             return
+        if thing == UNKNOWN and self.holding_unnamed and dests and dests[0].kind == "place":
+            self.target.append(Deliver("place", dests[0].names[0]))  # what "any one thing" turned out to be
+            self.state, self.holding_unnamed = _State(None, dests[0].names[0]), False
+            return
         if thing is None or thing == UNKNOWN:
             raise Refusal(f"I do not know what to put down in '{c.text}': name the object")
         if self.state.holding != thing:
@@ -836,12 +857,77 @@ class Planner:
         for place in places:
             self.notes.append(f"will not go to {place}, as you asked")
 
+    def _unnamed(self, c: Clause, m: Mention) -> None:
+        """An errand for objects the command did not name: from the places it names, to its
+        destination; refused when either is missing (the robot would have to guess)."""
+        sources = self._sources([x for x in c.mentions("from", "at") if x.kind == "place"], c) if c.role != "place" \
+            else self._sources([x for x in c.mentions("from") if x.kind == "place"], c)
+        dest_m = [x for x in c.mentions("to", *(("at",) if c.role == "place" else ())) if x.kind in ("place", "operator")]
+        if c.recipient and not dest_m:
+            dest_m = [Mention("operator")]
+        if not sources:
+            raise Refusal(f"I can not tell which objects '{m.text}' means without a place to take them from: "
+                          "name the objects or the place")
+        if not dest_m and m.count == 1 and c.role == "pick":
+            self.target.append(Unnamed(1, sources, None, self._unnamed_exclusions(c), m.text))
+            self.state, self.holding_unnamed = _State(UNKNOWN, None), True  # "grab any one thing ..., and leave it on X"
+            return
+        if not dest_m:
+            raise Refusal(f"say where '{m.text}' should go")
+        dest = dest_m[0]
+        if dest.kind == "operator":
+            if self.operator_at is None:
+                raise Refusal(f"say where you are, so the robot can bring you '{m.text}'")
+            deliver = Deliver("return", self.operator_at)
+        else:
+            deliver = Deliver("place", dest.names[0])
+        self.target.append(Unnamed(m.count, sources, deliver, self._unnamed_exclusions(c), m.text))
+        self.state = _State(UNKNOWN if deliver.mode == "return" else None, deliver.dest)
+
+    def _unnamed_exclusions(self, c: Clause) -> set[str]:
+        exclude = set(self._things([x for x in c.mentions("except") if x.kind == "thing"]))
+        return exclude | {e for x in c.mentions("", *c.args) if x.kind == "any" for e in x.exclude}  # "something, anything but X"
+
+    def _expand_unnamed(self, items: list[Item]) -> list[Item]:
+        out: list[Item] = []
+        for item in items:
+            if isinstance(item, Branch):
+                item.primary, item.fallback = self._expand_unnamed(item.primary), self._expand_unnamed(item.fallback)
+            elif isinstance(item, Always):
+                item.primary, item.after = self._expand_unnamed(item.primary), self._expand_unnamed(item.after)
+            if not isinstance(item, Unnamed):
+                out.append(item)
+                continue
+            banned = {t for t, places in self.untouchable.items() if ANYWHERE in places or set(item.sources) <= places}
+            kinds = [k for k in self.vocab.categories if k not in item.exclude | banned]
+            if not kinds:
+                raise Refusal(f"'{item.text}' leaves nothing to take")
+
+            def errand(kind: str) -> list[Item]:
+                deliver = [Deliver(item.deliver.mode, item.deliver.dest)] if item.deliver is not None else []
+                return [Search(kind, list(item.sources), pick=True), *deliver]
+
+            if item.count is None:  # every kind there: each one if it is found, else carry on
+                out += [Branch(errand(k), [Goto(item.sources[-1])]) for k in kinds]
+                self.notes.append(f"for '{item.text}' the robot tries each of {', '.join(kinds)} at "
+                                  f"{', '.join(item.sources)} (one of each)")
+                continue
+            for _ in range(item.count):  # the first kind found each time
+                chain: list[Item] = errand(kinds[-1])
+                for k in reversed(kinds[:-1]):
+                    chain = [Branch(errand(k), chain)]
+                out += chain
+            self.notes.append(f"for '{item.text}' the robot takes the first of {', '.join(kinds)} it finds at "
+                              f"{', '.join(item.sources)}" + (f", {item.count} times" if item.count > 1 else ""))
+        return out
+
     def _exclude(self, c: Clause) -> None:
         excluded = self._places([m for m in c.mentions("except") if m.kind == "place"], c)
         if excluded:
             self.avoid |= set(excluded)
 
     def _finish(self) -> None:
+        self.items[:] = self._expand_unnamed(self.items)
         delivered = {i.thing for i in _walk(self.items) if isinstance(i, Search) and i.pick}
         for things, text in self.swaps:
             if not set(things) <= delivered:
