@@ -28,6 +28,7 @@ specs with BT.CPP operator names, which the gate reads with the robot's semantic
 
 from __future__ import annotations
 
+import logging
 from typing import Any
 
 from console.agent.offline.navigation_capabilities import Capabilities
@@ -37,12 +38,14 @@ from console.agent.offline.navigation_lexicon import NavigationLexicon
 from console.agent.offline.navigation_plan import Planner
 from console.agent.offline.navigation_rootstocks import RootstockFitter
 from console.agent.offline.navigation_tree import TreeBuilder
-from console.agent.offline.parse import Refusal
 from console.agent.offline.normalize import PUNCTUATION, Normalizer, contract_words, english_words
+from console.agent.offline.parse import Refusal
 from console.agent.offline.segment import SENTENCE_ENDS, SOFT_CUTS, match_connective, split
 from console.contract_view import ContractView
 
 __all__ = ["BTCPP_CONTROLS", "NavigationSynthesizer", "is_btcpp"]
+
+log = logging.getLogger(__name__)
 
 BTCPP_CONTROLS = ("Sequence", "Fallback", "ReactiveSequence", "ReactiveFallback")
 """Names that mark a contract's operators as BehaviorTree.CPP's."""
@@ -77,7 +80,17 @@ class NavigationSynthesizer:
         self.frames: list[Frame] = []
 
     def synthesize(self, prompt: str, start: str | None = None) -> dict[str, Any]:
-        """The tree for ``prompt``; ``start`` is the waypoint the robot stands at, if known."""
+        """The tree for ``prompt``; ``start`` is the waypoint the robot stands at, if known. Raises
+        :class:`Refusal` with the reason when the request cannot be honoured."""
+        try:
+            return self._synthesize(prompt, start)
+        except Refusal:
+            raise
+        except Exception as error:  # a reading this grammar has not foreseen: refuse, never run a guess
+            log.exception("navigation synthesis failed on %r", prompt)
+            raise Refusal(f"I could not read this request ({type(error).__name__}); please rephrase it") from error
+
+    def _synthesize(self, prompt: str, start: str | None) -> dict[str, Any]:
         self.notes = []
         self.rootstock = None
         normalized = self.normalizer.normalize(prompt)

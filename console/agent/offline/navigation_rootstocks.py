@@ -107,6 +107,8 @@ class RootstockFitter:
             if slot.type == "string_list" and (not isinstance(value, list) or len(value) < slot.min_items):
                 return None
             for v in values:
+                if (slot.vocabulary or slot.enum is not None) and not isinstance(v, str):
+                    return None  # a blackboard read where the template names a literal
                 for vocabulary in slot.vocabulary:
                     if vocabulary in self.vocabulary and v not in self.vocabulary[vocabulary]:
                         return None
