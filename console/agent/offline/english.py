@@ -108,6 +108,10 @@ LEAD_INS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in sorted({
     "hey robot", "ok", "okay", "so", "i will need you to", "you are to", "you may", "you could",
     "could you go ahead and", "please go ahead and", "start by", "begin by", "to start", "to begin",
     "the next step is to", "the last step is to", "your job is to",
+    "would you be so kind as to", "be so kind as to", "would you be kind enough to", "be kind enough to",
+    "would you kindly", "be a dear and", "do me a favour and", "do me a favor and", "would you mind",
+    "could you possibly", "can you possibly", "i was wondering if you could", "i wonder if you could",
+    "any chance you could", "is there any chance you could", "mind", "feel free to",
 }, key=lambda p: (-len(p.split()), p)))
 """Politeness and framing in front of the verb ("Could you please ..."), longest first."""
 

@@ -1220,6 +1220,8 @@ class ClauseParser:
         core = [w for w in words if w not in DETERMINERS or w in ("one", "all", "both", "every", "each", "any")]
         if not core or not set(core) & VAGUE_HEADS or _ordinal(words) is not None:
             return None
+        if set(core) <= {"both", "all", "each", "one", "every", "any"} and not exclude:
+            return None  # "leave both on the desk": a plural pronoun, not an unnamed quantity
         if any(self.grounder.is_name_start(core, i) and core[i] not in GENERIC_WORDS for i in range(len(core))):
             return None  # names a thing after all ("all the waste")
         numbers = [n for n in (_number(w) for w in core) if n]
