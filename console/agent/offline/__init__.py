@@ -1,12 +1,14 @@
 """The offline synthesizer: operator command -> behavior tree, with no network and no model.
 
 It learns the robot only from a :class:`~console.contract_view.ContractView` — skills and their
-hint verbs, permitted operators, rootstocks, the world vocabulary and the contract's aliases —
-and never invents a name: a phrase that grounds to nothing in the vocabulary is refused, with the
-reason. The pipeline is small and deterministic:
+hint verbs, permitted operators, rootstocks, the world vocabulary and the contract's aliases — and,
+once per command, the robot's own state (``robot_state.py``). It never invents a name: a phrase
+that grounds to nothing in the vocabulary is refused, with the reason. The pipeline (stages in
+docs/agents.md):
 
-``parse`` (clauses, verbs, grounded noun phrases) -> ``plan`` (searches, errands, fallbacks) ->
-``compose`` (memory sequences and selectors from operators, or filled rootstocks).
+``normalize`` (noise, contractions, typos) -> ``segment`` (clauses) -> ``grounding`` (names) ->
+frames (``parse`` for a manipulator; ``navigation`` for a BT.CPP mobile base) -> ``plan`` (searches,
+errands, fallbacks) -> ``compose`` (memory sequences and selectors from operators, or filled rootstocks).
 
     synth = OfflineSynthesizer(view)
     result = synth.synthesize("Search pantry, then fridge for bread. If found, pick it up.")
