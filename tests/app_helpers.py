@@ -37,7 +37,8 @@ class TypoSynthesizer:
     def __init__(self) -> None:
         self.feedback: list[Any] = []
 
-    def synthesize(self, prompt: str, feedback: list[dict[str, Any]] | None = None) -> Synthesis:
+    def synthesize(self, prompt: str, feedback: list[dict[str, Any]] | None = None,
+                   world: dict[str, Any] | None = None) -> Synthesis:
         self.feedback.append(feedback)
         if not feedback:
             return Synthesis(fetch_tree("pantri"))
