@@ -748,6 +748,9 @@ class ClauseParser:
             rest = [t for t in rest if t not in ("none", "nothing")]  # "if there are none"
         while rest and (rest[0] in COPULA_FILLERS or rest[0] in ("no", "some", "any")):
             rest = rest[1:]
+        if rest[:1] and rest[0] in ABSENCE:
+            clause.absence = True  # "if they are gone": not there, not "goes"
+            return [clause]
         goes = rest and (_lemma_in(rest[0], {"go", "belong", "end", "get", "land"}) or clause.goal)
         while goes and rest and rest[0] in ("up", "ends", "end", "gets", "get", "goes", "go", "lands", "land", "winds"):
             rest = rest[1:]

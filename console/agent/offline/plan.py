@@ -240,14 +240,14 @@ class Planner:
         if vague and (c.role in ("pick", "place") or c.verb is not None and c.verb.transfer):
             self._unnamed(c, vague[0])
             return
-        if c.empty_handed:
-            self.end_empty = True
         if "always" in c.markers:
             self._open_always()
         negative = bool(c.markers & {"otherwise", "if_needed"}) or (
             bool(c.markers & {"if", "unless"}) and (c.absence != ("unless" in c.markers)))
         if self.pending_negative and not negative and c.role not in ("noop", "empty"):
             negative, self.pending_negative = True, False
+        if c.empty_handed and not negative:
+            self.end_empty = True  # (in a fallback after a failed search the gripper is empty anyway)
         if negative:
             if self._negative(c):
                 return
