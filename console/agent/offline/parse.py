@@ -174,6 +174,8 @@ class Clause:
     """"I'd like the soda (on the table)": the operator wants the thing."""
     goal: bool = False
     """"Make sure the bread ends up on the table": a state to bring about, not a fact."""
+    somewhere: bool = False
+    """"take it somewhere in the office": any surface of that room will do."""
     with_you: bool = False
     """"bring the bread with you": carried along on the trip the clause before describes."""
     inherited: bool = False
@@ -551,6 +553,11 @@ class ClauseParser:
             clause.verb, clause.role = sense, "navigate"  # "come find me in the closet": go to the operator
             clause.args.setdefault("to", []).append(Mention("operator", text="me"))
         new_place = clause.args.get("at") or clause.args.get("to")
+        if clause.inherited and previous is not None and "except" in clause.args and not clause.direct \
+                and not new_place and all(m.kind == "place" for m in clause.args["except"]):
+            previous.args.setdefault("except", []).extend(clause.args["except"])  # "..., but not the bin"
+            clause.role = "noop"
+            return [clause]
         if clause.inherited and previous is not None and "except" in clause.args and not clause.direct and new_place:
             key = "to" if "to" in previous.args else "at"  # "put it in the kitchen - not in the fridge, in the pantry"
             previous.args[key] = list(new_place)
@@ -832,9 +839,12 @@ class ClauseParser:
             hit = _match_prep(tokens, i)
             if hit is not None and not (hit[0] == "at" and tokens[i] == "by" and i + 1 < len(tokens)
                                         and tokens[i + 1] == "way"):
+                somewhere = bool(current) and current[-1] in ("somewhere", "anywhere") and hit[0] == "at"
+                if somewhere:  # "take the bread somewhere in the office": a destination
+                    current, clause.somewhere = current[:-1], True
                 if current or segments or prep:
                     segments.append((prep, current))
-                prep, current = hit[0], []
+                prep, current = ("to" if somewhere else hit[0]), []
                 clause.back |= tokens[i] == "back"
                 i += hit[1]
                 continue

@@ -776,6 +776,14 @@ class Planner:
             return
         where = names[0]
         spots = set(self.vocab.spawns) | set(self.spawn_locations)
+        if where not in spots and c.somewhere and where in self.vocab.rooms:
+            excluded = set(self._places([m for m in c.mentions("except") if m.kind == "place"], c)) | self.avoid
+            inside = [p for p in self.vocab.locations if self.vocab.location_rooms.get(p) == where
+                      and p not in excluded and p in self.spawn_locations]
+            if not inside:
+                raise Refusal(f"there is no place in the {where} left to put the {thing} on")
+            self.notes.append(f"'somewhere in the {where}': the robot puts the {thing} on the {inside[0]}")
+            where, placing = inside[0], True
         if where not in spots:
             if placing:
                 self.notes.append(f"{where} has no surface to put the {thing} on, so the robot "
