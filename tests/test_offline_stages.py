@@ -218,3 +218,14 @@ def test_unnamed_objects_are_tried_category_by_category(synth, runner) -> None:
     run(synth, runner, "Carry everything in the fridge over to the desk.",
         {"must_place_category_at": [{"category": "butter", "location": "desk"}, {"category": "soda", "location": "desk"}]})
     refused(synth, "Bring me everything.", quoting="everything")
+
+
+def test_scratch_takes_a_thing_out_of_what_was_said_before(synth, runner) -> None:
+    result = run(synth, runner, "Put the bread, the snacks and the butter on the desk. Hmm, scratch the bread.",
+                 {"must_place_category_at": [{"category": "snacks", "location": "desk"}, {"category": "butter", "location": "desk"}]})
+    assert "bread" not in str(result.tree)
+
+
+def test_them_after_a_statement_about_two_things_is_both(synth, runner) -> None:
+    run(synth, runner, "The snacks and the bread are both in the pantry. Bring them over to the desk.",
+        {"must_place_category_at": [{"category": "snacks", "location": "desk"}, {"category": "bread", "location": "desk"}]})

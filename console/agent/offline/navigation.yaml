@@ -814,6 +814,16 @@ defaults:
   guard_wait_attempts: 20
   retries_when_unsaid: 2
 
+# Nouns for people: they name the contract's person class (the class its aliases "someone",
+# "people" stand for), as its own aliases do.
+person_nouns: [man, men, woman, women, guy, guys, lady, ladies, gentleman, colleague, colleagues, coworker,
+               coworkers, co-worker, courier, delivery guy, delivery person, postman, kid, kids, child, children,
+               student, students, customer, customers, staff member, employee, employees, boss, worker, workers,
+               passer-by, passerby, pedestrian, pedestrians, stranger, strangers, individual, folks, newcomer,
+               newcomers, intruder, intruders, client, clients, patient, patients, resident, residents, member,
+               members, colleague of mine, new hire, technician, cleaner, janitor, security guard, guard, officer,
+               doctor, nurse, teacher, professor, researcher, researchers, human, humans, human being]
+
 # Pronouns: who or what they stand for (a detection class said before, a place said before).
 pronouns:
   person: [them, they, him, he, her, she, that person, this person, the person, the visitor, whoever, whomever]

@@ -95,6 +95,9 @@ class EntityIndex:
                             and vocab.aliases[a] in self.classes), None)
         if self.person is None and "person" in self.classes:
             self.person = "person"
+        if self.person is not None:
+            for noun in lexicon.words("person_nouns"):
+                self._add(self.things, tuple(noun.split()), self.person)
         self.home = next((t for a, t in vocab.aliases.items() if a.lower() == "home" and t in self.waypoints), None)
         # words shared by several waypoint names (groups), and words of one name only (parts)
         owners: dict[str, list[str]] = {}

@@ -263,6 +263,7 @@ class ClauseReader:
         self._phrases(frame, start)
         self._quantities(frame, start)
         self._entities(frame, start)
+        self._objects(frame)
         self._either(frame)
         self._rest(frame, start)
         self._light_verb(frame, start)
@@ -944,6 +945,26 @@ class ClauseReader:
                 # "greet every visitor", "face each one": each one that comes
                 frame.relative = Cond("seen", "whenever", thing, repeat=True, words=thing.said)
                 return
+
+    def _objects(self, frame: Frame) -> None:
+        """What a watching, facing or searching verb is done to: a thing of the contract, else refused
+        ("wait for the delivery guy", "look for my keys"; "wait for the elevator" is no thing at all)."""
+        tokens = self.tokens
+        for verb in frame.verbs:
+            if verb.sense.role not in ("watch", "face") and verb.sense.act != "search":
+                continue
+            j = verb.end
+            while j < len(tokens) and (tokens[j] in DETERMINERS or tokens[j] in ("for", "at", "out")):
+                j += 1
+            if j >= len(tokens) or any(pos == j or pos < j < pos + 3 for pos, _ in frame.things):
+                continue
+            if any(pos == j for pos, _, _ in frame.places) and tokens[verb.end - 1] == "for":
+                place = next(p for pos, _, p in frame.places if pos == j)
+                raise Refusal(f"I can not wait for '{place.said}': this robot detects "
+                              f"{', '.join(self.entities.classes)}")
+            if not self.used[j] and tokens[j].isalpha() and tokens[j] not in self.known:
+                frame.things.append((j, Thing("unknown", tokens[j], said=" ".join(tokens[verb.end : j + 1]))))
+                self._claim(j, j + 1)
 
     def _either(self, frame: Frame) -> None:
         """"the kitchen or the lab": a choice the operator did not make."""

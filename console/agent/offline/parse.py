@@ -245,6 +245,7 @@ class ClauseParser:
                 self.consumed_aside = following
             clauses += self._sentence(condition or sentence.tokens, number, condition is not None)
         self._judge_unread(clauses)
+        _scratched(clauses, self.notes)
         _announcements(clauses)
         _carried_along(clauses)
         if not any(c.role not in (None, "noop") for c in clauses):
@@ -313,13 +314,24 @@ class ClauseParser:
                 self.notes.append(f"ignored '{text}': nothing in it for the robot to do")
                 continue
             names = self.names_in(tokens)
-            if names and names <= named and not self.has_command(tokens) and clauses:
+            if names and names <= named and not self.has_command(tokens) and clauses and self._statement_like(tokens):
                 self.notes.append(f"read '{text}' as a remark: the rest of the command says what to do "
                                   f"with {', '.join(sorted(names))}")
                 continue
             if str(refusal).startswith("no skill for") and self.has_command(tokens, contract_only=False):
                 raise refusal
             raise Refusal(f"I did not understand '{text}' ({refusal})")
+
+    def _statement_like(self, tokens: list[str]) -> bool:
+        """Whether words open like a statement (a subject first: "my sister swears ...", "the soda
+        tastes ...") rather than like an order with a verb nobody wrote a rule for ("scratch the
+        bread"), which must never be read as a mere remark."""
+        words = [t for t in tokens if t not in FILLER_WORDS and t != ","]
+        if not words:
+            return True
+        first = words[0]
+        return (first in DETERMINERS or first in PRONOUNS or first in SUBJECTS or first in ("there", "he", "she")
+                or self.grounder.is_name_start(words, 0))
 
     def names_in(self, tokens: list[str]) -> set[str]:
         """The vocabulary names a stretch of words mentions."""
@@ -350,6 +362,8 @@ class ClauseParser:
         """Whether words say anything the robot could act on or must not ignore: a name of the
         world, a verb of the contract or one no skill covers, a negation or a number. Words
         without any ("Good morning", "hope your battery is full") are chatter."""
+        if any(_ordinal(tokens[i : i + 3]) is not None for i in range(len(tokens))):
+            return True  # "scratch the second one": a reference into a list is never chatter
         for i, token in enumerate(tokens):
             if token in ("not", "never", "no", "except", "without") or token.isdigit():
                 return True
@@ -357,7 +371,8 @@ class ClauseParser:
                 continue
             if self.grounder.is_name_start(tokens, i) and token not in GENERIC_WORDS:
                 return True
-            if self.lex.match_verb(tokens, i) is not None or _ooc_verb(tokens, i) is not None:
+            if (self.lex.match_verb(tokens, i) is not None or _ooc_verb(tokens, i) is not None) \
+                    and not _after_auxiliary(tokens, i):
                 return True
         return False
 
@@ -384,7 +399,7 @@ class ClauseParser:
             try:
                 parsed = self.parse_chunk(chunk, number, previous)
             except Refusal as refusal:
-                if "reason" in chunk.markers and not self.has_command(chunk.tokens):
+                if "reason" in chunk.markers and not {"not", "never", "no"} & set(chunk.tokens):
                     self.notes.append(f"read '{' '.join(chunk.tokens)}' as a reason, not a step")
                     continue
                 tail = chunk.tokens[len(chunk.tokens) - chunk.tokens[::-1].index(",") :] if "," in chunk.tokens else []
@@ -625,6 +640,13 @@ class ClauseParser:
             if tokens and (hit := self.lex.match_verb(tokens, 0)) is not None:
                 clause.verb, clause.role = hit[0], hit[0].role
                 return tokens[hit[1]:]
+        lead = 0
+        while lead < len(tokens) and (tokens[lead] in FILLER_WORDS or tokens[lead] == ","):
+            lead += 1  # "actually, scratch ..."
+        scratch = next((p for p in SCRATCH_VERBS if tuple(tokens[lead : lead + len(p)]) == p), None)
+        if scratch is not None and len(tokens) > lead + len(scratch):
+            clause.role = "scratch"  # "scratch the second one", "forget the butter"
+            return tokens[lead + len(scratch):]
         if _lemma_in(tokens[0], SWAP_VERBS) and len(tokens) > 1:
             clause.role = "swap"  # "swap the bread and the butter", "switch it with the snacks"
             return [t for t in tokens[1:] if t not in ("around", "round", "over", "places")]
@@ -771,16 +793,19 @@ class ClauseParser:
             clause.args["at"] = [place] if place is not None else []
             more = [t for t in rest[1:] if t not in ("and", ",")]
             return [clause] + (self.parse_chunk(Chunk({"and"}, more), clause.sentence, None) if more else [])
-        subject_mention = None
-        if subject is not None:
-            subject_mention = self._ground_np(_strip_det(subject), THING + SOURCE, "thing")
-        more = self._arguments(clause, rest, default_want=THING if subject_mention is None
-                               or subject_mention.kind == "place" else SOURCE)
-        if subject_mention is not None:
-            if subject_mention.kind == "place":
-                clause.args.setdefault("at", []).insert(0, subject_mention)
+        subjects: list[Mention] = []
+        if subject is not None:  # "the butter and the soda are both in the fridge": both of them
+            subjects = self._coordinated(_strip_det(subject), THING + SOURCE, "thing")
+        subject_mention = subjects[0] if len(subjects) == 1 else None
+        more = self._arguments(clause, rest, default_want=THING if not subjects
+                               or subjects[0].kind == "place" else SOURCE)
+        for mention in reversed(subjects):
+            if mention.kind == "place":
+                clause.args.setdefault("at", []).insert(0, mention)
             else:
-                clause.direct.insert(0, subject_mention)
+                clause.direct.insert(0, mention)
+        if subject_mention is None and len(subjects) > 1 and all(m.kind == "thing" for m in subjects):
+            self.discourse.things = [n for m in subjects for n in m.names]
         out = [clause]
         if more:
             out += self.parse_chunk(Chunk({"and"}, more), clause.sentence, None)
@@ -812,6 +837,8 @@ class ClauseParser:
             if prep == "":
                 return THING, "thing"
             return (PLACE, "place") if prep == "to" else (SOURCE, "place")
+        if role == "scratch":
+            return (THING + PLACE, "thing")
         if role == "swap":
             return (THING, "thing") if prep in ("", "with") else (SOURCE, "place")
         if role in ("open", "close"):
@@ -1007,6 +1034,8 @@ class ClauseParser:
         named = [m.names[0] for m in out if len(m.names) == 1 and not m.pronoun]
         if len(named) > 1:
             self.discourse.listed = named  # "I need the snacks and the soda. Put the first one ..."
+            if all(m.kind == "thing" for m in out):
+                self.discourse.things = named  # "... and the soda. Take them to the table"
         return out
 
     def _np_until_verb(self, tokens: list[str]) -> tuple[list[str], list[str]]:
@@ -1345,6 +1374,9 @@ QUANTITY_WORDS = frozenset({"any", "some", "every", "all", "both", "each", "what
 VAGUE_HEADS = frozenset({"thing", "things", "item", "items", "stuff", "object", "objects", "everything", "anything",
                          "something", "whatever", "one", "all", "both", "edible", "food"})
 VAGUE_WORDS = frozenset({"everything", "these", "those", "all", "them", "the following", "things", "stuff", "items"})
+FILLER_WORDS = FILLERS | frozenset(w for w in _TABLES_EARLY["filler"] if " " not in w)
+SCRATCH_VERBS = [tuple(p.split()) for p in ("scratch", "forget", "forget about", "cancel", "never mind",
+                                          "leave out", "cross out", "cross off", "strike", "scrap")]
 SWAP_VERBS = {"swap", "switch", "exchange", "trade", "interchange"}
 SUBJECTS = frozenset({"i", "we", "someone", "somebody", "they", "he", "she", "you", "my", "our", "your"})
 PUT_PAST = frozenset({"left", "put", "dropped", "placed", "stored", "kept", "forgot", "set", "stashed", "stuck"})
@@ -1498,6 +1530,27 @@ def _carried_along(clauses: list[Clause]) -> None:
             if clause.args.get("from"):
                 before.args.setdefault("from", []).extend(clause.args["from"])
             clause.role = "noop"
+
+
+def _scratched(clauses: list[Clause], notes: list[str]) -> None:
+    """"Bring the butter, the snacks and the soda. Actually, scratch the second one": a thing
+    scratched is taken out of the clauses before; a place scratched is excluded from them."""
+    for i, clause in enumerate(clauses):
+        if clause.role != "scratch":
+            continue
+        clause.role = "noop"
+        things = {n for m in clause.direct if m.kind == "thing" for n in m.names}
+        places = [m for m in clause.direct if m.kind == "place"]
+        for earlier in clauses[:i]:
+            if things:
+                kept = [m for m in earlier.direct if not (m.kind == "thing" and set(m.names) <= things)]
+                if len(kept) != len(earlier.direct):
+                    earlier.direct = kept
+                    if not any(m.kind == "thing" for m in kept) and earlier.role not in ("belief", "noop"):
+                        earlier.role = "noop"
+            if places:
+                earlier.args.setdefault("except", []).extend(places)
+        notes.append(f"left out {', '.join(sorted(things) + [n for m in places for n in m.names])}, as you said")
 
 
 def _announcements(clauses: list[Clause]) -> None:
