@@ -229,6 +229,7 @@ def test_things_ground_to_detection_classes(nav) -> None:
     assert isinstance(nobody, Thing) and nobody.name == "person" and nobody.negated
     assert nav.entities.mention(["a", "rucksack"], 0).entity.name == "backpack"
     assert nav.entities.mention(["the", "printer"], 0) is None
+    assert nav.entities.mention(["my", "colleague"], 0).entity.name == "person"  # a noun for people
 
 
 # --- stage 4: frames (quantities, exclusions, conditions) -------------------------------------------
@@ -282,6 +283,8 @@ def test_exclusions_and_conditions(nav) -> None:
     ("Wheel the spare chair into the lab.", "wheel"),
     ("Drive up to the fourth floor.", "fourth floor"),
     ("Announce my arrival at the entrance.", "announce"),
+    ("Look for my keys in the kitchen.", "my keys"),
+    ("Wait for the elevator to arrive.", "the elevator"),
 ])
 def test_refusals_quote_the_words_they_could_not_honour(nav, prompt, quoted) -> None:
     assert quoted in refusal(nav, prompt)

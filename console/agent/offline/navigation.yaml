@@ -820,8 +820,8 @@ person_nouns: [man, men, woman, women, guy, guys, lady, ladies, gentleman, colle
                coworkers, co-worker, courier, delivery guy, delivery person, postman, kid, kids, child, children,
                student, students, customer, customers, staff member, employee, employees, boss, worker, workers,
                passer-by, passerby, pedestrian, pedestrians, stranger, strangers, individual, folks, newcomer,
-               newcomers, intruder, intruders, client, clients, patient, patients, resident, residents, member,
-               members, colleague of mine, new hire, technician, cleaner, janitor, security guard, guard, officer,
+               newcomers, intruder, intruders, client, clients, resident, residents, member,
+               members, colleague of mine, new hire, technician, cleaner, janitor, security guard, officer,
                doctor, nurse, teacher, professor, researcher, researchers, human, humans, human being]
 
 # Pronouns: who or what they stand for (a detection class said before, a place said before).

@@ -958,8 +958,10 @@ class ClauseReader:
                 j += 1
             if j >= len(tokens) or any(pos == j or pos < j < pos + 3 for pos, _ in frame.things):
                 continue
-            if any(pos == j for pos, _, _ in frame.places) and tokens[verb.end - 1] == "for":
-                place = next(p for pos, _, p in frame.places if pos == j)
+            covering = next((m for m in frame.mentions if m.start <= j < m.end and isinstance(m.entity, Place)
+                             and m.entity.kind == "waypoint"), None)
+            if covering is not None and tokens[verb.end - 1] == "for":
+                place = covering.entity
                 raise Refusal(f"I can not wait for '{place.said}': this robot detects "
                               f"{', '.join(self.entities.classes)}")
             if not self.used[j] and tokens[j].isalpha() and tokens[j] not in self.known:

@@ -215,14 +215,15 @@ class Planner:
                 said.append((frame.radians, "angle"))
             for value, kind in said:
                 alternatives = {value, -value, round(value, 2), round(-value, 2)}
-                if kind == "count" and frame.count_more:
-                    alternatives.add(value + 1)
+                if kind == "count" and (frame.count_more or frame.has("retry")):
+                    alternatives.add(value + 1)  # "retry twice": three attempts in all
                 if not any(abs(a - v) < 0.011 for a in alternatives for v in values):
                     raise Refusal(f"I did not understand how to honour the {kind} in '{frame.text}'")
 
     def _sentence(self, frames: list[Frame], number: int) -> None:
         container = self.top
-        self.previous_begin = getattr(self, "sentence_begin", 0)
+        if len(container) > self.sentence_begin:
+            self.previous_begin = self.sentence_begin  # the last sentence that added steps
         self.sentence_begin = len(container)
         i = 0
         while i < len(frames):
