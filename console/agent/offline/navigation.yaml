@@ -229,6 +229,15 @@ verbs:
   say hi to: greet
   welcome: greet
   acknowledge: greet
+  start at: go
+  start from: go
+  start off at: go
+  begin at: go
+  begin from: go
+  back away: back up
+  back away from: back up
+  move away from: back up
+  step away from: back up
   step back: back up
   pull back: back up
   go backwards: back up
@@ -415,6 +424,8 @@ scope_tails: [on this floor, on the floor, on the map, in the building, here, ar
 
 # Heads that follow a part of a waypoint name: "the west end" (hallway_west), "the lab one".
 place_heads: [end, ends, side, sides, one, ones, part, area, spot, point, waypoint, waypoints, bit, corner, door, doors]
+# Heads that make one word of a waypoint name that waypoint ("the west end"); other heads name a region.
+part_heads: [end, ends, one]
 # Words for the robot's start: "come back to where you started".
 start_refs:
   - where you started
@@ -754,7 +765,7 @@ units:
   centimetres: [centimetre, centimetres, centimeter, centimeters, cm]
   degrees: [degree, degrees, deg]
   radians: [radian, radians, rad, rads]
-  times: [time, times]
+  times: [time, times, x, turn, turns, spins, circles, full turns]
   laps: [lap, laps, round, rounds, loop, loops, circuit, circuits, pass, passes, cycle, cycles, sweep, sweeps,
          patrol, patrols, run, runs, rotation, rotations, out-and-back, out-and-backs, round-trip, round-trips,
          trip, trips]

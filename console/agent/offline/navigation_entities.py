@@ -54,6 +54,8 @@ class Thing:
     negated: bool = False
     quantifier: str = ""
     said: str = ""
+    count: int | None = None
+    """"two people": how many the operator said (the detector tells whether one is in view, not how many)."""
 
 
 @dataclass(frozen=True)
@@ -108,6 +110,7 @@ class EntityIndex:
         self.groups.update({w + "s": o for w, o in list(self.groups.items())})
         self.parts = {w: o[0] for w, o in owners.items() if len(o) == 1}
         self.heads = frozenset(lexicon.words("place_heads"))
+        self.part_heads = frozenset(lexicon.words("part_heads"))
         self.longest = max((len(p) for p in [*self.places, *self.things]), default=1)
         self.refs: dict[Phrase, Place] = {}
         for key, kind in (("start_refs", "start"), ("previous_refs", "previous"), ("there_refs", "there")):
@@ -165,13 +168,13 @@ class EntityIndex:
                     return Mention(i, end, Place("waypoint", self.places[words], said=" ".join(tokens[i:end])))
                 if words in self.things:
                     thing = Thing("class", self.things[words], quantifier=quantifier,
-                                  said=" ".join(tokens[i : start + n]))
+                                  said=" ".join(tokens[i : start + n]), count=count if start == k else None)
                     return Mention(i, start + n, thing)
         if k < len(tokens) and tokens[k] in self.groups:
             end = self._heads(tokens, k + 1)
             return Mention(i, end, Place("group", tokens[k], self.groups[tokens[k]], said=" ".join(tokens[i:end]),
                                          count=count))
-        if j < len(tokens) and tokens[j] in self.parts and j + 1 < len(tokens) and tokens[j + 1] in self.heads:
+        if j < len(tokens) and tokens[j] in self.parts and j + 1 < len(tokens) and tokens[j + 1] in self.part_heads:
             end = self._heads(tokens, j + 1)
             return Mention(i, end, Place("waypoint", self.parts[tokens[j]], said=" ".join(tokens[i:end])))
         return None

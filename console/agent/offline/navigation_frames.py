@@ -851,6 +851,9 @@ class ClauseReader:
                 i += 1
                 continue
             kind, value, end = quantity
+            if i > start and tokens[i - 1] in ("every", "each") and kind == "seconds":
+                raise Refusal(f"I did not understand 'every {' '.join(tokens[i:end])}': this robot keeps no "
+                              f"schedule (say how many times, or for how long)")
             if end < len(tokens) and tokens[end] in self.more:
                 more = True
                 end += 1

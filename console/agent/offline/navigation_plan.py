@@ -271,6 +271,10 @@ class Planner:
                 container = self._seen(frame.relative, [frame, *frames[i + 1 : end]], container)
                 i = end
                 continue
+            if frame.excluded and nxt is not None and nxt.cond is not None and nxt.cond.kind in ("seen", "unseen") \
+                    and not self._has_action(nxt):
+                raise Refusal(f"I did not understand '{frame.text} {nxt.cond.words}': this robot can not tell "
+                              f"before it gets there")
             if nxt is not None and nxt.cond is not None and nxt.cond.kind == "failed" and frame.cond is None \
                     and not self._has_action(nxt) and not (frame.has("allow") or frame.has("retry")
                                                            or frame.attempts is not None) \
@@ -348,6 +352,9 @@ class Planner:
             if thing is None:
                 return self._person_default()
         if thing.kind == "class":
+            if thing.count is not None and thing.count > 1:
+                raise Refusal(f"this robot has no skill for counting ('{thing.said}'): it sees whether a "
+                              f"{thing.name} is in view, not how many")
             self.things_said.append(("person" if thing.name == self.entities.person else "thing", thing.name))
             return thing.name
         if thing.kind == "unknown":
@@ -378,10 +385,15 @@ class Planner:
             places.insert(0, source)  # "from the west end to the east end": start there
         explicit = [p for p in places if p.kind == "waypoint"]
         out: list[str] = []
+        vias = {id(p) for _, prep, p in frame.places if prep in ("via", "through", "by way of")}
         for place in places:
             if place.kind == "group" and explicit and all(p.name in place.members for p in explicit):
                 continue  # "walk the hallway from the west end to the east end"
-            out.extend(self._resolve(place, frame, len(places)))
+            names = self._resolve(place, frame, len(places))
+            if id(place) in vias and out:
+                out[-1:-1] = names  # "go to the vending machine via the kitchen": the kitchen on the way
+            else:
+                out.extend(names)
         return out
 
     def _resolve(self, place: Place, frame: Frame, n: int) -> list[str]:
@@ -482,6 +494,8 @@ class Planner:
         self._exclusions(frame)
         if frame.first_place is not None:
             self._first(frame, container)
+        if frame.has("stop") and frame.verbs and all(v.gerund for v in frame.verbs) and not frame.seconds:
+            return out  # "stop spinning": the gerund says what stops
         if frame.has("no_resume") or frame.has("stop") and not (frame.seconds and not frame.places):
             named = [p for p in frame.destinations if p.kind == "waypoint"]
             if named and frame.has("stop") and not frame.has("no_resume") and not acts:
@@ -1259,6 +1273,11 @@ class Planner:
             wait = next((s for s in reaction if isinstance(s, Motion) and s.role == "wait"), None)
             container[-1] = self._guarded(previous, klass, "face" if face else "wait",
                                           float(wait.params["seconds"]) if wait else self.d["pause_s"])
+            return container
+        if stop and isinstance(previous, Motion) and previous.role == "spin":
+            # "spin around, and if you see a person, stop spinning": the turn ends early
+            container[-1] = Until(klass, [previous])
+            container.extend(s for s in reaction if not isinstance(s, Stay))
             return container
         if motion and (stop or cond.in_way):
             container[-1] = Until(klass, [previous])

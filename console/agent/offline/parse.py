@@ -394,8 +394,9 @@ class ClauseParser:
                 continue
             if self._bare_list(chunk.tokens):
                 continue  # "I'll name three spots: the desk, the charger, the table.
-            if previous is None and chunk.markers & {"otherwise", "if_needed"}:
-                previous = self.last_verbal  # "Get me a soda. If there's none, butter's fine."
+            if previous is None and (chunk.markers & {"otherwise", "if_needed"} or (
+                    chunk.markers & {"then", "and"} and not self.has_command(chunk.tokens))):
+                previous = self.last_verbal  # "Get me a soda. If there's none, butter's fine." / "Then the bread."
             try:
                 parsed = self.parse_chunk(chunk, number, previous)
             except Refusal as refusal:

@@ -763,6 +763,9 @@ class Planner:
             self.state.here = self.operator_at
             return
         if dest.kind == "here":
+            if not placing and self.operator_at is None and self.start is not None:
+                dest = Mention("place", [self.start], text="here")  # "bring it here": where the command was given
+                return self._deliver(thing, dest, c, placing)
             if placing or self.operator_at is None:
                 if placing:
                     self._place_here(thing)
