@@ -688,8 +688,12 @@ class ClauseReader:
         """"a full *sweep*", "the *patrol*", "four patrol *rounds*": a tour noun, not a verb."""
         word = tokens[i]
         before = tokens[i - 1] if i > 0 else ""
-        if (before in self.numbers and before not in ("a", "an") or _is_number(before)) and word in self.units:
-            return True  # "two goes", "3 rounds"
+        if word in self.units:
+            k = i - 1
+            while k >= 0 and k >= i - 2 and tokens[k] in ("full", "more", "complete", "whole", "extra"):
+                k -= 1
+            if k >= 0 and (tokens[k] in self.numbers and tokens[k] not in ("a", "an") or _is_number(tokens[k])):
+                return True  # "two goes", "3 rounds", "three full turns"
         if word not in self.tour_nouns:
             return False
         if before and self.entities.is_place_word(before) and word not in ("patrol",):
