@@ -1115,6 +1115,9 @@ class ClauseReader:
                 raise Refusal(f"I did not understand '{_quote(tokens, max(start, i - 2), 4)}'")
             if word in CONDITION_WORDS:
                 raise Refusal(f"I did not understand '{_quote(tokens, i, 5)}'")
+            if word.isalpha() and word not in self.function_words and (
+                    self.entities.is_place_word(word) or self.entities.is_thing_word(word)):
+                raise Refusal(f"I did not understand '{_quote(tokens, max(start, i - 1), 4)}'")  # "the east side"
         # an unknown word where a destination should be: "drive to the cafeteria"
         for i in left:
             if i > start and self._after_place_preposition(tokens, i) and tokens[i] not in self.known \

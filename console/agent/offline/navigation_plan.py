@@ -822,7 +822,7 @@ class Planner:
         if not places and tour is not None and tour.scope is not None:
             places = self._resolve(tour.scope, frame, 1)  # "a tour of the hallway"
             frame.places = [(0, "", tour.scope)]
-        said = " ".join([*(tour.modifiers if tour else []), tour.noun if tour else "patrol"])
+        said = " ".join([*tour.modifiers, tour.noun]) if tour else frame.text
         if tour is not None and tour.definition and self._defining(container, places):
             return []
         scope = [p for p in frame.destinations if p.kind in ("group", "all")]
