@@ -271,7 +271,7 @@ NOOPS = frozenset({("thanks",), ("thank", "you"), ("cheers",), ("that", "is", "a
                    ("and", "wait"), ("remain", "here"), ("remain",)})
 PARTICIPLES = frozenset({"found", "taken", "got", "gotten", "brought", "put", "set", "left",
                                    "seen", "picked", "placed", "grabbed", "done", "finished", "gone"})
-GOAL_VERBS = frozenset({"ends", "end", "gets", "get", "goes", "go", "lands", "land", "stays", "winds"})
+GOAL_VERBS = frozenset({"ends", "end", "gets", "get", "goes", "go", "lands", "land", "stays", "winds", "belongs", "belong"})
 HOLD_WORDS = frozenset({"with", "holding", "carrying"})
 IN_HAND = [tuple(p.split()) for p in ("in hand", "in your hand", "in your hands", "in the gripper",
                                       "in your gripper", "in its gripper", "in the hand")]
@@ -283,7 +283,7 @@ CLOSED_WORDS = frozenset({"closed", "shut", "locked"})
 ANY_WORDS = frozenset({"anything", "anywhere", "everything", "something", "nothing", "somewhere",
                        "any", "all", "whatever", "whichever"})
 COPULAS = frozenset({"is", "are", "was", "were", "be", "lives", "live", "sits", "sit", "stays",
-                     "rests", "lies", "lie", "belongs", "has", "have", "contains", "contain", "holds",
+                     "rests", "lies", "lie", "has", "have", "contains", "contain", "holds",
                      "should", "might", "may", "could", "must", "will", "can"})
 COPULA_FILLERS = frozenset({"both", "all", "each", "already", "out", "be", "been", "usually", "normally", "probably", "maybe", "always",
                             "often", "also", "still", "currently", "kept", "stored", "located",

@@ -174,6 +174,8 @@ class Clause:
     """"I'd like the soda (on the table)": the operator wants the thing."""
     goal: bool = False
     """"Make sure the bread ends up on the table": a state to bring about, not a fact."""
+    away: bool = False
+    """"put them away": to where they belong."""
     somewhere: bool = False
     """"take it somewhere in the office": any surface of that room will do."""
     with_you: bool = False
@@ -246,6 +248,7 @@ class ClauseParser:
             clauses += self._sentence(condition or sentence.tokens, number, condition is not None)
         self._judge_unread(clauses)
         _scratched(clauses, self.notes)
+        _put_away(clauses, self.notes)
         _announcements(clauses)
         _carried_along(clauses)
         if not any(c.role not in (None, "noop") for c in clauses):
@@ -672,7 +675,7 @@ class ClauseParser:
             hit = _match_prep(tokens, k)
             if hit is None or hit[0] != "to":
                 continue
-            head = [t for t in tokens[:k] if t not in DETERMINERS]
+            head = [t for t in tokens[:k] if t not in DETERMINERS and t not in FILLER_WORDS and t != ","]
             cut = head.index("from") if "from" in head else len(head)
             if not head[:cut] or self.grounder.ground(head[:cut], THING).entity is None:
                 return None
@@ -862,6 +865,7 @@ class ClauseParser:
             if self._particle(tokens, i):
                 clause.back |= token == "back"
                 clause.down |= token == "down"
+                clause.away |= token == "away"
                 i += 1
                 continue
             hit = _match_prep(tokens, i)
@@ -1531,6 +1535,20 @@ def _carried_along(clauses: list[Clause]) -> None:
             if clause.args.get("from"):
                 before.args.setdefault("from", []).extend(clause.args["from"])
             clause.role = "noop"
+
+
+def _put_away(clauses: list[Clause], notes: list[str]) -> None:
+    """"The snacks belong in the pantry; please put them away": putting away what an earlier clause
+    already sends to its place is that same step, not a second one."""
+    for i, clause in enumerate(clauses):
+        if clause.role != "place" or not clause.away or clause.args.get("to") or clause.args.get("at"):
+            continue
+        things = {n for m in clause.direct for n in m.names}
+        placed = {n for c in clauses[:i] if c.role == "place" and (c.args.get("at") or c.args.get("to"))
+                  for m in c.direct for n in m.names}
+        if things and things <= placed:
+            clause.role = "noop"
+            notes.append(f"read '{clause.text}' as the step before")
 
 
 def _scratched(clauses: list[Clause], notes: list[str]) -> None:
