@@ -25,7 +25,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from console.agent.offline.navigation_entities import DETERMINERS, EntityIndex, Mention, Place, Thing
-from console.agent.offline.navigation_lexicon import NavigationLexicon, Phrase, Sense, forms
+from console.agent.offline.navigation_lexicon import ROLE_WORDS, ROLES, NavigationLexicon, Phrase, Sense, forms
 from console.agent.offline.normalize import language
 from console.agent.offline.parse import Refusal
 
@@ -207,6 +207,8 @@ class ClauseReader:
         self.remark_subjects = frozenset(data["remark_subjects"])
         self.definition_words = frozenset(data["definition_words"])
         self.known = self._known_words()
+        self.missing_roles = {form: role for role, rule in ROLES.items() if role not in lexicon.skills
+                              for verb in rule.get("verbs", ()) for form in forms(verb.split()[0])}
         self._indexes: dict[int, dict[str, list[Phrase]]] = {}
         self._kept: list[object] = []
 
@@ -1133,6 +1135,9 @@ class ClauseReader:
         head = next((i for i in range(start, len(tokens)) if tokens[i] not in ",:-" and (
             self.used[i] or tokens[i] not in self.function_words or tokens[i] in self.lx.first_verb_words)), None)
         if head is not None and not self.used[head] and tokens[head].isalpha():
+            role = self.missing_roles.get(tokens[head])
+            if role is not None:  # "spin around" to a robot that cannot turn in place
+                raise Refusal(f"this robot has no skill to {ROLE_WORDS[role]} ('{tokens[head]}')")
             raise Refusal(f"I did not understand '{_quote(tokens, head, 4)}'")
 
     def _after_place_preposition(self, tokens: list[str], i: int) -> bool:

@@ -38,6 +38,11 @@ ROLES: dict[str, dict[str, Any]] = {
 """How a skill's role is recognised: the vocabulary class of its parameter, or one of its hint
 verbs (the first skill found for a role keeps it)."""
 
+ROLE_WORDS = {"navigate": "drive to a waypoint", "spin": "turn in place", "wait": "wait", "forward": "drive forward",
+              "backup": "back up", "watch": "wait until something is seen", "check": "check what is in view",
+              "face": "face a detected target"}
+"""What a role does, in the words of a refusal ("this robot has no skill to turn in place")."""
+
 DEFAULT_ACT = {"navigate": "go", "spin": "spin", "wait": "wait", "forward": "forward", "backup": "backup",
                "watch": "watch", "check": "check", "face": "face"}
 

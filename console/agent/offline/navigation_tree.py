@@ -20,7 +20,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from console.agent.offline.navigation_lexicon import NavigationLexicon
+from console.agent.offline.navigation_lexicon import ROLE_WORDS, NavigationLexicon
 from console.agent.offline.navigation_plan import (START, Branch, Face, Go, Guard, IfSeen, Loop, Motion, Pattern,
                                                    Retry, Step, Timed, Until, WaitFor, WaitGone)
 from console.agent.offline.parse import Refusal
@@ -195,7 +195,3 @@ class TreeBuilder:
             return self.deco("ForceSuccess", node)
         return node
 
-
-ROLE_WORDS = {"navigate": "drive to a waypoint", "spin": "turn in place", "wait": "wait",
-              "forward": "drive forward", "backup": "back up", "watch": "wait until something is seen",
-              "check": "check whether something is in view", "face": "face a detected target"}
