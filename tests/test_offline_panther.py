@@ -384,18 +384,14 @@ def test_rootstocks_are_used_only_where_they_are_the_same_tree(contract, vocabul
 def test_the_robot_is_learned_from_its_contract_only(contract, vocabulary) -> None:
     """Skills renamed and one missing: the same commands find them by role, and the missing one is said."""
     view = make_view(contract, vocabulary, False).model_dump()
-    skills = dict(view["skills"])
-    skills["DriveTo"] = skills.pop("Navigate")
-    skills["Linger"] = skills.pop("Wait")
-    del skills["Spin"]
-    other = NavigationSynthesizer(ContractView.model_validate({**view, "skills": skills}))
+    renamed = dict(view["skills"])
+    renamed["DriveTo"] = renamed.pop("Navigate")
+    renamed["Linger"] = renamed.pop("Wait")
+    del renamed["Spin"]
+    other = NavigationSynthesizer(ContractView.model_validate({**view, "skills": renamed}))
     tree = other.synthesize("Go to the lab, wait 5 seconds and come back.", start="nrg_entrance")
-    assert [s for s, _ in skills_of(tree)] == ["DriveTo", "Linger", "DriveTo"]
+    assert [s for s, _ in skills(tree)] == ["DriveTo", "Linger", "DriveTo"]
     assert "turn in place" in refusal(other, "Spin around.")
-
-
-def skills_of(tree: dict) -> list[tuple[str, dict]]:
-    return skills(tree)
 
 
 def test_synthesis_is_fast(nav) -> None:
