@@ -148,11 +148,6 @@ class Frame:
     def source(self) -> Place | None:
         return next((p for _, prep, p in self.places if prep == "from"), None)
 
-    @property
-    def is_empty(self) -> bool:
-        return not (self.verbs or self.places or self.things or self.flags or self.tour or self.excluded
-                    or self.count or self.attempts or self.seconds or self.metres or self.radians)
-
 
 class ClauseReader:
     """Reads clauses for one contract."""
@@ -1150,11 +1145,6 @@ class ClauseReader:
                              "outside", "inside", "onto") and (j == 0 or tokens[j - 1] not in ("up", "how", "want",
                                                                                                 "like", "need", "have",
                                                                                                 "going", "used"))
-
-    def _verbless_ok(self, frame: Frame) -> bool:
-        """A clause without a verb is fine when it only names places, a tour, or a known phrase."""
-        return bool(frame.places or frame.tour or frame.flags or frame.excluded or frame.cond or frame.count
-                    or frame.attempts)
 
 
 def _inflected(phrases: list[str]) -> list[Phrase]:

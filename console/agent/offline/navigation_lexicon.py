@@ -126,9 +126,6 @@ class NavigationLexicon:
     def has(self, role: str) -> bool:
         return role in self.skills
 
-    def skill_of(self, name: str) -> str | None:
-        return next((role for role, skill in self.skills.items() if skill.name == name), None)
-
     # -- verbs
 
     def _read_verbs(self, contract: ContractView) -> None:
