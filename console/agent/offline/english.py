@@ -28,7 +28,9 @@ SYNONYMS: dict[str, str] = {
     "bring back": "bring", "go get": "get", "go fetch": "fetch", "procure": "get", "hand over": "deliver",
     "throw": "put", "toss": "put", "chuck": "put", "touch": "pick", "keep": "grasp", "hold on to": "grasp",
     "hold onto": "grasp", "hang on to": "grasp", "hang onto": "grasp", "try": "search", "dump": "put", "dispose": "put", "discard": "put",
-    "stash": "put", "park": "go", "sit": "go", "wait at": "go", "stay at": "go", "position": "put", "move": "move", "relocate": "move",
+    "stash": "put", "park": "go", "sit": "go", "wait at": "go", "stay at": "go", "wait by": "go",
+    "wait next to": "go", "wait near": "go", "stay by": "go", "hang out at": "go", "hang out by": "go",
+    "keep holding": "grasp", "keep hold of": "grasp", "position": "put", "move": "move", "relocate": "move",
     "transport": "carry", "transfer": "move", "give": "deliver", "hand": "deliver", "unload": "put",
     "drop": "drop", "plop": "put", "return": "return", "throw away": "put", "throw out": "put",
     "get rid of": "put", "dispose of": "put",
@@ -112,6 +114,8 @@ LEAD_INS: tuple[tuple[str, ...], ...] = tuple(tuple(p.split()) for p in sorted({
     "would you kindly", "be a dear and", "do me a favour and", "do me a favor and", "would you mind",
     "could you possibly", "can you possibly", "i was wondering if you could", "i wonder if you could",
     "any chance you could", "is there any chance you could", "mind", "feel free to",
+    "yo", "hey", "hi", "hello", "um", "uh", "erm", "oh", "okay so", "alright so", "right so", "well",
+    "so", "hey there", "good morning", "good afternoon", "good evening", "ok so",
 }, key=lambda p: (-len(p.split()), p)))
 """Politeness and framing in front of the verb ("Could you please ..."), longest first."""
 

@@ -41,6 +41,21 @@ abbreviations:
   kinda: kind of
   sorta: sort of
   ok: okay
+  im: i am
+  ive: i have
+  dont: do not
+  doesnt: does not
+  didnt: did not
+  cant: can not
+  isnt: is not
+  arent: are not
+  youre: you are
+  theyre: they are
+  theres: there is
+  thats: that is
+  whats: what is
+  wheres: where is
+  teh: the
 
 # Words and phrases that carry no task content anywhere (politeness, greetings, chatter glue).
 # Each is consumed as filler by the coverage accounting; longest phrases first is the reader's job.
