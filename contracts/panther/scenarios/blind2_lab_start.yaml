@@ -1,0 +1,3 @@
+description: The robot starts parked at the lab entrance (facing north); nobody around; every waypoint reachable.
+start: {waypoint: lab_entrance}
+horizon_s: 200
