@@ -229,3 +229,28 @@ def test_scratch_takes_a_thing_out_of_what_was_said_before(synth, runner) -> Non
 def test_them_after_a_statement_about_two_things_is_both(synth, runner) -> None:
     run(synth, runner, "The snacks and the bread are both in the pantry. Bring them over to the desk.",
         {"must_place_category_at": [{"category": "snacks", "location": "desk"}, {"category": "bread", "location": "desk"}]})
+
+
+@pytest.mark.parametrize("prompt, success", [
+    ("Lay the soda on the desk, then do the same with the butter.",
+     {"must_place_category_at": [{"category": "soda", "location": "desk"}, {"category": "butter", "location": "desk"}]}),
+    ("The pantry holds bread and snacks. Put the bread on the desk and bring the other one to the table.",
+     {"must_place_category_at": [{"category": "bread", "location": "desk"}, {"category": "snacks", "location": "table"}]}),
+    ("Clear out the fridge onto the desk.",
+     {"must_place_category_at": [{"category": "butter", "location": "desk"}, {"category": "soda", "location": "desk"}]}),
+    ("Two jobs: (1) bread onto the desk, (2) soda onto the table.",
+     {"must_place_category_at": [{"category": "bread", "location": "desk"}, {"category": "soda", "location": "table"}]}),
+])
+def test_references_to_what_was_said(synth, runner, prompt: str, success: dict[str, Any]) -> None:
+    run(synth, runner, prompt, success)
+
+
+def test_a_door_someone_shut_is_opened(synth, runner) -> None:
+    result = run(synth, runner, "Someone locked the fridge. Get the butter out and onto the desk.",
+                 {"must_place_category_at": {"category": "butter", "location": "desk"}}, variant={"close": ["fridge"]})
+    assert any(n.get("action") == "open" for n in _walk(result.tree["root"]))
+
+
+def test_forget_it_in_a_fallback_gives_up_and_drops_nothing(synth) -> None:
+    result = synth.synthesize("Bring the soda to the table; if you can't, forget it and go to the charger.")
+    assert result.tree is not None and "soda" in str(result.tree), result.refusal

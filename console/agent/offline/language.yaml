@@ -196,7 +196,9 @@ function_words: [the, a, an, to, from, in, "on", at, of, for, with, into, onto, 
 
 # Time and manner phrases that say nothing the robot does ("sitting out *all day*"); removed
 # wherever they stand.
-idle_phrases: [for a moment, for a bit, for a sec, briefly, one at a time, one by one, in this order, in that order, all day, all morning, all afternoon, at the moment, for now, right now, lately,
+idle_phrases: [does not matter which one, does not matter which, no matter which one, whichever one, any of them is fine,
+               whenever you get a sec, whenever you get a chance, whenever you get a moment, when you get a sec,
+               to take with you, to bring along, to carry along, for a moment, for a bit, for a sec, briefly, one at a time, one by one, in this order, in that order, all day, all morning, all afternoon, at the moment, for now, right now, lately,
                this morning, this afternoon, tonight, today, yesterday, as usual, as always,
                for a while, for ages, at once, real quick, in a bit, when you get a chance,
                if you get a chance, when you can, if you can, heads up, just so you know, fyi,
@@ -226,7 +228,7 @@ failure_words: [fails, fail, failed, slips, slipped, misses, missed, drops, drop
 attempt_words: [goes, tries, attempts, times, shots]
 
 # A time limit on the whole task: "within two minutes", "give up after 90 seconds".
-time_limit_leads: [within, in under, in less than, no more than, at most, under, inside, before,
+time_limit_leads: [do not spend more than, spend no more than, not spend more than, not more than, within, in under, in less than, no more than, at most, under, inside, before,
                    give up after, stop after, you have, take no longer than, taking no longer than,
                    no longer than, in no more than, a maximum of, max]
 time_units: {second: 1, seconds: 1, sec: 1, secs: 1, s: 1, minute: 60, minutes: 60, min: 60, mins: 60,

@@ -180,6 +180,7 @@ def _clean(text: str) -> str:
             out.append(ch)
     text = "".join(out).lower()
     text = re.sub(r"(?<=\w)/(?=\w)", " or ", text)
+    text = re.sub(r"(?:^|(?<=[\s,;:]))(?:\(\d{1,2}\)|\d{1,2}[.)])(?=\s)", " ", text)  # "(1) snacks ..., 2. bread ..." list numbers
     text = re.sub(r"\s-\s|\s-$|^-\s", " - ", text)
     return _REPEATS.sub(r"\1", text)
 

@@ -430,6 +430,7 @@ class ClauseParser:
             if token == "," or (hit and hit[0] in ("and", "or")):
                 j, tags = self._skip_markers(tokens, i)
                 if (tags & STRONG) or self.begins_clause(tokens, j) or self._gapped(current.tokens, tokens, j) \
+                        or (token == "," and self._verbless_transfer(tokens[j:]) is not None) \
                         or self._ellipsis(current.tokens, tokens, j, comma=token == "," or "," in tokens[i:j]):
                     if current.tokens or current.markers:
                         chunks.append(current)
@@ -522,6 +523,10 @@ class ClauseParser:
             return True
         if self._typo_head(tokens[i]) is not None and not self.grounder.correct(tokens[i]):
             return True
+        name = self.grounder.longest(tokens, i + (tokens[i] in DETERMINERS)) if i < len(tokens) else None
+        after = i + (tokens[i] in DETERMINERS) + (name[0] if name else 0)
+        if name is not None and after < len(tokens) and tokens[after] in GOAL_VERBS | {"should", "must", "needs", "need"}:
+            return True  # "... and the bread goes into the fridge": a statement of its own
         if tokens[i] == "i" or tokens[i : i + 2] in (["there", "is"], ["there", "are"],
                                                       ["it", "is"], ["they", "are"]):
             return True
@@ -538,6 +543,15 @@ class ClauseParser:
         special = self._operator_forms(clause, tokens)
         if special is not None:
             return special
+        tokens = _empty_as_move(tokens)
+        same = _do_the_same(tokens)
+        if same is not None and previous is not None and previous.verb is not None:
+            clause.verb, clause.role, clause.inherited = previous.verb, previous.role, True
+            more = self._arguments(clause, same)  # "put the bread on the table, then do the same with the snacks"
+            for key in ("to", "at"):
+                if key in previous.args and key not in clause.args:
+                    clause.args[key] = [m for m in previous.args[key] if m.kind != "thing"]
+            return [clause] + (self.parse_chunk(Chunk({"and"}, more), sentence, clause) if more else [])
         if tokens[:1] == ["not"] and len(tokens) > 2 and tokens[1] in ("in", "on", "at", "into", "onto", "to") \
                 and previous is not None:
             tokens = ["except", *tokens[2:]]  # "..., not in the fridge, in the other cupboard"
@@ -679,7 +693,9 @@ class ClauseParser:
             cut = head.index("from") if "from" in head else len(head)
             if not head[:cut] or self.grounder.ground(head[:cut], THING).entity is None:
                 return None
-            target = _strip_det(tokens[k + hit[1] :])
+            tail = tokens[k + hit[1] :]
+            tail = tail[: tail.index(",")] if "," in tail and tail.index(",") > 0 else tail
+            target = [t for t in _strip_det(tail) if t not in FILLER_WORDS and t != ","]
             if not target or self.grounder.ground(target[:3], PLACE).entity is None and target[0] not in OPERATOR_WORDS:
                 return None
             return next((v for v in self.lex.verbs.values() if v.transfer and v.text in ("move", "bring", "take")), None)
@@ -723,8 +739,15 @@ class ClauseParser:
         """Clauses that state facts rather than give orders: where the operator is, where a thing
         is ("the bread is in the pantry", "there is soda in the fridge", "somebody left the
         butter on the table")."""
-        if len(tokens) > 3 and tokens[0] in SUBJECTS and tokens[1] in PUT_PAST:
-            return self._belief(clause, tokens[2:], subject=None)
+        k = 1
+        while k < len(tokens) and tokens[k] in MODALS:
+            k += 1  # "I might have left ..."
+        if len(tokens) > k + 1 and tokens[0] in SUBJECTS and tokens[k] in CLOSED_PAST:
+            place = self._ground_np(_strip_det(tokens[k + 1 :]), SOURCE, "place")
+            clause.role, clause.args["at"] = "closed", [place] if place is not None else []
+            return [clause]  # "somebody shut the pantry": it is closed now
+        if len(tokens) > k + 2 and tokens[0] in SUBJECTS and tokens[k] in PUT_PAST:
+            return self._belief(clause, tokens[k + 1 :], subject=None)
         if tokens[0] == "i" or tokens[:2] == ["we", "are"]:
             return self._operator_at(clause, tokens)
         if tokens[0] == "there" and len(tokens) > 1 and tokens[1] in COPULAS:
@@ -757,6 +780,9 @@ class ClauseParser:
             hit = _match_prep(rest, i)
             if hit and hit[0] == "at":
                 np, more = self._np_until_verb(rest[i + hit[1] :])
+                cut = next((k for k in range(1, len(np)) if np[k] in ("and", ",", "but", "so")), None)
+                if cut is not None and self.grounder.ground(_strip_det(np[:cut]), PLACE).entity is not None:
+                    np = np[:cut]  # "I'm stuck in the office and starving"
                 inner = next((k for k in range(1, len(np)) if np[k] in ("in", "on", "at")), None)
                 if inner is not None:  # "at the desk in the office": the desk, which is in the office
                     first = self.grounder.ground(_strip_det(np[:inner]), PLACE)
@@ -868,6 +894,13 @@ class ClauseParser:
                 clause.away |= token == "away"
                 i += 1
                 continue
+            if token == "but" and current and current[-1] in ("anywhere", "everywhere", "anyplace"):
+                current = current[:-1]  # "somewhere in the office, anywhere but the trash can"
+                if current or segments or prep:
+                    segments.append((prep, current))
+                prep, current = "except", []
+                i += 1
+                continue
             hit = _match_prep(tokens, i)
             if hit is not None and not (hit[0] == "at" and tokens[i] == "by" and i + 1 < len(tokens)
                                         and tokens[i + 1] == "way"):
@@ -968,7 +1001,10 @@ class ClauseParser:
                 want, what = default_want, "thing" if default_want[0] in THING else "place"
             if prep == "at" and clause.role == "belief":
                 want, what = SOURCE, "place"
+            saved = (list(self.discourse.things), list(self.discourse.thing_kinds), self.discourse.unnamed)
             mentions = self._coordinated(words, want, what)
+            if prep == "except":  # "everything except the butter, and put *it* on the desk": not the butter
+                self.discourse.things, self.discourse.thing_kinds, self.discourse.unnamed = saved
             if prep == "" and clause.verb is not None and clause.verb.transfer and clause.role == "navigate" \
                     and not any(m.kind == "thing" for m in mentions):
                 mentions = self._coordinated(words, PLACE, "place")
@@ -1082,6 +1118,11 @@ class ClauseParser:
         ordinal = _ordinal(core)
         if ordinal is not None:
             return self._from_list(ordinal, text)
+        if "other" in words and set(words) <= {"the", "other", "one", "thing", "item"}:
+            others = [n for n in self.discourse.listed if n not in self.discourse.things]
+            if len(others) == 1:  # "leave the soda on the table, then bring the other one"
+                return self._remember(Mention("thing", others, self.grounder.kinds_of.get(others[0], [])[:1], text=text))
+            raise Refusal(f"I do not know which one '{text}' means: name it")
         if core[0] in ("whichever", "whatever") and len(core) > 1 and core[1] not in ("you", "one", "of", "it"):
             core = [w for w in core[1:] if w not in COPULAS]  # "whatever table is in the dining room"
         while len(core) > 1 and core[-1] in TRAILING_PARTICIPLES:
@@ -1265,7 +1306,7 @@ class ClauseParser:
                     return None
                 exclude, words = [left.entity.name], words[:k]
         core = [w for w in words if w not in DETERMINERS or w in ("one", "all", "both", "every", "each", "any")]
-        if not core or not set(core) & VAGUE_HEADS or _ordinal(words) is not None:
+        if not core or not set(core) & VAGUE_HEADS or _ordinal(words) is not None or "other" in core:
             return None
         if set(core) <= {"both", "all", "each", "one", "every", "any"} and not exclude:
             return None  # "leave both on the desk": a plural pronoun, not an unnamed quantity
@@ -1280,7 +1321,7 @@ class ClauseParser:
             count = 2
         else:
             count = 1  # "something", "anything", "a thing", "one item"
-        self.discourse.unnamed = count == 1
+        self.discourse.unnamed = True  # "it" / "them" after it is what the robot picked
         return Mention("any", text=text, count=count, exclude=exclude)
 
     def _modifier_places(self, core: list[str]) -> list[str]:
@@ -1385,6 +1426,8 @@ SCRATCH_VERBS = [tuple(p.split()) for p in ("scratch", "forget", "forget about",
 SWAP_VERBS = {"swap", "switch", "exchange", "trade", "interchange"}
 SUBJECTS = frozenset({"i", "we", "someone", "somebody", "they", "he", "she", "you", "my", "our", "your"})
 PUT_PAST = frozenset({"left", "put", "dropped", "placed", "stored", "kept", "forgot", "set", "stashed", "stuck"})
+MODALS = frozenset({"might", "may", "must", "could", "probably", "have", "has", "had", "maybe", "think", "i", "already"})
+CLOSED_PAST = frozenset({"shut", "closed", "locked"})
 AUXILIARIES = frozenset({"is", "are", "was", "were", "been", "has", "have", "had", "be", "being", "got", "get"})
 _TABLES = language()
 IDLE_PHRASES = sorted((tuple(p.split()) for p in _TABLES["idle_phrases"]), key=len, reverse=True)
@@ -1537,6 +1580,30 @@ def _carried_along(clauses: list[Clause]) -> None:
             clause.role = "noop"
 
 
+def _empty_as_move(tokens: list[str]) -> list[str]:
+    """"empty the pantry onto the table", "clear out the fridge into the bin": move everything
+    from there to there."""
+    if not tokens or tokens[0] not in ("empty", "clear", "unload", "clean"):
+        return tokens
+    rest = tokens[1:]
+    if rest[:1] == ["out"]:
+        rest = rest[1:]
+    if not rest or rest[0] not in DETERMINERS and rest[0] in ("it", "them"):
+        return tokens
+    cut = next((k for k in range(len(rest)) if rest[k] in ("onto", "into", "to", "on", "in") and k > 0), len(rest))
+    return ["move", "everything", "from", *rest[:cut], *rest[cut:]]
+
+
+def _do_the_same(tokens: list[str]) -> list[str] | None:
+    """The object of "do the same with the snacks", "same for the bread", "and the same with X"."""
+    for lead in (["do", "the", "same", "with"], ["do", "the", "same", "for"], ["do", "the", "same", "to"],
+                 ["the", "same", "with"], ["the", "same", "for"], ["same", "with"], ["same", "for"],
+                 ["do", "the", "same", "thing", "with"], ["repeat", "that", "with"], ["repeat", "it", "with"]):
+        if tokens[: len(lead)] == lead and len(tokens) > len(lead):
+            return tokens[len(lead):]
+    return None
+
+
 def _put_away(clauses: list[Clause], notes: list[str]) -> None:
     """"The snacks belong in the pantry; please put them away": putting away what an earlier clause
     already sends to its place is that same step, not a second one."""
@@ -1558,8 +1625,10 @@ def _scratched(clauses: list[Clause], notes: list[str]) -> None:
         if clause.role != "scratch":
             continue
         clause.role = "noop"
-        things = {n for m in clause.direct if m.kind == "thing" for n in m.names}
-        places = [m for m in clause.direct if m.kind == "place"]
+        things = {n for m in clause.direct if m.kind == "thing" and not m.pronoun for n in m.names}
+        places = [m for m in clause.direct if m.kind == "place" and not m.pronoun]
+        if not things and not places:
+            continue  # "if you can't, forget it": giving up, which the fallback already is
         for earlier in clauses[:i]:
             if things:
                 kept = [m for m in earlier.direct if not (m.kind == "thing" and set(m.names) <= things)]

@@ -199,6 +199,7 @@ class Planner:
         """Swaps whose places the command did not give: later clauses must deliver both things."""
         self.avoid: set[str] = set()
         self.holding_unnamed = False
+        self.pending_unnamed: Unnamed | None = None
         """The gripper holds whatever an unnamed pick ("any one thing") found."""
         self.origins: dict[str, str | None] = {}
         """Thing -> where it was first picked (None: one of several places searched)."""
@@ -418,7 +419,7 @@ class Planner:
 
     def _role_belief(self, c: Clause) -> None:
         things = self._things([m for m in c.mentions("", "for") if m.kind == "thing"])
-        places = self._places([m for m in c.mentions("at", "from", "") if m.kind == "place"], c)
+        places = self._sources([m for m in c.mentions("at", "from", "") if m.kind == "place"], c)  # a room: its furniture
         if not things or not places:
             return
         if c.absence:
@@ -564,9 +565,12 @@ class Planner:
                 not dests or all(m.pronoun or m.kind == "here" for m in dests)):
             self.notes.append(f"leaving the {thing} alone")  # "but leave the snacks there"
             return
-        if thing == UNKNOWN and self.holding_unnamed and dests and dests[0].kind == "place":
-            self.target.append(Deliver("place", dests[0].names[0]))  # what "any one thing" turned out to be
-            self.state, self.holding_unnamed = _State(None, dests[0].names[0]), False
+        if thing == UNKNOWN and self.holding_unnamed and dests and dests[0].kind == "place" and self.pending_unnamed:
+            if self.pending_unnamed.count == 1:
+                self.target.append(Deliver("place", dests[0].names[0]))  # what "any one thing" turned out to be
+            else:
+                self.pending_unnamed.deliver = Deliver("place", dests[0].names[0])  # each one found, there
+            self.state, self.holding_unnamed, self.pending_unnamed = _State(None, dests[0].names[0]), False, None
             return
         if thing is None or thing == UNKNOWN:
             raise Refusal(f"I do not know what to put down in '{c.text}': name the object")
@@ -879,9 +883,10 @@ class Planner:
         if not sources:
             raise Refusal(f"I can not tell which objects '{m.text}' means without a place to take them from: "
                           "name the objects or the place")
-        if not dest_m and m.count == 1 and c.role == "pick":
-            self.target.append(Unnamed(1, sources, None, self._unnamed_exclusions(c), m.text))
-            self.state, self.holding_unnamed = _State(UNKNOWN, None), True  # "grab any one thing ..., and leave it on X"
+        if not dest_m and c.role == "pick":  # "grab any one thing ..., and leave it on X"; "take everything out ..."
+            self.pending_unnamed = Unnamed(m.count, sources, None, self._unnamed_exclusions(c), m.text)
+            self.target.append(self.pending_unnamed)
+            self.state, self.holding_unnamed = _State(UNKNOWN, None), True
             return
         if not dest_m:
             raise Refusal(f"say where '{m.text}' should go")
@@ -918,6 +923,8 @@ class Planner:
                 deliver = [Deliver(item.deliver.mode, item.deliver.dest)] if item.deliver is not None else []
                 return [Search(kind, list(item.sources), pick=True), *deliver]
 
+            if item.count is None and item.deliver is None:
+                raise Refusal(f"say where '{item.text}' should go: the robot carries one object at a time")
             if item.count is None:  # every kind there: each one if it is found, else carry on
                 out += [Branch(errand(k), [Goto(item.sources[-1])]) for k in kinds]
                 self.notes.append(f"for '{item.text}' the robot tries each of {', '.join(kinds)} at "
