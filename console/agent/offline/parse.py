@@ -231,6 +231,7 @@ class ClauseParser:
         self.last_verbal: Clause | None = None
         self.retries: dict[str, int] = {}
         self.time_limit: float | None = None
+        self.pending_markers: set[str] = set()
         self.retry_role: str | None = None
         self.next_aside: list[str] = []
         self.consumed_aside: list[str] | None = None
@@ -368,7 +369,8 @@ class ClauseParser:
         if any(_ordinal(tokens[i : i + 3]) is not None for i in range(len(tokens))):
             return True  # "scratch the second one": a reference into a list is never chatter
         for i, token in enumerate(tokens):
-            if token in ("not", "never", "no", "except", "without") or token.isdigit():
+            if token in ("not", "never", "no", "except", "without", "neither", "nor", "none", "nobody", "nowhere") \
+                    or token.isdigit():
                 return True
             if token in OPERATOR_WORDS or token in PRONOUNS:
                 continue
@@ -390,6 +392,13 @@ class ClauseParser:
             self._scan_list(chunk.tokens)
             chunk.tokens = self._time_limit(chunk.tokens)
             if not chunk.tokens:
+                continue
+            if self.pending_markers:
+                chunk.markers |= self.pending_markers
+                self.pending_markers = set()
+            if "if" in chunk.markers and chunk.tokens and set(chunk.tokens) <= ABSENCE_FRAME \
+                    and set(chunk.tokens) & (ABSENCE | {"neither", "not", "none", "no"}):
+                self.pending_markers = {"otherwise"}  # "if it's in neither, go to the charger"
                 continue
             chunk = _absence_condition(chunk)
             chunk.tokens = _leave_alone(_drop_idle(_drop_acceptance(chunk.tokens)))
@@ -576,8 +585,9 @@ class ClauseParser:
         more = self._arguments(clause, rest)
         if clause.negated:  # "grab any one thing, not the soda, and leave *it* on the desk"
             self.discourse.things, self.discourse.thing_kinds, self.discourse.unnamed = antecedent
-        if clause.inherited and previous is not None and not clause.args.get("to") and not clause.args.get("at") \
-                and any(m.kind == "thing" and not m.pronoun for m in clause.direct):
+        substitute = "instead" in tokens and "otherwise" in clause.markers | set(chunk.markers)
+        if (clause.inherited or substitute) and previous is not None and not clause.args.get("to") \
+                and not clause.args.get("at") and any(m.kind == "thing" and not m.pronoun for m in clause.direct):
             # "take the bread to the table, and the butter too"; "if there is none, the snacks will do"
             key = "to" if previous.args.get("to") else "at" if previous.role == "place" and previous.args.get("at") else None
             if key is not None:

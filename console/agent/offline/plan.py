@@ -1034,6 +1034,10 @@ class Planner:
             return list(self.beliefs[thing])
         if self._here_searchable():
             return [self.state.here]  # type: ignore[list-item]
+        if self.state.here in self.vocab.rooms:  # "swing by the kitchen and grab a snack": what stands there
+            inside = [p for p in self.spawn_locations if self._room_of(p) == self.state.here]
+            if inside:
+                return inside
         places = self._all_places()
         return places
 
