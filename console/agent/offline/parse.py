@@ -396,8 +396,10 @@ class ClauseParser:
             if self.pending_markers:
                 chunk.markers |= self.pending_markers
                 self.pending_markers = set()
-            if "if" in chunk.markers and chunk.tokens and set(chunk.tokens) <= ABSENCE_FRAME \
-                    and set(chunk.tokens) & (ABSENCE | {"neither", "not", "none", "no"}):
+            ran_out = _has_phrase(chunk.tokens, [("out", "of"), ("run", "out"), ("ran", "out"), ("none", "left")]) \
+                and not self.has_command(chunk.tokens)  # "if we're out of butter"
+            if "if" in chunk.markers and chunk.tokens and (ran_out or set(chunk.tokens) <= ABSENCE_FRAME
+                                                           and set(chunk.tokens) & (ABSENCE | {"neither", "not", "none", "no"})):
                 self.pending_markers = {"otherwise"}  # "if it's in neither, go to the charger"
                 continue
             chunk = _absence_condition(chunk)
