@@ -470,3 +470,10 @@ def test_our_own_sentences_on_the_simulated_panther(method) -> None:
     results = evaluate([OWN], EvalConfig(robot="panther", synth="offline", method=method))
     table = {r.id: (r.success, r.exec_status, r.unmet, r.reason) for r in results}
     assert all(r.success for r in results), table
+
+
+def test_an_action_at_each_stop_follows_every_stop(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Visit the staircase and then the elevator, spin around once at each, then head home.")
+    steps = [name for name, _ in skills(tree)]
+    assert steps == ["Navigate", "Spin", "Navigate", "Spin", "Navigate"], steps
+    assert refusal(nav, "Spin around at each.")  # no tour to do it at: refused, not guessed

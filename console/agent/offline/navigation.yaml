@@ -511,6 +511,12 @@ ordinals: {first: 1, second: 2, third: 3, fourth: 4, fifth: 5, sixth: 6, seventh
            tenth: 10, last: -1, final: -1}
 
 # Staying where it is: "don't drive anywhere", "just turn in place".
+# "... the kitchen entrance and then the lab, doing a full turn at each": the action after every stop of
+# the tour just said, not once at the end.
+at_each: [at each, at each one, at each stop, at every stop, at each of them, at both, at both of them,
+          at each place, at each waypoint, at each of those, at every one, at every place, at each of the stops,
+          everywhere you stop, wherever you stop, at each point]
+
 in_place: [in place, on the spot, on the same spot, where you are, where you stand, without moving,
            without driving, standing still, in one place, right here]
 stay_in_place: [do not drive anywhere, do not move anywhere, do not go anywhere, do not leave, do not drive,

@@ -118,7 +118,7 @@ class Frame:
     backward: bool = False
     flags: set[str] = field(default_factory=set)
     """periodic, pan, in_place, stay_in_place, no_resume, next_one, each_time, in_way, in_that_time,
-    stop, resume, retry, repeat, repeat_all, forever, attempt, allow, first."""
+    stop, resume, retry, repeat, repeat_all, forever, attempt, allow, first, at_each."""
     tour: Tour | None = None
     first_place: Place | None = None
     relative: Cond | None = None
@@ -168,7 +168,8 @@ class ClauseReader:
                 ("resume", "resume"), ("stop", "stop"), ("retry", "retry"), ("repeat", "repeat"),
                 ("exclude", "exclude"), ("in_place", "in_place"), ("periodic", "periodic"), ("pan", "pan"),
                 ("each_time", "each_time"), ("in_that_time", "in_that_time"), ("in_way", "in_the_way"),
-                ("forever", "forever"), ("attempt", "attempt"), ("allow", "allow"), ("bound", "bound"))]
+                ("forever", "forever"), ("attempt", "attempt"), ("allow", "allow"), ("bound", "bound"),
+                ("at_each", "at_each"))]
         self.phrase_kinds = [(kind, {p: " ".join(p) for p in _inflected([" ".join(k) for k in table])}
                               if kind in ("stop", "resume") else table) for kind, table in self.phrase_kinds]
         self.sorted_kinds = [(kind, sorted(table, key=len, reverse=True)) for kind, table in self.phrase_kinds]

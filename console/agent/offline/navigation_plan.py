@@ -466,6 +466,10 @@ class Planner:
     def _action(self, frame: Frame, container: list[Step]) -> None:
         before = len(container)
         steps = self._steps(frame, container)
+        if frame.has("at_each"):
+            self._at_each(frame, steps, container)
+            self.last_frame = (container, before)
+            return
         lead = " ".join(w for w in frame.span.lead if w not in ("and", ","))
         if lead in ("but first", "before that", "before you do that", "but before that", "first") \
                 and self.last_frame is not None and self.last_frame[0] is container:
@@ -474,6 +478,23 @@ class Planner:
         else:
             container.extend(steps)
         self.last_frame = (container, before)
+
+    def _at_each(self, frame: Frame, steps: list[Step], container: list[Step]) -> None:
+        """"doing a full turn at each": the steps after every stop of the tour just before them."""
+        lead = 0
+        while lead < len(steps) and isinstance(steps[lead], Go):
+            lead += 1  # "... and then the lab, doing a full turn at each": the lab is a stop too
+        gos, actions = steps[:lead], steps[lead:]
+        stops = 0
+        while stops < len(container) and isinstance(container[len(container) - 1 - stops], Go):
+            stops += 1
+        tour = container[len(container) - stops:] + gos
+        if len(tour) < 2 or not actions or not all(isinstance(s, Motion) for s in actions):
+            raise Refusal(f"I did not understand which stops '{frame.text}' means: say where to do it")
+        del container[len(container) - stops:]
+        for go in tour:
+            container.append(go)
+            container.extend(copy.deepcopy(actions))
 
     last_frame: tuple[list[Step], int] | None = None
     _in_reaction = False

@@ -18,6 +18,8 @@ from console.agent.offline.normalize import language
 
 SENTENCE_ENDS = frozenset({".", "!", "?", ";"})
 SOFT_CUTS = frozenset({",", ":"})
+ONCE_ADVERB = frozenset({"at", "in", "on", "each", "every", "more", "again", "around", "round", "then", "and"})
+"""Words after "once" that make it "one time" rather than the connective "as soon as"."""
 
 
 @dataclass
@@ -114,6 +116,10 @@ def split(tokens: list[str], starts_clause: Callable[[list[str], int], bool]) ->
             soft = token in SOFT_CUTS or (hit is not None and hit[0] in ("and", "or"))
             if hit is not None and hit[0] in strong and current.tokens:
                 after = i + hit[1]
+                if words[i] == "once" and hit[1] == 1 and after < len(words) and words[after] in ONCE_ADVERB:
+                    current.tokens.append("once")  # "spin around once at each": one time, not "as soon as"
+                    i = after
+                    continue
                 if after >= len(words) or words[after] in SOFT_CUTS:
                     current.markers.add(hit[0])  # "bring the bread first, then ..."
                     i = after
