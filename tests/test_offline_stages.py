@@ -254,3 +254,8 @@ def test_a_door_someone_shut_is_opened(synth, runner) -> None:
 def test_forget_it_in_a_fallback_gives_up_and_drops_nothing(synth) -> None:
     result = synth.synthesize("Bring the soda to the table; if you can't, forget it and go to the charger.")
     assert result.tree is not None and "soda" in str(result.tree), result.refusal
+
+
+def test_the_same_spot_is_the_place_just_named(synth, runner) -> None:
+    run(synth, runner, "Set the butter down on the desk, then bring the bread along too, same spot.",
+        {"must_place_category_at": [{"category": "butter", "location": "desk"}, {"category": "bread", "location": "desk"}]})

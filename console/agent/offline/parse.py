@@ -403,7 +403,7 @@ class ClauseParser:
                 self.pending_markers = {"otherwise"}  # "if it's in neither, go to the charger"
                 continue
             chunk = _absence_condition(chunk)
-            chunk.tokens = _leave_alone(_drop_idle(_drop_acceptance(chunk.tokens)))
+            chunk.tokens = _same_place(_leave_alone(_drop_idle(_drop_acceptance(chunk.tokens))))
             if not chunk.tokens:
                 continue
             if self._bare_list(chunk.tokens):
@@ -1590,6 +1590,25 @@ def _carried_along(clauses: list[Clause]) -> None:
             if clause.args.get("from"):
                 before.args.setdefault("from", []).extend(clause.args["from"])
             clause.role = "noop"
+
+
+SAME_PLACE_NOUNS = frozenset({"spot", "place", "location", "destination", "surface", "table", "one"})
+
+
+def _same_place(tokens: list[str]) -> list[str]:
+    """"bring the soda along too, same spot": the place just named ("there"), not a thing."""
+    out: list[str] = []
+    i = 0
+    while i < len(tokens):
+        k = i + (tokens[i] == "the")
+        if k + 1 < len(tokens) and tokens[k] == "same" and tokens[k + 1] in SAME_PLACE_NOUNS - {"one"}:
+            prep = out[-1] if out and out[-1] in ("to", "at", "on", "in", "into", "onto") else None
+            out += ["there"] if prep else ["to", "there"]
+            i = k + 2
+            continue
+        out.append(tokens[i])
+        i += 1
+    return out
 
 
 def _empty_as_move(tokens: list[str]) -> list[str]:
