@@ -294,6 +294,11 @@ class ClauseParser:
 
     def _list_names(self, tokens: list[str]) -> list[str]:
         """The thing names of a clause that is only a list of things, else []."""
+        return self._listed(tokens, THING)
+
+    def _listed(self, tokens: list[str], kinds: tuple[str, ...]) -> list[str]:
+        """The names of words that are nothing but a list of two or more vocabulary phrases of
+        the wanted kinds ("the desk, the charger and the table"), else []."""
         groups: list[list[str]] = [[]]
         for token in tokens:
             if token in (",", "and", "or"):
@@ -304,9 +309,10 @@ class ClauseParser:
         names: list[str] = []
         for group in groups:
             hit = self.grounder.longest(group, 0)
-            if hit is None or hit[0] != len(group) or not any(e.kind in THING for e in hit[1]):
+            entity = next((e for e in hit[1] if e.kind in kinds), None) if hit is not None and hit[0] == len(group) else None
+            if entity is None:
                 return []
-            names.append(group[0] if len(group) == 1 else "_".join(group) if False else " ".join(group))
+            names.append(entity.name)
         return names if len(names) > 1 else []
 
     def _judge_unread(self, clauses: list[Clause]) -> None:
@@ -1271,29 +1277,12 @@ class ClauseParser:
     def _bare_list(self, tokens: list[str]) -> bool:
         """A clause that only lists names ("the desk, the charger, the dining table", "the fridge
         and the pantry") gives the list that "the first one", "the latter" pick from."""
-        groups: list[list[str]] = [[]]
-        for token in tokens:
-            if token in (",", "and", "or"):
-                groups.append([])
-            elif token not in DETERMINERS:
-                groups[-1].append(token)
-        groups = [g for g in groups if g]
-        if len(groups) < 2:
+        names = self._listed(tokens, THING + PLACE)
+        if not names:
             return False
-        names: list[str] = []
-        for group in groups:
-            result = self.grounder.ground(group, THING + PLACE)
-            if result.entity is None or " ".join(group) not in self._surface(result.entity.name, group):
-                return False
-            names.append(result.entity.name)
         self.discourse.listed = names
         self.notes.append(f"read '{' '.join(tokens)}' as a list: {', '.join(names)}")
         return True
-
-    def _surface(self, name: str, group: list[str]) -> str:
-        """The group itself when every word of it is part of the name's phrase (no extra words)."""
-        hit = self.grounder.longest(group, 0)
-        return " ".join(group) if hit is not None and hit[0] == len(group) else ""
 
     def _from_list(self, index: int, text: str) -> Mention:
         listed = self.discourse.listed
