@@ -209,7 +209,7 @@ class IntentReader:
 
     def __init__(self, contract: ContractView) -> None:
         from console.agent.offline.grounding import Grounder
-        from console.agent.offline.normalize import Normalizer
+        from console.agent.offline.normalize import Normalizer, language
 
         self.contract = contract
         vocab = contract.vocabulary
@@ -263,7 +263,10 @@ class IntentReader:
         self.all_words = p(table["all_words"])
         self.both_words = p(table["both_words"])
         self.conditions = p(table["conditions"])
-        self.polite = p(table["polite_conditions"])
+        # the offline pipeline's idle phrases ("whenever you get a sec", "for a moment") say nothing
+        # the tree must do either: one table for both readers
+        idle = [i for i in language().get("idle_phrases", []) if not i.startswith("for ") and i != "briefly"]
+        self.polite = p([*table["polite_conditions"], *idle])  # "pause briefly" is a wait a base can make
         self.alternatives = p(table["alternatives"])
         self.recurring = set(p(table["recurring_conditions"]))
         self.loops = p(table["loops"])
