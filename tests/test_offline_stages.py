@@ -259,3 +259,15 @@ def test_forget_it_in_a_fallback_gives_up_and_drops_nothing(synth) -> None:
 def test_the_same_spot_is_the_place_just_named(synth, runner) -> None:
     run(synth, runner, "Set the butter down on the desk, then bring the bread along too, same spot.",
         {"must_place_category_at": [{"category": "butter", "location": "desk"}, {"category": "bread", "location": "desk"}]})
+
+
+def test_an_alternative_belief_adds_a_place_to_search(synth, runner) -> None:
+    run(synth, runner, "Maybe I left the butter on the desk, or it's still in the fridge. Bring it to the table.",
+        {"must_place_category_at": {"category": "butter", "location": "table"}})
+
+
+def test_first_moves_its_whole_group_and_charging_is_going_to_the_dock(synth, runner) -> None:
+    result = run(synth, runner, "Go charge, but first stop by the pantry and grab the bread to take along.",
+                 {"must_hold_category": "bread", "robot_at": "charger"})
+    places = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    assert places[-1] == "charger"

@@ -198,7 +198,7 @@ function_words: [the, a, an, to, from, in, "on", at, of, for, with, into, onto, 
 # wherever they stand.
 idle_phrases: [wherever it is, wherever they are, wherever it may be, wherever you find it, does not matter which one, does not matter which, no matter which one, whichever one, any of them is fine,
                whenever you get a sec, whenever you get a chance, whenever you get a moment, when you get a sec,
-               to take with you, to bring along, to carry along, for a moment, for a bit, for a sec, briefly, one at a time, one by one, in this order, in that order, all day, all morning, all afternoon, at the moment, for now, right now, lately,
+               to take with you, to take along, to bring along, to carry along, to have with you, for a moment, for a bit, for a sec, briefly, one at a time, one by one, in this order, in that order, all day, all morning, all afternoon, at the moment, for now, right now, lately,
                this morning, this afternoon, tonight, today, yesterday, as usual, as always,
                for a while, for ages, at once, real quick, in a bit, when you get a chance,
                if you get a chance, when you can, if you can, heads up, just so you know, fyi,

@@ -687,6 +687,11 @@ class ClauseParser:
             clause.role = "swap"  # "swap the bread and the butter", "switch it with the snacks"
             return [t for t in tokens[1:] if t not in ("around", "round", "over", "places")]
         ooc = _ooc_verb(tokens, 0)
+        dock = self._charging_place() if ooc is not None and _lemma_in(tokens[0], {"charge", "recharge"}) else None
+        if dock is not None and (sense := self._go_sense()) is not None:
+            clause.verb, clause.role = sense, "navigate"  # "go charge": a robot charges by going to its dock
+            clause.args["to"] = [Mention("place", [dock], text=tokens[0])]
+            return [t for t in tokens[1:] if t not in ("up", "yourself", "itself")]
         if ooc is not None and not (ooc[1] == 1 and self.grounder.is_name_start(tokens, 0)):
             word, _, capability = ooc
             raise Refusal(f"no skill for {capability} ('{word}'): this robot can only "
@@ -739,6 +744,14 @@ class ClauseParser:
         hits = [h for h in self.lex.verb_heads if abs(len(h) - len(word)) <= 1 and OSA.distance(word, h) <= 1]
         return hits[0] if len(hits) == 1 else None
 
+    def _charging_place(self) -> str | None:
+        """The one place of the world named for charging (by its name or an alias), if any."""
+        vocab = self.grounder.vocab
+        places = set(vocab.locations) | set(vocab.spawns) | set(vocab.rooms)
+        named = {p for p in places if "charg" in p} | {t for a, t in vocab.aliases.items() if "charg" in a and t in places}
+        named = {vocab.spawn_parents.get(p, p) for p in named}  # a location and its spawn are one place
+        return next(iter(named)) if len(named) == 1 else None
+
     def _go_sense(self) -> VerbSense | None:
         """The contract verb for going somewhere."""
         return next((v for v in self.lex.verbs.values() if v.role == "navigate" and not v.transfer and not v.back), None)
@@ -757,6 +770,8 @@ class ClauseParser:
         """Clauses that state facts rather than give orders: where the operator is, where a thing
         is ("the bread is in the pantry", "there is soda in the fridge", "somebody left the
         butter on the table")."""
+        while len(tokens) > 2 and tokens[0] in ("maybe", "perhaps", "probably", "possibly"):
+            tokens = tokens[1:]  # "maybe I left the butter on the desk"
         k = 1
         while k < len(tokens) and tokens[k] in MODALS:
             k += 1  # "I might have left ..."

@@ -113,7 +113,10 @@ def order_clauses(clauses: list[Clause]) -> list[Clause]:
         _move_before_group(s)
     out: list[list[Clause]] = []
     for s in sentences:
-        firsts = [c for c in s[1:] if c.first]
+        firsts: list[Clause] = []
+        for k in range(1, len(s)):
+            if s[k].first and s[k] not in firsts:
+                firsts += s[k:_group_end(s, k)]  # "but first swing by the kitchen and grab a snack": both
         if firsts:
             rest = [c for c in s if c not in firsts]
             s[:] = firsts + rest
@@ -426,6 +429,8 @@ class Planner:
             self.notes.append(f"noted that there is no {things[0]} at {', '.join(places)}")
             return
         for thing in things:
+            if "or" in c.markers and thing in self.beliefs:  # "... in the pantry, or it's still in the fridge"
+                places = [*self.beliefs[thing], *(p for p in places if p not in self.beliefs[thing])]
             self.beliefs[thing] = places
             self.last_thing = thing
             for item in _walk(self.items):  # "..., you will find it in the fridge"
