@@ -477,3 +477,9 @@ def test_an_action_at_each_stop_follows_every_stop(nav, gate) -> None:
     steps = [name for name, _ in skills(tree)]
     assert steps == ["Navigate", "Spin", "Navigate", "Spin", "Navigate"], steps
     assert refusal(nav, "Spin around at each.")  # no tour to do it at: refused, not guessed
+
+
+def test_a_purpose_to_say_hi_is_the_facing_not_speech(nav, gate) -> None:
+    tree = tree_of(nav, gate, "As soon as a person walks up, face them for a few seconds to say hello, then go to the elevator.")
+    assert "HeadingController" in [name for name, _ in skills(tree)]
+    assert "speech" in refusal(nav, "Announce to everyone that the elevator is broken.")
