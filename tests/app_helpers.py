@@ -6,11 +6,25 @@ import asyncio
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
+
+import pytest
 
 from console.settings import RobotSettings, Settings
 
 PROMPT = "Go to pantry, detect bread, and pick it up"
+
+
+@pytest.fixture(autouse=True)
+def isolated_dirs(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """Each test its own config and data dirs, and no LLM keys from the caller's environment
+    (imported by a test module, it applies to every test there)."""
+    monkeypatch.setenv("GRAFT_CONFIG_DIR", str(tmp_path / "config"))
+    monkeypatch.setenv("GRAFT_DATA_DIR", str(tmp_path / "data"))
+    for key in ("ANTHROPIC_API_KEY", "OLLAMA_HOST"):
+        monkeypatch.delenv(key, raising=False)
+    return tmp_path
 
 
 def fetch_tree(location: str) -> dict[str, Any]:

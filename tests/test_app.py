@@ -17,7 +17,7 @@ from textual.message import Message
 from textual.widgets import TextArea
 from textual.widgets._footer import FooterKey
 
-from app_helpers import PROMPT, TypoSynthesizer, console_settings, ready, wait_until
+from app_helpers import PROMPT, TypoSynthesizer, console_settings, isolated_dirs, ready, wait_until  # noqa: F401
 from console.app import load_themes, make_app
 from console.commands import PROVIDERS
 from console.log import read_events
@@ -31,15 +31,6 @@ from robot.formats import btcpp_xml
 from robot.ir import Action
 
 SIZE = (120, 40)
-
-
-@pytest.fixture(autouse=True)
-def isolated_dirs(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
-    monkeypatch.setenv("GRAFT_CONFIG_DIR", str(tmp_path / "config"))
-    monkeypatch.setenv("GRAFT_DATA_DIR", str(tmp_path / "data"))
-    for key in ("ANTHROPIC_API_KEY", "OLLAMA_HOST"):
-        monkeypatch.delenv(key, raising=False)
-    return tmp_path
 
 
 async def type_command(pilot: Any, prompt: str = PROMPT, keys: bool = False) -> None:

@@ -9,12 +9,11 @@ import json
 import os
 import subprocess
 import sys
-from pathlib import Path
 from typing import Any
 
 import pytest
 
-from app_helpers import console_settings, ready, wait_until
+from app_helpers import console_settings, isolated_dirs, ready, wait_until  # noqa: F401
 from console.agent.claude import ClaudeAgent
 from console.agent.loop import run_agent
 from console.agent.ollama import OllamaAgent
@@ -34,15 +33,6 @@ DELIVERS = {"root": seq(pick_from("fridge", "butter"), act("navigate", target_lo
 def claude_script(doc: dict[str, Any]) -> list[Any]:
     return [message(text("I read the contract and submit the tree."), tool_use("validate_bt", {"bt": doc, "format": "json"})),
             message(text("The tree is valid."))]
-
-
-@pytest.fixture(autouse=True)
-def isolated_dirs(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
-    monkeypatch.setenv("GRAFT_CONFIG_DIR", str(tmp_path / "config"))
-    monkeypatch.setenv("GRAFT_DATA_DIR", str(tmp_path / "data"))
-    for key in ("ANTHROPIC_API_KEY", "OLLAMA_HOST"):
-        monkeypatch.delenv(key, raising=False)
-    return tmp_path
 
 
 def test_graft_run_refuses_a_claude_tree_that_misses_the_destination() -> None:

@@ -57,7 +57,8 @@ from console.agent.offline.english import (
 from console.agent.offline.lexicon import Lexicon, VerbSense
 from console.agent.offline.normalize import is_common_english, language
 
-_TABLES_EARLY = language()
+LANGUAGE = language()
+"""The pipeline's English (language.yaml), read once."""
 
 
 class Refusal(Exception):
@@ -244,7 +245,7 @@ class ClauseParser:
             self.next_aside = following if _counts_attempts(following) else []
             if sentence.tokens is self.consumed_aside:
                 continue
-            if self.next_aside and self._retry_sentence(sentence.tokens):
+            if self.next_aside and _has_phrase(sentence.tokens, RETRY_PHRASES):
                 self.consumed_aside = following
             clauses += self._sentence(condition or sentence.tokens, number, condition is not None)
         self._judge_unread(clauses)
@@ -393,7 +394,7 @@ class ClauseParser:
         for chunk in self.split_clauses(tokens):
             if condition and not out:
                 chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
-            if self._retry(chunk, tokens):
+            if self._retry(chunk):
                 continue
             self._scan_list(chunk.tokens)
             chunk.tokens = self._time_limit(chunk.tokens)
@@ -1208,7 +1209,7 @@ class ClauseParser:
             return "places: " + ", ".join([*v.rooms, *v.locations])
         return "objects: " + ", ".join(v.categories)
 
-    def _retry(self, chunk: Chunk, sentence: list[str]) -> bool:
+    def _retry(self, chunk: Chunk) -> bool:
         """Clauses about trying a step again: "if the grab fails" (which step) and "just try again
         (two or three goes is fine)" (how often). They become ``self.retries``: role -> attempts."""
         tokens = chunk.tokens
@@ -1223,18 +1224,11 @@ class ClauseParser:
         role = self.retry_role or (self.last_verbal.role if self.last_verbal is not None else None)
         if role is None:
             return False
-        counts = [n for n in (_number(t) for t in [*tokens, *self._following_aside(sentence)]) if n]
+        counts = [n for n in (_number(t) for t in [*tokens, *self.next_aside]) if n]  # "(two or three goes)"
         attempts = max(counts) if counts else 2
         self.retries[role] = max(attempts, 2)
         self.notes.append(f"the robot tries each {role} up to {self.retries[role]} times")
         return True
-
-    def _retry_sentence(self, tokens: list[str]) -> bool:
-        return _has_phrase(tokens, RETRY_PHRASES)
-
-    def _following_aside(self, sentence: list[str]) -> list[str]:
-        """The parenthesis right after the current sentence ("(two or three goes is fine)")."""
-        return self.next_aside
 
     def _role_named(self, tokens: list[str]) -> str | None:
         """The skill role a clause names by a verb or its noun ("the grab", "the pick-up")."""
@@ -1391,10 +1385,10 @@ class ClauseParser:
 # ---------------------------------------------------------------------------- helpers
 
 
-NUMBERS: dict[str, int] = _TABLES_EARLY["numbers"]
-RETRY_PHRASES = [tuple(p.split()) for p in _TABLES_EARLY["retry_phrases"]]
-FAILURE_WORDS = [tuple(p.split()) for p in _TABLES_EARLY["failure_words"]]
-ATTEMPT_WORDS = frozenset(_TABLES_EARLY["attempt_words"])
+NUMBERS: dict[str, int] = LANGUAGE["numbers"]
+RETRY_PHRASES = [tuple(p.split()) for p in LANGUAGE["retry_phrases"]]
+FAILURE_WORDS = [tuple(p.split()) for p in LANGUAGE["failure_words"]]
+ATTEMPT_WORDS = frozenset(LANGUAGE["attempt_words"])
 
 
 ADVERBS = frozenset({"only", "just", "already", "still", "also", "never", "ever", "really", "since", "now"})
@@ -1408,8 +1402,8 @@ def _after_auxiliary(tokens: list[str], i: int) -> bool:
     return k >= 0 and tokens[k] in AUXILIARIES
 
 
-TIME_LEADS = sorted((tuple(p.split()) for p in _TABLES_EARLY["time_limit_leads"]), key=len, reverse=True)
-TIME_UNITS: dict[str, int] = _TABLES_EARLY["time_units"]
+TIME_LEADS = sorted((tuple(p.split()) for p in LANGUAGE["time_limit_leads"]), key=len, reverse=True)
+TIME_UNITS: dict[str, int] = LANGUAGE["time_units"]
 
 
 def _is_decimal(token: str) -> bool:
@@ -1436,7 +1430,7 @@ QUANTITY_WORDS = frozenset({"any", "some", "every", "all", "both", "each", "what
 VAGUE_HEADS = frozenset({"thing", "things", "item", "items", "stuff", "object", "objects", "everything", "anything",
                          "something", "whatever", "one", "all", "both", "edible", "food"})
 VAGUE_WORDS = frozenset({"everything", "these", "those", "all", "them", "the following", "things", "stuff", "items"})
-FILLER_WORDS = FILLERS | frozenset(w for w in _TABLES_EARLY["filler"] if " " not in w)
+FILLER_WORDS = FILLERS | frozenset(w for w in LANGUAGE["filler"] if " " not in w)
 SCRATCH_VERBS = [tuple(p.split()) for p in ("scratch", "forget", "forget about", "cancel", "never mind",
                                           "leave out", "cross out", "cross off", "strike", "scrap")]
 SWAP_VERBS = {"swap", "switch", "exchange", "trade", "interchange"}
@@ -1445,10 +1439,9 @@ PUT_PAST = frozenset({"left", "put", "dropped", "placed", "stored", "kept", "for
 MODALS = frozenset({"might", "may", "must", "could", "probably", "have", "has", "had", "maybe", "think", "i", "already"})
 CLOSED_PAST = frozenset({"shut", "closed", "locked"})
 AUXILIARIES = frozenset({"is", "are", "was", "were", "been", "has", "have", "had", "be", "being", "got", "get"})
-_TABLES = language()
-IDLE_PHRASES = sorted((tuple(p.split()) for p in _TABLES["idle_phrases"]), key=len, reverse=True)
-TRAILING_PARTICIPLES = frozenset(_TABLES["trailing_participles"])
-ORDINALS: dict[str, int] = _TABLES["ordinals"]
+IDLE_PHRASES = sorted((tuple(p.split()) for p in LANGUAGE["idle_phrases"]), key=len, reverse=True)
+TRAILING_PARTICIPLES = frozenset(LANGUAGE["trailing_participles"])
+ORDINALS: dict[str, int] = LANGUAGE["ordinals"]
 LIST_WORDS = frozenset({"one", "ones", "of", "them", "those", "these", "two", "three", "four", "spots",
                         "places", "things", "items", "mentioned", "named", "listed", "i", "said"})
 
