@@ -160,13 +160,13 @@ class Composer:
         self.rootstocks: dict[str, RootstockView] = dict(sorted(contract.rootstocks.items()))
         self.used: list[str] = []
         self.state = RobotState()
+        """The robot as the command is given: closed furniture is opened before it is searched."""
         self.closed: set[str] = set()
         """Places the operator said are closed."""
         self.retries: dict[str, int] = {}
+        """Role -> attempts the operator allowed ("if the grab fails, try again")."""
         self.time_limit: float | None = None
         """Seconds the whole task may take ("within two minutes"), or None."""
-        """Role -> attempts the operator allowed ("if the grab fails, try again")."""
-        """The robot as the command is given: closed furniture is opened before it is searched."""
 
     def compose(self, items: list[Item]) -> dict[str, Any]:
         self.used = []
