@@ -101,6 +101,7 @@ class GraftApp(App[None]):
         Binding("n", "replay_step", "Step", id="graft.replay.step", priority=True),
         Binding("plus,equals_sign", "replay_speed(True)", "Faster", id="graft.replay.faster", priority=True),
         Binding("minus", "replay_speed(False)", "Slower", id="graft.replay.slower", priority=True),
+        Binding("end", "replay_end", "Jump to end", id="graft.replay.end", priority=True),
     ]
 
     #: True while a tree runs on the robot; the footer offers "Cancel run" only then.
@@ -427,8 +428,9 @@ class GraftApp(App[None]):
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
         if action == "cancel_run":
             return self.executing
-        if action.startswith("replay_"):
-            return self._replay_screen() is not None
+        if action.startswith("replay_"):  # the replay on top (or its recorded modal), not the palette over it
+            replay = self._replay_screen()
+            return replay is not None and (self.screen is replay or isinstance(self.screen, ConfirmScreen))
         if action in ("reset_world", "export"):
             return self.live and self._replay_screen() is None
         return True
@@ -577,6 +579,11 @@ class GraftApp(App[None]):
         if screen:
             screen.change_speed(faster)
 
+    def action_replay_end(self) -> None:
+        screen = self._replay_screen()
+        if screen:
+            screen.jump_to_end()
+
     # --- shutdown ------------------------------------------------------------------------
 
     async def action_quit(self) -> None:
@@ -681,8 +688,7 @@ def cli_main(argv: list[str]) -> int:
             return 2
         if args.headless:
             return headless(Path(path), speed=args.speed)
-        make_app(replay=Path(path), speed=1.0 if args.speed is None else args.speed, write_log=False).run()
-        return 0
+        return run_console(make_app(replay=Path(path), speed=1.0 if args.speed is None else args.speed, write_log=False))
     settings = load_settings()
     for field, value in (("robot", args.robot), ("world", args.world), ("url", args.url), ("token_file", args.token_file)):
         if value is not None:
@@ -694,5 +700,11 @@ def cli_main(argv: list[str]) -> int:
     except OSError as exc:
         print(f"error: {exc}")
         return 2
-    make_app(settings=settings, target=target, synth=args.synth).run()
-    return 0
+    return run_console(make_app(settings=settings, target=target, synth=args.synth))
+
+
+def run_console(app: GraftApp) -> int:
+    """Run the console in this terminal; the exit code is 0 only when it ended without a crash
+    (Textual prints the traceback of an unhandled error and sets its return code)."""
+    app.run()
+    return app.return_code or 0

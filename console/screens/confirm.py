@@ -3,7 +3,7 @@
 The intent check's warnings (a step the command asked for that the tree lacks, or that the tree
 was not cross-checked with the command) stand on lines of their own above the notes. Nothing moves
 without Execute. In replay the modal is shown as it was, but its buttons do nothing:
-the recorded decision closes it.
+the recorded decision closes it (esc closes the replay).
 """
 
 from __future__ import annotations
@@ -90,6 +90,12 @@ class ConfirmScreen(ModalScreen[str | None]):
     def action_choose(self, choice: str) -> None:
         if self.interactive:
             self.dismiss(choice)
+        elif choice == "cancel":  # a replayed modal: esc closes the replay it belongs to
+            from console.screens.replay import ReplayScreen
+
+            replay = next((s for s in reversed(self.app.screen_stack) if isinstance(s, ReplayScreen)), None)
+            if replay is not None:
+                replay.close()
 
     @on(Button.Pressed)
     def _pressed(self, event: Button.Pressed) -> None:

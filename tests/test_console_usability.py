@@ -1,0 +1,107 @@
+"""The console as a new operator meets it: overlays, connecting, tokens, small terminals, the
+command line, remembered settings, the contract panel, labels and replay pacing.
+
+Each test drives the real app with Textual's pilot against the real robot server over stdio
+(HTTP for the token tests), the real offline synthesizer unless a test says otherwise.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from app_helpers import PROMPT, console_settings, isolated_dirs, ready, wait_until  # noqa: F401
+from console.app import make_app
+from console.log import LogEvent, read_events
+from console.screens.confirm import ConfirmScreen
+from console.screens.contract import ContractScreen
+from console.screens.replay import ReplayScreen
+
+SIZE = (120, 40)
+
+
+async def type_command(pilot: Any, prompt: str = PROMPT) -> None:
+    app = pilot.app
+    app.main.command.focus()
+    app.main.command.value = prompt
+    await pilot.press("enter")
+
+
+async def until_confirm(pilot: Any) -> ConfirmScreen:
+    return await wait_until(pilot, lambda: isinstance(pilot.app.screen, ConfirmScreen) and pilot.app.screen)
+
+
+async def run_to_the_end(pilot: Any, prompt: str = PROMPT) -> None:
+    app = pilot.app
+    await type_command(pilot, prompt)
+    await until_confirm(pilot)
+    await pilot.press("x")
+    await wait_until(pilot, lambda: app.main.attempts.result, timeout=60)
+
+
+def logged(app: Any) -> list[LogEvent]:
+    return list(read_events(app.log_path))
+
+
+# --- replay opened from the palette ----------------------------------------------------------
+
+async def test_closing_a_replay_from_the_palette_while_it_plays_fast_is_clean() -> None:
+    app = make_app(settings=console_settings(), remember=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        await run_to_the_end(pilot)
+        await pilot.pause(0.3)  # the log writer catches up
+        # the same session as if the operator had taken half a second per event (a fast simulation
+        # leaves milliseconds between them): at 16x it plays for a while
+        slow = app.log_path.with_name("slow.jsonl")
+        slow.write_text("".join(json.dumps({**e.model_dump(), "t": 1000.0 + e.seq / 2}) + "\n" for e in logged(app)))
+        for _ in range(3):  # close it at several moments of its play
+            app.open_replay(slow)
+            replay = await wait_until(pilot, lambda: isinstance(app.screen, ReplayScreen) and app.screen)
+            await pilot.press("plus", "plus", "plus", "plus")
+            await wait_until(pilot, lambda: replay.position > 3, step=0.01)
+            assert not replay.finished, "closed while it still plays"
+            await pilot.press("escape")
+            await wait_until(pilot, lambda: app.screen is app.main)
+            await pilot.pause(0.3)  # the worker had time to apply another event, if it were still alive
+        assert app.is_running and app.return_code is None
+        assert not any(isinstance(s, (ReplayScreen, ConfirmScreen)) for s in app.screen_stack)
+        app.open_replay(slow)  # esc on the replayed confirm modal closes the replay too
+        replay = await wait_until(pilot, lambda: isinstance(app.screen, ReplayScreen) and app.screen)
+        replay.paused = True
+        plan_at = next(i for i, e in enumerate(replay.events) if e.kind == "plan")
+        while replay.position <= plan_at:
+            await pilot.press("n")
+            await pilot.pause(0.01)
+        await wait_until(pilot, lambda: isinstance(app.screen, ConfirmScreen))
+        await pilot.press("escape")
+        await wait_until(pilot, lambda: app.screen is app.main)
+        assert app.return_code is None
+
+
+def test_a_crash_in_the_console_exits_non_zero(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """`graft replay FILE` (and `graft`) report a crash in the exit code, not 0 after a traceback."""
+    from textual.app import App
+
+    from console.app import GraftApp, cli_main
+    from console.log import SessionLog
+
+    with SessionLog(tmp_path / "one.jsonl") as log:
+        log.append("session_started", {"robot": "pyrobosim"})
+        log.append("command", {"prompt": "go"})
+
+    def crash(self: ReplayScreen) -> None:
+        raise RuntimeError("a defect in a screen")
+
+    async def close(pilot: Any) -> None:
+        await pilot.pause(0.2)
+        await pilot.press("q")
+
+    monkeypatch.setattr(GraftApp, "run", lambda self: App.run(self, headless=True, auto_pilot=close))
+    assert cli_main(["replay", str(tmp_path / "one.jsonl"), "--speed", "0"]) == 0
+    monkeypatch.setattr(ReplayScreen, "on_mount", crash)
+    assert cli_main(["replay", str(tmp_path / "one.jsonl")]) == 1
