@@ -426,8 +426,8 @@ class GraftApp(App[None]):
             self.cancel_run()
 
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
-        if action == "cancel_run":
-            return self.executing
+        if action == "cancel_run":  # esc: on the main screen only; over it, esc closes the overlay
+            return self.executing and self.screen is self.main
         if action.startswith("replay_"):  # the replay on top (or its recorded modal), not the palette over it
             replay = self._replay_screen()
             return replay is not None and (self.screen is replay or isinstance(self.screen, ConfirmScreen))

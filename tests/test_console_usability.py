@@ -105,3 +105,31 @@ def test_a_crash_in_the_console_exits_non_zero(tmp_path: Path, monkeypatch: pyte
     assert cli_main(["replay", str(tmp_path / "one.jsonl"), "--speed", "0"]) == 0
     monkeypatch.setattr(ReplayScreen, "on_mount", crash)
     assert cli_main(["replay", str(tmp_path / "one.jsonl")]) == 1
+
+
+# --- esc closes the topmost overlay first ------------------------------------------------------
+
+async def test_escape_closes_an_overlay_and_leaves_the_run_alone() -> None:
+    from textual.command import CommandPalette
+
+    app = make_app(settings=console_settings(realtime=True), remember=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        await type_command(pilot)
+        await until_confirm(pilot)
+        await pilot.press("x")
+        await wait_until(pilot, lambda: app.main.bt.statuses.get("root/0") == "RUNNING")
+        await pilot.press("f2")
+        await wait_until(pilot, lambda: isinstance(app.screen, ContractScreen))
+        await pilot.press("escape")
+        await wait_until(pilot, lambda: app.screen is app.main)
+        await pilot.press("ctrl+p")
+        await wait_until(pilot, lambda: isinstance(app.screen, CommandPalette))
+        await pilot.press("escape")
+        await wait_until(pilot, lambda: app.screen is app.main)
+        await pilot.pause(0.3)
+        assert app.executing, "the run goes on: esc closed the overlays"
+        assert "cancel_requested" not in [e.kind for e in logged(app)]
+        await pilot.press("escape")  # on the main screen, as the footer says, esc cancels
+        await wait_until(pilot, lambda: app.main.attempts.result, timeout=20)
+        assert app.main.attempts.result.startswith("CANCELLED")
