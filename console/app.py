@@ -37,7 +37,7 @@ from console.screens.contract import ContractScreen
 from console.screens.edit import EditScreen
 from console.screens.main import MainScreen
 from console.screens.replay import ReplayScreen
-from console.session import RobotError, RobotSession, RobotTarget
+from console.session import ConnectionRefused, RobotError, RobotSession, RobotTarget
 from console.settings import Settings, data_dir, load_history, load_settings, save_history, save_settings
 from console.summary import summarize
 from console.widgets.command_input import CommandInput
@@ -143,6 +143,10 @@ class GraftApp(App[None]):
         self._shutting_down = False
         self._pending: list[tuple[str, dict[str, Any]]] = []
         self._screen_ready = False
+        #: A command typed while the robot was still connecting: it runs once connected.
+        self.queued: str | None = None
+        #: Why the last connection attempt failed (None: connected, or still trying).
+        self.not_connected: str | None = None
         self.started = time.perf_counter()
         #: The wall clock the event log stamps live events with (tests fix it for snapshots).
         self.clock = time.time
@@ -188,16 +192,33 @@ class GraftApp(App[None]):
         try:
             contract = await session.start()
         except (RobotError, OSError, ValueError) as exc:
-            self.emit("notice", {"level": "error", "message": f"cannot reach the robot: {exc}"})
-            assert self.main is not None
-            self.main.status.connection = "disconnected"
+            # an event, not a widget write: it reaches the screen after session_started, in order
+            self.not_connected = str(exc)
+            self.emit("connection_failed", {"message": str(exc), "refused": isinstance(exc, ConnectionRefused),
+                                            "status": getattr(exc, "status", None)})
+            self._give_back_queued()
             return
         self.session = session
+        self.not_connected = None
         self.emit("contract", {"view": contract.model_dump(mode="json")})
         self.emit("geometry", {"geometry": await self._geometry()})
         await self.refresh_world()
         self.ready.set()
         self.heartbeat()
+        if self.queued is not None:
+            prompt, self.queued = self.queued, None
+            self.emit("notice", {"level": "info", "message": f"connected: running the queued command « {prompt} »"})
+            self._run_command(prompt)
+
+    def _give_back_queued(self) -> None:
+        """The connection failed with a command queued: it goes back into the command line."""
+        if self.queued is None:
+            return
+        prompt, self.queued = self.queued, None
+        self.emit("notice", {"level": "error", "message": f"not connected: the queued command « {prompt} » did not "
+                                                         "run; it is back in the command line"})
+        if self.main is not None and self._screen_ready:
+            self.main.command.restore(prompt)
 
     @work(exclusive=True, group="heartbeat")
     async def heartbeat(self) -> None:
@@ -239,6 +260,9 @@ class GraftApp(App[None]):
             self.emit("world", {"state": state})
 
     def _session_event(self, kind: str, data: dict[str, Any]) -> None:
+        if kind == "refused":  # the server refused a reconnect (its token changed): it stops trying
+            self.not_connected = str(data.get("message"))
+            self.ready.clear()
         if not self._shutting_down:
             self.emit(kind, data)
 
@@ -280,17 +304,27 @@ class GraftApp(App[None]):
         if not self.live:
             return
         if self.session is None or not self.ready.is_set():
-            self.notify("still connecting to the robot…", severity="warning")
+            if self.not_connected is not None:  # the session stopped trying: say why, keep the command
+                if self.main is not None:
+                    self.main.command.restore(message.prompt)
+                self.emit("notice", {"level": "error", "message": f"not connected: {self.not_connected} "
+                                                                 "(ctrl+p robot: reconnect tries again)"})
+                return
+            self.queued = message.prompt  # still connecting: it runs once the robot is there
+            self.emit("command_queued", {"prompt": message.prompt})
             return
-        if self.executing:
-            self.notify("the robot is executing a tree; esc cancels it", severity="warning")
+        if self.executing or (self.main is not None and self.main.synthesizing):
+            if self.main is not None:
+                self.main.command.restore(message.prompt)
+            self.notify("the robot is executing a tree; esc cancels it" if self.executing
+                        else "still synthesizing the last command…", severity="warning")
             return
-        if self.main is not None and self.main.synthesizing:
-            self.notify("still synthesizing the last command…", severity="warning")
-            return
+        self._run_command(message.prompt)
+
+    def _run_command(self, prompt: str) -> None:
         if self.remember and self.main is not None:
             save_history(self.main.command.history, self.settings.history_size)
-        self.synthesize(message.prompt)
+        self.synthesize(prompt)
 
     def make_agent(self) -> Agent:
         if self._agent is not None:
@@ -485,6 +519,7 @@ class GraftApp(App[None]):
     async def restart_session(self) -> None:
         old, self.session = self.session, None
         self.ready.clear()
+        self.not_connected = None
         if old is not None:
             self._shutting_down = True
             await old.close()

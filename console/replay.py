@@ -62,6 +62,12 @@ def describe_event(kind: str, data: dict[str, Any]) -> str | None:
         return f"the robot server dropped ({d.get('target')}); reconnecting…"
     if kind == "reconnected":
         return f"reconnected to the robot ({d.get('target')})"
+    if kind == "connection_failed":
+        return str(d.get("message")) if d.get("refused") else f"cannot reach the robot: {d.get('message')}"
+    if kind == "refused":
+        return f"{d.get('message')}; not trying again"
+    if kind == "command_queued":
+        return f"not connected yet: « {d.get('prompt')} » is queued and runs once the robot is connected"
     if kind == "contract_fetched":
         return (f"contract: {d.get('robot')}: {len(d.get('skills') or [])} skills, {len(d.get('operators') or [])} operators, "
                 f"{len(d.get('rootstocks') or [])} rootstocks")

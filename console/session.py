@@ -73,6 +73,30 @@ class ConnectionLost(RobotError):
     """The connection to the robot server dropped and could not be restored."""
 
 
+class ConnectionRefused(ConnectionLost):
+    """The robot server answered, and refused this client (HTTP 401/403/404): trying again with the
+    same token and URL cannot help, so the session stops trying. The message says what to check."""
+
+    def __init__(self, message: str, status: int) -> None:
+        super().__init__(message)
+        self.status = status
+
+
+#: The one wording of a refused token, shared by the console and ``graft run --url``.
+TOKEN_REFUSED = "the robot server refused the token (401): check GRAFT_TOKEN / --token-file"
+TOKEN_MISSING = "the robot server wants a token and none was sent (401): check GRAFT_TOKEN / --token-file"
+
+
+def refusal_message(status: int, url: str | None, token_sent: bool) -> str:
+    """What an HTTP refusal means for the operator, in one line."""
+    if status == 401:
+        return TOKEN_REFUSED if token_sent else TOKEN_MISSING
+    if status in (403, 421):
+        return (f"the robot server refused the request ({status}): it does not accept the host name in {url}; "
+                "use the address it listens on (graft serve --host / --allowed-host)")
+    return f"the robot server answered {status} at {url}: is that its MCP endpoint (…/mcp)?"
+
+
 class RobotSession:
     """A warm session. Use ``async with RobotSession(target) as robot:`` or start()/close()."""
 
@@ -94,6 +118,9 @@ class RobotSession:
         self._stop: asyncio.Event = asyncio.Event()
         self._drop: asyncio.Event = asyncio.Event()
         self._failure: BaseException | None = None
+        #: Set when the server refused this client (bad token, wrong host or path): no more retries.
+        self.refused: ConnectionRefused | None = None
+        self._http_status: int | None = None
         self._reconnect_lock = asyncio.Lock()
 
     # --- lifecycle -----------------------------------------------------------------------
@@ -129,6 +156,8 @@ class RobotSession:
                                      return_when=asyncio.FIRST_COMPLETED)
         if ready not in done:
             ready.cancel()
+            if self.refused is not None:
+                raise self.refused
             failure = self._failure or (self._owner.exception() if self._owner and self._owner.done() else None)
             raise ConnectionLost(f"could not connect to the robot server ({self.target.describe()}): "
                                  f"{_describe(failure) if failure else 'timed out'}")
@@ -138,7 +167,8 @@ class RobotSession:
             if not self.target.url:
                 raise ValueError("an http robot target needs a url")
             headers = {"Authorization": f"Bearer {self.target.token}"} if self.target.token else {}
-            http = httpx2.AsyncClient(headers=headers, timeout=httpx2.Timeout(30.0, read=300.0))
+            http = httpx2.AsyncClient(headers=headers, timeout=httpx2.Timeout(30.0, read=300.0),
+                                      event_hooks={"response": [self._seen_response]})
             return Client(streamable_http_client(self.target.url, http_client=http), cache=None)
         command = self.target.server_command()
         params = StdioServerParameters(command=command[0], args=command[1:],
@@ -146,6 +176,12 @@ class RobotSession:
         if self.errlog is not None:
             return Client(stdio_client(params, errlog=self.errlog), cache=None)
         return Client(params, cache=None)
+
+    async def _seen_response(self, response: Any) -> None:
+        """Every HTTP response: the MCP client turns a refusal into a bare "error response", so
+        the status is noted here (401 is a token problem, not a server that is down)."""
+        if response.status_code in (401, 403, 404, 421) and self._client is None:
+            self._http_status = response.status_code
 
     async def _own_connection(self) -> None:
         """Hold the connection open; on a drop, connect again until asked to stop."""
@@ -165,6 +201,14 @@ class RobotSession:
                     await _first_of(self._stop.wait(), self._drop.wait())
             except Exception as exc:  # noqa: BLE001 - a failed connection is reported, then retried
                 self._failure = exc
+                status, self._http_status = self._http_status, None
+                if status is not None:  # refused: the same request will be refused again
+                    self.refused = ConnectionRefused(
+                        refusal_message(status, self.target.url, bool(self.target.token)), status)
+                    if attempt:  # a reconnect refused; a first connection is reported by start()
+                        self.on_event("refused", {"target": self.target.describe(), "status": status,
+                                                  "message": str(self.refused)})
+                    return
                 if not self._ready.is_set() and attempt == 0:
                     return  # the first connection failed: start() reports it
             finally:

@@ -87,8 +87,9 @@ def test_a_crash_in_the_console_exits_non_zero(tmp_path: Path, monkeypatch: pyte
     """`graft replay FILE` (and `graft`) report a crash in the exit code, not 0 after a traceback."""
     from textual.app import App
 
-    from console.app import GraftApp, cli_main
+    from console.app import GraftApp
     from console.log import SessionLog
+    from graft.cli import main
 
     with SessionLog(tmp_path / "one.jsonl") as log:
         log.append("session_started", {"robot": "pyrobosim"})
@@ -102,9 +103,9 @@ def test_a_crash_in_the_console_exits_non_zero(tmp_path: Path, monkeypatch: pyte
         await pilot.press("q")
 
     monkeypatch.setattr(GraftApp, "run", lambda self: App.run(self, headless=True, auto_pilot=close))
-    assert cli_main(["replay", str(tmp_path / "one.jsonl"), "--speed", "0"]) == 0
+    assert main(["replay", str(tmp_path / "one.jsonl"), "--speed", "0"]) == 0
     monkeypatch.setattr(ReplayScreen, "on_mount", crash)
-    assert cli_main(["replay", str(tmp_path / "one.jsonl")]) == 1
+    assert main(["replay", str(tmp_path / "one.jsonl")]) == 1
 
 
 # --- esc closes the topmost overlay first ------------------------------------------------------
@@ -133,3 +134,81 @@ async def test_escape_closes_an_overlay_and_leaves_the_run_alone() -> None:
         await pilot.press("escape")  # on the main screen, as the footer says, esc cancels
         await wait_until(pilot, lambda: app.main.attempts.result, timeout=20)
         assert app.main.attempts.result.startswith("CANCELLED")
+
+
+# --- connecting -----------------------------------------------------------------------------
+
+async def test_a_command_typed_while_connecting_is_queued_and_runs_once_connected(monkeypatch: pytest.MonkeyPatch) -> None:
+    from console.session import RobotSession
+
+    gate = asyncio.Event()
+    start = RobotSession.start
+
+    async def slow_start(self: RobotSession) -> Any:  # the robot takes its time to come up
+        await gate.wait()
+        return await start(self)
+
+    monkeypatch.setattr(RobotSession, "start", slow_start)
+    app = make_app(settings=console_settings(), remember=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await wait_until(pilot, lambda: app.main is not None and app.main.is_mounted)
+        await pilot.pause()
+        assert "connecting" in app.main.status.plain()
+        await type_command(pilot)
+        await pilot.pause()
+        entries = "\n".join(app.main.event_log.entries)
+        assert "not connected yet" in entries and PROMPT in entries, entries
+        assert "queued" in app.main.status.plain()
+        gate.set()
+        confirm = await until_confirm(pilot)
+        assert "bread" in "\n".join(confirm.plan["summary"])
+        assert any("running the queued command" in e for e in app.main.event_log.entries)
+    kinds = [e.kind for e in logged(app)]
+    assert kinds.index("command_queued") < kinds.index("connected") < kinds.index("command")
+
+
+@pytest.fixture(scope="module")
+def http_robot(tmp_path_factory: pytest.TempPathFactory) -> Any:
+    from tests.test_server_http import start_server
+
+    server = start_server(tmp_path_factory.mktemp("http"), token="the-right-token-0123456789")
+    try:
+        yield server
+    finally:
+        server.stop()
+
+
+@pytest.mark.parametrize("token", ["a-wrong-token-0123456789", None])
+async def test_a_refused_token_says_so_and_the_header_shows_the_real_state(http_robot: Any, token: str | None) -> None:
+    from console.session import RobotTarget
+
+    target = RobotTarget(transport="http", url=http_robot.url, token=token)
+    app = make_app(settings=console_settings(), target=target, remember=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await wait_until(pilot, lambda: app.main is not None and app.main.is_mounted)
+        await wait_until(pilot, lambda: any("(401)" in e for e in app.main.event_log.entries))
+        entries = "\n".join(app.main.event_log.entries)
+        assert "check GRAFT_TOKEN / --token-file" in entries
+        assert ("refused the token (401)" if token else "none was sent (401)") in entries
+        assert "Server returned an error response" not in entries
+        header = app.main.status.plain()
+        assert "refused (401)" in header and "connecting" not in header, header
+        await type_command(pilot, "Go to the kitchen")
+        await pilot.pause()
+        assert app.main.command.value == "Go to the kitchen", "the command stays in the line"
+        assert any(e.startswith("not connected: the robot server") for e in app.main.event_log.entries)
+        assert "queued" not in app.main.status.plain()
+
+
+async def test_the_session_reports_a_refused_token_as_a_robot_error(http_robot: Any) -> None:
+    """The wording `graft run --url` shows too: one RobotError, said once, no retries."""
+    from console.session import TOKEN_REFUSED, ConnectionRefused, RobotError, RobotSession, RobotTarget
+
+    session = RobotSession(RobotTarget(transport="http", url=http_robot.url, token="not-the-token-0123456789"))
+    with pytest.raises(RobotError) as raised:
+        await session.start()
+    await session.close()
+    assert str(raised.value) == TOKEN_REFUSED
+    assert isinstance(raised.value, ConnectionRefused) and raised.value.status == 401
+    async with RobotSession(RobotTarget(transport="http", url=http_robot.url, token=http_robot.token)) as robot:
+        assert (await robot.call("get_world_state"))["robot_room"]

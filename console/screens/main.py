@@ -115,6 +115,19 @@ class MainScreen(Screen[None]):
     def _on_disconnected(self, d: dict[str, Any]) -> None:
         self.status.connection = "reconnecting" if self.live else "replay (disconnected)"
 
+    def _on_connection_failed(self, d: dict[str, Any]) -> None:
+        """The session stopped trying: the header says so (never "connecting" after that)."""
+        state = f"refused ({d['status']})" if d.get("refused") and d.get("status") else "not connected"
+        self.status.connection = state if self.live else f"replay ({state})"
+        if self.status.activity.startswith("queued"):
+            self.status.activity = ""
+
+    def _on_refused(self, d: dict[str, Any]) -> None:
+        self._on_connection_failed({**d, "refused": True})
+
+    def _on_command_queued(self, d: dict[str, Any]) -> None:
+        self.status.activity = "queued: runs once connected"
+
     def _on_contract(self, d: dict[str, Any]) -> None:
         self.contract = ContractView.model_validate(d.get("view") or {})
         vocabulary = self.contract.vocabulary
@@ -129,11 +142,17 @@ class MainScreen(Screen[None]):
 
     def _on_world(self, d: dict[str, Any]) -> None:
         self.world.set_state(d.get("state"))
+        self._show_scenario(d.get("state"))
 
     def _on_world_reset(self, d: dict[str, Any]) -> None:
         self.world.set_change([])
         if d.get("state"):
             self.world.set_state(d["state"])
+            self._show_scenario(d["state"])
+
+    def _show_scenario(self, state: dict[str, Any] | None) -> None:
+        """The header names the episode the robot reports (a base's scenario), as it is now."""
+        self.status.scenario = str(((state or {}).get("mobile_base") or {}).get("scenario") or "")
 
     def _on_synth_changed(self, d: dict[str, Any]) -> None:
         self.status.synth = str(d.get("synth"))

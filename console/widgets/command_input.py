@@ -89,6 +89,12 @@ class CommandInput(Input):
         else:
             self.screen.focus_next()
 
+    def restore(self, prompt: str) -> None:
+        """Put a command that could not run back in the line (unless something new was typed)."""
+        if not self.value.strip():
+            self.value = prompt
+            self.cursor_position = len(self.value)
+
     def remember(self, prompt: str) -> None:
         if prompt and (not self.history or self.history[-1] != prompt):
             self.history.append(prompt)

@@ -11,7 +11,8 @@ from textual.widgets import RichLog
 from console.replay import describe_event
 
 _LEVEL = {"disconnected": "warning", "attempt_errors": "error", "notice": "warning", "cancel_requested": "warning",
-          "reconnected": "success", "attempt_valid": "success", "connected": "success"}
+          "reconnected": "success", "attempt_valid": "success", "connected": "success",
+          "connection_failed": "error", "refused": "error", "command_queued": "warning"}
 
 
 class EventLog(RichLog):

@@ -16,6 +16,8 @@ class StatusLine(Static):
     transport: reactive[str] = reactive("stdio")
     synth: reactive[str] = reactive("…")
     rootstocks: reactive[bool] = reactive(True)
+    scenario: reactive[str] = reactive("")
+    """The episode's scenario (a Panther's); empty for a robot without scenarios."""
     connection: reactive[str] = reactive("connecting")
     activity: reactive[str] = reactive("")
     mode: reactive[str] = reactive("live")
@@ -26,7 +28,8 @@ class StatusLine(Static):
     def render(self) -> Text:
         theme = self.app.current_theme
         colour = {"connected": theme.success, "connecting": theme.warning, "reconnecting": theme.warning,
-                  "disconnected": theme.error, "replay": theme.secondary}.get(self.connection.split(" ")[0], theme.warning)
+                  "disconnected": theme.error, "not": theme.error, "refused": theme.error,
+                  "replay": theme.secondary}.get(self.connection.split(" ")[0], theme.warning)
         parts: list[tuple[str, str]] = [
             ("graft  ", f"bold {theme.accent}"),
             (f"robot {self.robot}", "bold"),
@@ -34,6 +37,7 @@ class StatusLine(Static):
             (f" · synth {self.synth}", ""),
             (" · ", ""),
             ("M-Core" if self.rootstocks else "B1", f"bold {theme.primary}"),
+            *([(f" · scenario {self.scenario}", "")] if self.scenario else []),
             (" · ● ", f"bold {colour}"),
             (self.connection, str(colour)),
         ]
