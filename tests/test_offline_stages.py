@@ -271,3 +271,70 @@ def test_first_moves_its_whole_group_and_charging_is_going_to_the_dock(synth, ru
                  {"must_hold_category": "bread", "robot_at": "charger"})
     places = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
     assert places[-1] == "charger"
+
+
+# ---------------------------------------------------------------------------- the robot's world state as a hint
+
+
+def test_a_place_named_through_an_object_is_where_the_robot_last_saw_it(synth, runner) -> None:
+    result = run(synth, runner, "Leave the snacks wherever the soda is kept these days.",
+                 {"must_place_category_at": {"category": "snacks", "location": "desk"}}, variant={"move": {"soda": "desk_desktop"}})
+    assert any("last saw the soda at desk" in n for n in result.notes), result.notes
+    run(synth, runner, "Set the bread down next to the butter.",
+        {"must_place_category_at": {"category": "bread", "location": "table"}}, variant={"move": {"butter": "table_tabletop"}})
+
+
+def test_a_swap_without_places_uses_where_each_was_last_seen(synth, runner) -> None:
+    run(synth, runner, "Swap the butter and the bread around.",
+        {"must_place_category_at": [{"category": "butter", "location": "pantry"}, {"category": "bread", "location": "fridge"}]})
+
+
+def test_a_search_left_open_looks_first_where_the_object_was_seen(synth, runner) -> None:
+    result = run(synth, runner, "Fetch me the butter and put it on the desk.",
+                 {"must_place_category_at": {"category": "butter", "location": "desk"}},
+                 variant={"move": {"butter": "table_tabletop"}})
+    assert any("searches table," in n and "table first" in n for n in result.notes), result.notes
+
+
+@pytest.mark.parametrize("prompt", [
+    "Everything on the dining table belongs in the pantry.",
+    "Whatever is sitting on the dining table needs to go in the pantry.",
+])
+def test_where_a_bulk_of_things_should_end_up_is_an_order_to_move_each(synth, runner, prompt: str) -> None:
+    run(synth, runner, prompt, {"must_place_category_at": [{"category": "soda", "location": "pantry"},
+                                                           {"category": "butter", "location": "pantry"}]},
+        variant={"move": {"soda": "table_tabletop", "butter": "table_tabletop"}})
+
+
+def test_an_apposition_says_where_the_things_are(synth, runner) -> None:
+    run(synth, runner, "Both bits of rubbish, the one on the desk and the one in the bin, have to go in the dumpster.",
+        {"must_place_category_at": {"category": "waste", "location": "dumpster", "count": 2}})
+
+
+def test_a_place_in_the_wrong_room_is_the_one_of_its_kind_there(synth, runner) -> None:
+    result = run(synth, runner, "The soda has gone flat. Toss it in the bin in the trash room.",
+                 {"must_place_category_at": {"category": "soda", "location": "dumpster"}})
+    assert any("as dumpster" in n for n in result.notes), result.notes
+
+
+# ---------------------------------------------------------------------------- conditions
+
+
+@pytest.mark.parametrize("variant, success", [
+    ({"remove": ["snacks"]}, {"must_place_category_at": {"category": "bread", "location": "desk"}}),
+    ({}, {"must_place_category_at": {"category": "snacks", "location": "pantry"}, "not_holding": True}),
+])
+def test_a_condition_on_a_missing_thing_gates_what_follows(synth, runner, variant, success) -> None:
+    result = run(synth, runner, "If the snacks are missing, bring the bread to the desk.", success, variant=variant)
+    picks = [n["params"].get("object") for n in _walk(result.tree["root"]) if n.get("action") == "detect"]
+    assert "snacks" in picks, result.tree
+
+
+@pytest.mark.parametrize("prompt", [
+    "Any soda in the fridge? If yes -> table with it. If no -> over to the charger.",
+    "Should the fridge have a soda, bring it to the table. Should it be empty, wait at the charger.",
+    "Soda check: should the fridge have one, bring it to the table; should it be empty, park yourself at the charger.",
+])
+def test_conditions_written_with_arrows_or_inversion(synth, runner, prompt: str) -> None:
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "soda", "location": "table"}})
+    run(synth, runner, prompt, {"robot_at": "charger", "not_holding": True}, variant={"remove": ["soda"]})

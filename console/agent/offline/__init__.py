@@ -89,11 +89,11 @@ class OfflineSynthesizer:
             return Synthesis(refusal=f"the offline synthesizer writes PyTrees JSON trees; this robot "
                                      f"reads {self.contract.format}")
         normalized = self.normalizer.normalize(prompt)
-        parser = ClauseParser(self.lexicon, self.grounder, start=self.world.place)
+        parser = ClauseParser(self.lexicon, self.grounder, start=self.world.place, robot=self.world)
         parser.notes.extend(normalized.notes)
         try:
             clauses = parser.parse(normalized.joined)
-            planner = Planner(self.lexicon, self.grounder, parser.notes, start=self.world.place)
+            planner = Planner(self.lexicon, self.grounder, parser.notes, start=self.world.place, robot=self.world)
             self.composer.state = self.world
             items = planner.plan(order_clauses(clauses))
             self.composer.closed = set(planner.closed) if "open" not in planner.forbidden else set()

@@ -31,6 +31,9 @@ PUNCTUATION = frozenset({".", ",", ";", ":", "!", "?", "(", ")", "-", "->"})
 """Tokens kept for segmentation; every other token is a word or a number."""
 
 JOINED = {"->": "to", "(": ".", ")": ".", "-": ","}
+ARROW_AFTER_CONDITION = frozenset({"yes", "no", "so", "not", "found", "otherwise", "else", "then", "fails",
+                                   "failed", "none", "nothing", "empty", "there", "missing", "gone"})
+"""Words after which an arrow marks what to do next ("if yes -> ...", "not found -> ..."), not a route."""
 """How the punctuation only this stage keeps reads for stages that split text at '.' and ','."""
 
 RARE_WORD = 2_000
@@ -87,9 +90,14 @@ class Normalized:
 
     @property
     def joined(self) -> str:
-        """The tokens as one line of text, for stages that read text: "->" read as "to", a
-        parenthesis as a sentence of its own, a dash as a comma."""
-        return " ".join(JOINED.get(t, t) for t in self.tokens)
+        """The tokens as one line of text, for stages that read text: "->" read as "to" (but as a
+        comma after a condition: "if yes -> ..."), a parenthesis as a sentence of its own, a dash as
+        a comma."""
+        out = []
+        for k, t in enumerate(self.tokens):
+            after_condition = t == "->" and k > 0 and self.tokens[k - 1] in ARROW_AFTER_CONDITION
+            out.append("," if after_condition else JOINED.get(t, t))
+        return " ".join(out)
 
 
 class Normalizer:

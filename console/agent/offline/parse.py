@@ -56,6 +56,7 @@ from console.agent.offline.english import (
 )
 from console.agent.offline.lexicon import Lexicon, VerbSense
 from console.agent.offline.normalize import is_common_english, language
+from console.agent.offline.robot_state import RobotState
 
 LANGUAGE = language()
 """The pipeline's English (language.yaml), read once."""
@@ -209,11 +210,14 @@ class ClauseParser:
     """Turns one command into grounded clauses, using a lexicon and a grounder built from the
     contract. Collects notes (typo corrections) to say back to the operator."""
 
-    def __init__(self, lexicon: Lexicon, grounder: Grounder, start: str | None = None) -> None:
+    def __init__(self, lexicon: Lexicon, grounder: Grounder, start: str | None = None,
+                 robot: RobotState | None = None) -> None:
         self.lex = lexicon
         self.grounder = grounder
         self.start = start
         """Where the robot stands as the command is given, if the robot said."""
+        self.robot = robot or RobotState()
+        """The robot's state: where objects were last seen gives "next to the soda" a place."""
         self.notes: list[str] = []
         self.discourse = Discourse()
 
@@ -272,11 +276,36 @@ class ClauseParser:
                 out.append(merged)
                 i += 2
                 continue
+            if sentence.heading and following is not None and self._topic(sentence.tokens, following.tokens):
+                self.notes.append(f"read '{' '.join(t for t in sentence.tokens if t != ',')}' as the topic of what follows")
+                i += 1
+                continue
             out.append(sentence)
             i += 1
         return out
 
+    def _topic(self, heading: list[str], body: list[str]) -> bool:
+        """"Bread check, please: ..." — a short heading with no verb, naming nothing the body does not
+        name itself, only announces what follows."""
+        words = [t for t in heading if t not in DETERMINERS and t not in FILLERS and t != ","]
+        if not words or len(words) > 4 or self.lex.match_verb(heading, 0) is not None:
+            return False
+        named = self.names_in(heading)
+        if named <= self.names_in(body):
+            return not named & set(self.grounder.vocab.rooms)
+        things = [w for w in words if w not in GENERIC_WORDS]
+        found = self.grounder.ground(things[:1], THING) if len(named) == 1 and things else None
+        if found is None or found.entity is None or found.entity.is_place or found.entity.name not in named:
+            return False
+        self._remember(Mention("thing", [found.entity.name], [found.entity.kind], text=" ".join(words)))
+        return True  # "Soda check: should the fridge have one, ...": "one" is a soda
+
     def _merged(self, heading: Sentence, body: Sentence) -> Sentence | None:
+        if heading.tokens[:1] in (["empty"], ["clear"], ["tidy"]) and not {"to", "into", "onto"} & set(heading.tokens):
+            moved = _bulk_goal_as_move(body.tokens)  # "clear out the kitchen: everything in the fridge goes ..."
+            if moved != body.tokens:
+                self.notes.append(f"read '{' '.join(heading.tokens)}' as the heading of what follows it")
+                return Sentence(moved, question=body.question)
         head = [t for t in heading.tokens if t not in DETERMINERS]
         thing = self.grounder.longest(head, 0) if head else None
         if thing is not None and thing[0] == len(head) and any(e.kind in THING for e in thing[1]) \
@@ -391,7 +420,7 @@ class ClauseParser:
     def _sentence(self, tokens: list[str], number: int, condition: bool) -> list[Clause]:
         out: list[Clause] = []
         previous: Clause | None = None
-        for chunk in self.split_clauses(tokens):
+        for chunk in self.split_clauses(_bulk_goals_as_moves(_inverted_condition(tokens))):
             if condition and not out:
                 chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
             if self._retry(chunk):
@@ -561,7 +590,7 @@ class ClauseParser:
         special = self._operator_forms(clause, tokens)
         if special is not None:
             return special
-        tokens = _empty_as_move(tokens)
+        tokens = _bulk_goal_as_move(_empty_as_move(tokens))
         same = _do_the_same(tokens)
         if same is not None and previous is not None and previous.verb is not None:
             clause.verb, clause.role, clause.inherited = previous.verb, previous.role, True
@@ -671,7 +700,7 @@ class ClauseParser:
                     self.lex.match_verb(rest, 0) is not None or _ooc_verb(rest, 0) is not None):
                 return self._verb(clause, rest, previous)  # "go check the fridge", "come take it"
             clause.verb, clause.role = sense, sense.role
-            return rest
+            return rest[1:] if rest[:1] in (["yourself"], ["itself"]) else rest  # "park yourself at the dock"
         if tokens[0] in ("try", "attempt", "also") or _lemma_in(tokens[0], {"try"}):
             tokens = tokens[1:]
             if tokens and (hit := self.lex.match_verb(tokens, 0)) is not None:
@@ -700,6 +729,15 @@ class ClauseParser:
         if previous is None and (sense := self._verbless_transfer(tokens)) is not None:
             clause.verb, clause.role = sense, sense.role  # "soda from the fridge to the desk"
             return tokens
+        hit = _match_prep(tokens, 0)
+        k = len(tokens) - 1 - tokens[::-1].index("with") if "with" in tokens[1:] else 0
+        bare_place = k > 0 and hit is None and self.grounder.ground(_strip_det(tokens[:k]), PLACE).entity is not None
+        if k >= 1 and (hit is not None and hit[0] == "to" and k > 1 or bare_place):  # "onto the desk with it", "(->) desk with it"
+            reordered = [*tokens[k + 1 :], *(["to"] if bare_place else []), *tokens[:k]]
+            if tokens[k + 1 :] and (sense := self._verbless_transfer(reordered) or (
+                    self._transfer_sense() if tokens[k + 1] in PRONOUNS | PLURAL_PRONOUNS else None)) is not None:
+                clause.verb, clause.role = sense, sense.role
+                return reordered
         if previous is not None and previous.verb is not None:
             clause.verb, clause.role, clause.inherited = previous.verb, previous.role, True
             return tokens
@@ -722,8 +760,11 @@ class ClauseParser:
             target = [t for t in _strip_det(tail) if t not in FILLER_WORDS and t != ","]
             if not target or self.grounder.ground(target[:3], PLACE).entity is None and target[0] not in OPERATOR_WORDS:
                 return None
-            return next((v for v in self.lex.verbs.values() if v.transfer and v.text in ("move", "bring", "take")), None)
+            return self._transfer_sense()
         return None
+
+    def _transfer_sense(self) -> VerbSense | None:
+        return next((v for v in self.lex.verbs.values() if v.transfer and v.text in ("move", "bring", "take")), None)
 
     def _verb_typo(self, tokens: list[str]) -> tuple[list[str], tuple[VerbSense, int]] | None:
         """A misspelt verb one edit from a contract verb ("pcik up" -> "pick up"), reported."""
@@ -841,8 +882,16 @@ class ClauseParser:
             rest = [t for t in rest if t not in ("none", "nothing")]  # "if there are none"
         while rest and (rest[0] in COPULA_FILLERS or rest[0] in ("no", "some", "any")):
             rest = rest[1:]
+        if rest[:1] == ["gone"] and len(rest) > 1 and _match_prep(rest, 1) is None and rest[1] not in ("and", ","):
+            rest = rest[2:]  # "the bread has gone stale": how it is, not that it is missing
         if rest[:1] and rest[0] in ABSENCE:
             clause.absence = True  # "if they are gone": not there, not "goes"
+            if subject is not None and _strip_det(subject):  # "if the bread is missing": which thing
+                clause.direct += [m for m in self._coordinated(_strip_det(subject), THING, "thing") if m.kind == "thing"]
+            more = [t for t in rest[1:] if t not in ("and", ",")]
+            places = self._coordinated(_strip_det(more[1:]), SOURCE, "place") if more[:1] and _match_prep(more, 0) else []
+            if places:  # "if the bread is missing from the pantry"
+                clause.args["at"] = [m for m in places if m.kind == "place"]
             return [clause]
         goes = rest and (_lemma_in(rest[0], {"go", "belong", "end", "get", "land"}) or clause.goal)
         while goes and rest and rest[0] in ("up", "ends", "end", "gets", "get", "goes", "go", "lands", "land", "winds"):
@@ -998,6 +1047,8 @@ class ClauseParser:
             return False  # "to where you started": a place described by a clause, not a new order
         if self._inside_name(tokens, i):
             return False  # "a soft *drink*": part of a vocabulary phrase that began earlier
+        if _after_auxiliary(tokens, i) and len(lemma_candidates(tokens[i])) > 1:
+            return False  # "where the bread is *kept*": a passive participle, not an order
         return self.lex.match_verb(tokens, i) is not None or _ooc_verb(tokens, i) is not None
 
     def _finish(self, clause: Clause, segments: list[tuple[str, list[str]]],
@@ -1013,7 +1064,9 @@ class ClauseParser:
                 split += [(prep, words[:-1]), (toward if words[-1] == "there" else "", words[-1:])]
             else:
                 split.append((prep, words))  # "pick up the trash *there*", "bring it *here*"
+        previous_was_place = False
         for prep, words in split:
+            was_place, previous_was_place = previous_was_place, False
             keep_first = _ordinal(words) is not None  # "the first one" is a pick from a list
             words = [w for w in words if w not in FILLERS or w in ("first",)]
             words = [w for w in words if w != "first" or keep_first]
@@ -1022,9 +1075,16 @@ class ClauseParser:
             if prep == "with" and words in (["you"], ["yourself"], ["you", "back"]):
                 clause.with_you = True
                 continue  # "bring the bread with you": the robot carries it
+            if prep == "near" and last_place is not None and was_place:
+                self.notes.append(f"read '{' '.join(words)}' as describing {last_place}")
+                continue  # "the small bin right next to it": which bin, not a second place
             if prep == "near":  # "next to the bread on the table": a landmark, not a destination
                 landmark = self.grounder.ground(_strip_det(words), THING + SOURCE)
-                if landmark.entity is not None and not landmark.entity.is_place:
+                seen = self._seen_at(landmark.entity.name) if landmark.entity is not None \
+                    and not landmark.entity.is_place else None
+                if seen is not None:  # "next to the soda": where the soda is now
+                    words, prep = [seen], "at"
+                elif landmark.entity is not None and not landmark.entity.is_place:
                     self.notes.append(f"ignored '{' '.join(words)}' as a landmark: the robot places "
                                       "at a spawn, not next to an object")
                     landmark_only = landmark_only or " ".join(words)
@@ -1047,6 +1107,18 @@ class ClauseParser:
                 self.discourse.places = [last_place]  # "... and set it down there": at that place
                 continue
             other_room = self._other_room(mentions, last_place) if prep == "at" and last_place else None
+            alike = self._alike_in_room(last_place, mentions[0].names[0]) if other_room is not None else None
+            if alike is not None and last_place is not None:  # "the bin in the trash room": the dumpster
+                for bucket in [clause.direct, *clause.args.values()]:
+                    for m in bucket:
+                        if m.kind == "place" and m.names == [last_place]:
+                            m.names = [alike]
+                self.notes.append(f"read '{last_place} in the {mentions[0].names[0]}' as {alike}: {last_place} "
+                                  f"is in the {other_room}, and {alike} is the place of its kind in the "
+                                  f"{mentions[0].names[0]}")
+                self.discourse.places = [alike]
+                last_place = alike
+                continue
             if other_room is not None:
                 raise Refusal(f"{last_place} is in the {other_room}, not in the {mentions[0].names[0]}: "
                               "say which place you mean")
@@ -1058,9 +1130,34 @@ class ClauseParser:
             bucket.extend(mentions)
             places = [m for m in mentions if m.kind == "place" and len(m.names) == 1]
             last_place = places[-1].names[0] if places else last_place
+            previous_was_place = bool(places)
         if landmark_only and not clause.args.get("to") and not clause.args.get("at") and clause.role == "place":
             raise Refusal(f"I do not know where '{landmark_only}' is, so I can not put it next to it: name the place")
         return []
+
+    def _where_thing_is(self, words: list[str], text: str) -> Mention | None:
+        """"wherever the bread is kept", "where the soda lives": the place the robot last saw it;
+        None when no object is named there ("where it was" is the origin, read elsewhere)."""
+        thing = _strip_det([w for w in words if w not in COPULAS and w not in COPULA_FILLERS
+                            and w not in ("lives", "live", "belongs", "belong", "goes", "go")])
+        if not thing or thing[0] in PRONOUNS | PLURAL_PRONOUNS | OPERATOR_WORDS | {"i", "we", "you"}:
+            return None
+        hit = self.grounder.longest(thing, 0)  # "wherever the soda is kept *these days*"
+        entity = next((e for e in hit[1] if not e.is_place), None) if hit is not None else None
+        if entity is None:
+            return None
+        place = self._seen_at(entity.name)
+        if place is None:
+            raise Refusal(f"I do not know where the {entity.name} is now ('{text}'): name the place")
+        return self._remember(Mention("place", [place], text=text))
+
+    def _seen_at(self, category: str) -> str | None:
+        """The one place the robot last saw objects of ``category``, said back in a note."""
+        places = self.robot.places_of(category, self.grounder.vocab.spawn_parents)
+        if len(places) != 1:
+            return None
+        self.notes.append(f"the robot last saw the {category} at {places[0]}")
+        return places[0]
 
     def _other_room(self, mentions: list[Mention], place: str) -> str | None:
         """The room a place really stands in, when the command puts it in another one ("the bin in
@@ -1070,6 +1167,20 @@ class ClauseParser:
         vocab = self.grounder.vocab
         actual = vocab.location_rooms.get(vocab.spawn_parents.get(place, place))
         return actual if actual is not None and actual != mentions[0].names[0] else None
+
+    def _alike_in_room(self, place: str, room: str) -> str | None:
+        """The one location in ``room`` of the same kind as ``place``, the kind read from the world's
+        spawn names ("bin_disposal", "dumpster_disposal": both disposals)."""
+        vocab = self.grounder.vocab
+        location = vocab.spawn_parents.get(place, place)
+
+        def kinds(loc: str) -> set[str]:
+            return {spawn.rsplit("_", 1)[-1] for spawn, parent in vocab.spawn_parents.items()
+                    if parent == loc and "_" in spawn}
+
+        mine = kinds(location)
+        alike = [loc for loc, r in vocab.location_rooms.items() if r == room and loc != location and kinds(loc) & mine]
+        return alike[0] if len(alike) == 1 else None
 
     def _room_of_place(self, mentions: list[Mention], place: str) -> bool:
         """"the charger *in the storage closet*": a room named right after a place that stands in it
@@ -1163,6 +1274,10 @@ class ClauseParser:
             core = core[:-1]  # "the rubbish sitting (on the desk)"
         if core[0] in ("whichever", "whatever") and len(core) > 1 and core[1] in ("you", "one", "of", "it"):
             return self._pronoun(what, text, False)  # "bring whichever you get to me"
+        if what == "place" and core[0] in ("where", "wherever") and len(core) > 1:
+            seen = self._where_thing_is(core[1:], text)  # "wherever the bread is kept"
+            if seen is not None:
+                return seen
         if _names_origin(core):
             return Mention("origin", text=text)  # "put it back where it was"
         if _names_start(core):
@@ -1622,6 +1737,77 @@ def _empty_as_move(tokens: list[str]) -> list[str]:
     return ["move", "everything", "from", *rest[:cut], *rest[cut:]]
 
 
+GOAL_PREDICATES = [tuple(p.split()) for p in (
+    "needs to go", "need to go", "has to go", "have to go", "should go", "must go", "ought to go",
+    "needs to be", "need to be", "has to be", "have to be", "should be", "must be", "should end up",
+    "i would like", "i want", "i need", "i would love", "goes", "go", "belongs", "belong", "ends up")]
+BULK_LEADS = frozenset({"whatever", "everything", "all", "every", "each", "both", "anything"})
+
+
+def _bulk_goal_as_move(tokens: list[str]) -> list[str]:
+    """"Every item in the fridge goes onto the table", "whatever is on the desk belongs in the
+    bin", "both pieces of trash need to go in the dumpster", "whatever's in the fridge I'd like on
+    my desk": a statement of where an unnamed quantity of things should end up is an order to move
+    them. An apposition that says where they are ("..., the one on the desk and the one in the
+    bin, ...") becomes where to take them from."""
+    if not tokens or tokens[0] not in BULK_LEADS:
+        return tokens
+    for p in range(1, len(tokens)):
+        predicate = next((g for g in GOAL_PREDICATES if tuple(tokens[p : p + len(g)]) == g), None)
+        if predicate is None:
+            continue
+        rest = tokens[p + len(predicate):]
+        if rest[:1] in (["placed"], ["put"], ["moved"], ["taken"], ["brought"]):
+            rest = rest[1:]
+        if not rest or rest[0] not in ("in", "on", "into", "onto", "to", "at", "inside", "over", "back"):
+            return tokens
+        subject = tokens[:p]
+        if subject and subject[-1] == ",":
+            subject = subject[:-1]
+        if "," in subject:  # "both pieces of trash, the one on the desk and the one in the bin"
+            k = subject.index(",")
+            apposition = [w for w in subject[k + 1 :] if w not in ("one", "ones", "on", "in", "at", "inside")]
+            while apposition and apposition[0] in ("the", ",", "and"):
+                apposition = apposition[1:]
+            subject = subject[:k] + (["from", *apposition] if apposition else [])
+        return ["move", *subject, "to", *rest[1:]]
+    return tokens
+
+
+def _inverted_condition(tokens: list[str]) -> list[str]:
+    """"Should the pantry have a loaf, bring it here": a condition by inversion, read as "if the
+    pantry has a loaf, ..."; also after a lead-in ("ok, should it be empty, ...")."""
+    k = 0
+    while k < len(tokens) and (tokens[k] in FILLERS or tokens[k] == ","):
+        k += 1
+    if tokens[k : k + 1] not in (["should"], ["were"], ["had"]) or "," not in tokens[k + 2 :]:
+        return tokens
+    comma = tokens.index(",", k + 2)
+    if "?" in tokens or comma - k < 3:
+        return tokens
+    subject_end = k + 2 if tokens[k + 1] in PRONOUNS | {"there"} else k + 1
+    while subject_end < comma and tokens[subject_end] not in COPULAS and tokens[subject_end] not in (
+            "be", "have", "has", "contain", "hold", "turn", "come"):
+        subject_end += 1
+    if subject_end >= comma:
+        return tokens
+    return [*tokens[:k], "if", *tokens[k + 1 : comma], *tokens[comma:]]
+
+
+def _bulk_goals_as_moves(tokens: list[str]) -> list[str]:
+    """:func:`_bulk_goal_as_move` on every part of a sentence that begins after ';' (before the
+    sentence is cut into clauses, whose "and" would split the subject)."""
+    out: list[str] = []
+    start = 0
+    for k in range(len(tokens) + 1):
+        if k == len(tokens) or tokens[k] == ";":
+            part = tokens[start:k]
+            lead = _skip_lead_ins(part, 0)
+            out += part[:lead] + _bulk_goal_as_move(part[lead:]) + tokens[k : k + 1]
+            start = k + 1
+    return out
+
+
 def _do_the_same(tokens: list[str]) -> list[str] | None:
     """The object of "do the same with the snacks", "same for the bread", "and the same with X"."""
     for lead in (["do", "the", "same", "with"], ["do", "the", "same", "for"], ["do", "the", "same", "to"],
@@ -1712,6 +1898,8 @@ def _existence_question(sentence: Sentence) -> list[str] | None:
     if t[0] in ("does", "do") and "have" in t[2:5]:
         k = t.index("have", 2)
         return [*t[1:k], "has", *t[k + 1 :]]
+    if t[0] in ("any", "some") and any(w in ("in", "on", "at", "inside") for w in t[2:5]):
+        return ["there", "is", *t]  # "Any soda in the fridge?"
     return None
 
 

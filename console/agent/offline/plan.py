@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from console.agent.offline.grounding import Grounder
 from console.agent.offline.lexicon import Lexicon
 from console.agent.offline.parse import Clause, Mention, Refusal
+from console.agent.offline.robot_state import RobotState
 
 
 @dataclass
@@ -172,10 +173,13 @@ class _State:
 class Planner:
     """Builds plan items from ordered clauses; raises Refusal for what the robot cannot do."""
 
-    def __init__(self, lexicon: Lexicon, grounder: Grounder, notes: list[str], start: str | None = None) -> None:
+    def __init__(self, lexicon: Lexicon, grounder: Grounder, notes: list[str], start: str | None = None,
+                 robot: RobotState | None = None) -> None:
         self.lex = lexicon
         self.start = start
         """Where the robot stands as the command is given ("where you started", "back here")."""
+        self.robot = robot or RobotState()
+        """The robot's state as the command is given: where objects were last seen is a hint."""
         self.g = grounder
         self.vocab = grounder.vocab
         self.notes = notes
@@ -292,8 +296,8 @@ class Planner:
             if c.role == "pick" and not s.pick:
                 self._role_pick(c)
             return True
-        if c.role == "belief" and things and places:
-            self._start_branch(Search(things[0], places), mode="fallback")  # "if there is no soda in X"
+        if c.role == "belief" and things and (places or s is None):  # "if there is no soda in X", "if the soda is gone"
+            self._start_branch(Search(things[0], places or self._default_places(things[0])), mode="fallback")
             return True
         self._open_fallback()
         return False
@@ -602,6 +606,10 @@ class Planner:
         for m in mentions:
             for name in m.names:
                 known = m.scope or self.beliefs.get(name, [])
+                if not known:
+                    known = self.robot.places_of(name, self.vocab.spawn_parents)
+                    if len(known) == 1:
+                        self.notes.append(f"the robot last saw the {name} at {known[0]}")
                 if len(known) == 1:
                     where[name] = known[0]
         missing = [t for t in things if t not in where]
@@ -719,7 +727,7 @@ class Planner:
         if thing in self.beliefs:
             return Search(thing, list(self.beliefs[thing]), pick=True)
         dest_place = dest.names[0] if dest is not None and dest.kind == "place" else None
-        places = self._all_places(last=dest_place)
+        places = self._all_places(last=dest_place, thing=thing)
         self._note_guess(thing, places)
         return Search(thing, places, pick=True, guessed=True)
 
@@ -930,6 +938,12 @@ class Planner:
 
             if item.count is None and item.deliver is None:
                 raise Refusal(f"say where '{item.text}' should go: the robot carries one object at a time")
+            present = [k for k in self.robot.things_at(item.sources, self.vocab.spawn_parents) if k in kinds]
+            if item.count is None and present:  # what the robot last saw there: each one, if it is still there
+                out += [Branch(errand(k), [Goto(item.sources[-1])]) for k in present]
+                self.notes.append(f"for '{item.text}' the robot takes what it last saw at "
+                                  f"{', '.join(item.sources)}: {', '.join(present)}")
+                continue
             if item.count is None:  # every kind there: each one if it is found, else carry on
                 out += [Branch(errand(k), [Goto(item.sources[-1])]) for k in kinds]
                 self.notes.append(f"for '{item.text}' the robot tries each of {', '.join(kinds)} at "
@@ -1025,8 +1039,12 @@ class Planner:
         """The room a location or spawn stands in, if the vocabulary says."""
         return self.vocab.location_rooms.get(self.vocab.spawn_parents.get(place, place))
 
-    def _all_places(self, last: str | None = None) -> list[str]:
+    def _all_places(self, last: str | None = None, thing: str | None = None) -> list[str]:
+        """Every place that can hold objects; where the robot last saw ``thing`` first, ``last``
+        (the destination) last."""
         places = list(self.spawn_locations)
+        seen = [p for p in self.robot.places_of(thing, self.vocab.spawn_parents) if p in places] if thing else []
+        places = seen + [p for p in places if p not in seen]
         if last is not None:
             loc = self.vocab.spawn_parents.get(last, last)
             for p in [p for p in places if p in (last, loc)]:
@@ -1043,16 +1061,17 @@ class Planner:
             inside = [p for p in self.spawn_locations if self._room_of(p) == self.state.here]
             if inside:
                 return inside
-        places = self._all_places()
-        return places
+        return self._all_places(thing=thing)
 
     def _here_searchable(self) -> bool:
         here = self.state.here
         return here is not None and (here in self.vocab.spawns or here in self.spawn_locations)
 
     def _note_guess(self, thing: str, places: list[str]) -> None:
+        seen = self.robot.places_of(thing, self.vocab.spawn_parents)
+        first = f" ({places[0]} first: the robot last saw one there)" if seen and places and places[0] in seen else ""
         self.notes.append(f"you did not say where to find the {thing}, so the robot searches "
-                          f"{', '.join(places)} in turn")
+                          f"{', '.join(places)} in turn{first}")
 
 
 # ---------------------------------------------------------------------------- helpers

@@ -3,8 +3,12 @@
 Read from the robot's get_world_state answer (over MCP, like everything else the console knows):
 where the robot stands — so "come back here" and "return to where you started" have a place —,
 what it holds, and which furniture is closed, so a search of a closed cupboard opens it first.
-Where objects are is *not* read from it: like the paper's agents, the synthesizer learns that only
-by searching, so a tree still works when the world has changed since.
+
+Where objects rest is read too, but only as a *hint*: the tree still searches and detects before
+every pick, so it works when the world has changed since. The hint orders a search the operator left
+open (the place the object was last seen first), and gives a place to phrases that name one only
+through an object: "wherever the bread is", "next to the soda", "swap the soda and the snacks",
+"everything on the desk".
 """
 
 from __future__ import annotations
@@ -24,13 +28,31 @@ class RobotState:
     """Category of the held object."""
     closed: frozenset[str] = field(default_factory=frozenset)
     """Locations that are closed now (opening them is part of reaching into them)."""
+    objects: tuple[tuple[str, str, str], ...] = ()
+    """(instance name, category, spawn) of every object resting somewhere (held ones are not listed)."""
 
     @classmethod
     def from_world(cls, world: dict[str, Any] | None) -> RobotState:
         if not world:
             return cls()
         return cls(place=world.get("robot_location") or world.get("robot_room"), room=world.get("robot_room"),
-                   holding=world.get("held_category"), closed=frozenset(world.get("closed_locations") or ()))
+                   holding=world.get("held_category"), closed=frozenset(world.get("closed_locations") or ()),
+                   objects=tuple(sorted((str(name), str(o.get("category")), str(o["location"]))
+                                        for name, o in (world.get("objects") or {}).items()
+                                        if isinstance(o, dict) and o.get("location"))))
+
+    def places_of(self, thing: str, spawn_parents: dict[str, str]) -> list[str]:
+        """The locations where ``thing`` (an instance or a category) rests now, in a stable order."""
+        return list(dict.fromkeys(spawn_parents.get(spawn, spawn) for name, kind, spawn in self.objects
+                                  if thing in (name, kind)))
+
+    def things_at(self, places: list[str], spawn_parents: dict[str, str]) -> list[str]:
+        """The category of each object resting at one of ``places`` (locations or spawns), one entry
+        per object, in the order of ``places``."""
+        out: list[str] = []
+        for place in places:
+            out += [kind for _, kind, spawn in self.objects if place in (spawn, spawn_parents.get(spawn))]
+        return out
 
     def is_closed(self, place: str, spawn_parents: dict[str, str]) -> bool:
         """A location, or the spawn of one, that is closed."""
