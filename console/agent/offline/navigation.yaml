@@ -117,6 +117,10 @@ filler:
   - safely
   - all the way
 
+# Leave to do what the clause next to it says ("turn if you need to"): not a condition, not a command.
+permission: [if you need to, if you have to, if you must, if necessary, if needed, if need be, if required,
+             as needed, as necessary, when needed, where needed, when necessary, if it helps]
+
 # The words of a verb phrase that follow the verb without changing it ("drive *over* to").
 particles: [over, "on", out, along, "off", down, up, across, around, round, by]
 
@@ -250,6 +254,52 @@ verbs:
   creep forward: move forward
   edge forward: move forward
   get closer to: approach
+  # more verbs of motion people use: each stands for a contract verb (a direction after one, "forward",
+  # "backwards", "back a bit", makes it a straight drive)
+  scoot: move
+  shuffle: move
+  creep: move
+  edge: move
+  inch: move
+  nudge: move
+  trundle: move
+  glide: move
+  coast: move
+  ease: move
+  slide: move
+  stroll: go
+  amble: go
+  saunter: go
+  hurry: go
+  rush: go
+  dash: go
+  jog: go
+  trot: go
+  zoom: go
+  hop over to: go
+  nip over to: go
+  nip to: go
+  set off for: head
+  set off to: go
+  set out for: head
+  make for: head
+  pull up at: end at
+  pull up by: end at
+  stand at: end at
+  stand near: end at
+  stand next to: end at
+  stand outside: end at
+  stand in front of: end at
+  position yourself at: end at
+  position yourself by: end at
+  position yourself near: end at
+  station yourself at: end at
+  station yourself by: end at
+  post yourself at: end at
+  post yourself by: end at
+  plant yourself at: end at
+  take up position at: end at
+  take up a position at: end at
 
 # What the contract's own hint verbs (and the phrases above) mean beyond "use that skill".
 senses:
@@ -303,6 +353,72 @@ stop:
   - give up the patrol
   - call it off
   - call it a day
+
+# Ways of saying give up: the end of a retry ("if it still fails, give up and come home") or of a
+# patrol ("quit patrolling and keep your eyes on them"); read as a stop, never as a step of its own.
+give_up:
+  - give up
+  - give up on it
+  - give up on that
+  - give up on this
+  - give up on them
+  - give up on the patrol
+  - give up the patrol
+  - give up trying
+  - give it up
+  - quit
+  - quit it
+  - quit trying
+  - quit the patrol
+  - quit the round
+  - quit the tour
+  - stop trying
+  - stop the round
+  - stop the tour
+  - forget it
+  - forget about it
+  - forget that
+  - never mind
+  - abort
+  - abort the patrol
+  - abort the mission
+  - abandon it
+  - abandon the attempt
+  - call it quits
+  - bail out
+
+# A class that is no reason to react: "don't stop for people", "do not wait for anyone" (a plain drive,
+# no person handling; a reaction to the same class elsewhere in the command is a contradiction).
+ignore:
+  - do not stop for
+  - do not pause for
+  - do not wait for
+  - do not wait on
+  - do not halt for
+  - do not slow down for
+  - do not react to
+  - do not worry about
+  - do not mind
+  - do not bother about
+  - never stop for
+  - never pause for
+  - never wait for
+  - no need to stop for
+  - no need to pause for
+  - no need to wait for
+  - no stopping for
+  - no waiting for
+  - no pausing for
+  - without stopping for
+  - without pausing for
+  - without waiting for
+  - ignore
+  - ignoring
+  - pay no attention to
+  - paying no attention to
+# In front of a condition that changes nothing: "keep driving *even if* somebody is around".
+concessive: [even if, even when, even though, even while, whether or not, regardless of whether, no matter whether,
+             no matter if]
 
 # Ways of saying resume what was interrupted.
 resume:
@@ -597,6 +713,9 @@ appear:
   - blocks your path
   - blocks the way
   - blocks you
+  - blocks your way
+  - is blocking your way
+  - gets in the road
   - gets in front of you
   - stands in front of you
   - is blocking your path
@@ -806,6 +925,11 @@ periodic: [every so often, periodically, from time to time, now and then, now an
            every few seconds, occasionally, at intervals, every once in a while, on and off, intermittently]
 pan: [left and right, right and left, back and forth, side to side, from side to side, to and fro,
       back and forward]
+# Compass directions: "head east to the elevator" is the way there (the place is the goal); without a
+# place no skill drives in a compass direction.
+compass: [north, south, east, west, northeast, northwest, southeast, southwest, north-east, north-west,
+          south-east, south-west, northward, northwards, southward, southwards, eastward, eastwards, westward,
+          westwards, northbound, southbound, eastbound, westbound]
 directions:
   left: [left, counterclockwise, to the left, leftwards, anticlockwise]
   right: [right, clockwise, to the right, rightwards]
@@ -840,6 +964,9 @@ person_nouns: [man, men, woman, women, guy, guys, lady, ladies, gentleman, colle
                newcomers, intruder, intruders, client, clients, resident, residents, member,
                members, colleague of mine, new hire, technician, cleaner, janitor, security guard, officer,
                doctor, nurse, teacher, professor, researcher, researchers, human, humans, human being]
+
+# Every person, one after another ("greet everyone who comes in"): the contract's person class, each one.
+everyone: [everyone, everybody, every single person, each and every person, all comers]
 
 # Pronouns: who or what they stand for (a detection class said before, a place said before).
 pronouns:
@@ -917,6 +1044,10 @@ tour_modifiers: [full, whole, usual, normal, regular, standard, complete, quick,
                  single, double, extra, little, proper, thorough]
 # In front of a definition of a tour: "one round = A, B", "each lap: ...".
 definition_words: [one, each, a, every, the]
+# The verb of a definition: "each round *goes* A, then B", "one lap *is* the lab and the kitchen".
+definition_verbs: [goes, go, is, are, covers, cover, consists of, consist of, means, includes, include, takes in,
+                   runs, run, visits, visit, equals, looks like, should be, will be, should go, will go, has, goes to,
+                   is made of, comprises]
 # Prepositions of place: the noun after one is a destination, a station, a source or a scope.
 place_prepositions: [to, at, by, near, from, into, toward, towards, past, via, between, beside, outside, inside,
                      in front of, next to, over to, up to, round to, around to, of, in, "on", along, through, onto]

@@ -119,6 +119,7 @@ class EntityIndex:
         for phrase in lexicon.words("everywhere"):
             self.refs.setdefault(tuple(phrase.split()), Place("all", members=tuple(self.waypoints), said=phrase))
         self.scope_tails = {tuple(p.split()) for p in lexicon.words("scope_tails")}
+        self.everyone = sorted((tuple(p.split()) for p in lexicon.words("everyone")), key=len, reverse=True)
         self.pronouns: dict[Phrase, str] = {}
         for kind, words in lexicon.data["pronouns"].items():
             for word in words:
@@ -159,6 +160,11 @@ class EntityIndex:
         for phrase in NEGATED:
             if tuple(tokens[j : j + len(phrase)]) == phrase and self.person:
                 return Mention(i, j + len(phrase), Thing("class", self.person, negated=True, said=" ".join(phrase)))
+        for phrase in self.everyone:
+            if tuple(tokens[j : j + len(phrase)]) == phrase and self.person:
+                # "everyone who comes in": each person, one after another
+                return Mention(i, j + len(phrase), Thing("class", self.person, quantifier="every",
+                                                         said=" ".join(tokens[i : j + len(phrase)])))
         count, k = self._count(tokens, j)
         for start in dict.fromkeys((j, k)):
             for n in range(min(self.longest, len(tokens) - start), 0, -1):

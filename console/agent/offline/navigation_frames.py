@@ -34,6 +34,7 @@ CONDITION_WORDS = frozenset({"if", "unless", "until", "till", "while", "whenever
 CONDITIONAL_TAGS = frozenset({"if", "after", "while", "unless", "otherwise"})
 OPENERS: dict[Phrase, str] = {("should",): "if", ("each", "time"): "whenever", ("every", "time"): "whenever",
                               ("any", "time"): "whenever", ("whenever",): "whenever", ("anytime",): "whenever"}
+PUNCTUATION_MARKS = frozenset({",", ";", ":", ".", "!", "?", "-", "--", "(", ")"})
 REPEATING_LEADS = frozenset({"whenever", "each time", "every time", "any time", "anytime"})
 
 
@@ -86,6 +87,8 @@ class Tour:
     modifiers: list[str] = field(default_factory=list)
     scope: Place | None = None
     definition: bool = False
+    name: str = ""
+    """What the operator calls the route when it is no waypoint ("the round of *the east wing*")."""
 
 
 @dataclass
@@ -111,6 +114,8 @@ class Frame:
     """The word in front of the duration: "for", "after", "in", "within", "up to"."""
     bounded: bool = False
     metres: float | None = None
+    metres_prep: str = ""
+    """The word in front of a distance (or of a vague amount, "in a bit"): "for", "in", "after", ..."""
     radians: float | None = None
     direction: str | None = None
     speed: str | None = None
@@ -125,9 +130,16 @@ class Frame:
     remark: bool = False
     mentions: list[Mention] = field(default_factory=list)
     """Everything named, remarks included (what pronouns may refer to)."""
+    route_name: str = ""
+    """Words after a verb of driving that name no waypoint ("run *the length of the corridor*"): a route
+    only if the command defines its stops ("each lap = A, then B"), else refused."""
+    ignored: list[Thing] = field(default_factory=list)
+    """What is no reason to stop, pause or wait ("don't stop for people", "even if somebody is around")."""
     unknown_nouns: list[str] = field(default_factory=list)
     """Nouns no table knows that stand where a thing is named (a remark's subject: "my cat")."""
     words: list[str] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+    """How a word was read, said back to the operator ("read 'east' as the way to elevator")."""
 
     @property
     def text(self) -> str:
@@ -165,13 +177,14 @@ class ClauseReader:
         self.phrase_kinds: list[tuple[str, dict[Phrase, str]]] = [
             (kind, lexicon.phrases(key)) for kind, key in (
                 ("no_resume", "no_resume"), ("stay_in_place", "stay_in_place"), ("next_one", "next_one"),
-                ("resume", "resume"), ("stop", "stop"), ("retry", "retry"), ("repeat", "repeat"),
+                ("resume", "resume"), ("stop", "stop"), ("give_up", "give_up"), ("retry", "retry"),
+                ("repeat", "repeat"),
                 ("exclude", "exclude"), ("in_place", "in_place"), ("periodic", "periodic"), ("pan", "pan"),
                 ("each_time", "each_time"), ("in_that_time", "in_that_time"), ("in_way", "in_the_way"),
                 ("forever", "forever"), ("attempt", "attempt"), ("allow", "allow"), ("bound", "bound"),
                 ("at_each", "at_each"))]
         self.phrase_kinds = [(kind, {p: " ".join(p) for p in _inflected([" ".join(k) for k in table])}
-                              if kind in ("stop", "resume") else table) for kind, table in self.phrase_kinds]
+                              if kind in ("stop", "resume", "give_up") else table) for kind, table in self.phrase_kinds]
         self.sorted_kinds = [(kind, sorted(table, key=len, reverse=True)) for kind, table in self.phrase_kinds]
         self.numbers: dict[str, float] = {k: float(v) for k, v in data["numbers"].items()}
         self.number_phrases = sorted((tuple(k.split()) for k in data["numbers"]), key=len, reverse=True)
@@ -187,6 +200,8 @@ class ClauseReader:
         self.tour_nouns = frozenset(data["tour_nouns"])
         self.tour_modifiers = frozenset(data["tour_modifiers"])
         self.directions = {tuple(w.split()): d for d, words in data["directions"].items() for w in words}
+        self.compass = frozenset(data["compass"])
+        self.particles = frozenset(data["particles"])
         self.speeds = {tuple(w.split()): s for s, words in data["speeds"].items() for w in words}
         self.prepositions = sorted((tuple(p.split()) for p in data["place_prepositions"]), key=len, reverse=True)
         self.see = sorted((tuple(p.split()) for p in data["see_verbs"]), key=len, reverse=True)
@@ -202,6 +217,10 @@ class ClauseReader:
         self.statement_verbs = frozenset(data["statement_verbs"])
         self.remark_subjects = frozenset(data["remark_subjects"])
         self.definition_words = frozenset(data["definition_words"])
+        self.permission = frozenset(tuple(p.split()) for p in data["permission"])
+        self.definition_verbs = sorted((tuple(p.split()) for p in data["definition_verbs"]), key=len, reverse=True)
+        self.ignore = sorted((tuple(p.split()) for p in data["ignore"]), key=len, reverse=True)
+        self.concessive = sorted((tuple(p.split()) for p in data["concessive"]), key=len, reverse=True)
         self.known = self._known_words()
         self.missing_roles = {form: role for role, rule in ROLES.items() if role not in lexicon.skills
                               for verb in rule.get("verbs", ()) for form in forms(verb.split()[0])}
@@ -238,6 +257,23 @@ class ClauseReader:
         start = 0
         opener = self._opener(tokens)
         core = [w for w in lead if w not in ("and", "but", "so", ",")]
+        said = [w for w in [*core, *tokens] if w not in PUNCTUATION_MARKS]
+        concession = self._at(core, 0, self.concessive) if core else 0
+        if concession and concession == len(core):
+            # "(keep driving) even if somebody is around": no reason to stop, not a condition
+            cond, used = self._condition_words(["if", *tokens], "if", False)
+            if cond is not None and cond.kind == "seen" and cond.thing is not None and not cond.thing.negated \
+                    and all(t in PUNCTUATION_MARKS for t in tokens[used - 1:]):
+                frame.flags.add("ignore")
+                frame.ignored.append(cond.thing)
+                self._claim(0, len(tokens))
+                return frame
+            raise Refusal(f"I did not understand '{' '.join([*core, *tokens])}'")
+        if said and tuple(said) in self.permission:
+            # "turn *if you need to*": leave to do what the clause next to it says, not a condition
+            frame.flags.add("permission")
+            self._claim(0, len(tokens))
+            return frame
         k = self._at([*core, *tokens], 0, self.sorted_filler) if core else 0
         if k >= len(core) > 0:
             # "when you get a chance", "if you can": politeness, not a condition
@@ -264,6 +300,7 @@ class ClauseReader:
         self._objects(frame)
         self._either(frame)
         self._rest(frame, start)
+        self._route_object(frame)
         self._light_verb(frame, start)
         self._fillers(start)
         for tail_word in span.tail:
@@ -344,6 +381,11 @@ class ClauseReader:
         if cond is None:
             if kind_of_lead == "otherwise":
                 return Cond("otherwise", kind_of_lead), i
+            ordinal = self._ordinal_one(tokens, i)
+            if ordinal is not None and lead_text in ("after", "once", "when"):
+                # "after the third one": after the third round (the plan checks there are three)
+                return Cond("done", kind_of_lead, count=ordinal[0], words=" ".join([lead_text, *tokens[i:ordinal[1]]])), \
+                    ordinal[1]
             if lead_text in ("before", "after", "once", "when") and not tokens[i:i + 1] == ["you"]:
                 return Cond("done", kind_of_lead), i  # "after that", "once that is done" (read as then)
             said = " ".join(tokens[i : i + 6])
@@ -414,7 +456,8 @@ class ClauseReader:
                 j2 += 1
             k2 = self._at(w, j2, self.fail)
             if k2:
-                return Cond("failed", lead), j2 + k2
+                count, end = self._times(w, j2 + k2)  # "if that fails three times"
+                return Cond("failed", lead, count=count), end
         thing, end = self._thing(w, j)
         if thing is not None:
             while end < len(w) and w[end] in ("still", "also", "finally", "again", "actually", "then"):
@@ -434,13 +477,37 @@ class ClauseReader:
                 return Cond("gone", lead, thing), end + k
         return None, j
 
+    def _ordinal_one(self, tokens: list[str], i: int) -> tuple[int, int] | None:
+        """"the third one", "the last round", "the final lap (is done)": (the ordinal, -1 for the last; end)."""
+        j = i + (tokens[i : i + 1] == ["the"])
+        if j >= len(tokens) or tokens[j] not in self.ordinals:
+            return None
+        k = j + 1
+        if k < len(tokens) and (tokens[k] in ("one", "time") or tokens[k] in self.tour_nouns or tokens[k] in
+                                self.lap_nouns):
+            k += 1
+        else:
+            return None
+        while k < len(tokens) and tokens[k] in ("is", "done", "finished", "over", "complete", "completed"):
+            k += 1
+        return self.ordinals[tokens[j]], k
+
+    def _times(self, w: list[str], end: int) -> tuple[int | None, int]:
+        """"... twice", "... three times": how often a failure is said to happen (attempts in all)."""
+        if end < len(w) and w[end] in self.multiples:
+            return int(self.multiples[w[end]]), end + 1
+        quantity = self._quantity(w, end)
+        if quantity is not None and quantity[0] == "times":
+            return int(quantity[1]), quantity[2]
+        return None, end
+
     def _subject_here(self, w: list[str], j: int) -> bool:
         """"the moment *you* see", "when *the time* is up": a condition word that begins the subject."""
         if w[j] == "the" and j + 1 < len(w) and w[j + 1] in ("time",):
             return True
         if w[j] in ("any", "every", "each") and j + 1 < len(w) and w[j + 1] != "time":
             return True
-        if w[j] == "that" and j + 1 < len(w) and w[j + 1] in ("fails", "failed", "does", "did", "is", "will"):
+        if w[j] == "that" and j + 1 < len(w) and w[j + 1] in ("fails", "failed", "fail", "does", "did", "is", "will"):
             return True
         return False
 
@@ -463,7 +530,7 @@ class ClauseReader:
                     cond.within = quantity[1]
                     end = quantity[2]
                     continue
-            if w[end] in ("again", "still", "at", "all", "by", "to", "you", "too", "either"):
+            if w[end] in ("again", "still", "at", "all", "by", "to", "you", "too", "either", "around", "nearby", "about"):
                 if w[end] == "to" and w[end + 1 : end + 2] != ["you"]:
                     break
                 end += 1
@@ -607,6 +674,23 @@ class ClauseReader:
                     frame.flags.add("allow")
                     i += 1
                     continue
+            k = self._definition_verb(tokens, i, start)
+            if k:
+                self._claim(i, i + k)  # "each round *goes* A, then B": the stops of a round, not a drive
+                i += k
+                continue
+            k = self._at(tokens, i, self.ignore)
+            if k and self._free(i, i + k):
+                mention = self.entities.mention(tokens, i + k)
+                if mention is not None and isinstance(mention.entity, Thing) and not mention.entity.negated \
+                        and mention.entity.kind in ("class", "pronoun") and self._free(mention.start, mention.end):
+                    # "don't stop for people", "do not wait for anyone", "ignoring passers-by"
+                    self._claim(i, mention.end)
+                    frame.flags.add("ignore")
+                    frame.ignored.append(mention.entity)
+                    frame.mentions.append(mention)
+                    i = mention.end
+                    continue
             if tokens[i] in ("keep", "keeps") and tokens[i + 1 : i + 2] in (["trying"], ["attempting"]):
                 self._claim(i, i + 2)
                 frame.flags |= {"attempt", "forever"}
@@ -660,6 +744,8 @@ class ClauseReader:
                 frame.flags.add("forever")
             elif kind == "bound":
                 frame.bounded = True
+            elif kind == "give_up":
+                frame.flags |= {"give_up", "stop"}  # the end of a retry or of a patrol
             elif kind == "attempt":
                 pending_attempt = True
                 frame.flags.add("attempt")
@@ -671,10 +757,20 @@ class ClauseReader:
                 frame.flags.add(kind)
             i += length
 
+    def _definition_verb(self, tokens: list[str], i: int, start: int) -> int:
+        """"each round *goes* A, then B", "one lap *is* ...", "the route *covers* ...": the verb of a definition."""
+        k = self._at(tokens, i, self.definition_verbs)
+        if not k or i - 1 < start or tokens[i - 1] not in self.tour_nouns:
+            return 0
+        j = i - 2
+        while j >= start and tokens[j] in self.tour_modifiers:
+            j -= 1
+        return k if j == start and tokens[j] in self.definition_words else 0
+
     def _inside_phrase(self, tokens: list[str], i: int, start: int) -> bool:
         """"stop *where you are*", "turn *in place*": words of a longer phrase, not a place."""
         for kind, table in self.sorted_kinds:
-            if kind not in ("stop", "in_place", "stay_in_place", "no_resume"):
+            if kind not in ("stop", "give_up", "in_place", "stay_in_place", "no_resume"):
                 continue
             for back in (1, 2, 3):
                 k = i - back
@@ -873,12 +969,14 @@ class ClauseReader:
                     frame.seconds_vague = True
                 if "metres" in parts:
                     frame.metres = float(parts["metres"])
+                    frame.metres_prep = " ".join(tokens[i:j]) if j > i else ""
                 frame.flags.add("vague")
             elif kind == "seconds":
                 frame.seconds = value
                 frame.seconds_prep = " ".join(tokens[i:j]) if j > i else ""
             elif kind == "metres":
                 frame.metres = value
+                frame.metres_prep = " ".join(tokens[i:j]) if j > i else ""
             elif kind == "radians":
                 frame.radians = value
             elif kind in ("times", "laps"):
@@ -930,6 +1028,8 @@ class ClauseReader:
             if not (thing.quantifier in ("every", "each", "any") or thing.said.split()[0] in (
                     "anyone", "anybody", "everyone", "everybody", "whoever", "whomever")):
                 continue
+            if any(self._at(tokens, k, self.ignore) == i - k for k in range(max(start, i - 6), i)):
+                continue  # "ignore everyone": no one to react to
             j = mention.end
             if j < len(tokens) and tokens[j] in ("who", "that", "which"):
                 j += 1
@@ -1039,7 +1139,16 @@ class ClauseReader:
                     scope = next((p for pos, _, p in frame.places if pos >= i + 2), None)
                     if scope is not None:
                         tour.scope = scope
+                    else:
+                        tour.name = self._name_at(i + 2)  # "the usual round of the east wing"
                 frame.tour = tour
+                continue
+            way = self._way_there(frame, i)
+            if way:
+                # "head east to the elevator", "go left to the kitchen": the way there, the place is the goal
+                said = " ".join(tokens[i : i + way[0]])
+                frame.notes.append(f"read '{said}' as the way to {way[1]}")
+                self._claim(i, i + way[0])
                 continue
             for phrase, direction in self.directions.items():
                 if tuple(tokens[i : i + len(phrase)]) == phrase and self._free(i, i + len(phrase)):
@@ -1065,12 +1174,78 @@ class ClauseReader:
             elif word in self.lx.words("back_words"):
                 nxt = next((k for k in range(i + 1, len(tokens)) if tokens[k] not in ("to", "at", "in", "over")), None)
                 follows_place = nxt is not None and any(pos == nxt for pos, _, _ in frame.places)
-                if not follows_place:
+                if not follows_place and self._reversing(frame):
+                    frame.backward = True  # "roll back a bit", "drive back a metre": a distance, not a return
+                elif not follows_place:
                     frame.places.append((i, "", Place("back", said="back")))
                     frame.places.sort(key=lambda p: p[0])
                 self._claim(i, i + 1)
             elif word in ("again", "anyway", "instead", "there") and (frame.verbs or frame.places):
                 self._claim(i, i + 1)
+
+    def _name_at(self, i: int) -> str:
+        """Unknown words that name something the map does not have ("the east wing"), claimed as a name."""
+        tokens = self.tokens
+        j = i
+        while j < len(tokens) and tokens[j] in DETERMINERS and not self.used[j]:
+            j += 1
+        k = j
+        while k < len(tokens) and not self.used[k] and tokens[k].isalpha() and (
+                tokens[k] not in self.function_words or tokens[k] == "of" and k > j
+                or tokens[k] in DETERMINERS and tokens[k - 1] == "of") \
+                and not self._at(tokens, k, self.sorted_filler) and tokens[k] not in self.numbers \
+                and tokens[k] not in self.units and not (tokens[k] not in self.function_words
+                                                         and self.entities.is_thing_word(tokens[k])):
+            k += 1
+        while k > j and (tokens[k - 1] == "of" or tokens[k - 1] in DETERMINERS):
+            k -= 1
+        if k == j:
+            return ""
+        self._claim(i, k)
+        return " ".join(tokens[i:k])
+
+    def _way_there(self, frame: Frame, i: int) -> tuple[int, str] | None:
+        """A direction between a verb of driving and the place it drives to: (its length, the place)."""
+        tokens = self.tokens
+        length = 1 if tokens[i] in self.compass else 0
+        if not length:
+            length = next((len(p) for p in self.directions if tuple(tokens[i : i + len(p)]) == p
+                           and self._free(i, i + len(p))), 0)
+        if not length or not any(v.sense.role == "navigate" and v.end <= i for v in frame.verbs):
+            return None
+        j = i + length
+        while j < len(tokens) and (tokens[j] in self.particles or tokens[j] in DETERMINERS or tokens[j] in (
+                "to", "towards", "toward", "for", "into")):
+            j += 1
+        for pos, _, place in frame.places:
+            if pos == j or pos < j and any(m.start == pos and m.end > j for m in frame.mentions):
+                if place.kind == "waypoint":
+                    return length, place.name
+        return None
+
+    @staticmethod
+    def _reversing(frame: Frame) -> bool:
+        """A verb of motion, "back" and a distance with no place: driving backwards that far."""
+        return frame.metres is not None and not frame.metres_prep and not frame.places and any(
+            v.sense.role == "navigate" for v in frame.verbs) and frame.seconds_prep == ""
+
+    def _route_object(self, frame: Frame) -> None:
+        """"run *the length of the corridor* three times (each lap = ...)": a route named by the words after
+        a verb of driving, when nothing there names a waypoint."""
+        if frame.tour is not None or len(frame.verbs) != 1:
+            return
+        verb = frame.verbs[0]
+        if verb.sense.role != "navigate" or verb.sense.act in ("return", "finish") or verb.end >= len(self.tokens):
+            return
+        tokens = self.tokens
+        if tokens[verb.end] not in DETERMINERS or self.used[verb.end]:
+            return
+        colon = next((k for k in range(verb.end, len(tokens)) if tokens[k] in (":", "-", "--")), None)
+        if frame.places and (colon is None or any(pos < colon for pos, _, _ in frame.places)):
+            return  # the words after the verb are a place's own
+        name = self._name_at(verb.end)
+        if name and (colon is None or verb.end + len(name.split()) == colon):
+            frame.route_name = name  # "patrol the north wing: A, then B": the name of the stops that follow
 
     def _light_verb(self, frame: Frame, start: int) -> None:
         """"do 2 laps", "do a full sweep", "make three rounds": the verb of a tour noun."""
@@ -1113,6 +1288,9 @@ class ClauseReader:
                 raise Refusal(f"I did not understand '{_quote(tokens, max(start, i - 2), 4)}'")
             if word in CONDITION_WORDS:
                 raise Refusal(f"I did not understand '{_quote(tokens, i, 5)}'")
+            if word in self.compass:  # "spin north", "drive east for a bit": no skill takes a heading
+                raise Refusal(f"I did not understand '{_quote(tokens, max(start, i - 1), 4)}': this robot drives "
+                              f"to waypoints, not in a compass direction")
             if word.isalpha() and word not in self.function_words and (
                     self.entities.is_place_word(word) or self.entities.is_thing_word(word)):
                 raise Refusal(f"I did not understand '{_quote(tokens, max(start, i - 1), 4)}'")  # "the east side"

@@ -51,7 +51,7 @@ IRREGULAR = {"go": ("went", "gone", "goes", "going"), "come": ("came", "comes", 
              "run": ("ran", "running"), "hold": ("held",), "stand": ("stood",), "meet": ("met",),
              "find": ("found",), "leave": ("left",), "take": ("took", "taken"), "get": ("got", "gotten", "getting"),
              "make": ("made",), "keep": ("kept",), "stop": ("stopped", "stopping"), "pan": ("panning", "panned"),
-             "patrol": ("patrolling", "patrolled"), "sit": ("sitting",), "swing": ("swung",)}
+             "patrol": ("patrolling", "patrolled"), "quit": ("quitting",), "give": ("gave", "given"), "sit": ("sitting",), "swing": ("swung",)}
 
 
 @lru_cache(maxsize=1)

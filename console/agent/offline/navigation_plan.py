@@ -149,6 +149,12 @@ class PendingTour:
     defined: bool = False
     known: bool = False
     """The scope named waypoints ("the hallway", "every waypoint"), used if no list follows."""
+    sentence: int = -1
+    """The sentence that said its stops last: a list in a later sentence is no more of them."""
+    named: bool = False
+    """Said by a name the map does not have ("the length of the corridor"): its stops must be said."""
+    definition: bool = False
+    """Said as a definition ("each round goes A, then B") before any count of it."""
 
 
 Step = Union[Go, Motion, Pattern, Stay, WaitFor, WaitGone, Face, Loop, Timed, Until, IfSeen, Guard, Retry,
@@ -178,12 +184,21 @@ class Planner:
         """Numbers honoured in ways the final plan does not show (laps unrolled)."""
         self.pending: PendingTour | None = None
         self.uses_start = False
+        self.open_patrol: tuple[Loop, int] | None = None
+        """The patrol just said, and its sentence: places listed after it are more of its stops."""
+        self.ignored: dict[str, str] = {}
+        """Classes that are no reason to react ("don't stop for people") -> the words that said so."""
 
     # ------------------------------------------------------------------ the command
 
     def plan(self, frames: list[Frame]) -> list[Step]:
         sentences: list[list[Frame]] = []
+        frames = self._permissions(frames)
         for frame in frames:
+            self.notes.extend(frame.notes)
+            for thing in frame.ignored:
+                klass = thing.name if thing.kind == "class" else self._thing(thing)
+                self.ignored.setdefault(klass, frame.text)
             if sentences and sentences[-1][0].span.sentence == frame.span.sentence:
                 sentences[-1].append(frame)
             else:
@@ -253,6 +268,13 @@ class Planner:
                     _merge_quantity(frame, target)
                     i += 1
                     continue
+            if frame.cond is not None and frame.cond.kind == "delay" and i > 0 and not self._has_action(frame) \
+                    and self._only_stop(frames[i - 1]) and not (self._finite_step(container) and "then" in frames[
+                        i - 1].span.tags):
+                # "patrol ... and stop after two minutes": the time limit of the activity, not a wait
+                self._time_limit(frame.seconds, f"{frames[i - 1].text} {frame.cond.lead} {frame.text}", container)
+                i += 1
+                continue
             if frame.cond is not None and frame.cond.kind == "delay":
                 self._delay(frame, container, trailing=i > 0 and not self._has_action(frame))
                 i += 1
@@ -299,8 +321,47 @@ class Planner:
                 continue
             if cond is not None and cond.kind == "gone":
                 self._gone(cond, container)
+            if cond is not None and cond.kind == "done" and cond.count is not None:
+                self._after_the_last(cond, container)
             self._action(frame, container)
             i += 1
+
+    def _permissions(self, frames: list[Frame]) -> list[Frame]:
+        """"Turn if you need to": leave to turn, which facing someone does anyway; leave for anything else
+        is no command the plan could honour (refused, quoting it)."""
+        facing = any(a in ("face", "greet") for f in frames for a in f.acts)
+        for index, frame in enumerate(frames):
+            if not frame.has("permission"):
+                continue
+            same = [k for k in (index - 1, index + 1) if 0 <= k < len(frames)
+                    and frames[k].span.sentence == frame.span.sentence and not frames[k].has("permission")]
+            if not same:
+                raise Refusal(f"I did not understand '{frame.text}': say what to do")
+            target = frames[same[0]]
+            roles = {v.sense.role for v in target.verbs}
+            if not (facing and roles and roles <= {"spin", "face"} and not target.places and target.cond is None):
+                said = " ".join(w for w in [*frame.span.lead, *frame.words] if w not in (",", "and", "but"))
+                raise Refusal(f"I did not understand '{target.text} {said}': say whether to do it")
+            target.flags.add("permission")
+            said = " ".join(w for w in [*frame.span.lead, *frame.words] if w not in (",", "and", "but"))
+            self.notes.append(f"read '{target.text} {said}' as leave to turn (facing someone turns the robot)")
+        return [f for f in frames if not f.has("permission")]
+
+    def _after_the_last(self, cond: Cond, container: list[Step]) -> None:
+        """"After the third one, go to X": only after the last of three rounds (what follows comes then)."""
+        last = container[-1] if container else None
+        count = last.count if isinstance(last, (Loop, PendingTour)) else None
+        if cond.count == -1 and count is not None or count is not None and count == cond.count:
+            self.used_values.add(float(cond.count))
+            return
+        raise Refusal(f"I did not understand '{cond.words}': say what to do after all of the rounds, or which "
+                      f"stop to add")
+
+    @staticmethod
+    def _only_stop(frame: Frame) -> bool:
+        """"stop", "give up", "quit patrolling": a stop of what runs, with nothing else to do."""
+        return frame.has("stop") and not frame.destinations and frame.cond is None and frame.seconds is None \
+            and all(v.gerund for v in frame.verbs)
 
     @staticmethod
     def _only_quantity(frame: Frame) -> bool:
@@ -422,6 +483,10 @@ class Planner:
             return [visited[-2]]
         if place.kind == "back":
             source = frame.source
+            said = [(prep, p) for _, prep, p in frame.places]
+            if source is None and len(said) >= 3 and said[0][0] == "" and said[1][0] in ("to", "over to") \
+                    and said[0][1].kind == "waypoint":
+                source = said[0][1]  # "west hallway to east hallway and back": back to the west hallway
             if source is not None and source.kind == "waypoint":
                 return [source.name]
             return [self._start_place(place)]
@@ -515,6 +580,12 @@ class Planner:
         self._exclusions(frame)
         if frame.first_place is not None:
             self._first(frame, container)
+        if frame.has("stop") and frame.seconds and not frame.seconds_vague and not frame.destinations and (
+                frame.seconds_prep in ("after", "in", "within") or frame.bounded) and all(v.gerund for v in frame.verbs):
+            self._time_limit(frame.seconds, frame.text, container)  # "... and stop after two minutes"
+            return out
+        if frame.has("give_up") and frame.seconds:
+            raise Refusal(f"I did not understand '{frame.text}': say what to give up after how long")
         if frame.has("stop") and frame.verbs and all(v.gerund for v in frame.verbs) and not frame.seconds:
             return out  # "stop spinning": the gerund says what stops
         if frame.has("no_resume") or frame.has("stop") and not (frame.seconds and not frame.places):
@@ -561,6 +632,12 @@ class Planner:
         if not frame.verbs:
             if frame.has("allow"):
                 return self._allow(frame, container)
+            if frame.destinations and self.open_patrol is not None and container \
+                    and container[-1] is self.open_patrol[0] and frame.span.sentence == self.open_patrol[1] \
+                    and not frame.flags and frame.count is None and frame.seconds is None:
+                # "patrol the kitchen, then the vending machine": more stops of the patrol
+                self.open_patrol[0].body.extend(Go(p) for p in self._places(frame))
+                return out
             if frame.destinations:
                 return self._drive(frame, container)
             if frame.seconds and frame.has("stop"):
@@ -584,8 +661,9 @@ class Planner:
                 return out
         if nav and frame.forward:
             return [self._straight("forward", frame)]
-        if nav and frame.backward:
-            return [self._straight("backup", frame)]
+        if nav and (frame.backward or not frame.destinations and frame.metres is not None and not frame.metres_prep
+                    and any("back" in frame.words[v.pos:v.end] for v in nav)):
+            return [self._straight("backup", frame)]  # "go back two metres": a distance, not a return
         first = frame.verbs[0]
         if nav and other and first.sense.role == "navigate":
             # "go wait by the snack machine": drive there, then do the rest there
@@ -633,6 +711,27 @@ class Planner:
             out = head + [Loop(out[len(head):], frame.count)]
         return out
 
+    def _finite_step(self, container: list[Step]) -> bool:
+        """Whether the last step ends by itself (a drive, a turn by an angle said), not an open activity."""
+        last = container[-1] if container else None
+        if isinstance(last, Motion):
+            return not (last.role == "spin" and last.open)
+        return isinstance(last, (Go, Retry, Branch, IfSeen, Face, WaitGone)) or isinstance(last, Loop) and last.count != -1
+
+    def _time_limit(self, seconds: float | None, said: str, container: list[Step]) -> None:
+        """"... and stop after two minutes", "give up after 30 seconds": the activity before ends then."""
+        last = container[-1] if container else None
+        if last is None or self._finite_step(container) or isinstance(last, PendingTour):
+            raise Refusal(f"I did not understand what to stop in '{said}': say how long to keep doing what")
+        if isinstance(last, Motion) and last.role == "spin" and last.open:
+            params = {k: v for k, v in last.params.items() if k != "angle"}
+            params.setdefault("direction", "right" if float(last.params.get("angle", 1)) < 0 else "left")
+            last = Motion("spin", params)  # "spin around and stop after 10 seconds": it turns that long
+        if isinstance(last, Stay) and last.timeout is None:
+            last.timeout = float(seconds or 0)  # "keep watch and give up after 30 seconds"
+            return
+        container[-1] = Timed([last], float(seconds or 0))
+
     def _restates(self, frame: Frame, container: list[Step]) -> bool:
         """"look around (just turn in place)": an aside that says the same act again adds nothing."""
         last = container[-1] if container else None
@@ -675,16 +774,26 @@ class Planner:
             not frame.seconds_vague or "for" in frame.words) and not (
             "patrol" in acts or frame.has("pan") or frame.count or frame.tour) else []
         if "finish" in acts:
-            end = self._end_place(container)
+            visited = self._visited(container)  # "... and end at the lab" after the lab: no second drive
+            end = visited[-1] if visited else None
             return ([] if places and end == places[-1] else [Go(p) for p in places[-1:]]) + stay
         if not places:
             if "return" in acts:
                 places = [self._start_place(Place("back", said="back"))]
             elif frame.has("resume") or frame.has("stay_in_place"):
                 return []
+            elif frame.route_name:
+                # "run the length of the corridor three times (each lap = A, then B)": a route defined after
+                count = frame.count if frame.count is not None else (-1 if "patrol" in acts or frame.has("forever")
+                                                                     else None)
+                pending = PendingTour(frame.route_name, count, [], sentence=frame.span.sentence, named=True)
+                self.pending = pending
+                return [pending]
             else:
                 raise Refusal(f"I did not understand where to go in '{frame.text}'; this robot drives to "
                               f"{', '.join(self.entities.waypoints)}")
+        if frame.route_name:
+            self.notes.append(f"read '{frame.route_name}' as the name of the stops said after it")
         legs: list[Step] = [Go(p) for p in _dedupe(places)]
         repeats = frame.count
         forever = any(v.forever for v in frame.verbs) or frame.has("forever")
@@ -705,6 +814,7 @@ class Planner:
             return [self._timed(frame, Loop(legs, repeats))]
         if patrol and repeats is None:
             loop = Loop(legs, -1)
+            self.open_patrol = (loop, frame.span.sentence)
             return [self._timed(frame, loop)]
         if frame.seconds and not frame.seconds_vague and patrol:
             return [Timed([Loop(legs, -1)], frame.seconds)]
@@ -839,12 +949,26 @@ class Planner:
 
     def _tour(self, frame: Frame, container: list[Step]) -> list[Step]:
         tour = frame.tour
+        if tour is not None and any(prep == "of" for _, prep, _ in frame.places):
+            # "two rounds of kitchen entrance -> elevator": the places of the round
+            frame.places = [(pos, "" if prep == "of" else prep, p) for pos, prep, p in frame.places]
         places = self._places(frame) if frame.destinations else []
         if not places and tour is not None and tour.scope is not None:
             places = self._resolve(tour.scope, frame, 1)  # "a tour of the hallway"
             frame.places = [(0, "", tour.scope)]
-        said = " ".join([*tour.modifiers, tour.noun]) if tour else frame.text
+        said = " ".join([*tour.modifiers, tour.noun, *(["of", tour.name] if tour.name else [])]) if tour else frame.text
         if tour is not None and tour.definition and self._defining(container, places):
+            return []
+        if tour is not None and tour.definition and places and frame.count is None:
+            # "each round goes A, then B" before "do three rounds": the round, counted when it is used
+            pending = PendingTour(said, None, list(places), defined=True, known=True,
+                                  sentence=frame.span.sentence, definition=True)
+            self.pending = pending
+            return [pending]
+        defined = next((s for s in reversed(container) if isinstance(s, PendingTour) and s.definition
+                        and s.count is None), None)
+        if defined is not None and not places and frame.count is not None and tour is not None and not tour.name:
+            defined.count = frame.count  # "... then do three rounds": of the round defined before
             return []
         scope = [p for p in frame.destinations if p.kind in ("group", "all")]
         if places and not (scope and len(places) == len(scope[0].members) and len(frame.destinations) == 1):
@@ -858,7 +982,8 @@ class Planner:
             if frame.seconds and not frame.seconds_vague and isinstance(step, Loop):
                 step = Timed([step], frame.seconds)
             return [step]
-        pending = PendingTour(said, frame.count, list(places), known=bool(places))
+        pending = PendingTour(said, frame.count, list(places), known=bool(places), sentence=frame.span.sentence,
+                              named=bool(tour and tour.name))
         self.pending = pending
         return [pending]
 
@@ -881,9 +1006,13 @@ class Planner:
                 places = self._places(frame)
                 pending.members = list(places)
                 pending.defined = True
+                pending.sentence = frame.span.sentence
                 return True
             return False
+        if pending.defined and frame.span.sentence != pending.sentence:
+            return False  # "(each lap = A, then B). Back to the entrance ...": the list of stops was said
         places = self._places(frame)
+        pending.sentence = frame.span.sentence
         if pending.defined or (pending.members and not pending.known):
             pending.members.extend(places)
         else:
@@ -1104,8 +1233,14 @@ class Planner:
             else:
                 after.append(frame)
         if not retried:
-            retry = self._retry_on(go, container, 1)
-            return self._give_up(retry, frames) if not recovery else self._give_up(retry, after)
+            # "after two failed attempts, give up and ...": that many attempts; "if it fails, back up and go
+            # home": what it says, in order, once the drive has failed
+            retry = self._retry_on(go, container, cond.count or 1)
+            if not recovery:
+                return self._give_up(retry, frames)
+            self._give_up(retry, after)
+            retry.give_up = recovery + (retry.give_up or [])
+            return retry.give_up
         defaulted = attempts is None
         if attempts is None:
             attempts = int(self.d["retries_when_unsaid"])
@@ -1248,6 +1383,12 @@ class Planner:
             klass = self._thing(cond.thing)
             container[-1] = WaitGone(klass)
             return
+        if isinstance(last, WaitGone):
+            return
+        # "once they have left, go home": the robot waits until none is in view, then goes on
+        klass = self._thing(cond.thing)
+        container.append(WaitGone(klass))
+        self.notes.append(f"'{cond.words}' read as: wait until no {klass} is in view")
 
     def _seen(self, cond: Cond, frames: list[Frame], container: list[Step]) -> list[Step]:
         klass = self._thing(cond.thing)
@@ -1367,7 +1508,9 @@ class Planner:
     # ------------------------------------------------------------------ the end
 
     def _finish(self) -> None:
+        self._contradictions(self.top)
         self._tours(self.top)
+        self._endless(self.top)
         self._exclude()
         _dedupe_steps(self.top)
         self._stays(self.top, top=True)
@@ -1378,12 +1521,41 @@ class Planner:
         if not self.top:
             raise Refusal("I found nothing for this robot to do in the request")
 
+    def _endless(self, steps: list[Step]) -> None:
+        """A patrol that never ends, with more to do after it: the rest would never run (refused)."""
+        for index, step in enumerate(steps):
+            if isinstance(step, Loop) and step.count == -1 and index < len(steps) - 1:
+                raise Refusal("the request asks for something after a patrol that never ends; say how long, how many "
+                              "rounds, or until what")
+            for inner in _children(step):
+                self._endless(inner)
+
+    def _contradictions(self, steps: list[Step]) -> None:
+        """"Don't stop for people" and a stop or a wait for a person in the same command: refused."""
+        for step in steps:
+            klass = step.klass if isinstance(step, (Guard, Until, WaitFor, IfSeen, WaitGone)) else \
+                step.test.klass if isinstance(step, Branch) else None
+            if klass is not None and klass in self.ignored:
+                raise Refusal(f"'{self.ignored[klass]}' contradicts what the rest of the request asks for a "
+                              f"{klass}; say whether to react to them")
+            for inner in _children(step):
+                self._contradictions(inner)
+            if isinstance(step, Guard):
+                continue
+
     def _tours(self, steps: list[Step]) -> None:
         for index, step in enumerate(list(steps)):
+            for inner in _children(step):
+                self._tours(inner)
             if isinstance(step, PendingTour):
+                if not step.members and step.named:
+                    raise Refusal(f"'{step.said}' is not a waypoint of this robot's map; it knows "
+                                  f"{', '.join(self.entities.waypoints)} (or say which of them it means)")
                 if not step.members:
                     raise Refusal(f"I do not know which waypoints '{step.said}' means; name them "
                                   f"({', '.join(self.entities.waypoints)})")
+                if step.named:
+                    self.notes.append(f"read '{step.said}' as the route {' -> '.join(_dedupe(step.members))}")
                 legs: list[Step] = [Go(p) for p in _dedupe(step.members)]
                 count = step.count if step.count is not None else 1
                 steps[index] = Loop(legs, count) if count != 1 else Loop(legs, 1)
@@ -1399,7 +1571,7 @@ class Planner:
             found = _remove(self.top, set(names))
             if not found:
                 self.notes.append(f"'{said}': {', '.join(names)} was not on the route anyway")
-        if not _gos(self.top) and not any(not isinstance(s, Go) for s in self.top):
+        if self.exclusions and not _gos(self.top) and not any(not isinstance(s, Go) for s in self.top):
             raise Refusal("the exclusions leave no waypoint to visit")
 
     def _excluded_names(self, place: Place) -> list[str]:
