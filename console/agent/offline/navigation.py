@@ -146,6 +146,11 @@ class NavigationSynthesizer:
                 glued.append("+".join(pair))
                 i += 2
                 continue
+            if out[i] == "once" and glued and glued[-1] not in PUNCTUATION and (
+                    i + 1 == len(out) or out[i + 1] in PUNCTUATION or out[i + 1] in ("then", "and", "only", "over")):
+                glued.append("one+time")  # "patrol the entrances once, then ...": one time, not the connective
+                i += 1
+                continue
             glued.append(out[i])
             i += 1
         return glued

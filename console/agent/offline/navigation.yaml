@@ -447,6 +447,20 @@ resume:
   - get back to the patrol
   - then continue
 
+# Resuming with what is resumed or from where: "pick the round up where you left off", "carry on from
+# where you stopped", "get back to patrolling" (a head alone is only a resume as listed above).
+resuming:
+  heads: [resume, continue, carry on, go on, keep going, pick up, pick, take up, get back to, go back to, return to,
+          get on with, go on with, carry on with, continue with, restart, start up]
+  # heads that need "up" somewhere ("pick it up again"): "pick" alone is picking something
+  needs_up: [pick, take]
+  objects: [it, that, this, patrolling, touring, driving, moving, going, what you were doing, where you were going,
+            your work, the job, the task, the thread]
+  tails: [where you left off, from where you left off, where you left it, where you stopped, from where you stopped,
+          where you paused, from where you paused, where you were, from where you were, from there, from that point,
+          from the same point, at the same point, where it stopped, from where it stopped, again, up again,
+          right away, once more]
+
 # Ways of saying try the same thing again (a retry of the last drive that failed).
 retry:
   - try again

@@ -81,6 +81,10 @@ class Capabilities:
 
     def _mask_idioms(self, tokens: list[str], masked: list[bool]) -> None:
         for i in range(len(tokens)):
+            k = self.lx.resume_at(tokens, i)  # "pick the round up where you left off" is no manipulation
+            if k:
+                for j in range(i, i + k):
+                    masked[j] = True
             for idiom in self.idioms_by_first.get(tokens[i], ()):
                 if tuple(tokens[i : i + len(idiom)]) == idiom:
                     for k in range(i, i + len(idiom)):

@@ -636,6 +636,13 @@ class ClauseReader:
 
     def _phrases(self, frame: Frame, start: int) -> None:
         tokens = self.tokens
+        # resuming, with what and from where ("pick the round up where you left off"): before "where you
+        # were" is read as a place
+        for i in range(start, len(tokens)):
+            k = self.lx.resume_at(tokens, i)
+            if k and self._free(i, i + k):
+                self._claim(i, i + k)
+                frame.flags.add("resume")
         # references of several words ("the previous stop", "where you started"): places, not verbs
         for i in range(start, len(tokens)):
             if self._inside_phrase(tokens, i, start):

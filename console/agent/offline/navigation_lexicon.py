@@ -192,6 +192,65 @@ class NavigationLexicon:
     def _gap(self) -> frozenset[str]:
         return _gap_words(tuple(self.data["particles"]))
 
+    # -- resuming
+
+    def resume_at(self, tokens: list[str], i: int) -> int:
+        """The length of a way of saying "resume" with what is resumed and from where ("pick the round up
+        where you left off", "carry on from where you stopped", "resume the tour"); 0 if none.
+
+        A head ("pick up", "carry on", "get back to") is a resume only with what it resumes (a tour noun,
+        "it", "patrolling") or from where ("where you left off"): "pick up the backpack", "go back to
+        the lab" are not."""
+        table = self.data["resuming"]
+        best = 0
+        for head in self._resume_heads:
+            j = self._match_words(head, tokens, i, inflect=True)
+            if not j:
+                continue
+            j += i
+            up = "up" in head
+            picked = False
+            k = j
+            while k < len(tokens) and tokens[k] in ("the", "your", "my", "that", "this", "our", "with", "on"):
+                k += 1
+            obj = next((n for n in self._resume_objects if tuple(tokens[k : k + len(n)]) == n), None)
+            if obj is not None:
+                k += len(obj)
+                picked = True
+            else:
+                k = j
+            if k < len(tokens) and tokens[k] == "up" and not up:
+                up = True
+                k += 1
+            tail = next((t for t in self._resume_tails if tuple(tokens[k : k + len(t)]) == t), None)
+            if tail is not None:
+                k += len(tail)
+            if not (picked or tail):
+                continue
+            if head[0] in table["needs_up"] and not up:
+                continue
+            best = max(best, k - i)
+        return best
+
+    def _match_words(self, phrase: Phrase, tokens: list[str], i: int, inflect: bool) -> int:
+        if i >= len(tokens) or (tokens[i] != phrase[0] and not (inflect and tokens[i] in forms(phrase[0]))):
+            return 0
+        if tuple(tokens[i + 1 : i + len(phrase)]) != phrase[1:]:
+            return 0
+        return len(phrase)
+
+    @property
+    def _resume_heads(self) -> list[Phrase]:
+        return _phrases(tuple(self.data["resuming"]["heads"]))
+
+    @property
+    def _resume_objects(self) -> list[Phrase]:
+        return _phrases(tuple(self.data["resuming"]["objects"]) + tuple(self.data["tour_nouns"]))
+
+    @property
+    def _resume_tails(self) -> list[Phrase]:
+        return _phrases(tuple(self.data["resuming"]["tails"]))
+
     # -- tables
 
     def words(self, key: str) -> list[str]:
@@ -213,6 +272,12 @@ def _connective_words() -> set[str]:
             if len(phrase.split()) == 1 and phrase not in ("and", "or", "so", "but", "plus", "also", "next", "later"):
                 words.add(phrase)
     return words - {"check", "wait"}
+
+
+@lru_cache(maxsize=32)
+def _phrases(items: tuple[str, ...]) -> list[Phrase]:
+    """A list of phrases as token tuples, longest first."""
+    return sorted({tuple(p.split()) for p in items}, key=len, reverse=True)
 
 
 @lru_cache(maxsize=8)
