@@ -552,6 +552,9 @@ everywhere:
 # Words after a scope that restate it ("every waypoint *on this floor*").
 scope_tails: [on this floor, on the floor, on the map, in the building, here, around here]
 
+# Words that may stand between a determiner and a waypoint without naming another place ("the usual
+# lab"); any other ("the *side* entrance") is a place the map does not name, refused.
+place_modifiers: [usual, same, normal, regular, whole, entire, very, good, old, familiar]
 # Heads that follow a part of a waypoint name: "the west end" (hallway_west), "the lab one".
 place_heads: [end, ends, side, sides, one, ones, part, area, spot, point, waypoint, waypoints, bit, corner, door, doors]
 # Heads that make one word of a waypoint name that waypoint ("the west end"); other heads name a region.

@@ -36,12 +36,14 @@ class Place:
     """A destination as said: a waypoint, several, or a reference the plan resolves."""
 
     kind: str
-    """waypoint | group | all | start | back | there | previous"""
+    """waypoint | group | all | start | back | there | previous | unclear (one of ``members``, not said which)"""
     name: str = ""
     members: tuple[str, ...] = ()
     said: str = ""
     count: int | None = None
     """"the two hallway ends": how many the operator said there are."""
+    note: str = ""
+    """How the words were read, said back when the place is used ("'the entrance' read as ...")."""
 
 
 @dataclass(frozen=True)
@@ -171,6 +173,10 @@ class EntityIndex:
                 words = tuple(tokens[start : start + n])
                 if words in self.places:
                     end = self._heads(tokens, start + n)
+                    if len(words) == 1 and words[0] in self.groups:
+                        qualified = self._qualified(tokens, i, end, words[0])
+                        if qualified is not None:
+                            return qualified  # "the entrance of the lab"
                     return Mention(i, end, Place("waypoint", self.places[words], said=" ".join(tokens[i:end])))
                 if words in self.things:
                     thing = Thing("class", self.things[words], quantifier=quantifier,
@@ -178,12 +184,44 @@ class EntityIndex:
                     return Mention(i, start + n, thing)
         if k < len(tokens) and tokens[k] in self.groups:
             end = self._heads(tokens, k + 1)
-            return Mention(i, end, Place("group", tokens[k], self.groups[tokens[k]], said=" ".join(tokens[i:end]),
-                                         count=count))
+            said = " ".join(tokens[i:end])
+            qualified = self._qualified(tokens, i, end, tokens[k]) if count is None else None
+            if qualified is not None:
+                return qualified
+            home = self._home_of(tokens[k], count, tokens[i:k])
+            if home is not None and end == k + 1:
+                # "the entrance" where the robot's home is one of the entrances: that one
+                return Mention(i, end, Place("waypoint", home, said=said,
+                                             note=f"'{said}' read as {home}, the robot's home (the other "
+                                                  f"{tokens[k]}s are named by what they lead to)"))
+            return Mention(i, end, Place("group", tokens[k], self.groups[tokens[k]], said=said, count=count))
         if j < len(tokens) and tokens[j] in self.parts and j + 1 < len(tokens) and tokens[j + 1] in self.part_heads:
             end = self._heads(tokens, j + 1)
             return Mention(i, end, Place("waypoint", self.parts[tokens[j]], said=" ".join(tokens[i:end])))
         return None
+
+    def _qualified(self, tokens: list[str], i: int, end: int, word: str) -> Mention | None:
+        """"the entrance *of the lab*" is the lab's entrance (lab_entrance); "the entrance *near the kitchen*"
+        names none of them for sure (which one is asked)."""
+        if end + 1 >= len(tokens) or tokens[end] not in ("of", "to", "for", "into", "by", "near", "beside", "next"):
+            return None
+        after = end + 1 + (tokens[end] == "next" and tokens[end + 1 : end + 2] == ["to"])
+        other = self.mention(tokens, after)
+        if other is None or not isinstance(other.entity, Place) or other.entity.kind != "waypoint":
+            return None
+        said = " ".join(tokens[i : other.end])
+        name = other.entity.name
+        if tokens[end] in ("of", "to", "for", "into") and word in name.lower().split("_"):
+            return Mention(i, other.end, Place("waypoint", name, said=said))
+        return Mention(i, other.end, Place("unclear", word, self.groups.get(word, ()), said=said))
+
+    def _home_of(self, word: str, count: int | None, before: list[str]) -> str | None:
+        """The one of a group a singular "the X" means: the robot's home, when it is an X (else None:
+        which one is asked)."""
+        if self.home is None or count is not None or word.endswith("s") or before[-1:] != ["the"]:
+            return None
+        members = self.groups.get(word, ())
+        return self.home if self.home in members and word in self.home.lower().split("_") else None
 
     def _count(self, tokens: list[str], j: int) -> tuple[int | None, int]:
         """"the *two* hallway ends": a number between the determiner and the name."""

@@ -217,6 +217,7 @@ class ClauseReader:
         self.statement_verbs = frozenset(data["statement_verbs"])
         self.remark_subjects = frozenset(data["remark_subjects"])
         self.definition_words = frozenset(data["definition_words"])
+        self.place_modifiers = frozenset(data["place_modifiers"])
         self.permission = frozenset(tuple(p.split()) for p in data["permission"])
         self.definition_verbs = sorted((tuple(p.split()) for p in data["definition_verbs"]), key=len, reverse=True)
         self.ignore = sorted((tuple(p.split()) for p in data["ignore"]), key=len, reverse=True)
@@ -1179,7 +1180,8 @@ class ClauseReader:
                 frame.flags.add("first")
                 self._claim(i, i + 1)
             elif word in self.lx.words("back_words"):
-                nxt = next((k for k in range(i + 1, len(tokens)) if tokens[k] not in ("to", "at", "in", "over")), None)
+                nxt = next((k for k in range(i + 1, len(tokens)) if tokens[k] not in ("to", "at", "in", "over")
+                            and tokens[k] not in self.compass and tokens[k] not in ("towards", "toward")), None)
                 follows_place = nxt is not None and any(pos == nxt for pos, _, _ in frame.places)
                 if not follows_place and self._reversing(frame):
                     frame.backward = True  # "roll back a bit", "drive back a metre": a distance, not a return
@@ -1218,8 +1220,9 @@ class ClauseReader:
         if not length:
             length = next((len(p) for p in self.directions if tuple(tokens[i : i + len(p)]) == p
                            and self._free(i, i + len(p))), 0)
-        if not length or not any(v.sense.role == "navigate" and v.end <= i for v in frame.verbs):
-            return None
+        if not length or not any(v.sense.role == "navigate" and v.end <= i and all(
+                t in self.particles or t == "back" for t in tokens[v.end : i]) for v in frame.verbs):
+            return None  # right after the verb ("head *east* to ..."), not "to the *north* entrance"
         j = i + length
         while j < len(tokens) and (tokens[j] in self.particles or tokens[j] in DETERMINERS or tokens[j] in (
                 "to", "towards", "toward", "for", "into")):
@@ -1301,6 +1304,15 @@ class ClauseReader:
             if word.isalpha() and word not in self.function_words and (
                     self.entities.is_place_word(word) or self.entities.is_thing_word(word)):
                 raise Refusal(f"I did not understand '{_quote(tokens, max(start, i - 1), 4)}'")  # "the east side"
+        # a word between a determiner and a place that the place's name does not have: "the *side* entrance"
+        # is not the entrance the map names
+        for i in left:
+            if i > start and tokens[i - 1] in DETERMINERS and tokens[i].isalpha() and tokens[i] not in self.function_words \
+                    and tokens[i] not in self.place_modifiers and any(
+                        m.start == i + 1 and isinstance(m.entity, Place) for m in frame.mentions):
+                mention = next(m for m in frame.mentions if m.start == i + 1)
+                raise Refusal(f"I did not understand '{' '.join(tokens[i - 1 : mention.end])}': this robot's map has "
+                              f"{', '.join(self.entities.waypoints)}")
         # an unknown word where a destination should be: "drive to the cafeteria"
         for i in left:
             if i > start and self._after_place_preposition(tokens, i) and tokens[i] not in self.known \

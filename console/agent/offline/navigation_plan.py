@@ -459,6 +459,8 @@ class Planner:
 
     def _resolve(self, place: Place, frame: Frame, n: int) -> list[str]:
         if place.kind == "waypoint":
+            if place.note and place.note not in self.notes:
+                self.notes.append(place.note)
             self.places_said.append(place.name)
             return [place.name]
         if place.kind == "group":
@@ -472,6 +474,8 @@ class Planner:
             return list(place.members)
         if place.kind == "all":
             return list(place.members)
+        if place.kind == "unclear":
+            raise Refusal(f"'{place.said}' could be {' or '.join(place.members)}; say which one")
         if place.kind == "there":
             if not self.places_said:
                 raise Refusal(f"I did not understand where '{place.said}' is; name the waypoint")
