@@ -378,7 +378,6 @@ give_up:
   - forget it
   - forget about it
   - forget that
-  - never mind
   - abort
   - abort the patrol
   - abort the mission
@@ -493,6 +492,14 @@ repeat:
   - do that
   - do it
   - do this
+  - run it
+  - run that
+  - run it again
+  - run through it
+  - go through it
+  - go through it again
+  - do the same
+  - do the same again
   - go back to watching
   - go back to waiting
   - back to watching

@@ -253,6 +253,7 @@ class ClauseReader:
         tokens = [w for t in span.body for w in t.split("+")]
         frame = Frame(span, words=tokens)
         self.used = [False] * len(tokens)
+        self.colon_after_name = False
         self.tokens = tokens
         lead = [w for t in span.lead for w in t.split("+")]
         start = 0
@@ -302,6 +303,8 @@ class ClauseReader:
         self._either(frame)
         self._rest(frame, start)
         self._route_object(frame)
+        if self.colon_after_name:
+            frame.flags.add("listed")
         self._light_verb(frame, start)
         self._fillers(start)
         for tail_word in span.tail:
@@ -856,7 +859,9 @@ class ClauseReader:
             j += 1
         if j < len(tokens) and tokens[j] == "the":
             j += 1
-        if j < len(tokens) and tokens[j] in self.ordinals and j + 1 < len(tokens) and tokens[j + 1] in self.lap_nouns:
+        if j < len(tokens) and tokens[j] in self.ordinals and j + 1 < len(tokens) and (
+                tokens[j + 1] in self.lap_nouns or tokens[j + 1] == "one" and j - 2 >= 0 and j - 2 >= i
+                and tokens[j - 2] in ("on", "in", "during", "for")):  # "on the last one": the last lap
             end = j + 2
             if end < len(tokens) and tokens[end] in ("round", "around"):
                 end += 1
@@ -957,6 +962,9 @@ class ClauseReader:
                 i += 1
                 continue
             kind, value, end = quantity
+            if kind == "laps" and value == 1 and self._definition_verb(tokens, end, start):
+                i += 1  # "a lap means A, then B", "one round is ...": a definition, not a count
+                continue
             if i > start and tokens[i - 1] in ("every", "each") and kind == "seconds":
                 raise Refusal(f"I did not understand 'every {' '.join(tokens[i:end])}': this robot keeps no "
                               f"schedule (say how many times, or for how long)")
@@ -995,6 +1003,10 @@ class ClauseReader:
                 frame.count_more = more
                 if kind == "laps":
                     frame.tour = frame.tour or Tour(tokens[end - 1 - total] if end - 1 - total >= 0 else "lap")
+                    if tokens[end : end + 1] == ["of"] and not any(pos > end for pos, _, _ in frame.places) \
+                            and self._free(end, end + 1):
+                        self._claim(end, end + 1)  # "three rounds of the west wing: A, then B"
+                        frame.tour.name = self._name_at(end + 1)
             elif kind == "tries":
                 frame.attempts = int(value)
                 frame.count_more = more
@@ -1198,8 +1210,11 @@ class ClauseReader:
         j = i
         while j < len(tokens) and tokens[j] in DETERMINERS and not self.used[j]:
             j += 1
+        if self.entities.mention(tokens, i) is not None:
+            return ""  # "three rounds of the lab and the kitchen": places, not a name
         k = j
-        while k < len(tokens) and not self.used[k] and tokens[k].isalpha() and (
+        while k < len(tokens) and not self.used[k] and tokens[k].isalpha() and self.entities.mention(tokens, k) is None \
+                and (
                 tokens[k] not in self.function_words or tokens[k] == "of" and k > j
                 or tokens[k] in DETERMINERS and tokens[k - 1] == "of") \
                 and not self._at(tokens, k, self.sorted_filler) and tokens[k] not in self.numbers \
@@ -1211,6 +1226,8 @@ class ClauseReader:
         if k == j:
             return ""
         self._claim(i, k)
+        if k < len(tokens) and tokens[k] in (":", "-", "--"):
+            self.colon_after_name = True  # "... of the west wing: A, then B": the stops follow
         return " ".join(tokens[i:k])
 
     def _way_there(self, frame: Frame, i: int) -> tuple[int, str] | None:

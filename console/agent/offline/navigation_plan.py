@@ -193,7 +193,7 @@ class Planner:
 
     def plan(self, frames: list[Frame]) -> list[Step]:
         sentences: list[list[Frame]] = []
-        frames = self._permissions(frames)
+        frames = self._after_asides(self._permissions(frames))
         for frame in frames:
             self.notes.extend(frame.notes)
             for thing in frame.ignored:
@@ -245,6 +245,12 @@ class Planner:
             frame = frames[i]
             if frame.remark:
                 self._remark(frame)
+                i += 1
+                continue
+            if frame.span.aside and not frame.verbs and frame.cond is None and frame.places and not frame.flags and all(
+                    prep in ("near", "by", "next to", "beside", "opposite", "behind") for _, prep, _ in frame.places):
+                # "the lab (the one near the kitchen)": a description of a place, not a stop
+                self.notes.append(f"read '({frame.text})' as a description, not a stop")
                 i += 1
                 continue
             if self.pending is not None and self._absorb(frame):
@@ -356,6 +362,19 @@ class Planner:
             return
         raise Refusal(f"I did not understand '{cond.words}': say what to do after all of the rounds, or which "
                       f"stop to add")
+
+    def _after_asides(self, frames: list[Frame]) -> list[Frame]:
+        """"Do the round (A, B, C) twice, then ...": a count right after a parenthesis is the clause's before it."""
+        out: list[Frame] = []
+        for index, frame in enumerate(frames):
+            before = [f for f in frames[:index] if not f.span.aside]
+            if index >= 2 and frames[index - 1].span.aside and not [w for w in frame.span.lead if w != ","] \
+                    and self._only_quantity(frame) and frame.seconds is None and before \
+                    and before[-1].count is None and not before[-1].span.aside:
+                _merge_quantity(frame, before[-1])
+                continue
+            out.append(frame)
+        return out
 
     @staticmethod
     def _only_stop(frame: Frame) -> bool:
@@ -590,6 +609,11 @@ class Planner:
             return out
         if frame.has("give_up") and frame.seconds:
             raise Refusal(f"I did not understand '{frame.text}': say what to give up after how long")
+        if frame.has("give_up") and (frame.destinations or container is self.top and not isinstance(
+                container[-1] if container else None, Retry)) and not acts:
+            # "forget it, go to the lab instead" (a correction?), "give up on the kitchen" with no drive to it
+            # failing: nothing says what is given up
+            raise Refusal(f"I did not understand '{frame.text}': say what to give up on, and what to do then")
         if frame.has("stop") and frame.verbs and all(v.gerund for v in frame.verbs) and not frame.seconds:
             return out  # "stop spinning": the gerund says what stops
         if frame.has("no_resume") or frame.has("stop") and not (frame.seconds and not frame.places):
@@ -816,6 +840,10 @@ class Planner:
             return steps
         if repeats is not None and repeats != 1:
             return [self._timed(frame, Loop(legs, repeats))]
+        if repeats is not None and repeats != 1 and frame.has("listed"):
+            loop = Loop(legs, repeats)
+            self.open_patrol = (loop, frame.span.sentence)  # "run the north wing three times: A, then B"
+            return [loop]
         if patrol and repeats is None:
             loop = Loop(legs, -1)
             self.open_patrol = (loop, frame.span.sentence)
@@ -983,6 +1011,8 @@ class Planner:
             step: Step = Loop([Go(p) for p in _dedupe(places)], count) if count != 1 else None  # type: ignore[assignment]
             if step is None:
                 return [Go(p) for p in _dedupe(places)]
+            if frame.has("listed") and isinstance(step, Loop):
+                self.open_patrol = (step, frame.span.sentence)  # "... of the west wing: A, then B": more stops
             if frame.seconds and not frame.seconds_vague and isinstance(step, Loop):
                 step = Timed([step], frame.seconds)
             return [step]
@@ -1219,6 +1249,9 @@ class Planner:
             if retried:
                 after.append(frame)
                 continue
+            if frame.has("give_up") and not frame.verbs:
+                after.append(frame)  # "give up (on it)": the end of the tries, what follows is the give-up
+                continue
             if frame.has("attempt") and not frame.verbs and not frame.destinations:
                 frame.flags.add("retry")  # "... back up and try once more"
             if frame.has("retry") or frame.attempts is not None:
@@ -1286,6 +1319,9 @@ class Planner:
             if frame.has("resume") and not frame.verbs:
                 retry.skip = True
                 continue
+            if frame.has("give_up") and not frame.verbs and all(
+                    p.kind == "there" or p.kind == "waypoint" and p.name == retry.goal.place for p in frame.destinations):
+                continue  # "give up (on the staircase)": the retry ends; what follows is the give-up
             self._fill(give_up, [frame])
         if give_up:
             retry.give_up = give_up
@@ -1553,8 +1589,8 @@ class Planner:
                 self._tours(inner)
             if isinstance(step, PendingTour):
                 if not step.members and step.named:
-                    raise Refusal(f"'{step.said}' is not a waypoint of this robot's map; it knows "
-                                  f"{', '.join(self.entities.waypoints)} (or say which of them it means)")
+                    raise Refusal(f"I do not know the stops of '{step.said}': it is no waypoint of this robot's map "
+                                  f"({', '.join(self.entities.waypoints)}); say which of them it means")
                 if not step.members:
                     raise Refusal(f"I do not know which waypoints '{step.said}' means; name them "
                                   f"({', '.join(self.entities.waypoints)})")
