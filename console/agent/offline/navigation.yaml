@@ -419,6 +419,10 @@ ignore:
 concessive: [even if, even when, even though, even while, whether or not, regardless of whether, no matter whether,
              no matter if]
 
+# No more attempts after a failure: "if that doesn't work, don't try again, just come home".
+no_retry: [do not try again, do not retry, no retries, no retrying, do not keep trying, do not bother trying again,
+           no second try, no second attempt, without retrying, without trying again]
+
 # Ways of saying resume what was interrupted.
 resume:
   - carry on
@@ -838,6 +842,11 @@ fail:
   - still will not work
   - still does not work
   - still fails
+  - keeps failing
+  - keeps on failing
+  - continues to fail
+  - goes on failing
+  - fails again
   - is blocked
   - is still blocked
   - is not reachable
@@ -918,7 +927,7 @@ units:
   laps: [lap, laps, round, rounds, loop, loops, circuit, circuits, pass, passes, cycle, cycles, sweep, sweeps,
          patrol, patrols, run, runs, rotation, rotations, out-and-back, out-and-backs, round-trip, round-trips,
          trip, trips]
-  tries: [try, tries, attempt, attempts, go, goes, shot, shots]
+  tries: [try, tries, attempt, attempts, go, goes, shot, shots, failure, failures]
 # Durations and distances said without a number.
 vague:
   a moment: {seconds: 3}

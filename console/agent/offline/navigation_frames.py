@@ -177,7 +177,8 @@ class ClauseReader:
         self.phrase_kinds: list[tuple[str, dict[Phrase, str]]] = [
             (kind, lexicon.phrases(key)) for kind, key in (
                 ("no_resume", "no_resume"), ("stay_in_place", "stay_in_place"), ("next_one", "next_one"),
-                ("resume", "resume"), ("stop", "stop"), ("give_up", "give_up"), ("retry", "retry"),
+                ("resume", "resume"), ("stop", "stop"), ("give_up", "give_up"), ("no_retry", "no_retry"),
+                ("retry", "retry"),
                 ("repeat", "repeat"),
                 ("exclude", "exclude"), ("in_place", "in_place"), ("periodic", "periodic"), ("pan", "pan"),
                 ("each_time", "each_time"), ("in_that_time", "in_that_time"), ("in_way", "in_the_way"),
@@ -284,7 +285,9 @@ class ClauseReader:
             lead, opener = [], None
             span = Span(span.index, [], span.body, set(), span.sentence, span.aside, span.tail)
             frame.span = span
-        if opener or (CONDITIONAL_TAGS & span.tags and self._conditional_lead(lead)):
+        counted_failure = bool(lead) and lead[-1] in ("after", "once") and self._failed_count(tokens, 0) is not None
+        if opener or (CONDITIONAL_TAGS & span.tags and self._conditional_lead(lead)) or counted_failure:
+            # ("and after" is read as "then" by the segmenter; "and after three failed attempts" is a condition)
             frame.cond, start = self._condition(lead, tokens, opener)
             self._claim(0, start)
         start = self._prefixes(tokens, start)
@@ -419,6 +422,16 @@ class ClauseReader:
             k = self._at(w, mention.end, self.fail)
             if k:  # "if the elevator is not reachable"
                 return Cond("failed", lead, place=mention.entity.name), mention.end + k
+        if w[j : j + 3] in (["you", "fail", "to"], ["you", "failed", "to"]) or w[j : j + 4] in (
+                ["you", "do", "not", "manage"], ["you", "can", "not", "manage"]):
+            # "if you fail to reach the lab (twice)": a failed drive to that place
+            k = j + 3 if w[j + 1] in ("fail", "failed") else j + 4
+            k += w[k : k + 1] == ["to"]
+            verb = self.lx.verb_at(w, k)
+            mention = self.entities.mention(w, k + verb[1]) if verb is not None and verb[0].role == "navigate" else None
+            if mention is not None and isinstance(mention.entity, Place) and mention.entity.kind == "waypoint":
+                count, end = self._times(w, mention.end)
+                return Cond("failed", lead, count=count, place=mention.entity.name), end
         if w[j : j + 1] == ["you"]:
             j2 = j + 1
             neg = False

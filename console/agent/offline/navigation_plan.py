@@ -306,7 +306,7 @@ class Planner:
             if nxt is not None and nxt.cond is not None and nxt.cond.kind == "failed" and frame.cond is None \
                     and not self._has_action(nxt) and not (frame.has("allow") or frame.has("retry")
                                                            or frame.attempts is not None) \
-                    and (frame.excluded or frame.has("resume")) and (
+                    and (frame.excluded or frame.has("resume") or frame.has("give_up")) and (
                         i + 2 >= len(frames) or {"then", "and"} & frames[i + 2].span.tags):
                 # "give them two goes and skip them if they still fail"
                 container = self._reaction(nxt, [frame, *frames[i + 2 : self._group_end(frames, i + 2)]], container)
@@ -609,6 +609,12 @@ class Planner:
             return out
         if frame.has("give_up") and frame.seconds:
             raise Refusal(f"I did not understand '{frame.text}': say what to give up after how long")
+        if frame.has("give_up") and frame.attempts is not None and not frame.destinations and not acts \
+                and self._last_go(container) is not None:
+            self._attempts_on(self._last_go(container), frame, container)  # "stop trying after two goes"
+            return out
+        if frame.has("no_retry") and not acts and not frame.destinations and container is self.top:
+            raise Refusal(f"I did not understand '{frame.text}': say what should fail first")
         if frame.has("give_up") and (frame.destinations or container is self.top and not isinstance(
                 container[-1] if container else None, Retry)) and not acts:
             # "forget it, go to the lab instead" (a correction?), "give up on the kitchen" with no drive to it
@@ -1249,8 +1255,9 @@ class Planner:
             if retried:
                 after.append(frame)
                 continue
-            if frame.has("give_up") and not frame.verbs:
-                after.append(frame)  # "give up (on it)": the end of the tries, what follows is the give-up
+            if frame.has("give_up") and not frame.verbs or frame.has("no_retry") and not frame.verbs \
+                    and not frame.destinations:
+                after.append(frame)  # "give up (on it)", "don't try again": the end of the tries
                 continue
             if frame.has("attempt") and not frame.verbs and not frame.destinations:
                 frame.flags.add("retry")  # "... back up and try once more"
@@ -1322,6 +1329,11 @@ class Planner:
             if frame.has("give_up") and not frame.verbs and all(
                     p.kind == "there" or p.kind == "waypoint" and p.name == retry.goal.place for p in frame.destinations):
                 continue  # "give up (on the staircase)": the retry ends; what follows is the give-up
+            if frame.has("no_retry") and not frame.verbs and not frame.destinations:
+                if retry.attempts > 1 and not retry.defaulted:
+                    raise Refusal(f"'{frame.text}' contradicts the attempts said before it")
+                retry.attempts = 1
+                continue
             self._fill(give_up, [frame])
         if give_up:
             retry.give_up = give_up
