@@ -136,6 +136,14 @@ class NavigationSynthesizer:
                     self.notes.append(f"read '{token}' as '{rule['read']}'")
                     token = rule["read"]
             out.append(token)
+        concessive = {tuple(p.split()) for p in self.lexicon.data["concessive"]}
+        merged: list[str] = []
+        for token in out:
+            if merged and merged[-1] == "even" and ("even", token) in concessive and token != "if":
+                merged.append("if")  # "even when", "even though": said as "even if", which the segmenter cuts at
+                continue
+            merged.append(token)
+        out = merged
         glued: list[str] = []
         i = 0
         while i < len(out):

@@ -255,7 +255,7 @@ verbs:
   edge forward: move forward
   get closer to: approach
   # more verbs of motion people use: each stands for a contract verb (a direction after one, "forward",
-  # "backwards", "back a bit", makes it a straight drive)
+  # "backwards", "back a bit", makes it a straight drive); "stand at X" is going there and staying
   scoot: move
   shuffle: move
   creep: move
@@ -285,21 +285,21 @@ verbs:
   make for: head
   pull up at: end at
   pull up by: end at
-  stand at: end at
-  stand near: end at
-  stand next to: end at
-  stand outside: end at
-  stand in front of: end at
-  position yourself at: end at
-  position yourself by: end at
-  position yourself near: end at
-  station yourself at: end at
-  station yourself by: end at
-  post yourself at: end at
-  post yourself by: end at
-  plant yourself at: end at
-  take up position at: end at
-  take up a position at: end at
+  stand at: wait
+  stand near: wait
+  stand next to: wait
+  stand outside: wait
+  stand in front of: wait
+  position yourself at: wait
+  position yourself by: wait
+  position yourself near: wait
+  station yourself at: wait
+  station yourself by: wait
+  post yourself at: wait
+  post yourself by: wait
+  plant yourself at: wait
+  take up position at: wait
+  take up a position at: wait
 
 # What the contract's own hint verbs (and the phrases above) mean beyond "use that skill".
 senses:

@@ -706,6 +706,11 @@ class ClauseReader:
             k = self._at(tokens, i, self.ignore)
             if k and self._free(i, i + k):
                 mention = self.entities.mention(tokens, i + k)
+                if mention is not None and isinstance(mention.entity, Place) and self._free(mention.start, mention.end):
+                    self._claim(i, i + k)  # "ignore the kitchen": leave it out
+                    self._exclusion(frame, i + k)
+                    i = i + k
+                    continue
                 if mention is not None and isinstance(mention.entity, Thing) and not mention.entity.negated \
                         and mention.entity.kind in ("class", "pronoun") and self._free(mention.start, mention.end):
                     # "don't stop for people", "do not wait for anyone", "ignoring passers-by"

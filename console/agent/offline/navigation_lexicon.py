@@ -177,9 +177,10 @@ class NavigationLexicon:
 
     def _match_verb(self, phrase: Phrase, tokens: list[str], i: int) -> int:
         j = i + 1
+        skipped = 0
         for k, word in enumerate(phrase[1:]):
-            if k == 0:
-                skipped = 0
+            if k == 0 or k == len(phrase) - 2 and tokens[j - 1] != "to":
+                # "drive *over* to", "make your way *up* to": particles inside the phrase (two at most)
                 while j < len(tokens) and tokens[j] != word and tokens[j] in self._gap and skipped < 2:
                     j += 1
                     skipped += 1

@@ -117,8 +117,10 @@ class Guard:
     klass: str
     legs: list[Go]
     reaction: str
-    """face | wait"""
+    """face | wait | steps"""
     wait_s: float = 2.0
+    steps: list[Step] = field(default_factory=list)
+    """What to do meanwhile when it is more than a wait or a facing ("back off, then carry on")."""
 
 
 @dataclass
@@ -1386,11 +1388,11 @@ class Planner:
         if cond.kind == "succeed":
             go = self._last_go(container)
             if go is None:
-                raise Refusal(f"I did not understand what to try 'until {cond.words}'")
+                raise Refusal(f"I did not understand what to try '{_until_words(cond)}'")
             self._retry_on(go, container, -1)
             return
         if cond.kind != "seen":
-            raise Refusal(f"I did not understand 'until {cond.words}'")
+            raise Refusal(f"I did not understand '{_until_words(cond)}'")
         klass = self._thing(cond.thing)
         if cond.qualifier:
             self.notes.append(f"the detector reports any {klass}; '{cond.qualifier}' is not checked")
@@ -1421,7 +1423,7 @@ class Planner:
             del container[k:]
             container.append(Until(klass, body))
         else:
-            raise Refusal(f"I did not understand what to do 'until {cond.words}'")
+            raise Refusal(f"I did not understand what to do '{_until_words(cond)}'")
         if isinstance(container[-1], Until):
             self.last_until = container[-1]  # type: ignore[assignment]
 
@@ -1485,8 +1487,26 @@ class Planner:
                        and (isinstance(previous, (Loop, Timed, Guard)) or pauses)):
             face = next((s for s in reaction if isinstance(s, Face)), None)
             wait = next((s for s in reaction if isinstance(s, Motion) and s.role == "wait"), None)
-            container[-1] = self._guarded(previous, klass, "face" if face else "wait",
-                                          float(wait.params["seconds"]) if wait else self.d["pause_s"])
+            others = [s for s in reaction if not isinstance(s, (Face, Stay, WaitGone)) and not (
+                isinstance(s, Motion) and s.role == "wait")]
+            if others and not all(isinstance(s, Motion) for s in others):
+                raise Refusal(f"I did not understand what to do when a {klass} is in the way "
+                              f"('{cond.words}'): say whether to wait, to face them or to stop")
+            if repeat and isinstance(previous, Go):
+                # "visit the lab and the stairs; whenever someone is in the way, ...": every drive of the run
+                k = len(container) - 1
+                while k > 0 and isinstance(container[k - 1], Go):
+                    k -= 1
+                previous = Loop(container[k:], 1)
+                del container[k:]
+                container.append(previous)
+            guarded = self._guarded(previous, klass, "steps" if others else "face" if face else "wait",
+                                    float(wait.params["seconds"]) if wait else self.d["pause_s"])
+            if others:
+                for guard in [guarded, *(_all_steps(guarded))]:
+                    if isinstance(guard, Guard):
+                        guard.steps = [s for s in reaction if not isinstance(s, (Stay, WaitGone))]
+            container[-1] = guarded
             return container
         if stop and isinstance(previous, Motion) and previous.role == "spin":
             # "spin around, and if you see a person, stop spinning": the turn ends early
@@ -1665,6 +1685,9 @@ class Planner:
                     steps[index] = WaitFor(step.klass, step.timeout)
                 elif index == len(steps) - 1:
                     del steps[index]  # standing by at the end: the robot stays where it is
+                elif isinstance(steps[index + 1], (WaitFor, WaitGone, Branch)) or isinstance(
+                        steps[index + 1], Loop) and steps[index + 1].body and isinstance(steps[index + 1].body[0], WaitFor):
+                    del steps[index]  # "stand by the elevator and wait for someone": one wait
                 else:
                     self.notes.append(f"'wait' without a duration read as {self.d['pause_s']:g} s")
                     steps[index] = self._wait(self.d["pause_s"])
@@ -1680,6 +1703,19 @@ class Planner:
                 self._stays(step.recovery)
                 if step.give_up:
                     self._stays(step.give_up)
+
+
+def _all_steps(step: Step) -> list[Step]:
+    out: list[Step] = []
+    for inner in _children(step):
+        for child in inner:
+            out.append(child)
+            out.extend(_all_steps(child))
+    return out
+
+
+def _until_words(cond: Cond) -> str:
+    return cond.words if cond.words.startswith(("until", "till")) else f"until {cond.words}"
 
 
 def _numbers(steps: list[Step], out: set[float]) -> None:

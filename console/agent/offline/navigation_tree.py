@@ -129,7 +129,7 @@ class TreeBuilder:
                 return self.comp("Fallback", [then, self.seq([self.node(s) for s in step.otherwise])])
             return self.deco("ForceSuccess", then) if step.then else self.deco("ForceSuccess", self.check(step.klass))
         if isinstance(step, Guard):
-            legs = [self.guard_leg(g.place, step.klass, step.reaction, step.wait_s) for g in step.legs]
+            legs = [self.guard_leg(g.place, step.klass, step.reaction, step.wait_s, step.steps) for g in step.legs]
             return self.seq(legs, "SequenceWithMemory") if len(legs) > 1 else legs[0]
         if isinstance(step, Retry):
             return self.retry(step)
@@ -174,9 +174,11 @@ class TreeBuilder:
                              self.act("spin", angle=a, speed=d["pan_speed"])])
         return self.deco("Repeat", body, num_cycles=-1) if step.forever else body
 
-    def guard_leg(self, place: str, klass: str, reaction: str, wait_s: float) -> Node:
+    def guard_leg(self, place: str, klass: str, reaction: str, wait_s: float, steps: list[Step] | None = None) -> Node:
         go = self.comp("ReactiveSequence", [self.deco("Inverter", self.check(klass)), self.nav(place)])
         meanwhile = self.act("face", **{"class": klass}) if reaction == "face" else self.act("wait", seconds=wait_s)
+        if reaction == "steps" and steps:
+            meanwhile = self.seq([self.node(s) for s in steps])  # "back off a bit, then carry on"
         attempts = -1 if reaction == "face" else int(self.d["guard_wait_attempts"])
         return self.deco("RetryUntilSuccessful", self.comp("Fallback", [go, self.deco("ForceFailure", meanwhile)]),
                          num_attempts=attempts)
