@@ -1046,6 +1046,9 @@ capabilities:
   switching things on or off:
     verbs: [turn on, turn off, switch on, switch off, dim, light up]
     words: [light, lights, lamp, lamps, projector, printer, heating, air conditioning, thermostat]
+  gestures:
+    verbs: [wave, wave at, wave to, nod, bow, salute, shake hands, high-five, high five, give a thumbs up]
+    words: [wave, handshake, high five, thumbs up, a nod, a bow, a salute]
   charging or docking:
     verbs: [dock, recharge, go charge, plug yourself in]
     words: [charger, charging station, dock]

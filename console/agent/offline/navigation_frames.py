@@ -1063,14 +1063,21 @@ class ClauseReader:
             thing = mention.entity
             if not isinstance(thing, Thing) or not (thing.kind == "class" or thing.said in ("whoever", "whomever")):
                 continue
+            as_they = tokens[mention.end : mention.end + 1] == ["as"]
+            faced_plural = self._plural(thing) and not thing.quantifier and thing.said.split()[0] not in (
+                "the", "those", "these", "my", "our", "your", "their", "both", "two") and any(
+                (v := self.lx.verb_at(tokens, k)) is not None and v[0].role == "face" and k + v[1] == i
+                for k in range(start, i))  # "greet visitors at the lab": each one that comes
             if not (thing.quantifier in ("every", "each", "any") or thing.said.split()[0] in (
-                    "anyone", "anybody", "everyone", "everybody", "whoever", "whomever")):
+                    "anyone", "anybody", "everyone", "everybody", "whoever", "whomever") or as_they or faced_plural):
                 continue
             if any(self._at(tokens, k, self.ignore) == i - k for k in range(max(start, i - 6), i)):
                 continue  # "ignore everyone": no one to react to
             j = mention.end
             if j < len(tokens) and tokens[j] in ("who", "that", "which"):
                 j += 1
+            elif tokens[j : j + 2] in (["as", "they"], ["as", "he"], ["as", "she"]) and self._at(tokens, j + 2, self.appear):
+                j += 2  # "greet people as they arrive": each one, as they come
             k = 0
             if tokens[j : j + 1] == ["you"]:
                 k = self._at(tokens, j + 1, self.see)
@@ -1084,10 +1091,18 @@ class ClauseReader:
                 self._claim(mention.end, j + k)
                 frame.relative = Cond("seen", "whenever", thing, repeat=True, words=" ".join(tokens[mention.start:j + k]))
                 return
-            if thing.quantifier in ("every", "each") or thing.said.split()[0] in ("everyone", "everybody"):
+            if thing.quantifier in ("every", "each") or thing.said.split()[0] in ("everyone", "everybody") \
+                    or faced_plural:
                 # "greet every visitor", "face each one": each one that comes
                 frame.relative = Cond("seen", "whenever", thing, repeat=True, words=thing.said)
                 return
+
+    @staticmethod
+    def _plural(thing: Thing) -> bool:
+        """"visitors", "people", "folks": a class said in the plural (several, one after another)."""
+        head = thing.said.split()[-1] if thing.said else ""
+        return thing.kind == "class" and (head in ("people", "folks", "men", "women", "children", "kids", "staff")
+                                          or head.endswith("s") and not head.endswith("ss") and len(head) > 3)
 
     def _objects(self, frame: Frame) -> None:
         """What a watching, facing or searching verb is done to: a thing of the contract, else refused

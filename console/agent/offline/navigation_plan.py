@@ -298,7 +298,14 @@ class Planner:
                 continue
             if frame.relative is not None:
                 end = self._group_end(frames, i + 1)
-                container = self._seen(frame.relative, [frame, *frames[i + 1 : end]], container)
+                station = self._station(frame) if frame.verbs and not any(
+                    v.sense.role == "navigate" for v in frame.verbs) else None
+                if station is not None:
+                    # "greet every visitor at the lab": go there first, then each one that comes
+                    container.append(Go(station))
+                    frame.places = [p for p in frame.places if p[1] == "from"]
+                container = self._seen(frame.relative, [frame, *frames[i + 1 : end]], container,
+                                       arrived=station is not None)
                 i = end
                 continue
             if frame.excluded and nxt is not None and nxt.cond is not None and nxt.cond.kind in ("seen", "unseen") \
@@ -1444,7 +1451,8 @@ class Planner:
         container.append(WaitGone(klass))
         self.notes.append(f"'{cond.words}' read as: wait until no {klass} is in view")
 
-    def _seen(self, cond: Cond, frames: list[Frame], container: list[Step]) -> list[Step]:
+    def _seen(self, cond: Cond, frames: list[Frame], container: list[Step], arrived: bool = False) -> list[Step]:
+        """``arrived``: the drive before is only how the robot got to where it watches (not interrupted)."""
         klass = self._thing(cond.thing)
         if cond.qualifier:
             self.notes.append(f"the detector reports any {klass}; '{cond.qualifier}' is not checked")
@@ -1480,7 +1488,7 @@ class Planner:
             container.append(branch)
             self.alternatives.append(branch)
             return container
-        motion = self._motion(previous)
+        motion = self._motion(previous) and not arrived
         pauses = any(isinstance(s, (Motion, Stay)) and (not isinstance(s, Motion) or s.role == "wait")
                      for s in reaction)
         if motion and (resume or cond.lead == "while" or (repeat or cond.in_way) and not stop
