@@ -212,3 +212,51 @@ async def test_the_session_reports_a_refused_token_as_a_robot_error(http_robot: 
     assert isinstance(raised.value, ConnectionRefused) and raised.value.status == 401
     async with RobotSession(RobotTarget(transport="http", url=http_robot.url, token=http_robot.token)) as robot:
         assert (await robot.call("get_world_state"))["robot_room"]
+
+
+# --- the command line ---------------------------------------------------------------------------
+
+async def test_tab_stays_in_the_command_line_and_focusing_it_keeps_the_text() -> None:
+    app = make_app(settings=console_settings(), remember=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        line = app.main.command
+        line.focus()
+        await pilot.press(*"go to qq")
+        await pilot.press("tab")  # nothing starts with "qq": nothing happens
+        await pilot.press(*"abc")
+        assert line.has_focus and line.value == "go to qqabc"
+        line.value = ""
+        await pilot.press(*"go to pan")
+        await wait_until(pilot, lambda: line._suggestion == "go to pantry")
+        await pilot.press("tab")
+        assert line.value == "go to pantry"
+        await pilot.press("tab")  # again: the next name with that start, and round
+        assert line.value == "go to pantry_storage"
+        await pilot.press("tab")
+        assert line.value == "go to pantry" and line.has_focus
+        await pilot.press("ctrl+t")
+        assert app.main.bt.has_focus
+        await pilot.press("ctrl+l")  # back to the line: the cursor at the end, nothing selected
+        await pilot.press(*" now")
+        assert line.has_focus and line.value == "go to pantry now"
+        assert line.cursor_position == len(line.value)
+
+
+async def test_the_placeholder_is_an_errand_of_the_robot_at_hand() -> None:
+    settings = console_settings()
+    settings.robot.robot = "panther"
+    app = make_app(settings=settings, remember=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        placeholder = str(app.main.command.placeholder)
+        assert "pantry" not in placeholder and "bread" not in placeholder, placeholder
+        assert "vending machine" in placeholder
+        await type_command(pilot, placeholder.split("e.g. ", 1)[1])  # and it is an errand it can do
+        confirm = await until_confirm(pilot)
+        assert confirm.plan["tree_id"]
+    app = make_app(settings=console_settings(), remember=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        await wait_until(pilot, lambda: "pantry" in str(app.main.command.placeholder))
+        assert "detect bread" in str(app.main.command.placeholder)

@@ -19,7 +19,7 @@ from textual.widgets import Footer
 from console.contract_view import ContractView
 from console.replay import duration
 from console.widgets.attempts import AttemptsPanel
-from console.widgets.command_input import CommandInput
+from console.widgets.command_input import CommandInput, example_command
 from console.widgets.event_log import EventLog
 from console.widgets.status_line import StatusLine
 from console.widgets.tree_view import BTView
@@ -134,6 +134,7 @@ class MainScreen(Screen[None]):
         words = [*vocabulary.rooms, *vocabulary.locations, *vocabulary.objects, *vocabulary.categories,
                  *vocabulary.spawns, *vocabulary.hallways, *vocabulary.aliases]
         self.command.set_vocabulary(words)
+        self.command.set_example(example_command(vocabulary, self.world.state))
         self.status.robot = self.contract.robot or self.status.robot
         self.status.rootstocks = self.contract.has_rootstocks
 
@@ -141,7 +142,10 @@ class MainScreen(Screen[None]):
         self.world.set_geometry(d.get("geometry") or {})
 
     def _on_world(self, d: dict[str, Any]) -> None:
+        first = self.world.state is None
         self.world.set_state(d.get("state"))
+        if first and self.contract is not None:  # the example names an object where it is
+            self.command.set_example(example_command(self.contract.vocabulary, self.world.state))
         self._show_scenario(d.get("state"))
 
     def _on_world_reset(self, d: dict[str, Any]) -> None:
