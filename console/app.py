@@ -28,7 +28,7 @@ from textual.reactive import reactive
 from textual.theme import Theme
 
 from console.agent.loop import Agent, TreeSynthesizerAgent, run_agent
-from console.commands import PROVIDERS
+from console.commands import PROVIDERS, for_the_console, synth_unavailable
 from console.contract_view import ContractView
 from console.export import EXPORTERS, NATIVE, export_tree
 from console.log import LogEvent, SessionLog
@@ -39,7 +39,7 @@ from console.screens.main import MainScreen
 from console.screens.replay import ReplayScreen
 from console.session import ConnectionRefused, RobotError, RobotSession, RobotTarget
 from console.settings import Settings, data_dir, load_history, load_settings, save_history, save_settings
-from console.summary import summarize
+from console.summary import runs_until_stopped, summarize, until_stopped_line
 from console.widgets.command_input import CommandInput
 
 
@@ -78,8 +78,9 @@ def target_from_settings(settings: Settings) -> RobotTarget:
         token = None
         if robot.token_file:
             token = Path(robot.token_file).expanduser().read_text(encoding="utf-8").strip()
-        return RobotTarget(transport="http", url=robot.url, token=token or os.environ.get("GRAFT_TOKEN"), robot=robot.robot)
-    target = RobotTarget(robot=robot.robot, world=robot.world, rootstocks=robot.rootstocks)
+        return RobotTarget(transport="http", url=robot.url, token=token or os.environ.get("GRAFT_TOKEN"), robot=robot.robot,
+                           scenario=robot.scenario)
+    target = RobotTarget(robot=robot.robot, world=robot.world, rootstocks=robot.rootstocks, scenario=robot.scenario)
     if robot.realtime:
         target = target.model_copy(update={"command": [*target.server_command(), "--realtime"]})
     return target
@@ -151,6 +152,8 @@ class GraftApp(App[None]):
         #: The wall clock the event log stamps live events with (tests fix it for snapshots).
         self.clock = time.time
         self.heartbeat_s = 2.0
+        #: The scenarios the robot offers (get_scenarios), for the palette's ``scenario: …``.
+        self.scenarios: list[dict[str, Any]] = []
 
     # --- start-up ------------------------------------------------------------------------
 
@@ -164,6 +167,9 @@ class GraftApp(App[None]):
         if self.live:
             self.main = MainScreen(history=self.history)
             self.emit("session_started", self._session_info())
+            missing = None if self._agent is not None else synth_unavailable(self.synth_name)
+            if missing:
+                self.emit("notice", {"level": "warning", "message": f"synth {self.synth_name}: {missing}"})
             self.connect()  # spawn the robot while the screen is being built (events wait for it)
             await self.push_screen(self.main)
             for kind, data in self._pending:
@@ -176,8 +182,16 @@ class GraftApp(App[None]):
 
     def _session_info(self) -> dict[str, Any]:
         return {"target": self.target.describe(), "robot": self.target.robot, "transport": self.target.transport,
-                "synth": self.synth_name, "rootstocks": self.target.rootstocks, "log": str(self.session_log.path)
-                if self.session_log else None}
+                "synth": self.synth_name, "rootstocks": self.target.rootstocks, "scenario": self.target.scenario,
+                "rootstocks_remembered": self._rootstocks_remembered(),
+                "log": str(self.session_log.path) if self.session_log else None}
+
+    def _rootstocks_remembered(self) -> bool:
+        """The config file holds rootstocks = false: every later `graft` opens in B1 too."""
+        try:
+            return not load_settings(environ={}).robot.rootstocks
+        except (OSError, ValueError):
+            return False
 
     @work(exclusive=True, group="session")
     async def connect(self) -> None:
@@ -202,6 +216,7 @@ class GraftApp(App[None]):
         self.not_connected = None
         self.emit("contract", {"view": contract.model_dump(mode="json")})
         self.emit("geometry", {"geometry": await self._geometry()})
+        await self._start_scenario()
         await self.refresh_world()
         self.ready.set()
         self.heartbeat()
@@ -232,6 +247,18 @@ class GraftApp(App[None]):
                 self._world(await self.session.call("get_world_state"))
             except RobotError:
                 continue
+
+    async def _start_scenario(self) -> None:
+        """The scenarios the robot offers (for the palette), and the target's on an HTTP robot."""
+        session = self.session
+        if session is None or not any(getattr(t, "name", "") == "get_scenarios" for t in session.tools):
+            self.scenarios = []
+            return
+        try:
+            self.scenarios = (await session.call("get_scenarios")).get("scenarios") or []
+            await session.start_scenario()
+        except RobotError as exc:
+            self.emit("notice", {"level": "error", "message": f"scenario {self.target.scenario}: {exc}"})
 
     async def _geometry(self) -> dict[str, Any]:
         session = self.session
@@ -322,6 +349,12 @@ class GraftApp(App[None]):
         self._run_command(message.prompt)
 
     def _run_command(self, prompt: str) -> None:
+        missing = None if self._agent is not None else synth_unavailable(self.synth_name)
+        if missing:  # nothing is tried: the command stays in the line, the reason is said
+            if self.main is not None:
+                self.main.command.restore(prompt)
+            self.emit("notice", {"level": "error", "message": f"not sent: {missing}"})
+            return
         if self.remember and self.main is not None:
             save_history(self.main.command.history, self.settings.history_size)
         self.synthesize(prompt)
@@ -342,8 +375,9 @@ class GraftApp(App[None]):
         try:
             agent = self.make_agent()
         except Exception as exc:  # noqa: BLE001 - a synthesizer that cannot start is reported, not fatal
-            self.emit("notice", {"level": "error", "message": f"synthesizer {self.synth_name}: {exc}"})
-            self.emit("synthesis_finished", {"kind": "never_valid", "attempts": 0, "reason": str(exc)})
+            reason = for_the_console(str(exc))
+            self.emit("notice", {"level": "error", "message": f"synthesizer {self.synth_name}: {reason}"})
+            self.emit("synthesis_finished", {"kind": "not_started", "attempts": 0, "reason": reason})
             return
         outcome = await run_agent(self.session, agent, prompt, max_retries=self.settings.synth.max_retries,
                                   on_event=self.emit, intent_check="warn" if self.settings.synth.intent_check else "off")
@@ -359,8 +393,12 @@ class GraftApp(App[None]):
                   intent: list[str] | None = None) -> None:
         """The confirmation: ``intent`` holds the intent check's warnings (what does not match the
         command, or that it was not cross-checked), shown before Execute."""
+        notes = list(notes or [])
+        if runs_until_stopped(tree, self.contract):  # said before Execute, with the episode's horizon
+            line = until_stopped_line(((self.last_world or {}).get("mobile_base") or {}).get("horizon_s"))
+            notes = [line, *[n for n in notes if not n.startswith("runs until stopped")]]
         self.plan = {"tree": tree, "tree_id": tree_id, "summary": summarize(tree, self.contract),
-                     "notes": list(notes or []), "warnings": list(warnings or []), "synth": self.synth_name,
+                     "notes": notes, "warnings": list(warnings or []), "synth": self.synth_name,
                      "attempts": attempts, "intent": list(intent or [])}
         self.emit("plan", self.plan)
 
@@ -492,8 +530,11 @@ class GraftApp(App[None]):
         if self.session is None or self.executing:
             self.notify("cannot reset the world now", severity="warning")
             return
+        # a spawned robot starts its episodes with the scenario already; an HTTP one is told each time
+        http_scenario = self.target.scenario if self.target.transport == "http" else None
         try:
-            report = await self.session.call("reset_world")
+            report = await self.session.call("reset_world", {"variant": {"scenario": http_scenario}}
+                                             if http_scenario else {})
         except RobotError as exc:
             self.emit("notice", {"level": "error", "message": f"reset_world: {exc}"})
             return
@@ -508,7 +549,7 @@ class GraftApp(App[None]):
         self._remember("robot", "rootstocks", self.settings.robot.rootstocks)
         if self.target.transport == "stdio":
             self.target = target_from_settings(self.settings)
-        self.emit("rootstocks_changed", {"rootstocks": self.settings.robot.rootstocks})
+        self.emit("rootstocks_changed", {"rootstocks": self.settings.robot.rootstocks, "remembered": self.remember})
         self.restart_session()
 
     def reconnect(self) -> None:
@@ -527,7 +568,30 @@ class GraftApp(App[None]):
         self.emit("session_started", self._session_info())
         self.connect()
 
+    def set_scenario(self, name: str | None) -> None:
+        """The palette's ``scenario: NAME``: start that episode now, for this session (not remembered).
+        A spawned robot is restarted with it; an HTTP robot's world is reset with it."""
+        if not self.live:
+            return
+        if self.executing:
+            self.notify("the robot is executing a tree; esc cancels it first", severity="warning")
+            return
+        self.settings.robot.scenario = name
+        self.emit("scenario_changed", {"scenario": name})
+        if self.target.transport == "stdio":
+            self.target = target_from_settings(self.settings)
+            self.restart_session()
+        else:
+            self.target = self.target.model_copy(update={"scenario": name})
+            self.reset_world()
+
     def set_synth(self, name: str) -> None:
+        missing = synth_unavailable(name)
+        if missing:  # said at once, in the palette's words; the synthesizer in use stays
+            self.notify(f"{missing}; still using {self.synth_name}", title=f"synth: {name} is not available",
+                        severity="warning", timeout=10)
+            self.emit("notice", {"level": "warning", "message": f"synth {name} not available: {missing}"})
+            return
         self.synth_name = name
         self._agent = None
         self.settings.synth.name = name
@@ -690,56 +754,3 @@ def make_app(*, settings: Settings | None = None, target: RobotTarget | None = N
         events, name = list(replay), "events"
     return GraftApp(settings=settings, target=target, agent=agent, synth=synth, replay=events, replay_name=name,
                     speed=speed, log_path=log_path, write_log=write_log, remember=remember, paused=paused)
-
-
-def cli_main(argv: list[str]) -> int:
-    """``graft`` (no command: the console) and ``graft replay FILE [--headless] [--speed X]``."""
-    import argparse
-
-    from console.settings import load_settings
-
-    parser = argparse.ArgumentParser(prog="graft", description="The Graft operator console.")
-    sub = parser.add_subparsers(dest="command", required=True)
-    tui = sub.add_parser("tui", help="open the console (the default when graft is run without a command)")
-    tui.add_argument("--synth", default=None, choices=("offline", "claude", "ollama", "claude-code"),
-                     help="synthesizer (default: the config file's, else offline unless a Claude key or Ollama host is set)")
-    tui.add_argument("--robot", default=None, help="robot to spawn over stdio (default: pyrobosim)")
-    tui.add_argument("--world", default=None, help="world file for the spawned robot")
-    tui.add_argument("--no-rootstocks", action="store_true", help="hide rootstocks (B1)")
-    tui.add_argument("--url", default=None, help="reach a robot server over streamable HTTP instead of spawning one")
-    tui.add_argument("--token-file", default=None, help="bearer token file for --url (or set GRAFT_TOKEN)")
-    replay = sub.add_parser("replay", help="re-play a logged console session")
-    replay.add_argument("file", type=Path, nargs="?", default=None, help="session log (default: the latest)")
-    replay.add_argument("--headless", action="store_true", help="print the session as text instead of showing it")
-    replay.add_argument("--speed", type=float, default=None, help="replay speed (1 = as recorded; 0 = at once)")
-    args = parser.parse_args(argv)
-    if args.command == "replay":
-        from console.log import latest_log
-        from console.replay import headless
-
-        path = args.file or latest_log()
-        if path is None or not Path(path).exists():
-            print(f"error: no session log {'at ' + str(path) if path else 'found'}")
-            return 2
-        if args.headless:
-            return headless(Path(path), speed=args.speed)
-        return run_console(make_app(replay=Path(path), speed=1.0 if args.speed is None else args.speed, write_log=False))
-    settings = load_settings()
-    for field, value in (("robot", args.robot), ("world", args.world), ("url", args.url), ("token_file", args.token_file)):
-        if value is not None:
-            setattr(settings.robot, field, value)
-    if args.no_rootstocks:
-        settings.robot.rootstocks = False
-    try:
-        target = target_from_settings(settings)
-    except OSError as exc:
-        print(f"error: {exc}")
-        return 2
-    return run_console(make_app(settings=settings, target=target, synth=args.synth))
-
-
-def run_console(app: GraftApp) -> int:
-    """Run the console in this terminal; the exit code is 0 only when it ended without a crash
-    (Textual prints the traceback of an unhandled error and sets its return code)."""
-    app.run()
-    return app.return_code or 0

@@ -1,12 +1,14 @@
-"""Operator-side commands: ``graft run`` (headless one-shot) — and the console itself.
+"""Operator-side commands: the console (``graft``, ``graft tui``), ``graft run``, ``graft eval`` and
+``graft replay``.
+
+``add_commands`` puts them on the one ``graft`` argument tree (``graft/cli.py``); each sub-command
+carries its handler (``args.handler(args)`` returns the exit code). The heavy modules (the MCP
+client, the agent, Textual) are imported by the handler that needs them, so building the tree (for
+``--help``, for shell completion, for ``graft validate``) loads none of them.
 
 ``graft run "PROMPT"`` does what the console does, without the screen: synthesize through the
 agent loop, show the tree and what it will do, ask before anything moves (or ``--yes``), execute,
-stream node status, print the result and the world state. Exit codes:
-
-    0  executed and the tree succeeded      3  refused: by the agent, or by the intent check
-    1  executed and the tree did not succeed 4  no valid tree within the retries
-    2  usage error / cannot reach the robot  5  the operator declined
+stream node status, print the result and the world state. Exit codes: :data:`RUN_EPILOG`.
 """
 
 from __future__ import annotations
@@ -19,125 +21,245 @@ import signal
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from rich.console import Console
 from rich.markup import escape
 
-from console.agent.loop import AgentOutcome, run_agent
-from console.agent.tooluse import AgentError
 from console.log import SessionLog
-from console.replay import describe_event, error_lines, hint_markup
-from console.render import parse_tree, rich_tree
-from console.session import RobotError, RobotSession, RobotTarget
-from console.summary import summarize
+
+if TYPE_CHECKING:
+    from console.agent.loop import AgentOutcome
+    from console.session import RobotSession, RobotTarget
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_REFUSED, EXIT_NEVER_VALID, EXIT_DECLINED = 0, 1, 2, 3, 4, 5
 EXIT_INTERRUPTED = 130
 """Ctrl-C, as shells report SIGINT: the robot was told to stop first."""
 SYNTHS = ("offline", "claude", "ollama", "claude-code")
+SCORED_TREES = "scored trees"
+"""How ``graft eval --bts`` labels its method: the trees were written by someone else, not synthesized."""
+RUN_TIMEOUT_S = 120.0
+"""The robot server's execution timeout when ``graft run`` gives none (wall-clock seconds)."""
+
+RUN_EPILOG = """\
+exit codes:
+  0    executed and the tree succeeded
+  1    executed and the tree did not succeed (FAILURE, TIMEOUT, ERROR)
+  2    usage error, or the robot cannot be reached
+  3    refused: by the agent, or by the intent check (the reason says what the tree misses)
+  4    no valid tree within the retries
+  5    declined (or no terminal and no --yes): nothing moved
+  130  interrupted (Ctrl-C): the robot was stopped first
+
+The spawned robot's simulator runs as fast as it can unless --realtime is given; an execution
+stops after --timeout wall-clock seconds (default 120)."""
+
+EVAL_EPILOG = """\
+exit codes:
+  0  the suites were run (the scores are in the tables and the record)
+  2  usage error, a suite that cannot be loaded, or the robot cannot be reached
+  130 interrupted (Ctrl-C): the queued tasks are dropped and no record is written"""
+
+TUI_EPILOG = """\
+The spawned robot's simulator runs in real time, so a run can be watched and cancelled
+(config [robot] realtime = false runs it as fast as it can)."""
 
 
-def add_robot_options(parser: argparse.ArgumentParser) -> None:
-    """Options that say which robot to talk to, shared by every operator-side command."""
-    parser.add_argument("--robot", default="pyrobosim", help="robot to spawn over stdio (default: pyrobosim)")
-    parser.add_argument("--world", default=None, help="world file for the spawned robot")
+def add_robot_options(parser: argparse.ArgumentParser, robots: Sequence[str] | None) -> None:
+    """Options that say which robot to talk to, shared by the console and ``graft run``."""
+    parser.add_argument("--robot", default=None, choices=robots,
+                        help="robot to spawn over stdio (default: pyrobosim)")
+    parser.add_argument("--world", default=None, metavar="FILE", help="world file for the spawned robot")
+    parser.add_argument("--scenario", default=None, metavar="NAME",
+                        help="the scripted episode to start (Panther: who appears where and when, "
+                             "the simulated-time horizon; see contracts/panther/scenarios/)")
     parser.add_argument("--no-rootstocks", action="store_true", help="hide rootstocks (the paper's B1 configuration)")
     parser.add_argument("--url", default=None, help="reach a robot server over streamable HTTP instead of spawning one")
-    parser.add_argument("--token-file", type=Path, default=None, help="bearer token file for --url (or set GRAFT_TOKEN)")
+    parser.add_argument("--token-file", type=Path, default=None, metavar="FILE",
+                        help="bearer token file for --url (or set GRAFT_TOKEN)")
 
 
-def target_from(args: argparse.Namespace) -> RobotTarget:
-    if args.url:
-        token = args.token_file.read_text(encoding="utf-8").strip() if args.token_file else os.environ.get("GRAFT_TOKEN")
-        return RobotTarget(transport="http", url=args.url, token=token, robot=args.robot)
-    target = RobotTarget(robot=args.robot, world=args.world, rootstocks=not args.no_rootstocks)
-    if getattr(args, "realtime", False):  # the spawned robot runs its simulator in real time
-        target = target.model_copy(update={"command": [*target.server_command(), "--realtime"]})
-    return target
+def add_commands(commands: argparse._SubParsersAction, robots: Sequence[str] | None = None) -> None:
+    """``tui``, ``run``, ``eval`` and ``replay`` on the ``graft`` argument tree. ``robots``: the
+    known robots (the ``graft`` command knows them; the console itself reaches robots only over MCP)."""
+    formatter = argparse.RawDescriptionHelpFormatter
+    tui = commands.add_parser("tui", help="open the operator console (the default when graft is run without a command)",
+                              description="The Graft operator console (Textual) on a warm MCP session.",
+                              epilog=TUI_EPILOG, formatter_class=formatter)
+    tui.add_argument("--synth", default=None, choices=SYNTHS,
+                     help="synthesizer (default: the config file's, else offline unless a Claude key or Ollama host is set)")
+    add_robot_options(tui, robots)
+    tui.set_defaults(handler=tui_command)
 
-
-def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="graft", description="Graft operator commands.")
-    commands = parser.add_subparsers(dest="command", required=True)
-    run = commands.add_parser("run", help="synthesize a tree for a command, confirm, execute")
+    run = commands.add_parser("run", help="synthesize a tree for a command, confirm, execute, print the result",
+                              description="One command, headless: synthesize, validate, confirm, execute.",
+                              epilog=RUN_EPILOG, formatter_class=formatter)
     run.add_argument("prompt", help="what the robot should do, in your words")
     run.add_argument("--synth", default=None, choices=SYNTHS, help="synthesizer (default: offline unless a Claude key or Ollama host is set)")
     run.add_argument("--retries", type=int, default=5, help="repairs after a rejected tree (default 5)")
     run.add_argument("--yes", action="store_true", help="execute without asking")
     run.add_argument("--json", action="store_true", help="print one JSON object instead of the live view")
-    run.add_argument("--timeout", type=float, default=None, help="execution wall-clock timeout, seconds")
-    run.add_argument("--log", type=Path, default=None, help="session log file (default: a new file in the user data dir)")
+    run.add_argument("--timeout", type=float, default=None, metavar="S",
+                     help=f"execution wall-clock timeout, seconds (default: the server's, {RUN_TIMEOUT_S:g})")
+    run.add_argument("--log", type=Path, default=None, metavar="FILE",
+                     help="session log file (default: a new file in the user data dir)")
     run.add_argument("--no-log", action="store_true", help="do not write a session log")
-    run.add_argument("--realtime", action="store_true", help="run the spawned robot's simulator in real time (demos)")
+    run.add_argument("--realtime", action="store_true",
+                     help="run the spawned robot's simulator in real time (demos); default: as fast as it can")
     run.add_argument("--no-intent-check", action="store_true",
                      help="do not cross-check the tree with the command (a mismatch is otherwise a refusal)")
-    add_robot_options(run)
-    evaluate = commands.add_parser("eval", help="measure Valid@1 and Success on task suites")
-    evaluate.add_argument("suites", nargs="+", type=Path, metavar="SUITE.yaml")
-    evaluate.add_argument("--method", default="m-core", choices=("m-core", "b1", "both"),
-                          help="m-core: rootstocks offered; b1: hidden; both: run both and compare")
-    evaluate.add_argument("--synth", default="offline", choices=SYNTHS)
-    evaluate.add_argument("--retries", type=int, default=5)
-    evaluate.add_argument("--workers", type=int, default=1, help="local worker processes, each with its own robot server")
-    evaluate.add_argument("--bts", type=Path, default=None, help="score the trees in this folder instead of synthesizing")
+    add_robot_options(run, robots)
+    run.set_defaults(handler=run_handler)
+
+    evaluate = commands.add_parser("eval", help="measure Valid@1, Success and failures on task suites",
+                                   description="Run task suites through the agent, gate and runtime, and score them.",
+                                   epilog=EVAL_EPILOG, formatter_class=formatter)
+    evaluate.add_argument("suites", nargs="+", type=Path, metavar="SUITE.yaml", help="task suites (suites/*.yaml)")
+    evaluate.add_argument("--method", default=None, choices=("m-core", "b1", "both"),
+                          help="m-core: rootstocks offered (the default); b1: hidden; both: run both and compare")
+    evaluate.add_argument("--synth", default="offline", choices=SYNTHS, help="synthesizer (default: offline)")
+    evaluate.add_argument("--retries", type=int, default=5, help="repairs after a rejected tree (default 5)")
+    evaluate.add_argument("--workers", type=int, default=1, metavar="N",
+                          help="local worker processes, each with its own robot server (default 1)")
+    evaluate.add_argument("--bts", type=Path, default=None, metavar="DIR",
+                          help="score the trees in this folder instead of synthesizing (one per task id, or in order)")
     evaluate.add_argument("--json", type=Path, default=None, dest="json_out", metavar="OUT", help="write the JSON record")
     evaluate.add_argument("--report", type=Path, default=None, metavar="OUT.md", help="write a Markdown report (+ SVG chart)")
-    evaluate.add_argument("--timeout", type=float, default=None, help="per-task execution timeout, seconds")
+    evaluate.add_argument("--timeout", type=float, default=None, metavar="S",
+                          help="per-task execution timeout, seconds (default: each suite's)")
     evaluate.add_argument("--ray", nargs="?", const="local", default=None, metavar="ADDRESS",
                           help="run on Ray (optional extra graft[ray]): a cluster ADDRESS, or a local instance")
-    evaluate.add_argument("--robot", default=None,
+    evaluate.add_argument("--robot", default=None, choices=robots,
                           help="robot for every suite (default: each suite's environment; a mismatch is an error)")
-    evaluate.add_argument("--world", default=None)
+    evaluate.add_argument("--world", default=None, metavar="FILE",
+                          help="world file for the spawned robots (one robot's: refused for suites of several)")
+    evaluate.add_argument("--scenario", default=None, metavar="NAME",
+                          help="the Panther scenario of every task that names none in its world variant")
     evaluate.add_argument("--intent-check", choices=("on", "off"), default=None,
                           help="refuse trees that do not do what the prompt asked (default: on, off for --bts)")
-    return parser
+    evaluate.set_defaults(handler=eval_handler)
+
+    replay = commands.add_parser("replay", help="re-play a logged session (--headless prints it as text)",
+                                 description="Play a session log back in the console, or print it as text.")
+    replay.add_argument("file", type=Path, nargs="?", default=None, metavar="FILE",
+                        help="session log (default: the latest in the user data dir)")
+    replay.add_argument("--headless", action="store_true", help="print the session as text instead of showing it")
+    replay.add_argument("--speed", type=float, default=None, metavar="S",
+                        help="replay speed (1 = as recorded; 0 = at once)")
+    replay.set_defaults(handler=replay_command)
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    if argv and argv[0] in ("tui", "replay"):  # the console and its replay: console/app.py
-        from console.app import cli_main
+def target_from(args: argparse.Namespace) -> RobotTarget:
+    from console.session import RobotTarget
 
-        return cli_main(list(argv))
-    args = build_parser().parse_args(argv)
+    robot = args.robot or "pyrobosim"
+    if args.url:
+        token = args.token_file.read_text(encoding="utf-8").strip() if args.token_file else os.environ.get("GRAFT_TOKEN")
+        return RobotTarget(transport="http", url=args.url, token=token, robot=robot, scenario=args.scenario)
+    target = RobotTarget(robot=robot, world=args.world, rootstocks=not args.no_rootstocks, scenario=args.scenario)
+    if getattr(args, "realtime", False):  # the spawned robot runs its simulator in real time
+        target = target.model_copy(update={"command": [*target.server_command(), "--realtime"]})
+    return target
+
+
+# --- the console and its replay ----------------------------------------------------------------
+
+
+def tui_command(args: argparse.Namespace) -> int:
+    """``graft`` / ``graft tui``: the console on the configured robot, with this run's options on top."""
+    from console.app import make_app, target_from_settings
+    from console.settings import load_settings
+
+    settings = load_settings()
+    for field, value in (("robot", args.robot), ("world", args.world), ("scenario", args.scenario), ("url", args.url),
+                         ("token_file", str(args.token_file) if args.token_file else None)):
+        if value is not None:
+            setattr(settings.robot, field, value)
+    if args.no_rootstocks:
+        settings.robot.rootstocks = False
     try:
-        if args.command == "run":
-            return asyncio.run(run_command(args))
-        if args.command == "eval":
-            return eval_command(args)
+        target = target_from_settings(settings)
+    except OSError as exc:
+        print(f"graft: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    app = make_app(settings=settings, target=target, synth=args.synth)
+    app.run()
+    return app.return_code or 0
+
+
+def replay_command(args: argparse.Namespace) -> int:
+    """``graft replay [FILE] [--headless] [--speed X]``."""
+    from console.log import latest_log
+
+    path = args.file or latest_log()
+    if path is None or not Path(path).exists():
+        print(f"graft replay: no session log {'at ' + str(path) if path else 'found'}", file=sys.stderr)
+        return EXIT_USAGE
+    if args.headless:
+        from console.replay import headless
+
+        return headless(Path(path), speed=args.speed)
+    from console.app import make_app
+
+    app = make_app(replay=Path(path), speed=1.0 if args.speed is None else args.speed, write_log=False)
+    app.run()
+    return app.return_code or 0
+
+
+# --- graft run / graft eval --------------------------------------------------------------------
+
+
+def run_handler(args: argparse.Namespace) -> int:
+    try:
+        return asyncio.run(run_command(args))
     except KeyboardInterrupt:  # run_command has already stopped the robot and said so
-        if args.command == "eval":
-            Console(stderr=True).print("[yellow]interrupted: the evaluation stopped; no record was written[/]")
         return EXIT_INTERRUPTED
-    return EXIT_USAGE  # pragma: no cover
+
+
+def eval_handler(args: argparse.Namespace) -> int:
+    try:
+        return eval_command(args)
+    except KeyboardInterrupt:
+        Console(stderr=True).print("[yellow]interrupted: the evaluation stopped; no record was written[/]")
+        return EXIT_INTERRUPTED
 
 
 def eval_command(args: argparse.Namespace) -> int:
     """Run the suites (per method), print the tables, write the JSON record and the report."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
+    from console.agent.tooluse import AgentError
     from console.evaluation.harness import EvalConfig, by_robot, dump_json, evaluate, plan
     from console.evaluation.report import print_report, write_markdown
     from console.evaluation.suite import load_suite
+    from console.session import RobotError
 
     out = Console(highlight=False, soft_wrap=True)
+    err = Console(stderr=True, highlight=False, soft_wrap=True)
+    if args.bts is not None and args.method is not None:
+        err.print(f"graft eval: --method applies to synthesized trees; --bts scores the trees in {escape(str(args.bts))} "
+                  "as they are")
+        return EXIT_USAGE
     try:
         suites = [load_suite(path) for path in args.suites]
     except (OSError, ValueError) as exc:
-        out.print(f"[red]cannot load suite:[/] {escape(str(exc))}")
+        err.print(f"[red]cannot load suite:[/] {escape(str(exc))}")
         return EXIT_USAGE
-    methods = ["m-core", "b1"] if args.method == "both" else [args.method]
+    # --bts: one run, labelled as what it is (the rootstocks a server offers change nothing for trees on disk)
+    methods = [SCORED_TREES] if args.bts else ["m-core", "b1"] if args.method == "both" else [args.method or "m-core"]
     runs: dict[str, list] = {}
     records = []
     intent = None if args.intent_check is None else args.intent_check == "on"
     for method in methods:
-        config = EvalConfig(method=method, synth=args.synth, retries=args.retries, workers=max(1, args.workers),
-                            robot=args.robot, world=args.world, bts=str(args.bts) if args.bts else None,
-                            timeout_s=args.timeout, ray_address=args.ray, intent_check=intent)
+        config = EvalConfig(method="m-core" if method == SCORED_TREES else method, synth=args.synth,
+                            retries=args.retries, workers=max(1, args.workers), robot=args.robot, world=args.world,
+                            scenario=args.scenario, scenario_robots=list(getattr(args, "scenario_robots", None) or []),
+                            bts=str(args.bts) if args.bts else None, timeout_s=args.timeout, ray_address=args.ray,
+                            intent_check=intent)
         try:
             by_robot(suites, config)
         except ValueError as exc:
-            out.print(f"[red]cannot evaluate:[/] {escape(str(exc))}")
+            err.print(f"[red]cannot evaluate:[/] {escape(str(exc))}")
             return EXIT_USAGE
         total = len(plan(suites, config))
         columns = (TextColumn(f"[bold]{method}[/]"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
@@ -153,7 +275,7 @@ def eval_command(args: argparse.Namespace) -> int:
             try:
                 runs[method] = evaluate(suites, config, on_result=advance)
             except (RobotError, AgentError, OSError, ValueError) as exc:
-                out.print(f"[red]evaluation failed:[/] {escape(str(exc))}")
+                err.print(f"[red]evaluation failed:[/] {escape(str(exc))}")
                 return EXIT_USAGE
         records.append(dump_json(runs[method], suites, config))
     print_report(runs, out)
@@ -172,7 +294,12 @@ CANCEL_WAIT_S = 10.0
 
 
 async def run_command(args: argparse.Namespace) -> int:
+    from console.agent.loop import run_agent
+    from console.agent.tooluse import AgentError
+    from console.session import RobotError, RobotSession
+
     out = Console(stderr=args.json, highlight=False, soft_wrap=True)
+    err = Console(stderr=True, highlight=False, soft_wrap=True)
     quiet = args.json
     record: dict[str, Any] = {"prompt": args.prompt, "synth": None, "outcome": None, "reason": None, "attempts": 0,
                               "tree": None, "intent": None, "result": None, "world_after": None}
@@ -188,10 +315,11 @@ async def run_command(args: argparse.Namespace) -> int:
     try:
         target = target_from(args)
         emit("session_started", {"target": target.describe(), "robot": target.robot, "rootstocks": target.rootstocks,
-                                 "mode": "run"})
+                                 "scenario": target.scenario, "mode": "run"})
         async with RobotSession(target, on_event=emit, errlog=errlog) as session:
             from console.agent.backends import default_synth, make_agent
 
+            await session.start_scenario()
             record["synth"] = synth = args.synth or default_synth()
             emit("command", {"prompt": args.prompt, "synth": synth})
             agent = make_agent(synth, session.contract)
@@ -203,13 +331,13 @@ async def run_command(args: argparse.Namespace) -> int:
                                     "mismatches": [m.message for m in outcome.intent.mismatches],
                                     "unread": outcome.intent.unread, "reason": outcome.intent.reason}
             if outcome.kind != "valid":
-                return _finish_without_tree(out, args, record, outcome)
+                return _finish_without_tree(err, args, record, outcome)
             if not quiet:
-                _show_plan(out, outcome, session)
-            if not args.yes and not _confirm(out):
+                _show_plan(out, outcome, session, await _horizon(session))
+            if not args.yes and not _confirm(out, err):
                 record["outcome"] = "declined"
                 emit("decision", {"decision": "cancel", "tree_id": outcome.tree_id})
-                return _emit(args, record, EXIT_DECLINED, out, "declined: nothing moved")
+                return _emit(args, record, EXIT_DECLINED, err, "declined: nothing moved")
             emit("decision", {"decision": "execute", "tree_id": outcome.tree_id, "confirmed_by": "--yes" if args.yes else "operator"})
             result = await _execute(session, outcome, args, emit)
             emit("result", {k: v for k, v in result.items() if k != "blackboard"})
@@ -219,47 +347,64 @@ async def run_command(args: argparse.Namespace) -> int:
             record["world_after"] = {"robot_room": world.get("robot_room"), "robot_location": world.get("robot_location"),
                                      "holding": world.get("held_category")}
             if result.get("interrupted"):
-                return _emit(args, record, EXIT_INTERRUPTED, out, "interrupted: the robot was stopped")
+                return _emit(args, record, EXIT_INTERRUPTED, err, "interrupted: the robot was stopped")
             code = EXIT_OK if result.get("status") == "SUCCESS" else EXIT_FAILED
             return _emit(args, record, code, out, None)
     except asyncio.CancelledError:  # Ctrl-C: asyncio cancels this task, then raises KeyboardInterrupt
         record["outcome"] = "interrupted"
-        return _emit(args, record, EXIT_INTERRUPTED, out, "interrupted before anything moved")
+        return _emit(args, record, EXIT_INTERRUPTED, err, "interrupted before anything moved")
     except (RobotError, AgentError, OSError, ValueError) as exc:
         record["outcome"] = "error"
         record["reason"] = str(exc)
         emit("error", {"message": str(exc)})
-        return _emit(args, record, EXIT_USAGE, out, f"error: {exc}")
+        return _emit(args, record, EXIT_USAGE, err, f"error: {exc}")
     finally:
         errlog.close()
         if log is not None:
             log.close()
 
 
-def _finish_without_tree(out: Console, args: argparse.Namespace, record: dict[str, Any], outcome: AgentOutcome) -> int:
+async def _horizon(session: RobotSession) -> float | None:
+    """The current episode's simulated-time horizon (a robot with scenarios reports it), or None."""
+    from console.session import RobotError
+
+    try:
+        state = await session.call("get_world_state")
+    except RobotError:
+        return None
+    return ((state or {}).get("mobile_base") or {}).get("horizon_s")
+
+
+def _finish_without_tree(err: Console, args: argparse.Namespace, record: dict[str, Any], outcome: AgentOutcome) -> int:
     if outcome.kind == "refused":
-        return _emit(args, record, EXIT_REFUSED, out, f"refused: {outcome.reason}")
+        return _emit(args, record, EXIT_REFUSED, err, f"refused: {outcome.reason}")
     record["errors"] = outcome.errors
     lines = "; ".join(f"{e.get('code')} {e.get('node')}: {e.get('message')}" for e in outcome.errors[:5])
-    return _emit(args, record, EXIT_NEVER_VALID, out, f"no valid tree after {outcome.attempts} attempts: {lines}")
+    return _emit(args, record, EXIT_NEVER_VALID, err, f"no valid tree after {outcome.attempts} attempts: {lines}")
 
 
-def _show_plan(out: Console, outcome: AgentOutcome, session: RobotSession) -> None:
-    tree = parse_tree(outcome.normalized or outcome.tree)
+def _show_plan(out: Console, outcome: AgentOutcome, session: RobotSession, horizon_s: float | None = None) -> None:
+    from console.render import parse_tree, rich_tree
+    from console.summary import runs_until_stopped, summarize, until_stopped_line
+
+    tree_doc = outcome.normalized or outcome.tree
+    tree = parse_tree(tree_doc)
     if tree is not None:
         out.print(rich_tree(tree))
     out.print("[bold]The robot will:[/]")
-    for line in summarize(outcome.normalized or outcome.tree, session.contract):
+    for line in summarize(tree_doc, session.contract):
         out.print("  " + escape(line))
+    if runs_until_stopped(tree_doc, session.contract):
+        out.print(f"  [bold yellow]note:[/] {escape(until_stopped_line(horizon_s))}")
     for note in outcome.notes:
         out.print(f"  [yellow]note:[/] {escape(note)}")
     for line in outcome.intent.lines() if outcome.intent is not None else []:
         out.print(f"  [bold yellow]warning:[/] {escape(line)}")
 
 
-def _confirm(out: Console) -> bool:
+def _confirm(out: Console, err: Console) -> bool:
     if not sys.stdin.isatty():
-        out.print("[yellow]not a terminal and no --yes: not executing[/]")
+        err.print("[yellow]not a terminal and no --yes: not executing[/]")
         return False
     # asyncio's Ctrl-C handler only cancels the task, which a blocking input() never notices:
     # while the question is open, Ctrl-C raises here instead, and means no (as Ctrl-D does).
@@ -298,6 +443,8 @@ async def _execute(session: RobotSession, outcome: AgentOutcome, args: argparse.
 async def _stop_robot(session: RobotSession, emit: Any) -> dict[str, Any]:
     """Tell the robot to stop and return how the run ended. Cancelling the request already makes
     the server halt the tree; cancel_execution makes sure of it over any transport."""
+    from console.session import RobotError
+
     emit("cancel_requested", {"reason": "interrupted by the operator (Ctrl-C)"})
     try:
         report = await asyncio.wait_for(session.call("cancel_execution"), CANCEL_WAIT_S)
@@ -333,6 +480,8 @@ _SHOWN = {"attempt_errors": "red", "attempt_valid": "green", "disconnected": "ye
 def _event_printer(out: Console, quiet: bool):
     """The live output of ``graft run``: the words of ``describe_event``, coloured, with the hints of a
     rejected attempt, only the nodes that changed on a tick, and the world after the result."""
+    from console.replay import describe_event, error_lines, hint_markup
+
     last: dict[str, str] = {}
 
     def show(kind: str, data: dict[str, Any]) -> None:
@@ -357,8 +506,24 @@ def _event_printer(out: Console, quiet: bool):
         else:
             out.print(text)
         if kind == "result":
-            world = data.get("world_after") or {}
-            place = "".join(f" {word} {world[key]}" for word, key in (("in", "robot_room"), ("at", "robot_location"))
-                            if world.get(key))
-            out.print(f"robot{place or ' somewhere unknown'}, holding {world.get('held_object') or 'nothing'}")
+            out.print(escape(robot_whereabouts(data.get("world_after") or {})))
     return show
+
+
+def robot_whereabouts(world: dict[str, Any]) -> str:
+    """Where the robot ended up, in words: its room and location; for a base between waypoints the
+    nearest one and the pose; "somewhere unknown" only when nothing is known. A manipulator says
+    what it holds."""
+    place = "".join(f" {word} {world[key]}" for word, key in (("in", "robot_room"), ("at", "robot_location"))
+                    if world.get(key))
+    base = world.get("mobile_base")
+    pose = world.get("robot_pose") or {}
+    if not place and {"x", "y"} <= pose.keys():
+        nearest = (base or {}).get("nearest_waypoint")
+        near = f" near {nearest} ({(base or {}).get('nearest_waypoint_m', 0):.1f} m away)" if nearest else ""
+        yaw = f", heading {pose['yaw']:.2f} rad" if pose.get("yaw") is not None else ""
+        place = f"{near} at ({pose['x']:.2f}, {pose['y']:.2f}){yaw}"
+    line = f"robot{place or ' somewhere unknown'}"
+    if base is None:
+        line += f", holding {world.get('held_object') or 'nothing'}"
+    return line

@@ -1,12 +1,16 @@
 """Command-palette providers (ctrl+p), with namespaced command names.
 
 ``theme: graft-light``, ``robot: reset world``, ``robot: rootstocks off (B1)``, ``synth: offline``,
-``replay: session-….jsonl``, ``export: JSON``, ``view: contract``. Each provider lists its
-commands once (``discover`` shows them all when the palette opens) and fuzzy-matches them.
+``scenario: person_in_hallway``, ``replay: session-….jsonl``, ``export: JSON``, ``view: contract``. Each
+provider lists its commands once (``discover`` shows them all when the palette opens) and
+fuzzy-matches them.
 """
 
 from __future__ import annotations
 
+import os
+import re
+import shutil
 from collections.abc import AsyncIterator, Callable
 from functools import partial
 from typing import TYPE_CHECKING, cast
@@ -62,11 +66,37 @@ class RobotCommands(_Commands):
         return [
             ("robot: reset world", app.action_reset_world, "put every object back and the robot home"),
             (f"robot: rootstocks {'off (B1)' if rootstocks else 'on (M-Core)'}", app.toggle_rootstocks,
-             "restart the robot session " + ("with --no-rootstocks" if rootstocks else "with rootstocks")),
+             "restart the robot session " + ("with --no-rootstocks" if rootstocks else "with rootstocks")
+             + (" (remembered)" if app.remember else "")),
             ("robot: reconnect", app.reconnect, "drop the connection to the robot server and connect again"),
             ("robot: cancel execution", app.action_cancel_run, "stop the robot now"),
             ("view: contract", app.action_contract, "browse skills, operators, rootstocks, vocabulary"),
         ]
+
+
+#: What the palette says next to a synthesizer that cannot run here.
+SHORT_REASONS = {"claude": "ANTHROPIC_API_KEY is not set", "claude-code": "the Claude Code CLI is not on PATH"}
+
+
+def synth_unavailable(name: str) -> str | None:
+    """Why a synthesizer cannot run here, in the console's words (None: nothing known against it).
+
+    Checked before a command is sent to it, and when it is chosen in the palette, so the operator
+    hears at once what is missing and how to pick another one from here."""
+    other = "or pick another synthesizer (ctrl+p, synth: offline)"
+    if name == "claude" and not os.environ.get("ANTHROPIC_API_KEY"):
+        return ("the claude synthesizer needs an Anthropic API key: set ANTHROPIC_API_KEY in the shell graft "
+                f"starts from (keys: https://console.anthropic.com/settings/keys), {other}")
+    if name == "claude-code" and shutil.which(os.environ.get("GRAFT_CLAUDE_CODE_CLI") or "claude") is None:
+        return ("the claude-code synthesizer needs the Claude Code CLI on PATH "
+                f"(npm install -g @anthropic-ai/claude-code), {other}")
+    return None
+
+
+def for_the_console(message: str) -> str:
+    """A synthesizer's own error, with its command-line advice ("--synth offline") said the console's way."""
+    message = re.sub(r"\(--synth [^)]*\)", "(ctrl+p, synth: …)", message)
+    return re.sub(r"--synth ([\w-]+)", r"synth: \1 (ctrl+p)", message)
 
 
 class SynthCommands(_Commands):
@@ -74,9 +104,15 @@ class SynthCommands(_Commands):
 
     def items(self) -> list[tuple[str, Callable[[], object], str]]:
         current = self.graft.synth_name
-        return [(f"synth: {name}", partial(self.graft.set_synth, name),
-                 "the synthesizer in use" if name == current else "use this synthesizer for the next command")
-                for name in SYNTHS]
+        items = []
+        for name in SYNTHS:
+            missing = synth_unavailable(name)
+            help_text = ("the synthesizer in use" if name == current else "use this synthesizer for the next command"
+                         + (" (remembered)" if self.graft.remember else ""))
+            if missing:
+                help_text = "not available here: " + SHORT_REASONS.get(name, missing)
+            items.append((f"synth: {name}", partial(self.graft.set_synth, name), help_text))
+        return items
 
 
 class ExportCommands(_Commands):
@@ -97,4 +133,25 @@ class ReplayCommands(_Commands):
                  "this session" if path == current else f"replay {path}") for path in logs]
 
 
-PROVIDERS = (ThemeCommands, RobotCommands, SynthCommands, ExportCommands, ReplayCommands)
+class ScenarioCommands(_Commands):
+    """scenario: NAME — start one of the robot's scripted episodes (this session only, not remembered)."""
+
+    def items(self) -> list[tuple[str, Callable[[], object], str]]:
+        app = self.graft
+        current = app.target.scenario
+        items: list[tuple[str, Callable[[], object], str]] = []
+        for info in app.scenarios:
+            name = str(info.get("name"))
+            people = int(info.get("people") or 0)
+            horizon = info.get("horizon_s")
+            facts = ", ".join(([f"{people} {'person' if people == 1 else 'people'}"] if people else ["nobody"])
+                              + ([f"{horizon:g} s"] if horizon else []))
+            what = "the scenario in use" if name == current else str(info.get("description") or "")
+            items.append((f"scenario: {name}", partial(app.set_scenario, name), f"({facts}) {what} (this session)"))
+        if app.scenarios:
+            items.append(("scenario: none", partial(app.set_scenario, None),
+                          "the robot's default episode (this session)" if current else "the episode in use"))
+        return items
+
+
+PROVIDERS = (ThemeCommands, RobotCommands, SynthCommands, ScenarioCommands, ExportCommands, ReplayCommands)

@@ -46,6 +46,8 @@ class RobotTarget(BaseModel):
     robot: str = "pyrobosim"
     world: str | None = None
     rootstocks: bool = True
+    scenario: str | None = Field(default=None, description="the scripted episode to start (a spawned server starts "
+                                                            "with it; an HTTP robot is reset with it once connected)")
     command: list[str] = Field(default_factory=list, description="stdio: the server command (default: graft serve).")
     url: str | None = Field(default=None, description="http: the server's MCP endpoint, e.g. http://127.0.0.1:8765/mcp")
     token: str | None = Field(default=None, repr=False, description="http: bearer token (never logged).")
@@ -59,6 +61,8 @@ class RobotTarget(BaseModel):
             command += ["--world", self.world]
         if not self.rootstocks:
             command.append("--no-rootstocks")
+        if self.scenario:
+            command += ["--scenario", self.scenario]
         return command
 
     def describe(self) -> str:
@@ -230,6 +234,13 @@ class RobotSession:
         self._ready.clear()
         self._client = None
         self._drop.set()
+
+    async def start_scenario(self) -> dict[str, Any] | None:
+        """Start the target's scenario on an HTTP robot: reset its world with it (a spawned server
+        starts with it already). Returns the reset's report, or None when there was nothing to do."""
+        if self.target.transport != "http" or not self.target.scenario:
+            return None
+        return await self.call("reset_world", {"variant": {"scenario": self.target.scenario}})
 
     # --- calls ---------------------------------------------------------------------------
 

@@ -39,6 +39,9 @@ class RobotSettings(_Section):
     """Robot to spawn over stdio (the embedded default)."""
     world: str | None = None
     """World file for the spawned robot (None: the robot's default world)."""
+    scenario: str | None = None
+    """The scripted episode the robot starts (a Panther scenario, e.g. person_in_hallway; None: its
+    default episode). The palette's ``scenario: …`` changes it for this session only."""
     rootstocks: bool = True
     """Publish rootstocks (M-Core); False starts the server with --no-rootstocks (B1)."""
     realtime: bool = True

@@ -204,3 +204,132 @@ def _parallel_policy(node: Composite) -> str:
         return "all of" if node.fields.get("policy", "success_on_all") == "success_on_all" else "until one of"
     needed = _number(node.fields.get("success_count", -1))
     return "all of" if needed is None or needed < 0 or needed >= len(node.children) else f"until {needed:g} of"
+
+
+# --- trees that can only end by being stopped ------------------------------------------------
+
+_SWAPS = frozenset({"Inverter", "inverter"})
+_TO_SUCCESS = frozenset({"ForceSuccess", "failure_is_success"})
+_TO_FAILURE = frozenset({"ForceFailure", "success_is_failure"})
+_SUCCESS, _FAILURE = "SUCCESS", "FAILURE"
+
+
+def runs_until_stopped(tree: dict[str, Any] | Tree, contract: ContractView | None = None) -> bool:
+    """Whether the tree, once going, may never end by itself: a loop that repeats forever (``Repeat``
+    with ``num_cycles`` -1, ``KeepRunningUntilFailure``, ``RetryUntilSuccessful`` -1) whose child has
+    no way out, or a step that runs until halted (a ``Spin`` with a direction), with no guard that
+    ends it — a check re-evaluated in front of it (``ReactiveFallback``/``ReactiveSequence``), a
+    ``Timeout`` above it, or a ``Parallel`` sibling that finishes the ``Parallel``.
+
+    A skill's designed results come from its contract: a step whose plain-language summary says it
+    runs "until stopped" never ends by itself; a skill that never runs (``conditions.running``
+    "Never": CheckDetection, detect) is a check that may succeed or fail; a ``timeout`` parameter
+    given may end a wait with FAILURE; any other step is taken to succeed (its failures are faults,
+    not a way the operator can count on for the loop to end)."""
+    if not isinstance(tree, Tree):
+        parsed, _ = json_spec.parse(tree)
+        if parsed is None:
+            return False
+        tree = parsed
+    return _ending(tree.root, contract)[1]
+
+
+def until_stopped_line(horizon_s: float | None = None) -> str:
+    """The confirmation's (and ``graft run``'s) line for a tree that can only end by being stopped."""
+    if horizon_s:
+        return f"runs until stopped (or until the scenario's horizon, {horizon_s:g} s)"
+    return "runs until stopped"
+
+
+def _ending(node: Node | None, contract: ContractView | None) -> tuple[frozenset[str], bool]:
+    """(the results the node may end with by itself, whether it may run forever once started)."""
+    if node is None:
+        return frozenset(), True
+    if isinstance(node, Condition):
+        return frozenset({_SUCCESS, _FAILURE}), False
+    if isinstance(node, Action):
+        ends = _action_ending(node, contract)
+        return ends, not ends
+    if isinstance(node, Decorator):
+        return _decorator_ending(node, contract)
+    if isinstance(node, Composite):
+        return _composite_ending(node, contract)
+    return frozenset({_SUCCESS}), False
+
+
+def _action_ending(node: Action, contract: ContractView | None) -> frozenset[str]:
+    if "until stopped" in step_phrase(node, contract):
+        return frozenset()
+    skill = contract.skills.get(node.skill) if contract else None
+    running = (skill.conditions.get("running", "") if skill else "").strip().lower()
+    if running.startswith("never"):
+        return frozenset({_SUCCESS, _FAILURE})
+    if "timeout" in node.params:
+        return frozenset({_SUCCESS, _FAILURE})
+    return frozenset({_SUCCESS})
+
+
+def _decorator_ending(node: Decorator, contract: ContractView | None) -> tuple[frozenset[str], bool]:
+    ends, stuck = _ending(node.child, contract)
+    op, fields = node.operator, node.fields
+    if op in ("Timeout", "timeout"):
+        return ends | {_FAILURE}, False
+    if op in _SWAPS:
+        return frozenset({_FAILURE if e == _SUCCESS else _SUCCESS for e in ends}), stuck
+    if op in _TO_SUCCESS:
+        return (frozenset({_SUCCESS}) if ends else frozenset()), stuck
+    if op in _TO_FAILURE:
+        return (frozenset({_FAILURE}) if ends else frozenset()), stuck
+    if op == "KeepRunningUntilFailure":
+        return ends & {_FAILURE}, stuck or _FAILURE not in ends
+    if op == "Repeat" and _number(fields.get("num_cycles")) == -1:
+        return ends & {_FAILURE}, stuck or _FAILURE not in ends
+    if op == "RetryUntilSuccessful" and _number(fields.get("num_attempts")) == -1:
+        return ends & {_SUCCESS}, stuck or _SUCCESS not in ends
+    return ends, stuck  # finite repeats and retries, Delay: the child decides
+
+
+def _composite_ending(node: Composite, contract: ContractView | None) -> tuple[frozenset[str], bool]:
+    children = [_ending(child, contract) for child in node.children]
+    operator = _KIN.get(node.operator, node.operator)
+    if operator in ("parallel", "Parallel"):
+        return _parallel_ending(node, children)
+    reactive = operator in ("ReactiveSequence", "ReactiveFallback")
+    # a sequence goes on after a success and ends at a failure; a fallback the other way round
+    go_on, stop = ((_SUCCESS, _FAILURE) if operator in ("sequence", "ReactiveSequence") else (_FAILURE, _SUCCESS))
+    ends: set[str] = set()
+    stuck = False
+    guarded = False  # an earlier check, re-evaluated every tick, that can end the composite
+    for child_ends, child_stuck in children:
+        if child_stuck and not guarded:
+            stuck = True
+        if stop in child_ends:
+            ends.add(stop)
+            guarded = guarded or reactive
+        if go_on not in child_ends:
+            break
+    else:
+        ends.add(go_on)
+    return frozenset(ends), stuck
+
+
+def _parallel_ending(node: Composite, children: list[tuple[frozenset[str], bool]]) -> tuple[frozenset[str], bool]:
+    count = len(children)
+    if node.operator == "parallel":
+        one = node.fields.get("policy", "success_on_all") != "success_on_all"
+        need_success, need_failure = (1 if one else count), 1
+    else:
+        need_success = _parallel_count(node.fields.get("success_count", -1), count)
+        need_failure = _parallel_count(node.fields.get("failure_count", 1), count)
+    can_succeed = sum(_SUCCESS in ends for ends, _ in children)
+    can_fail = sum(_FAILURE in ends for ends, _ in children)
+    ends = frozenset(({_SUCCESS} if can_succeed >= need_success else set())
+                     | ({_FAILURE} if can_fail >= need_failure else set()))
+    return ends, not ends  # a Parallel that can finish halts a child that would run on
+
+
+def _parallel_count(value: Any, count: int) -> int:
+    n = _number(value)
+    if n is None:
+        return count
+    return max(1, count + 1 + int(n)) if n < 0 else max(1, int(n))

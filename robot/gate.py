@@ -22,7 +22,8 @@ from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any
 
-from rapidfuzz import process
+from rapidfuzz import fuzz, process
+from rapidfuzz.utils import default_process
 
 from robot.contract import Contract, FieldSpec, ParamSpec, SkillSpec
 from robot.formats import FORMATS
@@ -73,13 +74,34 @@ def tree_hash(tree: Tree) -> str:
     return hashlib.sha256(canonical.encode("utf-8", errors="surrogatepass")).hexdigest()[:16]
 
 
-def did_you_mean(word: str, choices: Collection[str], listed: int = 12) -> str:
-    """A hint naming the closest choice, and the allowed values when there are few of them."""
+#: How alike (rapidfuzz's normalized Indel similarity, 0-100) a name must be to an allowed one to be
+#: offered as "did you mean": a typo or two ("pantri", "kichen", "gaol") is; a different word that
+#: merely shares letters ("garage" and "fridge_storage") is not.
+CLOSE_MATCH = 70
+
+
+def closest(word: str, choices: Collection[str]) -> str | None:
+    """The allowed name ``word`` is most likely a misspelling of, or None when none is close:
+    the most similar one at :data:`CLOSE_MATCH` or above (case-insensitive), else the only one
+    it begins ("fridge" for "fridge_storage")."""
     options = sorted(choices)
-    best = process.extractOne(word, options, score_cutoff=60) if word and options else None
+    if not word or not options:
+        return None
+    best = process.extractOne(word, options, scorer=fuzz.ratio, processor=default_process, score_cutoff=CLOSE_MATCH)
+    if best:
+        return best[0]
+    key = word.casefold()
+    prefixed = [option for option in options if len(key) >= 3 and option.casefold().startswith(key)]
+    return prefixed[0] if len(prefixed) == 1 else None
+
+
+def did_you_mean(word: str, choices: Collection[str], listed: int = 12) -> str:
+    """A hint naming the closest choice (only a close one), and the allowed values when there are few of them."""
+    options = sorted(choices)
+    best = closest(word, options)
     shown = ", ".join(options[:listed]) + (", ..." if len(options) > listed else "")
     if best:
-        return f"did you mean {best[0]!r}? allowed: {shown}"
+        return f"did you mean {best!r}? allowed: {shown}"
     return f"allowed: {shown}" if options else ""
 
 

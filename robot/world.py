@@ -128,6 +128,19 @@ class ObjectState(_Model):
     """Room the object is in (the robot's room while held)."""
 
 
+class ScenarioInfo(_Model):
+    """One scripted episode a backend offers (``reset_world`` variant ``{"scenario": name}``)."""
+
+    name: str
+    description: str = ""
+    horizon_s: float | None = None
+    """Simulated seconds until the episode is over."""
+    people: int = 0
+    """How many people appear in it."""
+    things: int = 0
+    """How many other detectable things (chairs, backpacks) it places."""
+
+
 class Sighting(_Model):
     """One tracked thing of a scenario (a person, a chair): how long it was there and faced."""
 
@@ -161,12 +174,20 @@ class MobileBaseState(_Model):
     """
 
     sim_time: float = 0.0
+    scenario: str | None = None
+    """The episode's scenario (``default`` without one)."""
+    horizon_s: float | None = None
+    """Simulated seconds after which the episode is over (the runtime then ends a run with TIMEOUT)."""
     home: str | None = None
     """The waypoint the robot calls home (where it starts)."""
     current_waypoint: str | None = None
     """The waypoint the robot stands at (within the goal tolerance), or None."""
     last_waypoint: str | None = None
     """The last waypoint a Navigate reached."""
+    nearest_waypoint: str | None = None
+    """The waypoint closest to the robot, wherever it stands."""
+    nearest_waypoint_m: float | None = None
+    """How far that waypoint is, metres."""
     visited: list[str] = Field(default_factory=list)
     """Every Navigate goal reached, in order (a goal reached twice appears twice)."""
     nav_attempts: dict[str, int] = Field(default_factory=dict)

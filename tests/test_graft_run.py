@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 from rich.console import Console
 
-from console.cli import _event_printer
+from console.cli import _event_printer, robot_whereabouts
 from console.log import read_events
 from console.replay import describe_event, headless
 from polling import process_gone, wait_for
@@ -74,9 +74,10 @@ def _children(pid: int) -> list[int]:
 @pytest.mark.skipif(not Path("/proc").exists(), reason="finds the spawned server through /proc")
 def test_ctrl_c_while_the_robot_moves_stops_it_and_says_how_it_ended(tmp_path: Path) -> None:
     """A tree that never ends on its own (spin until a person shows up, and none will) is
-    interrupted as an operator would: SIGINT. The robot is stopped, the record says so, no traceback."""
+    interrupted as an operator would: SIGINT. The robot is stopped, the record says so, no traceback.
+    In real time: the default episode's 300 s horizon would otherwise end it within a few seconds."""
     log = tmp_path / "session.jsonl"
-    run = subprocess.Popen([sys.executable, "-m", "graft", "run", "--robot", "panther", "--yes", "--json",
+    run = subprocess.Popen([sys.executable, "-m", "graft", "run", "--robot", "panther", "--yes", "--json", "--realtime",
                             "--log", str(log), "Spin until you see a person, then face them while they stay."],
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL, text=True)
     try:
@@ -170,6 +171,18 @@ def test_the_printer_shows_what_changed_and_how_it_ended() -> None:
         "robot in kitchen at table, holding nothing",
     ]
     assert printed([("attempt_valid", {"n": 1, "tree_id": tree_id})], quiet=True) == []
+
+
+def test_a_base_between_waypoints_is_placed_by_the_nearest_waypoint_and_its_pose() -> None:
+    """Not "somewhere unknown" when the pose is known; a base holds nothing, so it says nothing of holding."""
+    world = {"robot_room": None, "robot_location": None, "robot_pose": {"x": 5.114, "y": -0.13, "yaw": 0.09},
+             "mobile_base": {"nearest_waypoint": "lab_entrance", "nearest_waypoint_m": 2.93}}
+    lines = printed([("result", {"status": "TIMEOUT", "message": "simulated time limit", "ticks": 3, "runtime_ms": 10.0,
+                                 "world_after": world})])
+    assert lines[-1] == "robot near lab_entrance (2.9 m away) at (5.11, -0.13), heading 0.09 rad"
+    assert robot_whereabouts({"robot_location": "elevator", "robot_pose": {"x": 1, "y": 2, "yaw": 0},
+                              "mobile_base": {}}) == "robot at elevator"
+    assert robot_whereabouts({}) == "robot somewhere unknown, holding nothing"
 
 
 @pytest.mark.skipif(not hasattr(os, "fork") or sys.platform == "win32", reason="needs a pseudo-terminal")

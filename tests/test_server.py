@@ -21,7 +21,7 @@ from tests.trees import act, cond, deco, pick_from, sel, seq, tree
 
 TOOLS = {"get_skill_library", "get_bt_operators", "get_rootstocks", "get_world_vocabulary", "validate_bt",
          "instantiate_rootstock", "execute_bt", "send_to_robot", "get_execution_status", "cancel_execution",
-         "get_world_state", "reset_world", "get_tree_nodes_model", "get_world_geometry"}
+         "get_world_state", "reset_world", "get_tree_nodes_model", "get_world_geometry", "get_scenarios"}
 
 PICK_BREAD = tree(pick_from("pantry", "bread"))
 FAR_AND_BACK = tree(deco("repeat", seq(act("navigate", target_location="dumpster"), act("navigate", target_location="desk")),

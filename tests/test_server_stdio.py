@@ -127,3 +127,25 @@ def test_sigterm_stops_the_stdio_server_cleanly(tmp_path: Path) -> None:
             process.stdout.close()
     log = errpath.read_text()
     assert f"exiting (signal {signum.name})" in log and "robot pyrobosim shut down" in log
+
+
+async def test_serve_scenario_starts_every_episode_and_get_scenarios_lists_them(tmp_path: Path) -> None:
+    """`graft serve --robot panther --scenario greeter`: the first episode and every plain reset are
+    the greeter's; a reset naming another scenario switches; get_scenarios says which is which."""
+    with (tmp_path / "stderr.log").open("w") as errlog:
+        async with Client(stdio_client(serve_params("--robot", "panther", "--scenario", "greeter"), errlog=errlog),
+                          cache=None) as client:
+            listing = await call(client, "get_scenarios")
+            assert (listing["robot"], listing["current"], listing["default"], listing["horizon_s"]) == \
+                ("panther", "greeter", "greeter", 220.0)
+            by_name = {info["name"]: info for info in listing["scenarios"]}
+            assert by_name["greeter"]["people"] == 2 and by_name["quiet"]["people"] == 0
+            assert (await call(client, "get_world_state"))["mobile_base"]["scenario"] == "greeter"
+            await call(client, "reset_world")
+            assert (await call(client, "get_world_state"))["mobile_base"]["scenario"] == "greeter"
+            await call(client, "reset_world", variant={"scenario": "quiet"})
+            assert (await call(client, "get_scenarios"))["current"] == "quiet"
+    with (tmp_path / "default.log").open("w") as errlog:
+        async with Client(stdio_client(serve_params("--robot", "panther"), errlog=errlog), cache=None) as client:
+            listing = await call(client, "get_scenarios")
+            assert (listing["current"], listing["default"], listing["horizon_s"]) == ("default", None, 300.0)

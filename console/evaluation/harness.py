@@ -47,6 +47,10 @@ class EvalConfig(BaseModel):
     workers: int = 1
     robot: str | None = Field(default=None, description="the robot for every suite; None: each suite's environment")
     world: str | None = None
+    scenario: str | None = Field(default=None, description="the scenario of every task whose world variant names none "
+                                                            "(the spawned servers start with it)")
+    scenario_robots: list[str] = Field(default_factory=list, description="the robots that have scenarios (the graft "
+                                                                         "command knows them); empty: not checked")
     bts: str | None = Field(default=None, description="folder of trees to score instead of synthesizing")
     timeout_s: float | None = None
     server_command: list[str] = Field(default_factory=list)
@@ -56,7 +60,7 @@ class EvalConfig(BaseModel):
 
     def target(self) -> RobotTarget:
         return RobotTarget(robot=self.robot or ROBOTS_BY_DEFAULT, world=self.world, rootstocks=self.method == "m-core",
-                           command=list(self.server_command))
+                           scenario=self.scenario, command=list(self.server_command))
 
     @property
     def checks_intent(self) -> bool:
@@ -364,6 +368,11 @@ def by_robot(suites: list[Suite], config: EvalConfig) -> list[tuple[str, list[Su
     if config.world and len(groups) > 1:
         raise ValueError(f"--world {config.world} is one robot's world, but the suites are for {', '.join(groups)}; "
                          f"evaluate them in separate calls")
+    if config.scenario and config.scenario_robots:
+        without = [robot for robot in groups if robot not in config.scenario_robots]
+        if without:
+            raise ValueError(f"--scenario {config.scenario}: the suites for {', '.join(without)} run on a robot without "
+                             f"scenarios (scenarios are for: {', '.join(config.scenario_robots)})")
     return list(groups.items())
 
 
@@ -394,8 +403,9 @@ def dump_json(results: list[TaskResult], suites: list[Suite], config: EvalConfig
         "suites": [s.suite_name for s in suites],
         "robots": {s.suite_name: robot_for(s, config.robot) for s in suites},
         "intent_check": config.checks_intent,
-        "method": config.method,
+        "method": "scored trees" if config.bts else config.method,
         "synth": "files" if config.bts else config.synth,
+        "scenario": config.scenario,
         "count": len(results),
         "valid_at_1": round(sum(r.valid_at_1 for r in expecting_bt) / len(expecting_bt), 4) if expecting_bt else None,
         "success": round(sum(r.success for r in results) / len(results), 4) if results else None,

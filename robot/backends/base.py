@@ -17,6 +17,7 @@ from types import TracebackType
 from typing import Any
 
 from robot.world import (
+    ScenarioInfo,
     SkillOutcome,
     WorldGeometry,
     WorldState,
@@ -182,6 +183,11 @@ class RobotBackend(ABC):
         """Why the current episode has ended (e.g. a simulator's time horizon), or None. The
         runtime then halts the tree and reports TIMEOUT with this reason."""
         return None
+
+    def scenarios(self) -> list[ScenarioInfo]:
+        """The scripted episodes this backend offers (``reset_world`` variant ``scenario``);
+        none by default."""
+        return []
 
     @abstractmethod
     def vocabulary(self) -> WorldVocabulary:

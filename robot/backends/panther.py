@@ -27,7 +27,8 @@ wall-clock time since the previous tick instead (demos). Timeout and Delay nodes
 time, or when the robot comes near a waypoint), when they leave (after a time, or after the robot
 has seen them for a while), whether they walk, which Navigate goals fail how often, the start pose
 and the episode's simulated-time horizon (after which the runtime ends the execution with TIMEOUT:
-"patrol forever" trees end there).
+"patrol forever" trees end there). Without a scenario the episode is the default one: nobody
+around, every goal reachable, and a horizon of :data:`DEFAULT_HORIZON_S`.
 
 Skills that drive the base (Navigate, Spin, MoveForward, BackUp, HeadingController) are exclusive:
 starting one pre-empts the one that runs (it ends CANCELED), as a new goal to a Nav2 action server
@@ -53,6 +54,7 @@ from robot.world import (
     MobileBaseState,
     NamedPolygon,
     Pose2D,
+    ScenarioInfo,
     Sighting,
     SkillOutcome,
     WorldGeometry,
@@ -79,6 +81,9 @@ SKILL_PARAMS: dict[str, tuple[str, ...]] = {
     "HeadingController": ("class",),
 }
 MAX_EVENTS = 400
+DEFAULT_HORIZON_S = 300.0
+"""Simulated seconds of an episode without a scenario (and of a scenario file that names none):
+a tree that never ends by itself ("patrol until you see a person" in an empty world) ends there."""
 TWO_PI = 2.0 * math.pi
 
 
@@ -225,7 +230,7 @@ class Scenario:
             raise ValueError(f"{where}: actor ids must be unique, got {ids}")
         return cls(name=name, description=str(data.get("description", "")), start=start.get("waypoint"),
                    start_yaw=float(start["yaw"]) if "yaw" in start else None,
-                   horizon_s=float(data.get("horizon_s", 300.0)), tick_s=float(data.get("tick_s", 0.1)),
+                   horizon_s=float(data.get("horizon_s", DEFAULT_HORIZON_S)), tick_s=float(data.get("tick_s", 0.1)),
                    actors=actors, nav_fail={str(k): int(v) for k, v in (nav.get("fail") or {}).items()},
                    nav_blocked=[str(g) for g in nav.get("blocked", []) or []],
                    fail_after_s=float(nav.get("fail_after_s", 3.0)))
@@ -261,6 +266,33 @@ def _actor(raw: dict[str, Any], world: World, where: str, default_class: str | N
 def scenario_names() -> list[str]:
     """The scenarios shipped with the contract."""
     return sorted(p.stem for p in SCENARIO_DIR.glob("*.yaml"))
+
+
+def unknown_scenario(name: str) -> str:
+    """What to say of a scenario name that is not one: the close name, if any, and every known one."""
+    from robot.gate import closest
+
+    close = closest(name, scenario_names())
+    guess = f"; did you mean {close!r}?" if close else ""
+    return f"unknown scenario {name!r}{guess} (known: {', '.join(scenario_names())})"
+
+
+def default_episode() -> Scenario:
+    """The episode without a scenario: nobody around, every goal reachable, a finite horizon."""
+    return Scenario(name="default", description="Nobody around; every waypoint reachable.",
+                    horizon_s=DEFAULT_HORIZON_S)
+
+
+def is_scenario_file(path: Path) -> bool:
+    """Whether ``path`` holds a scenario (its keys) rather than a world map (``waypoints``,
+    ``corridor``): ``--world`` given a scenario file is told so instead of failing to load it."""
+    try:
+        data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError, UnicodeDecodeError):
+        return False
+    if not isinstance(data, dict) or {"waypoints", "corridor", "rooms", "locations"} & set(data):
+        return False
+    return bool(set(data) & {"people", "things", "horizon_s", "navigation", "tick_s"})
 
 
 # --- live state ------------------------------------------------------------------------------
@@ -491,6 +523,8 @@ class PantherBackend(RobotBackend):
         self.world = World.load(self.world_file)
         self.realtime = realtime
         self.lockstep = not realtime
+        if scenario is not None and scenario not in scenario_names():
+            raise ValueError(unknown_scenario(scenario))
         self.default_scenario = scenario
         self._lock = threading.RLock()
         self._vocabulary = WorldVocabulary(waypoints=sorted(self.world.waypoints),
@@ -502,15 +536,29 @@ class PantherBackend(RobotBackend):
     def scenario_file(self, name: str) -> Path:
         path = SCENARIO_DIR / f"{name}.yaml"
         if not name.replace("_", "").replace("-", "").isalnum() or not path.is_file():
-            raise ValueError(f"Invalid world variant: unknown scenario {name!r} (known: {', '.join(scenario_names())})")
+            raise ValueError(f"Invalid world variant: {unknown_scenario(name)}")
         return path
+
+    def scenarios(self) -> list[ScenarioInfo]:
+        """Every scenario shipped with the contract, for an operator to choose from."""
+        infos = []
+        for name in scenario_names():
+            try:
+                scenario = Scenario.load(SCENARIO_DIR / f"{name}.yaml", self.world)
+            except (OSError, ValueError, yaml.YAMLError):
+                continue
+            infos.append(ScenarioInfo(name=name, description=" ".join(scenario.description.split()),
+                                      horizon_s=scenario.horizon_s,
+                                      people=sum(a.detection_class == "person" for a in scenario.actors),
+                                      things=sum(a.detection_class != "person" for a in scenario.actors)))
+        return infos
 
     def reset(self, variant: WorldVariant | None = None) -> None:
         """A fresh episode: the scenario's start, actors and failures, then the variant's."""
         variant = variant or WorldVariant()
         self._check_variant(variant)
         name = variant.scenario or self.default_scenario
-        scenario = Scenario.load(self.scenario_file(name), self.world) if name else Scenario(name="empty")
+        scenario = Scenario.load(self.scenario_file(name), self.world) if name else default_episode()
         with self._lock:
             for run in list(getattr(self, "_active", [])):
                 self.halt(run, "Canceled: the world was reset.")
@@ -530,7 +578,8 @@ class PantherBackend(RobotBackend):
             self._actors = [Actor(spec=spec, x=spec.position[0], y=spec.position[1],
                                   record=Sighting(detection_class=spec.detection_class))
                             for spec in things + scenario.actors]
-            self.state = MobileBaseState(home=self.world.home, last_waypoint=start.name)
+            self.state = MobileBaseState(home=self.world.home, last_waypoint=start.name, scenario=scenario.name,
+                                         horizon_s=scenario.horizon_s)
             self._update_actors(0.0)
             self._update_detections(0.0, 0.0)
 
@@ -831,15 +880,21 @@ class PantherBackend(RobotBackend):
     def vocabulary(self) -> WorldVocabulary:
         return self._vocabulary.model_copy(deep=True)
 
-    def _current_waypoint(self) -> str | None:
+    def _nearest_waypoint(self) -> tuple[Waypoint, float]:
         best = min(self.world.waypoints.values(), key=lambda w: math.hypot(w.x - self.x, w.y - self.y))
-        return best.name if math.hypot(best.x - self.x, best.y - self.y) <= self.world.goal_tolerance + 0.05 else None
+        return best, math.hypot(best.x - self.x, best.y - self.y)
+
+    def _current_waypoint(self) -> str | None:
+        best, distance = self._nearest_waypoint()
+        return best.name if distance <= self.world.goal_tolerance + 0.05 else None
 
     def world_state(self) -> WorldState:
         with self._lock:
             state = self.state.model_copy(deep=True)
             state.sim_time = round(self.t, 3)
             state.current_waypoint = self._current_waypoint()
+            nearest, distance = self._nearest_waypoint()
+            state.nearest_waypoint, state.nearest_waypoint_m = nearest.name, round(distance, 3)
             state.sightings = {k: v.model_copy() for k, v in state.sightings.items()}
             return WorldState(robot_location=state.current_waypoint,
                               robot_pose=Pose2D(x=round(self.x, 3), y=round(self.y, 3), yaw=round(self.yaw, 3)),

@@ -34,6 +34,7 @@ from robot.server.models import (
     RootstockEntry,
     RootstockLibrary,
     RootstockTree,
+    ScenarioLibrary,
     SendResult,
     SkillLibrary,
     TreeNodesModel,
@@ -111,10 +112,11 @@ def create_server(robot: str = "pyrobosim", world: str | None = None, rootstocks
                   default_timeout_s: float = 120.0, max_timeout_s: float = 3600.0,
                   backend: RobotBackend | None = None,
                   backend_factory: Callable[[], RobotBackend] | None = None,
-                  on_closed: Callable[[], None] | None = None) -> MCPServer[ServerState]:
+                  on_closed: Callable[[], None] | None = None,
+                  scenario: str | None = None) -> MCPServer[ServerState]:
     """The robot's MCP server.
 
-    ``robot``/``world``/``realtime`` choose the backend (``robot.robots.open_backend``);
+    ``robot``/``world``/``realtime``/``scenario`` choose the backend (``robot.robots.open_backend``);
     ``rootstocks=False`` hides the rootstocks (B1); ``max_attempts`` caps submissions per client
     session. ``backend`` serves an already-open backend (the caller keeps it and shuts it down);
     ``backend_factory`` opens one per lifespan instead of the default. ``on_closed`` is called
@@ -123,7 +125,7 @@ def create_server(robot: str = "pyrobosim", world: str | None = None, rootstocks
     if max_attempts is not None and max_attempts < 1:
         raise ValueError("max_attempts must be at least 1")
     settings = ServerSettings(robot=robot, world=world, rootstocks=rootstocks, max_attempts=max_attempts,
-                              realtime=realtime, tick_hz=tick_hz, default_timeout_s=default_timeout_s,
+                              realtime=realtime, scenario=scenario, tick_hz=tick_hz, default_timeout_s=default_timeout_s,
                               max_timeout_s=max_timeout_s)
     contract = load_contract(robot)
     published = _Published()
@@ -138,7 +140,7 @@ def create_server(robot: str = "pyrobosim", world: str | None = None, rootstocks
         else:
             from robot.robots import open_backend
 
-            opened = await anyio.to_thread.run_sync(open_backend, robot, world, realtime)
+            opened = await anyio.to_thread.run_sync(open_backend, robot, world, realtime, scenario)
         state: ServerState | None = None
         try:
             vocabulary = opened.vocabulary()
@@ -147,7 +149,8 @@ def create_server(robot: str = "pyrobosim", world: str | None = None, rootstocks
             _fill_cache(state)
             published.vocabulary = state.cache["vocabulary"]
             published.rootstocks = state.cache["rootstocks"]
-            log.info("robot %s ready (world %s, %s, rootstocks %s, attempts %s)", robot, world or "default",
+            log.info("robot %s ready (world %s, scenario %s, %s, rootstocks %s, attempts %s)", robot,
+                     world or "default", scenario or "default",
                      "realtime" if realtime else "fast", "offered" if rootstocks else "hidden",
                      max_attempts or "uncapped")
             yield state
@@ -417,13 +420,26 @@ def _add_runtime_tools(server: MCPServer[ServerState]) -> None:
         bounds: enough for an operator's console to draw a small map. Static for a loaded world."""
         return _state(ctx).backend.geometry()
 
+    @server.tool(annotations=READ_ONLY)
+    def get_scenarios(ctx: Context) -> ScenarioLibrary:
+        """The scripted episodes this robot offers (who appears where and when, which goals are
+        blocked, the simulated-time horizon), for an operator choosing one with reset_world's
+        variant {"scenario": name}; and the current episode's scenario and horizon."""
+        state = _state(ctx)
+        world = state.backend.world_state()
+        base = world.mobile_base
+        return ScenarioLibrary(robot=state.settings.robot, current=base.scenario if base else None,
+                               default=state.settings.scenario, horizon_s=base.horizon_s if base else None,
+                               scenarios=state.backend.scenarios())
+
     @server.tool(annotations=ToolAnnotations(destructive_hint=True, idempotent_hint=True, open_world_hint=True))
     async def reset_world(
         ctx: Context,
         variant: Annotated[WorldVariant | None, Field(description=(
             "Optional perturbation applied after the reset: remove (categories or objects to delete), "
             "move ({category or object: location or spawn}), close (locations or hallways), fail "
-            "({skill: how many of its next invocations fail})."))] = None,
+            "({skill: how many of its next invocations fail}), scenario (a scripted episode, named by "
+            "get_scenarios), fail_goals ({waypoint: how many Navigate attempts to it abort})."))] = None,
     ) -> ResetReport:
         """Restore the world to its initial state, optionally perturbed by a variant (an object
         removed or moved, a door closed, a skill that fails), for evaluation. Refused while a

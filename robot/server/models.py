@@ -12,7 +12,7 @@ from pydantic import BaseModel, Field
 
 from robot.contract import OperatorSpec, RootstockSpec, SkillSpec
 from robot.problems import Problem
-from robot.world import WorldState, WorldVariant
+from robot.world import ScenarioInfo, WorldState, WorldVariant
 
 ExecutionStatus = Literal["SUCCESS", "FAILURE", "TIMEOUT", "CANCELLED", "ERROR"]
 NodeStatus = Literal["IDLE", "RUNNING", "SUCCESS", "FAILURE"]
@@ -128,6 +128,16 @@ class CancelReport(BaseModel):
     message: str
     execution_id: str | None = None
     result: ExecutionReport | None = None
+
+
+class ScenarioLibrary(BaseModel):
+    """get_scenarios: the scripted episodes this robot offers, and the current one."""
+
+    robot: str
+    current: str | None = Field(default=None, description="the scenario of the episode now (None: the robot has none)")
+    default: str | None = Field(default=None, description="the scenario every reset starts unless it names another")
+    horizon_s: float | None = Field(default=None, description="simulated seconds until the current episode is over")
+    scenarios: list[ScenarioInfo] = Field(default_factory=list)
 
 
 class ResetReport(BaseModel):

@@ -63,6 +63,8 @@ class ServerSettings:
     rootstocks: bool = True
     max_attempts: int | None = None
     realtime: bool = False
+    scenario: str | None = None
+    """The scenario every reset starts (``--scenario``); None: the backend's default episode."""
     tick_hz: float = 20.0
     default_timeout_s: float = 120.0
     max_timeout_s: float = 3600.0
