@@ -88,6 +88,8 @@ def describe_event(kind: str, data: dict[str, Any]) -> str | None:
     if kind == "attempt_valid":
         return f"attempt {d.get('n')}: valid, tree_id {str(d.get('tree_id'))[:12]}"
     if kind == "synthesis_finished":
+        if d.get("kind") == "not_started":
+            return None  # nothing was tried: the notice before it said why
         if d.get("kind") == "valid":
             return f"synthesis done: valid after {d.get('attempts')} attempt(s)"
         return f"synthesis done: {d.get('kind')}: {d.get('reason')}"
@@ -111,7 +113,8 @@ def describe_event(kind: str, data: dict[str, Any]) -> str | None:
     if kind == "synth_changed":
         return f"synthesizer: {d.get('synth')}"
     if kind == "rootstocks_changed":
-        return f"rootstocks {'on (M-Core)' if d.get('rootstocks') else 'off (B1)'}: restarting the robot session"
+        kept = ", remembered for the next sessions" if d.get("remembered") else ""
+        return f"rootstocks {'on (M-Core)' if d.get('rootstocks') else 'off (B1)'}{kept}: restarting the robot session"
     if kind == "exported":
         return f"exported the tree as {d.get('format')} to {d.get('path')}"
     if kind == "notice":

@@ -260,3 +260,70 @@ async def test_the_placeholder_is_an_errand_of_the_robot_at_hand() -> None:
         await ready(pilot)
         await wait_until(pilot, lambda: "pantry" in str(app.main.command.placeholder))
         assert "detect bread" in str(app.main.command.placeholder)
+
+
+# --- remembered settings and synthesizers from the palette ----------------------------------
+
+async def choose_in_palette(pilot: Any, text: str) -> None:
+    from textual.command import CommandPalette
+
+    await pilot.press("ctrl+p")
+    await wait_until(pilot, lambda: isinstance(pilot.app.screen, CommandPalette))
+    await pilot.press(*text)
+    await pilot.pause(0.5)
+    await pilot.press("enter")
+    await wait_until(pilot, lambda: not isinstance(pilot.app.screen, CommandPalette))
+
+
+async def test_rootstocks_off_says_it_is_remembered_and_the_header_shows_it() -> None:
+    from console.commands import RobotCommands
+    from console.settings import load_settings
+
+    app = make_app(settings=console_settings(), remember=True)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        items = {name: help_text for name, _, help_text in RobotCommands(app.screen).items()}
+        assert "(remembered)" in items["robot: rootstocks off (B1)"]
+        old = app.session
+        await choose_in_palette(pilot, "rootstocks off")
+        await wait_until(pilot, lambda: app.ready.is_set() and app.session not in (None, old))
+        assert "B1 (remembered)" in app.main.status.plain()
+        assert any("remembered for the next sessions" in e for e in app.main.event_log.entries)
+    assert load_settings().robot.rootstocks is False
+    app = make_app(remember=True)  # the next console, from the config file: B1, and it says why
+    app.settings.robot.realtime = False
+    app.target = app.target.model_copy(update={"command": []})
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        assert "--no-rootstocks" in app.target.server_command()
+        assert "B1 (remembered)" in app.main.status.plain()
+
+
+async def test_claude_without_a_key_is_refused_at_once_in_console_words() -> None:
+    from console.commands import SynthCommands
+    from console.settings import load_settings
+
+    app = make_app(settings=console_settings(), remember=True)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        items = {name: help_text for name, _, help_text in SynthCommands(app.screen).items()}
+        assert "ANTHROPIC_API_KEY is not set" in items["synth: claude"]
+        await choose_in_palette(pilot, "synth: claude")
+        await pilot.pause()
+        toasts = [n.message for n in app._notifications]
+        assert any("ANTHROPIC_API_KEY" in t and "still using offline" in t for t in toasts), toasts
+        assert app.synth_name == "offline" and "synth offline" in app.main.status.plain()
+    assert load_settings().synth.name is None, "an unusable choice is not remembered"
+
+    app = make_app(settings=console_settings(), synth="claude", remember=False)  # e.g. from the config file
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        assert any("ANTHROPIC_API_KEY" in e for e in app.main.event_log.entries), "warned on start"
+        await type_command(pilot, "Go to the kitchen")
+        await pilot.pause()
+        entries = app.main.event_log.entries
+        assert app.main.command.value == "Go to the kitchen", "the command stays in the line"
+        said = next(e for e in entries if e.startswith("not sent: "))
+        assert "ctrl+p, synth: offline" in said and "--synth" not in said
+        assert not any(e.startswith("synthesis done") for e in entries)
+    assert not [e for e in logged(app) if e.kind in ("command", "synthesis_finished")]

@@ -104,6 +104,7 @@ class MainScreen(Screen[None]):
         status.transport = str(d.get("transport") or status.transport)
         status.synth = str(d.get("synth") or status.synth)
         status.rootstocks = bool(d.get("rootstocks", True))
+        status.rootstocks_remembered = bool(d.get("rootstocks_remembered"))
         status.connection = "connecting" if self.live else "replay"
 
     def _on_connected(self, d: dict[str, Any]) -> None:
@@ -163,6 +164,7 @@ class MainScreen(Screen[None]):
 
     def _on_rootstocks_changed(self, d: dict[str, Any]) -> None:
         self.status.rootstocks = bool(d.get("rootstocks"))
+        self.status.rootstocks_remembered = bool(d.get("remembered")) and not d.get("rootstocks")
 
     def _on_command(self, d: dict[str, Any]) -> None:
         self.plan = None

@@ -80,7 +80,8 @@ class AttemptsPanel(Vertical):
 
     def finished(self, kind: str, reason: str | None) -> None:
         self.verdict = {"valid": "", "refused": f"refused: {reason or 'no reason given'}",
-                        "never_valid": f"no valid tree: {reason or 'the gate rejected every attempt'}"}.get(kind, kind)
+                        "never_valid": f"no valid tree: {reason or 'the gate rejected every attempt'}",
+                        "not_started": f"not started: {reason or 'the synthesizer could not start'}"}.get(kind, kind)
         self._render_timeline()
 
     def set_result(self, text: str) -> None:

@@ -16,6 +16,8 @@ class StatusLine(Static):
     transport: reactive[str] = reactive("stdio")
     synth: reactive[str] = reactive("…")
     rootstocks: reactive[bool] = reactive(True)
+    #: B1 comes from the config file (the palette's "rootstocks off" is remembered): said so.
+    rootstocks_remembered: reactive[bool] = reactive(False)
     scenario: reactive[str] = reactive("")
     """The episode's scenario (a Panther's); empty for a robot without scenarios."""
     connection: reactive[str] = reactive("connecting")
@@ -37,6 +39,7 @@ class StatusLine(Static):
             (f" · synth {self.synth}", ""),
             (" · ", ""),
             ("M-Core" if self.rootstocks else "B1", f"bold {theme.primary}"),
+            (" (remembered)" if self.rootstocks_remembered and not self.rootstocks else "", str(theme.primary)),
             *([(f" · scenario {self.scenario}", "")] if self.scenario else []),
             (" · ● ", f"bold {colour}"),
             (self.connection, str(colour)),
