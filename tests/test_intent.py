@@ -168,6 +168,19 @@ def test_a_negation_inside_a_condition_excludes_nothing(arm: ContractView) -> No
 # --- counts, durations, conditions ------------------------------------------------------------
 
 
+@pytest.mark.parametrize("prompt", [
+    "In case the butter has run out, leave the snacks on the table instead.",
+    "If there's no butter left, put the snacks on the table.",
+    "Unless the butter is still in the fridge, put the snacks on the table.",
+])
+def test_a_thing_a_condition_is_about_must_be_looked_for(arm: ContractView, prompt: str) -> None:
+    dropped = tree(seq(fetch("pantry", "snacks"), *deliver("table")))
+    assert "condition" in rules(prompt, arm, dropped, world())
+    kept = tree(sel(seq(act("navigate", target_location="fridge"), act("detect", object="butter")),
+                    seq(fetch("pantry", "snacks"), *deliver("table"))))
+    assert "condition" not in rules(prompt, arm, kept, world())
+
+
 def test_a_dropped_count_is_a_mismatch(arm: ContractView) -> None:
     prompt = "Grab two pieces of waste and dump them in the dumpster."
     once = tree(seq(fetch("desk", "waste"), *deliver("dumpster")))

@@ -74,7 +74,7 @@ class Mention(BaseModel):
     kind: str
     words: str
     role: Literal["place", "destination", "put", "source", "end", "operator", "robot", "back", "object", "grasp",
-                  "landmark"] = "place"
+                  "landmark", "condition"] = "place"
     things: list[str] = Field(default_factory=list)
     """For a place things are put down at: the things the command puts there (empty: anything)."""
     implied: bool = False
@@ -389,6 +389,15 @@ class IntentReader:
             i += length
         return spans
 
+    def _in_condition(self, tokens: list[str], span: _Span, segments: list[int]) -> bool:
+        """Whether the span stands in a condition's clause ("if there is no *bread*", "unless the
+        *soda* is gone", "in case the *butter* is missing")."""
+        start = span.start
+        while start > 0 and segments[start - 1] == segments[span.start]:
+            start -= 1
+        before = tokens[start : span.start]
+        return bool(set(before) & {"if", "unless", "whether"}) or _has_pair(before, ("in", "case"))
+
     def _segments(self, tokens: list[str]) -> list[int]:
         """Segment number of every token: a new one at punctuation and in front of clause words."""
         out: list[int] = []
@@ -626,13 +635,21 @@ class IntentReader:
         things: list[tuple[int, Mention]] = []  # objects by position: what "it" and "them" may be
         places: list[tuple[int, Mention]] = []
         for span in spans:
-            if span.start in excluded or span.start in absent:
+            if span.start in excluded:
                 continue
             entity = self._best(tokens, span)
             if entity is None:
                 continue
             name, kind = entity
             words = " ".join(tokens[span.start : span.end])
+            if kind in THING_KINDS and self._in_condition(tokens, span, segments):
+                # "if the bread is gone, ...", "if there is no soda, ...": the tree has to look for it
+                intent.objects.append(Mention(name=name, kind=kind, words=words, role="condition"))
+                if span.start not in absent:
+                    things.append((span.start, intent.objects[-1]))
+                continue
+            if span.start in absent:
+                continue
             if kind in THING_KINDS:
                 landmark = (self._preceded_by(tokens, span.start, self.landmark_preps, reach=1)
                             or self._preceded_by(tokens, span.start, self.relative, reach=1)  # "wherever the bread is"
@@ -946,6 +963,10 @@ _ELSE_NOUNS = frozenset({"somewhere", "anywhere", "anything", "something", "noth
                          "somebody", "anybody", "no", "one"})
 
 
+def _has_pair(tokens: list[str], pair: tuple[str, str]) -> bool:
+    return any(tuple(tokens[i : i + 2]) == pair for i in range(len(tokens) - 1))
+
+
 def _flatten_words(value: Any) -> Iterator[str]:
     if isinstance(value, str):
         yield from (w for w in value.split() if w.isalpha())
@@ -1229,6 +1250,12 @@ def _check_objects(intent: Intent, facts: _Facts, out: list[Mismatch]) -> None:
                for k, p in a.params.items() if k in reader.thing_params.get(a.skill, set()) and isinstance(_literal(p), str)]
     for thing in intent.objects:
         if thing.role == "landmark":
+            continue
+        if thing.role == "condition":
+            if not any(facts.same_thing(lit, thing.name) for lit in facts.thing_literals):
+                out.append(Mismatch(rule="condition", message=f"the command's condition is about "
+                                                              f"{_named(thing.name, thing.words)}, but the tree "
+                                                              f"never looks for it"))
             continue
         if thing.role == "grasp" and any(facts.same_thing(lit, thing.name) for lit in facts.thing_literals) and not any(
                 facts.same_thing(lit, thing.name) for lit in grasped):

@@ -880,7 +880,8 @@ class ClauseParser:
         if any(t in ("no", "not", "nothing", "none") for t in rest[:3]):
             clause.absence = True
             rest = [t for t in rest if t not in ("none", "nothing")]  # "if there are none"
-        while rest and (rest[0] in COPULA_FILLERS or rest[0] in ("no", "some", "any")):
+        while rest and (rest[0] in COPULA_FILLERS or rest[0] in ("no", "some", "any")) \
+                and not (clause.goal and rest[0] == "to"):  # "the soda goes *to* the desk"
             rest = rest[1:]
         if rest[:1] == ["gone"] and len(rest) > 1 and _match_prep(rest, 1) is None and rest[1] not in ("and", ","):
             rest = rest[2:]  # "the bread has gone stale": how it is, not that it is missing
