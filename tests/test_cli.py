@@ -191,3 +191,23 @@ def test_shell_completion_is_generated_from_the_argument_tree() -> None:
     assert zsh.returncode == 0 and "person_in_hallway" in zsh.stdout
     dependencies = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["dependencies"]
     assert any(d.startswith("shtab") for d in dependencies), "a fresh install has the completion generator"
+
+
+def test_eval_scenario_is_every_plain_tasks_episode_and_refused_for_a_robot_without(tmp_path: Path) -> None:
+    suite = tmp_path / "suite.yaml"
+    suite.write_text("suite_name: one\nenvironment: panther\ntasks:\n"
+                     "  - {id: wait_for_someone, task_prompt: Wait until you see someone., archetype: reactive,\n"
+                     "     success: {detected: [person]}}\n")
+    trees = tmp_path / "trees"
+    trees.mkdir()
+    (trees / "wait_for_someone.xml").write_text('<root BTCPP_format="4"><BehaviorTree ID="M">'
+                                                '<WaitForDetection class="person"/></BehaviorTree></root>')
+    record = tmp_path / "record.json"
+    done = graft("eval", str(suite), "--bts", str(trees), "--scenario", "visitor_stays", "--json", str(record))
+    assert done.returncode == 0, done.stdout + done.stderr
+    data = json.loads(record.read_text())
+    assert data["scenario"] == "visitor_stays" and data["tasks"][0]["success"], data["tasks"][0]
+    quiet = graft("eval", str(suite), "--bts", str(trees), "--json", str(record))
+    assert quiet.returncode == 0 and not json.loads(record.read_text())["tasks"][0]["success"], "nobody comes by default"
+    refused = graft("eval", "suites/core.yaml", "--scenario", "greeter")
+    assert refused.returncode == 2 and "robot without scenarios" in refused.stderr
