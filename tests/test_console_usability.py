@@ -327,3 +327,40 @@ async def test_claude_without_a_key_is_refused_at_once_in_console_words() -> Non
         assert "ctrl+p, synth: offline" in said and "--synth" not in said
         assert not any(e.startswith("synthesis done") for e in entries)
     assert not [e for e in logged(app) if e.kind in ("command", "synthesis_finished")]
+
+
+# --- the contract panel -------------------------------------------------------------------------
+
+@pytest.mark.parametrize("size", [SIZE, (80, 24)])
+async def test_the_contract_panel_ends_long_lines_in_an_ellipsis_and_shows_them_in_full(size: tuple[int, int]) -> None:
+    from rich.style import Style
+
+    app = make_app(settings=console_settings(), remember=False)
+    async with app.run_test(size=size) as pilot:
+        await ready(pilot)
+        await pilot.press("f2")
+        screen = await wait_until(pilot, lambda: isinstance(app.screen, ContractScreen) and app.screen)
+        await pilot.pause()
+        tree = screen.query_one("#skills-tree")
+        first = tree.root.children[0]
+        assert screen.detail_text().startswith(first.label.plain.split()[0]), "the first skill, not another tab's line"
+        width = tree.scrollable_content_region.width
+        detail = screen.query_one("#contract-detail")
+        assert detail.region.height >= (10 if size == SIZE else 6), detail.region
+        skills = app.contract.skills
+        for index, node in enumerate(tree.root.children):
+            line = tree.render_label(node, Style(), Style())
+            assert line.cell_len <= width, (line.plain, width)
+            name = node.label.plain.split()[0]
+            if len(f"▶ {name}  {skills[name].description}") > width:
+                assert line.plain.endswith("…"), line.plain
+            if index:
+                await pilot.press("down")
+                await pilot.pause()
+            shown = screen.detail_text()
+            assert " ".join(skills[name].description.split()) in " ".join(shown.split()), (name, shown)
+            for param in skills[name].params:
+                assert param in shown
+        await pilot.press("4")
+        await pilot.pause()
+        assert screen.detail_text().startswith("rooms")

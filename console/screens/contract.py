@@ -1,22 +1,40 @@
 """The contract side screen: what the robot published, fetched once at start-up, to browse.
 
 Four tabs — skills (with typed parameters and outputs), operators, rootstocks (with slots) and the
-world vocabulary — each a tree the operator can expand with the keyboard.
+world vocabulary — each a tree the operator can expand with the keyboard. A line that does not fit
+the panel ends in "…"; the details area under the tabs says everything about the highlighted line,
+wrapped to the panel's width (a skill: its description, every parameter, what it writes).
 """
 
 from __future__ import annotations
 
 from typing import Any
 
+from rich.style import Style
 from rich.text import Text
 from textual.app import ComposeResult
 from textual.binding import Binding
-from textual.containers import Vertical
+from textual.containers import Vertical, VerticalScroll
 from textual.screen import ModalScreen
 from textual import on
 from textual.widgets import Label, Static, TabbedContent, TabPane, Tree
+from textual.widgets.tree import TreeNode
 
 from console.contract_view import ContractView
+
+
+class ContractTree(Tree[Any]):
+    """A contract tree whose lines end in "…" at the panel's edge instead of being cut off."""
+
+    def render_label(self, node: TreeNode[Any], base_style: Style, style: Style) -> Text:
+        text = super().render_label(node, base_style, style)
+        depth, parent = 0, node.parent
+        while parent is not None:  # the line's indentation: one guide per ancestor (as Tree draws it)
+            depth, parent = depth + 1, parent.parent
+        room = self.scrollable_content_region.width - depth * self.guide_depth - 1
+        if room > 8 and text.cell_len > room:
+            text.truncate(room, overflow="ellipsis")
+        return text
 
 
 class ContractScreen(ModalScreen[None]):
@@ -41,7 +59,7 @@ class ContractScreen(ModalScreen[None]):
                      f"{len(contract.operators)} operators · {len(contract.rootstocks)} rootstocks"
                      if contract else "contract: not fetched yet")
             yield Label(title, id="contract-title")
-            yield Label("esc close · 1-4 tabs · enter expands · details below",
+            yield Label("esc close · 1-4 tabs · enter expands · the highlighted line in full below",
                         id="contract-help")
             with TabbedContent(initial="skills"):
                 with TabPane("1 Skills", id="skills"):
@@ -52,19 +70,40 @@ class ContractScreen(ModalScreen[None]):
                     yield self._rootstocks()
                 with TabPane("4 Vocabulary", id="vocabulary"):
                     yield self._vocabulary()
-            yield Static("", id="contract-detail")
+            with VerticalScroll(id="contract-detail"):
+                yield Static("", id="contract-detail-text")
 
     def on_mount(self) -> None:
         for tree in self.query(Tree):
             if tree.root.children:
                 tree.move_cursor(tree.root.children[0])
         self.query_one("#skills-tree", Tree).focus()
+        self._show_detail(self.query_one("#skills-tree", Tree).cursor_node)
+
+    def _active_tree(self) -> Tree[Any] | None:
+        active = self.query_one(TabbedContent).active
+        return self.query_one(f"#{active}-tree", Tree) if active else None
 
     @on(Tree.NodeHighlighted)
     def _highlighted(self, event: Tree.NodeHighlighted[Any]) -> None:
-        node = event.node
-        detail = node.data if node.data is not None else node.label
-        self.query_one("#contract-detail", Static).update(detail)
+        if event.control is self._active_tree():  # the other tabs' trees move their cursors too
+            self._show_detail(event.node)
+
+    @on(TabbedContent.TabActivated)
+    def _tab_changed(self, event: TabbedContent.TabActivated) -> None:
+        tree = self._active_tree()
+        if tree is not None:
+            self._show_detail(tree.cursor_node)
+
+    def _show_detail(self, node: TreeNode[Any] | None) -> None:
+        detail: Any = "" if node is None else node.data if node.data is not None else node.label
+        self.query_one("#contract-detail-text", Static).update(detail)
+        self.query_one("#contract-detail", VerticalScroll).scroll_home(animate=False)
+
+    def detail_text(self) -> str:
+        """The details area as plain text (tests)."""
+        content = self.query_one("#contract-detail-text", Static).content
+        return content.plain if isinstance(content, Text) else str(content)
 
     def action_dismiss_screen(self) -> None:
         self.dismiss(None)
@@ -74,7 +113,7 @@ class ContractScreen(ModalScreen[None]):
         self.query_one(f"#{tab}-tree", Tree).focus()
 
     def _tree(self, name: str) -> Tree[Any]:
-        tree: Tree[Any] = Tree(name, id=f"{name}-tree")
+        tree: Tree[Any] = ContractTree(name, id=f"{name}-tree")
         tree.show_root = False
         tree.guide_depth = 2
         return tree
@@ -83,15 +122,17 @@ class ContractScreen(ModalScreen[None]):
         tree = self._tree("skills")
         for name, skill in sorted((self.contract.skills if self.contract else {}).items()):
             node = tree.root.add(Text.assemble((name, "bold"), ("  " + skill.description, "dim")),
-                                 data=Text.assemble((name, "bold"), "\n" + skill.description))
+                                 data=skill_detail(name, skill))
             for pname, param in skill.params.items():
                 req = "required" if param.required else "optional"
                 line = Text.assemble((pname, "bold"), f": {param.type} ({req})",
                                      (f"  {param.description}" if param.description else "", "dim"))
-                detail = Text.assemble((f"{name}.{pname}", "bold"), f": {param.type} ({req})\n{param.description}")
+                detail = Text.assemble((f"{name}.{pname}", "bold"), f": {param.type} ({req})",
+                                       f"\n{param.description}" if param.description else "",
+                                       ("\nfrom the vocabulary: " + ", ".join(param.vocabulary)) if param.vocabulary else "")
                 pnode = node.add(line, data=detail) if param.vocabulary else node.add_leaf(line, data=detail)
                 if param.vocabulary:
-                    pnode.add_leaf("from the vocabulary: " + ", ".join(param.vocabulary))
+                    pnode.add_leaf("from the vocabulary: " + ", ".join(param.vocabulary), data=detail)
             for group in skill.exactly_one_of:
                 node.add_leaf(f"exactly one of: {', '.join(group)}")
             if skill.outputs:
@@ -104,7 +145,9 @@ class ContractScreen(ModalScreen[None]):
         tree = self._tree("operators")
         for name, op in sorted((self.contract.operators if self.contract else {}).items(), key=lambda kv: (kv[1].kind, kv[0])):
             label = Text.assemble((name, "bold"), f" ({op.kind})", ("  " + op.description, "dim"))
-            detail = Text.assemble((name, "bold"), f" ({op.kind})\n{op.description}")
+            detail = Text.assemble((name, "bold"), f" ({op.kind})\n{op.description}",
+                                   *[f"\n  {fname}: {spec}" for fname, spec in op.fields.items()],
+                                   ("\nalso written: " + ", ".join(op.aliases)) if op.aliases else "")
             if op.fields or op.aliases:
                 node = tree.root.add(label, data=detail)
                 for fname, spec in op.fields.items():
@@ -122,7 +165,13 @@ class ContractScreen(ModalScreen[None]):
             tree.root.add_leaf(Text("no rootstocks published (B1, or the robot has none)", style="dim italic"))
         for name, stock in sorted(rootstocks.items()):
             node = tree.root.add(Text.assemble((name, "bold"), ("  " + stock.description, "dim")),
-                                 data=Text.assemble((name, "bold"), f"\n{stock.description}\nwhen to use: {stock.when_to_use}"))
+                                 data=Text.assemble(
+                                     (name, "bold"), f"\n{stock.description}",
+                                     f"\nwhen to use: {stock.when_to_use}" if stock.when_to_use else "",
+                                     f"\nnot for: {stock.anti_pattern}" if stock.anti_pattern else "",
+                                     *[f"\n  {sname}: {slot.type}{' (required)' if slot.required else ''}"
+                                       f"{'  ' + slot.description if slot.description else ''}"
+                                       for sname, slot in stock.slots.items()]))
             if stock.when_to_use:
                 node.add_leaf("when to use: " + stock.when_to_use)
             if stock.anti_pattern:
@@ -139,7 +188,8 @@ class ContractScreen(ModalScreen[None]):
             return tree
         for field in ("rooms", "locations", "spawns", "objects", "categories", "hallways", "openable"):
             names = getattr(vocabulary, field)
-            node = tree.root.add(Text.assemble((field, "bold"), f" ({len(names)})"), expand=field in ("rooms", "locations"))
+            node = tree.root.add(Text.assemble((field, "bold"), f" ({len(names)})"), expand=field in ("rooms", "locations"),
+                                 data=Text.assemble((f"{field} ({len(names)})", "bold"), "\n" + ", ".join(names)))
             for name in names:
                 node.add_leaf(name)
         if vocabulary.aliases:
@@ -147,3 +197,20 @@ class ContractScreen(ModalScreen[None]):
             for word, name in sorted(vocabulary.aliases.items()):
                 node.add_leaf(f"{word} → {name}")
         return tree
+
+
+def skill_detail(name: str, skill: Any) -> Text:
+    """Everything about one skill, for the details area: description, parameters, outputs."""
+    text = Text.assemble((name, "bold"), "\n" + skill.description)
+    for pname, param in skill.params.items():
+        text.append(f"\n  {pname}", style="bold")
+        text.append(f": {param.type} ({'required' if param.required else 'optional'})")
+        if param.description:
+            text.append(f"  {param.description}", style="dim")
+    for group in skill.exactly_one_of:
+        text.append(f"\n  exactly one of: {', '.join(group)}")
+    if skill.outputs:
+        text.append("\n  writes: " + ", ".join(skill.outputs))
+    for template in skill.summary[:1]:
+        text.append("\n  reads as: " + template, style="italic")
+    return text
