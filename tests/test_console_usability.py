@@ -364,3 +364,44 @@ async def test_the_contract_panel_ends_long_lines_in_an_ellipsis_and_shows_them_
         await pilot.press("4")
         await pilot.pause()
         assert screen.detail_text().startswith("rooms")
+
+
+# --- labels that outlive what they describe ---------------------------------------------------
+
+def timeline_text(app: Any) -> str:
+    return app.main.attempts.query_one("#timeline").content.plain
+
+
+async def test_a_refusal_and_a_declined_plan_leave_no_stale_labels() -> None:
+    app = make_app(settings=console_settings(), remember=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        await run_to_the_end(pilot)
+        assert app.main.bt.border_subtitle == "SUCCESS"
+        await type_command(pilot, "Please sing happy birthday to the guests.")
+        await wait_until(pilot, lambda: app.main.attempts.verdict)
+        await pilot.pause()
+        assert app.main.bt.border_subtitle == "refused", app.main.bt.border_subtitle
+        shown = timeline_text(app)
+        assert "refused: " in shown and "no attempts yet" not in shown, shown
+        assert "SUCCESS" not in shown
+        await type_command(pilot)  # a plan the operator declines is recorded as declined
+        confirm = await until_confirm(pilot)
+        await pilot.press("escape")
+        await wait_until(pilot, lambda: not isinstance(app.screen, ConfirmScreen))
+        await pilot.pause()
+        assert "declined by the operator: nothing moved" in timeline_text(app)
+        assert app.main.bt.border_subtitle == f"tree_id {confirm.plan['tree_id'][:12]} · declined"
+
+
+async def test_the_navigation_base_map_names_its_waypoints() -> None:
+    settings = console_settings()
+    settings.robot.robot = "panther"
+    app = make_app(settings=settings, remember=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        await pilot.pause()
+        drawn = app.main.world.query_one("#map").render().plain
+        named = [w for w in app.contract.vocabulary.waypoints if w.replace("_", " ").split()[0][:3] in drawn]
+        assert len(named) >= len(app.contract.vocabulary.waypoints) - 1, (named, drawn)
+        assert "vending machine" in drawn and "elevator" in drawn, drawn

@@ -26,6 +26,11 @@ from console.widgets.tree_view import BTView
 from console.widgets.world import WorldPanel, world_change
 
 
+#: What the tree's border says when a command ends without a plan (synthesis_finished kinds).
+ENDED_WITHOUT_A_PLAN = {"refused": "refused", "never_valid": "no valid tree", "not_started": "not started",
+                        "error": "error"}
+
+
 class MainScreen(Screen[None]):
     """Command input, tree, attempts, world, event log, status line and footer."""
 
@@ -170,6 +175,7 @@ class MainScreen(Screen[None]):
         self.plan = None
         self.attempts.start(str(d.get("prompt", "")), str(d.get("synth") or self.status.synth))
         self.bt.show_tree(None)
+        self.bt.border_subtitle = ""  # the last command's tree_id or result is not this one's
         self.world.set_change([])
 
     def _on_synthesis_started(self, d: dict[str, Any]) -> None:
@@ -200,7 +206,10 @@ class MainScreen(Screen[None]):
     def _on_synthesis_finished(self, d: dict[str, Any]) -> None:
         self.synthesizing = False
         self.status.activity = ""
-        self.attempts.finished(str(d.get("kind")), d.get("reason"))
+        kind = str(d.get("kind"))
+        self.attempts.finished(kind, d.get("reason"))
+        if kind in ENDED_WITHOUT_A_PLAN:
+            self.bt.border_subtitle = ENDED_WITHOUT_A_PLAN[kind]
 
     def _on_plan(self, d: dict[str, Any]) -> None:
         from console.screens.confirm import ConfirmScreen
@@ -223,8 +232,12 @@ class MainScreen(Screen[None]):
         self.status.activity = ""
         if isinstance(self.app.screen, ConfirmScreen):
             self.app.screen.dismiss(None)
-        if d.get("choice") == "edit":
+        choice = d.get("choice", d.get("decision"))
+        if choice == "edit":
             self.status.activity = "editing the tree"
+        elif choice == "cancel":  # the plan is kept on screen, marked as declined
+            self.attempts.declined()
+            self.bt.border_subtitle = f"tree_id {str(d.get('tree_id'))[:12]} · declined"
 
     def _on_execution_started(self, d: dict[str, Any]) -> None:
         self.executing = True

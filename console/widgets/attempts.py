@@ -84,6 +84,11 @@ class AttemptsPanel(Vertical):
                         "not_started": f"not started: {reason or 'the synthesizer could not start'}"}.get(kind, kind)
         self._render_timeline()
 
+    def declined(self) -> None:
+        """The operator cancelled the confirmation: recorded under the attempts."""
+        self.result = "declined by the operator: nothing moved"
+        self._render_timeline()
+
     def set_result(self, text: str) -> None:
         self.result = text
         self._render_timeline()
@@ -128,12 +133,17 @@ class AttemptsPanel(Vertical):
             text.append(self.prompt, style="bold")
             text.append(f"  ({self.synth})\n" if self.synth else "\n", style="dim")
         timeline = self.timeline()
-        text.append(timeline or "no attempts yet", style="" if timeline else "dim")
+        lines: list[tuple[str, str]] = []
+        if timeline or not self.verdict:  # a refusal before any attempt says so, not "no attempts yet"
+            lines.append((timeline or "no attempts yet", "" if timeline else "dim"))
         if self.verdict:
-            text.append("\n" + self.verdict, style=f"bold {theme.error}")
+            lines.append((self.verdict, f"bold {theme.error}"))
         if self.result:
             ok = self.result.startswith("SUCCESS")
-            text.append("\n" + self.result, style=f"bold {theme.success if ok else theme.error}")
+            declined = self.result.startswith("declined")
+            lines.append((self.result, f"bold {theme.warning if declined else theme.success if ok else theme.error}"))
+        for index, (line, style) in enumerate(lines):
+            text.append(("\n" if index else "") + line, style=style)
         self.query_one("#timeline", Static).update(text)
 
     def _render_errors(self) -> None:

@@ -75,6 +75,16 @@ class BrailleCanvas:
             if 0 <= c < self.columns:
                 self._text[(c, row)] = (char, style)
 
+    def free(self, column: int, row: int, length: int, gap: int = 1) -> bool:
+        """No dots and no stamped text in ``length`` cells from (column, row), nor ``gap`` cells
+        either side of them (so two labels never run into each other)."""
+        if not (0 <= row < self.rows and 0 <= column and column + length <= self.columns):
+            return False
+        for c in range(max(0, column - gap), min(self.columns, column + length + gap)):
+            if (c, row) in self._text:
+                return False
+        return all(self._bits[row][c] == 0 for c in range(column, column + length))
+
     def render(self) -> Text:
         out = Text(no_wrap=True, overflow="crop")
         for row in range(self.rows):

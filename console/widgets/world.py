@@ -140,6 +140,10 @@ class WorldMap(Widget):
             label = str(room["name"])[: max(3, int((max(p[0] for p in points) - min(p[0] for p in points)) * scale / 2) - 1)]
             row, column = int(dy // 4), int(dx // 2) - len(label) // 2
             canvas.text(column, max(0, row - 1), label, style=f"dim {theme.foreground}")
+        if not geometry.get("rooms"):  # a navigation base: its waypoints are what the operator names
+            label_places(canvas, [(str(location["name"]), *to_dots(*_centre(location["polygon"])))
+                                  for location in geometry.get("locations") or [] if location.get("polygon")],
+                         style=f"{theme.foreground}", here=here, here_style=f"bold {theme.accent}")
         pose = state.get("robot_pose")
         if pose:
             rx, ry = to_dots(float(pose.get("x", 0)), float(pose.get("y", 0)))
@@ -149,6 +153,36 @@ class WorldMap(Widget):
             length = max(3.0, 0.6 * scale)
             canvas.line(rx, ry, rx + math.cos(yaw) * length, ry - math.sin(yaw) * length, style=robot_style, layer=5)
         return canvas.render()
+
+
+def _centre(points: list[list[float]]) -> tuple[float, float]:
+    return sum(p[0] for p in points) / len(points), sum(p[1] for p in points) / len(points)
+
+
+def label_names(name: str) -> list[str]:
+    """A place's name, then shorter spellings of it for a crowded map (vending machine, vending, ven)."""
+    words = name.replace("_", " ").split()
+    out = [" ".join(words), words[0], words[0][:3]]
+    return [label for index, label in enumerate(out) if label and label not in out[:index]]
+
+
+def label_places(canvas: BrailleCanvas, places: list[tuple[str, float, float]], style: str = "",
+                 here: set[Any] | None = None, here_style: str = "") -> list[tuple[str, int, int]]:
+    """Stamp each place's name next to its mark, on empty cells only: just above or below it,
+    then further away, then a shorter spelling; a name that fits nowhere is left out.
+    Returns the labels placed as (text, column, row)."""
+    placed: list[tuple[str, int, int]] = []
+    for name, x, y in sorted(places, key=lambda p: p[1]):
+        column, row = int(x // 2), int(y // 4)
+        for label in label_names(name):
+            spot = next(((column - len(label) // 2 + shift, row + dy)
+                         for dy in (-1, 1, -2, 2, -3, 3) for shift in (0, -2, 2, -4, 4)
+                         if canvas.free(column - len(label) // 2 + shift, row + dy, len(label))), None)
+            if spot is not None:
+                canvas.text(spot[0], spot[1], label, style=here_style if here and name in here else style)
+                placed.append((label, *spot))
+                break
+    return placed
 
 
 def has_shapes(geometry: dict[str, Any]) -> bool:
