@@ -338,3 +338,30 @@ def test_a_condition_on_a_missing_thing_gates_what_follows(synth, runner, varian
 def test_conditions_written_with_arrows_or_inversion(synth, runner, prompt: str) -> None:
     run(synth, runner, prompt, {"must_place_category_at": {"category": "soda", "location": "table"}})
     run(synth, runner, prompt, {"robot_at": "charger", "not_holding": True}, variant={"remove": ["soda"]})
+
+
+@pytest.mark.parametrize("prompt", [
+    "Drop the bread off in the office. No wait, take it to the dining table.",
+    "Take the bread to the office desk - sorry, I mean to the dining table.",
+    "Put the bread on the desk, or rather on the table.",
+])
+def test_a_correction_replaces_the_order_before_it(synth, runner, prompt: str) -> None:
+    result = run(synth, runner, prompt, {"must_place_category_at": {"category": "bread", "location": "table"}})
+    assert any("as a correction of" in n for n in result.notes), result.notes
+
+
+def test_a_failed_search_the_command_opens_with_is_the_condition_not_a_prohibition(synth, runner) -> None:
+    prompt = "If you can't find the butter in the fridge, bring the snacks to the desk instead."
+    result = run(synth, runner, prompt, {"must_place_category_at": {"category": "snacks", "location": "desk"}},
+                 variant={"remove": ["butter"]})
+    assert not any("will not go to fridge" in n for n in result.notes), result.notes
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "snacks", "location": "pantry"}})
+
+
+def test_giving_up_ends_the_trying(synth, runner) -> None:
+    run(synth, runner, "Look for the soda in the pantry; if it's not there, give up and head to the charger.",
+        {"robot_at": "charger"})
+
+
+def test_a_condition_the_robot_cannot_check_is_refused_not_dropped(synth) -> None:
+    refused(synth, "Bring the butter to the desk, but only if the desk is tidy.", quoting="the desk is tidy")

@@ -314,6 +314,10 @@ markers:
     [without, but without, and without]
   unless:
     [unless]
+  correction:
+    [scratch that, strike that, forget that, no wait, wait no, actually no, no actually, i mean, or rather,
+     make that, correction, on second thought, on second thoughts, change of plan, change of plans,
+     never mind that, sorry i mean, no sorry, sorry no, no no, wait actually]
   otherwise:
     [if no, if nope, if the answer is no, otherwise, else, or else, failing that, if not, if that fails, if unsuccessful,
      if that does not work, if no luck, no luck there, no luck, if no luck there, if it is not,
@@ -336,9 +340,9 @@ markers:
   or:
     [or]
 
-
+# The tags that always begin a new clause.
 strong_markers:
-  [after, always, before, earlier, if, if_needed, if_so, otherwise, reason, then, unless, while,
+  [correction, after, always, before, earlier, if, if_needed, if_so, otherwise, reason, then, unless, while,
    without]
 
 # Prepositions by the role they mark; "at" covers on/in/at, whose meaning depends on the verb.
@@ -457,7 +461,8 @@ noops:
    remain, remain here, remain there, remain there afterwards, stay, stay here, stay put, stay there,
    stay there afterwards, stay there until i come, stop, stop then, stop there, thank you, thanks,
    that is all, that is it, that will be all, wait, wait for me, wait for me there, wait here,
-   wait there, wait there for me, you are done]
+   wait there, wait there for me, you are done, leave it open, leave them open, keep it open,
+   keep them open, leave it like that, leave it as it is, leave them as they are]
 
 # Phrases for the gripper ("in your hand").
 in_hand:

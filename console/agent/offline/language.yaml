@@ -56,6 +56,13 @@ abbreviations:
   whats: what is
   wheres: where is
   teh: the
+  n: and
+  bc: because
+  cuz: because
+  coz: because
+  pl: please
+  sth: something
+  smth: something
 
 # Words and phrases that carry no task content anywhere (politeness, greetings, chatter glue).
 # Each is consumed as filler by the coverage accounting; longest phrases first is the reader's job.
@@ -204,7 +211,8 @@ idle_phrases: [wherever it is, wherever they are, wherever it may be, wherever y
                if you get a chance, when you can, if you can, heads up, just so you know, fyi,
                by the way, not sure which, not sure where, no idea which, i am not sure which,
                i do not know which, not sure, i guess, i think, i suppose, i reckon, obviously,
-               of course, to be honest, honestly, you know]
+               of course, to be honest, honestly, you know, until further notice, until i say otherwise,
+               until i tell you otherwise, until you hear from me, until i say so, until i am back]
 
 # Words that may stand after a thing without changing which thing it is ("the rubbish *sitting*
 # on the desk", "the one on the desk *alone*").

@@ -174,6 +174,7 @@ def _clean(text: str) -> str:
     """Lower case, plain quotes and dashes, no emoji or symbols, arrows as '->', no '!!!'."""
     text = unicodedata.normalize("NFKC", text)
     text = _ARROWS.sub(" -> ", text)
+    text = re.sub(r"(?<=\w)\s*[&+]\s*(?=\w)", " and ", text)  # "bread & butter", "soda+snacks"
     out: list[str] = []
     for ch in text:
         if ch in "\u2018\u2019\u02bc`\u00b4":

@@ -232,7 +232,7 @@ class ClauseParser:
         if not sentences:
             raise Refusal("the command is empty: say what the robot should do")
         clauses: list[Clause] = []
-        self.unread: list[tuple[list[str], Refusal]] = []
+        self.unread: list[tuple[list[str], Refusal, set[str]]] = []
         self.last_verbal: Clause | None = None
         self.retries: dict[str, int] = {}
         self.time_limit: float | None = None
@@ -253,6 +253,7 @@ class ClauseParser:
                 self.consumed_aside = following
             clauses += self._sentence(condition or sentence.tokens, number, condition is not None)
         self._judge_unread(clauses)
+        _corrected(clauses, self.notes)
         _scratched(clauses, self.notes)
         _put_away(clauses, self.notes)
         _announcements(clauses)
@@ -348,8 +349,11 @@ class ClauseParser:
     def _judge_unread(self, clauses: list[Clause]) -> None:
         named = {name for c in clauses for m in c.mentions("", *c.args) for name in m.names}
         named |= {m for c in clauses for m in ([self.discourse.operator_at] if c.role == "operator_at" else [])}
-        for tokens, refusal in self.unread:
+        for tokens, refusal, markers in self.unread:
             text = " ".join(tokens)
+            if markers & CONDITION_MARKERS and self.carries_meaning(tokens):
+                raise Refusal(f"I can not check '{text}' with this robot's skills ({self._capabilities()}), "
+                              "and the command depends on it")
             if not self.carries_meaning(tokens):
                 self.notes.append(f"ignored '{text}': nothing in it for the robot to do")
                 continue
@@ -420,6 +424,7 @@ class ClauseParser:
     def _sentence(self, tokens: list[str], number: int, condition: bool) -> list[Clause]:
         out: list[Clause] = []
         previous: Clause | None = None
+        tokens = _drop_idle_clauses(tokens)
         for chunk in self.split_clauses(_bulk_goals_as_moves(_inverted_condition(tokens))):
             if condition and not out:
                 chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
@@ -456,7 +461,7 @@ class ClauseParser:
                 tail = chunk.tokens[len(chunk.tokens) - chunk.tokens[::-1].index(",") :] if "," in chunk.tokens else []
                 if tail and not self.has_command(chunk.tokens) and self._bare_list(tail):
                     continue  # "the kitchen has two cupboards, the fridge and the pantry"
-                self.unread.append((chunk.tokens, refusal))
+                self.unread.append((chunk.tokens, refusal, set(chunk.markers)))
                 continue
             for clause in parsed:
                 out.append(clause)
@@ -688,6 +693,10 @@ class ClauseParser:
 
     def _verb(self, clause: Clause, tokens: list[str], previous: Clause | None) -> list[str]:
         """Find the clause's verb; returns the tokens after it."""
+        give_up = next((p for p in GIVE_UP if tuple(tokens[: len(p)]) == p), None)
+        if give_up is not None:
+            clause.role = "scratch"  # "..., give up and go to the charger": the trying ends there
+            return [t for t in tokens[len(give_up):] if t not in ("on", "it", "that", "them", "trying")]
         hit = self.lex.match_verb(tokens, 0)
         if hit is None:
             fixed = self._verb_typo(tokens)
@@ -1432,6 +1441,8 @@ class ClauseParser:
                     return None
                 exclude, words = [left.entity.name], words[:k]
         core = [w for w in words if w not in DETERMINERS or w in ("one", "all", "both", "every", "each", "any")]
+        if set(core) & {"them", "they", "those", "these", "it"}:
+            return None  # "put them both on the table": the things just named
         if not core or not set(core) & VAGUE_HEADS or _ordinal(words) is not None or "other" in core:
             return None
         if set(core) <= {"both", "all", "each", "one", "every", "any"} and not exclude:
@@ -1550,6 +1561,10 @@ FILLER_WORDS = FILLERS | frozenset(w for w in LANGUAGE["filler"] if " " not in w
 SCRATCH_VERBS = [tuple(p.split()) for p in ("scratch", "forget", "forget about", "cancel", "never mind",
                                           "leave out", "cross out", "cross off", "strike", "scrap")]
 SWAP_VERBS = {"swap", "switch", "exchange", "trade", "interchange"}
+GIVE_UP = [tuple(p.split()) for p in ("give up", "stop trying", "quit trying", "call it off", "call it a day",
+                                      "abandon it", "abort", "quit")]
+CONDITION_MARKERS = frozenset({"if", "unless", "if_so", "while", "if_needed"})
+"""Connective tags of a clause the rest of the command depends on: never set aside as a remark."""
 SUBJECTS = frozenset({"i", "we", "someone", "somebody", "they", "he", "she", "you", "my", "our", "your"})
 PUT_PAST = frozenset({"left", "put", "dropped", "placed", "stored", "kept", "forgot", "set", "stashed", "stuck"})
 MODALS = frozenset({"might", "may", "must", "could", "probably", "have", "has", "had", "maybe", "think", "i", "already"})
@@ -1560,6 +1575,24 @@ TRAILING_PARTICIPLES = frozenset(LANGUAGE["trailing_participles"])
 ORDINALS: dict[str, int] = LANGUAGE["ordinals"]
 LIST_WORDS = frozenset({"one", "ones", "of", "them", "those", "these", "two", "three", "four", "spots",
                         "places", "things", "items", "mentioned", "named", "listed", "i", "said"})
+
+
+def _drop_idle_clauses(tokens: list[str]) -> list[str]:
+    """Idle phrases that begin with a connective ("until further notice", "if you get a chance",
+    "when you can"), removed before the sentence is cut at that connective."""
+    out: list[str] = []
+    i = 0
+    while i < len(tokens):
+        hit = next((p for p in IDLE_PHRASES if match_marker(list(p), 0) is not None and len(p) > 1
+                    and tuple(tokens[i : i + len(p)]) == p), None)
+        after = tokens[i + len(hit)] if hit is not None and i + len(hit) < len(tokens) else None
+        if hit is not None and (after is None or after in (",", ".", ";", "!", "?")
+                                or match_marker(tokens, i + len(hit)) is not None):  # not "if you can *not* ..."
+            i += len(hit)
+            continue
+        out.append(tokens[i])
+        i += 1
+    return out
 
 
 def _drop_idle(tokens: list[str]) -> list[str]:
@@ -1831,6 +1864,27 @@ def _put_away(clauses: list[Clause], notes: list[str]) -> None:
         if things and things <= placed:
             clause.role = "noop"
             notes.append(f"read '{clause.text}' as the step before")
+
+
+def _corrected(clauses: list[Clause], notes: list[str]) -> None:
+    """"Take the snacks to the office. No wait, take them to the table": a clause after a
+    correction replaces the order before it; one with no verb of its own ("..., I mean to the
+    table") changes only what it names (where to, where from)."""
+    for i, clause in enumerate(clauses):
+        if "correction" not in clause.markers or clause.role in (None, "noop"):
+            continue
+        earlier = next((c for c in reversed(clauses[:i]) if c.verb is not None and c.role not in ("noop", "belief")), None)
+        if earlier is None:
+            continue
+        if clause.inherited:
+            for key in ("to", "at", "from"):
+                if clause.args.get(key):
+                    earlier.args[key] = list(clause.args[key])
+            earlier.direct = [m for m in clause.direct if not m.pronoun] or earlier.direct
+            clause.role = "noop"
+        else:
+            earlier.role = "noop"
+        notes.append(f"read '{clause.text}' as a correction of '{earlier.text}'")
 
 
 def _scratched(clauses: list[Clause], notes: list[str]) -> None:

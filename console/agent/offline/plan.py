@@ -299,6 +299,11 @@ class Planner:
         if c.role == "belief" and things and (places or s is None):  # "if there is no soda in X", "if the soda is gone"
             self._start_branch(Search(things[0], places or self._default_places(things[0])), mode="fallback")
             return True
+        if s is None and c.role in ("detect", "pick") and things and "if" in c.markers:
+            # "if you can't find the soda in the fridge, ...": that search, and what follows if it fails
+            self._start_branch(Search(things[0], places or self._default_places(things[0]), pick=c.role == "pick"),
+                               mode="fallback")
+            return True
         self._open_fallback()
         return False
 
