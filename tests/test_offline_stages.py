@@ -365,3 +365,39 @@ def test_giving_up_ends_the_trying(synth, runner) -> None:
 
 def test_a_condition_the_robot_cannot_check_is_refused_not_dropped(synth) -> None:
     refused(synth, "Bring the butter to the desk, but only if the desk is tidy.", quoting="the desk is tidy")
+
+
+def test_attempts_counted_on_the_step_itself(synth, runner) -> None:
+    result = run(synth, runner, "Try to grab the bread from the pantry up to four times, then leave it on the desk.",
+                 {"must_place_category_at": {"category": "bread", "location": "desk"}}, variant={"fail": {"pick": 3}})
+    assert "the robot tries each pick up to 4 times" in result.notes
+    result = run(synth, runner, "Pick up the snacks. Keep trying if it doesn't work at first. Then put them on the table.",
+                 {"must_place_category_at": {"category": "snacks", "location": "table"}}, variant={"fail": {"pick": 2}})
+    assert any("up to 5 times" in n for n in result.notes), result.notes
+
+
+def test_do_the_same_in_the_next_sentence(synth, runner) -> None:
+    run(synth, runner, "Leave the bread on the desk. Then do the same with the snacks.",
+        {"must_place_category_at": [{"category": "bread", "location": "desk"}, {"category": "snacks", "location": "desk"}]})
+
+
+def test_a_bare_thing_then_a_bare_place_is_where_it_goes(synth, runner) -> None:
+    result = run(synth, runner, "Um, so, the snacks. Desk, please.",
+                 {"must_place_category_at": {"category": "snacks", "location": "desk"}})
+    assert any("where to take the snacks" in n for n in result.notes), result.notes
+
+
+def test_an_obligation_says_where_a_thing_should_end_up(synth, runner) -> None:
+    run(synth, runner, "The snacks have to be on the dining table before lunch.",
+        {"must_place_category_at": {"category": "snacks", "location": "table"}})
+
+
+def test_bring_whichever_you_get_delivers_the_alternative_in_hand(synth, runner) -> None:
+    prompt = "Fetch the bread from the pantry; if there's none, the snacks will do. Take whichever you get to the desk."
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "bread", "location": "desk"}})
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "snacks", "location": "desk"}}, variant={"remove": ["bread"]})
+
+
+def test_two_things_for_the_operator_at_a_surface_are_put_down_there_one_by_one(synth, runner) -> None:
+    run(synth, runner, "I'm sitting at the desk: bring me the bread and a soda.",
+        {"must_place_category_at": {"category": "bread", "location": "desk"}, "must_hold_category": "soda"})

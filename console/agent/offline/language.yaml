@@ -212,7 +212,8 @@ idle_phrases: [wherever it is, wherever they are, wherever it may be, wherever y
                by the way, not sure which, not sure where, no idea which, i am not sure which,
                i do not know which, not sure, i guess, i think, i suppose, i reckon, obviously,
                of course, to be honest, honestly, you know, until further notice, until i say otherwise,
-               until i tell you otherwise, until you hear from me, until i say so, until i am back]
+               until i tell you otherwise, until you hear from me, until i say so, until i am back,
+               while you are there, while you are at it, while you are in there, while you are over there]
 
 # Words that may stand after a thing without changing which thing it is ("the rubbish *sitting*
 # on the desk", "the one on the desk *alone*").
@@ -232,7 +233,7 @@ retry_phrases: [try again, retry, try once more, try it again, have another go, 
                 another go, another try, have another try, keep trying, try a second time, redo it,
                 attempt it again, try that again]
 failure_words: [fails, fail, failed, slips, slipped, misses, missed, drops, dropped, does not work,
-                did not work, goes wrong, went wrong, is unsuccessful]
+                did not work, goes wrong, went wrong, is unsuccessful, not work, not working]
 attempt_words: [goes, tries, attempts, times, shots]
 
 # A time limit on the whole task: "within two minutes", "give up after 90 seconds".

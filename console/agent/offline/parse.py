@@ -302,9 +302,9 @@ class ClauseParser:
         return True  # "Soda check: should the fridge have one, ...": "one" is a soda
 
     def _merged(self, heading: Sentence, body: Sentence) -> Sentence | None:
-        if heading.tokens[:1] in (["empty"], ["clear"], ["tidy"]) and not {"to", "into", "onto"} & set(heading.tokens):
+        if heading.tokens[:1] in (["empty"], ["clear"], ["tidy"], ["clean"]) and not {"to", "into", "onto"} & set(heading.tokens):
             moved = _bulk_goal_as_move(body.tokens)  # "clear out the kitchen: everything in the fridge goes ..."
-            if moved != body.tokens:
+            if moved != body.tokens or _goal_as_goes(body.tokens) != body.tokens or set(body.tokens) & GOAL_VERBS:
                 self.notes.append(f"read '{' '.join(heading.tokens)}' as the heading of what follows it")
                 return Sentence(moved, question=body.question)
         head = [t for t in heading.tokens if t not in DETERMINERS]
@@ -422,6 +422,7 @@ class ClauseParser:
         return False
 
     def _sentence(self, tokens: list[str], number: int, condition: bool) -> list[Clause]:
+        self.sentence_tokens = tokens
         out: list[Clause] = []
         previous: Clause | None = None
         tokens = _drop_idle_clauses(tokens)
@@ -449,7 +450,7 @@ class ClauseParser:
                 continue
             if self._bare_list(chunk.tokens):
                 continue  # "I'll name three spots: the desk, the charger, the table.
-            if previous is None and (chunk.markers & {"otherwise", "if_needed"} or (
+            if previous is None and (chunk.markers & {"otherwise", "if_needed"} or _do_the_same(chunk.tokens) is not None or (
                     chunk.markers & {"then", "and"} and not self.has_command(chunk.tokens))):
                 previous = self.last_verbal  # "Get me a soda. If there's none, butter's fine." / "Then the bread."
             try:
@@ -750,6 +751,19 @@ class ClauseParser:
         if previous is not None and previous.verb is not None:
             clause.verb, clause.role, clause.inherited = previous.verb, previous.role, True
             return tokens
+        bare = _strip_det([t for t in tokens if t not in FILLER_WORDS and t not in (",", "the")])
+        named = self.grounder.ground(bare, THING + PLACE) if bare and len(bare) <= 4 else None
+        if named is not None and named.entity is not None and not named.corrections:
+            if not named.entity.is_place:  # "So, um, the butter... it's in the fridge": what the command is about
+                self._remember(Mention("thing", [named.entity.name], [named.entity.kind], text=" ".join(bare)))
+                self.notes.append(f"read '{' '.join(bare)}' as what the command is about")
+                clause.role = "noop"
+                return []
+            if self.discourse.things and (sense := self._transfer_sense()) is not None:
+                thing = self.discourse.things[0]  # "... Table, please.": where that thing goes
+                self.notes.append(f"read '{' '.join(tokens)}' as where to take the {thing}")
+                clause.verb, clause.role = sense, sense.role
+                return ["it", "to", *bare]
         raise Refusal(f"no skill for '{' '.join(tokens[:3])}': this robot can only {self._capabilities()}")
 
     def _verbless_transfer(self, tokens: list[str]) -> VerbSense | None:
@@ -836,6 +850,7 @@ class ClauseParser:
             return self._operator_at(clause, tokens)
         if tokens[0] == "there" and len(tokens) > 1 and tokens[1] in COPULAS:
             return self._belief(clause, tokens[2:], subject=None)
+        tokens = _goal_as_goes(tokens)  # "the butter needs to be in the fridge": it goes there
         verbs = COPULAS | GOAL_VERBS  # "the bread goes in the fridge", "it ends up on the table"
         for p in range(1, min(len(tokens), 14)):
             if tokens[p] in verbs and self._looks_like_subject(tokens[:p]):
@@ -1053,7 +1068,7 @@ class ClauseParser:
     def _verb_starts(self, tokens: list[str], i: int) -> bool:
         if tokens[i - 1] in DETERMINERS or self.grounder.is_name_start(tokens, i):
             return False
-        if i >= 2 and tokens[i - 2] in ("where", "wherever") and tokens[i - 1] in ("you", "i", "we", "it", "they"):
+        if i >= 2 and tokens[i - 2] in ("where", "wherever", "whichever", "whatever") and tokens[i - 1] in ("you", "i", "we", "it", "they"):
             return False  # "to where you started": a place described by a clause, not a new order
         if self._inside_name(tokens, i):
             return False  # "a soft *drink*": part of a vocabulary phrase that began earlier
@@ -1338,8 +1353,16 @@ class ClauseParser:
         """Clauses about trying a step again: "if the grab fails" (which step) and "just try again
         (two or three goes is fine)" (how often). They become ``self.retries``: role -> attempts."""
         tokens = chunk.tokens
+        if self._inline_attempts(chunk):
+            return False
+        if chunk.markers & {"if", "if_so", "otherwise"} and _has_phrase(self.sentence_tokens, RETRY_PHRASES) \
+                and _has_phrase(self.sentence_tokens, FAILURE_WORDS) and not self.has_command(tokens) \
+                and not self.names_in(tokens):
+            return True  # "keep trying *if it does not work the first time*": when to retry, said with the retry
         if "if" in chunk.markers and _has_phrase(tokens, FAILURE_WORDS):
             role = self._role_named(tokens)
+            if role is None and _has_phrase(self.sentence_tokens, RETRY_PHRASES) and self.last_verbal is not None:
+                role = self.last_verbal.role  # "keep trying if it does not work the first time"
             if role is not None:
                 self.retry_role = role
                 if not _has_phrase(tokens, RETRY_PHRASES):
@@ -1350,10 +1373,34 @@ class ClauseParser:
         if role is None:
             return False
         counts = [n for n in (_number(t) for t in [*tokens, *self.next_aside]) if n]  # "(two or three goes)"
-        attempts = max(counts) if counts else 2
+        attempts = max(counts) if counts else KEEP_TRYING if _has_phrase(tokens, [("keep", "trying")]) else 2
         self.retries[role] = max(attempts, 2)
         self.notes.append(f"the robot tries each {role} up to {self.retries[role]} times")
         return True
+
+    def _inline_attempts(self, chunk: Chunk) -> bool:
+        """"Try to pick up the soda up to three times": the count of attempts is on the step itself.
+        Sets the retries for that step's role and takes the count out of the clause."""
+        tokens = chunk.tokens
+        start = _skip_lead_ins(tokens, 0)
+        if not {"try", "attempt"} & set(tokens[: start + 1]):
+            return False
+        start = max(k for k in range(start + 1) if tokens[k] in ("try", "attempt"))
+        for k in range(start + 1, len(tokens) - 1):
+            number = _number(tokens[k])
+            if number and tokens[k + 1] in ATTEMPT_WORDS | {"time", "try", "attempt", "go"}:
+                cut = k - 2 if tokens[k - 2 : k] == ["up", "to"] else k - 1 if tokens[k - 1] in ("max", "maximum") else k
+                rest = [*tokens[:cut], *tokens[k + 2 :]]
+                body = rest[start + 1 :]
+                body = body[1:] if body[:1] in (["to"], ["and"]) else body
+                role = self.lex.match_verb(body, 0)
+                if role is None:
+                    return False
+                self.retries[role[0].role] = max(number, 1)
+                self.notes.append(f"the robot tries each {role[0].role} up to {number} times")
+                chunk.tokens = rest
+                return True
+        return False
 
     def _role_named(self, tokens: list[str]) -> str | None:
         """The skill role a clause names by a verb or its noun ("the grab", "the pick-up")."""
@@ -1514,6 +1561,8 @@ class ClauseParser:
 
 NUMBERS: dict[str, int] = LANGUAGE["numbers"]
 RETRY_PHRASES = [tuple(p.split()) for p in LANGUAGE["retry_phrases"]]
+KEEP_TRYING = 5
+"""Attempts for "keep trying" with no count: bounded, and said in a note."""
 FAILURE_WORDS = [tuple(p.split()) for p in LANGUAGE["failure_words"]]
 ATTEMPT_WORDS = frozenset(LANGUAGE["attempt_words"])
 
@@ -1828,6 +1877,21 @@ def _inverted_condition(tokens: list[str]) -> list[str]:
     return [*tokens[:k], "if", *tokens[k + 1 : comma], *tokens[comma:]]
 
 
+OBLIGATIONS = [tuple(p.split()) for p in ("needs to be", "need to be", "has to be", "have to be", "must be",
+                                          "ought to be", "needs to go", "need to go", "has to go", "have to go",
+                                          "must go", "ought to go", "needs to end up", "has to end up", "must end up")]
+
+
+def _goal_as_goes(tokens: list[str]) -> list[str]:
+    """"X needs to be / has to go / must end up in Y" is where X should go (not a belief about where
+    it is, which "should be" may be)."""
+    for k in range(1, len(tokens)):
+        hit = next((p for p in OBLIGATIONS if tuple(tokens[k : k + len(p)]) == p), None)
+        if hit is not None and k + len(hit) < len(tokens) and _match_prep(tokens, k + len(hit)) is not None:
+            return [*tokens[:k], "goes", *tokens[k + len(hit) :]]
+    return tokens
+
+
 def _bulk_goals_as_moves(tokens: list[str]) -> list[str]:
     """:func:`_bulk_goal_as_move` on every part of a sentence that begins after ';' (before the
     sentence is cut into clauses, whose "and" would split the subject)."""
@@ -1988,9 +2052,15 @@ def _lemma_in(word: str, bases: set[str]) -> bool:
 
 
 def _skip_lead_ins(tokens: list[str], i: int) -> int:
+    """Past politeness and framing in front of the verb, and the commas between them ("so, um, ...")."""
     changed = True
+    start = i
     while changed and i < len(tokens):
         changed = False
+        if i > start and tokens[i] == ",":
+            i += 1
+            changed = True
+            continue
         for phrase in LEAD_INS:
             if tuple(tokens[i : i + len(phrase)]) == phrase:
                 i += len(phrase)

@@ -709,6 +709,13 @@ class Planner:
         if self.state.holding not in (None, thing) and "pick" in self.lex.needs_empty_gripper:
             if self._defer(thing, sources):
                 return
+            if self._hand_over_at_a_spot():
+                return self._acquire(thing, sources, dest)
+            last = self.target[-1] if self.target else None
+            if self.state.holding == UNKNOWN and isinstance(last, Branch) and any(
+                    isinstance(i, Search) and i.pick and i.thing == thing for i in _walk([last])):
+                self.notes.append(f"read '{thing}' as whichever of the alternatives the robot got")
+                return  # "get a soda; if there is none, butter is fine. Bring whichever you get to me"
             holding = "something" if self.state.holding == UNKNOWN else self.state.holding
             raise Refusal(f"the robot holds one object at a time and would still hold {holding} "
                           f"when picking {thing}: say where to put the {holding} first")
@@ -746,6 +753,21 @@ class Planner:
         self.pending += [held, self._search_for(thing, sources)]
         self.state.holding = None
         self.state.here = None
+        return True
+
+    def _hand_over_at_a_spot(self) -> bool:
+        """"Bring me the snacks and a soda, I'm at the table": the held thing was carried to the
+        operator's place; when that place has a surface, it is put down there, which frees the
+        gripper for the next pick."""
+        last = self.target[-1] if self.target else None
+        spots = set(self.vocab.spawns) | set(self.spawn_locations)
+        if not (isinstance(last, Deliver) and last.mode == "return" and last.dest in spots
+                and last.dest == self.operator_at and "place" in self.lex.skills and "place" not in self.forbidden):
+            return False
+        self.notes.append(f"the robot puts the {self.state.holding} down at {last.dest}, where you are, "
+                          "to have its gripper free for the next thing")
+        last.mode = "place"
+        self.state.holding = None
         return True
 
     def _deliver_pending(self, c: Clause, dests: list[Mention]) -> bool:
