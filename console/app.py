@@ -41,6 +41,7 @@ from console.session import ConnectionRefused, RobotError, RobotSession, RobotTa
 from console.settings import Settings, data_dir, load_history, load_settings, save_history, save_settings
 from console.summary import runs_until_stopped, summarize, until_stopped_line
 from console.widgets.command_input import CommandInput
+from console.widgets.world import only_the_clock, world_delta
 
 
 def _themes_dir() -> Path:
@@ -281,10 +282,17 @@ class GraftApp(App[None]):
         return state
 
     def _world(self, state: dict[str, Any]) -> None:
+        """A world state from the robot: the screen gets what changed; the log gets it too, unless
+        only the simulator's clock moved (a base waiting), which would fill it five lines a second."""
         state = state.get("world", state) if isinstance(state, dict) else state
-        if state != self.last_world:
-            self.last_world = state
+        if state == self.last_world:
+            return
+        previous, self.last_world = self.last_world, state
+        changes = world_delta(previous, state) if isinstance(state, dict) else None
+        if changes is None:
             self.emit("world", {"state": state})
+        else:
+            self.emit("world_changed", {"changes": changes}, log=not only_the_clock(previous, state))
 
     def _session_event(self, kind: str, data: dict[str, Any]) -> None:
         if kind == "refused":  # the server refused a reconnect (its token changed): it stops trying
@@ -295,14 +303,15 @@ class GraftApp(App[None]):
 
     # --- the event stream ----------------------------------------------------------------
 
-    def emit(self, kind: str, data: dict[str, Any] | None = None) -> None:
-        """Log one event and apply it to the main screen: the only way the screen changes."""
+    def emit(self, kind: str, data: dict[str, Any] | None = None, log: bool = True) -> None:
+        """Log one event and apply it to the main screen: the only way the screen changes.
+        ``log=False``: shown, not written (the simulator's clock alone moving)."""
         data = data or {}
         if self._screen_ready and self.main is not None:
             self.main.apply(kind, data)  # the screen first: a tick must not wait for the disk
         elif self.live:
             self._pending.append((kind, data))  # the screen is still being built: in order, later
-        if self._log_queue is not None:
+        if self._log_queue is not None and log:
             self._log_queue.put((kind, data))
 
     def _write_log(self) -> None:
@@ -469,7 +478,11 @@ class GraftApp(App[None]):
             await self.refresh_world()
 
     async def _progress(self, value: float, total: float | None, message: str | None) -> None:
-        """An MCP progress notification: one tick snapshot, straight into the tree view."""
+        """An MCP progress notification: one tick snapshot, straight into the tree view.
+
+        Only a tick that changed a node's status is an event (shown and logged): a robot driving
+        for a minute sends a thousand ticks that change nothing, and those are neither drawn nor
+        written (the log keeps what the operator saw; replay caps the quiet stretch between)."""
         if not message:
             return
         started = time.perf_counter()
@@ -477,8 +490,11 @@ class GraftApp(App[None]):
             snapshot = json.loads(message)
         except json.JSONDecodeError:
             return
+        statuses = snapshot.get("statuses") or {}
+        if not statuses:
+            return
         self.emit("tick", {"tick": snapshot.get("tick"), "elapsed_ms": snapshot.get("elapsed_ms"),
-                           "statuses": snapshot.get("statuses") or {}, "full": snapshot.get("full", False),
+                           "statuses": statuses, "full": snapshot.get("full", False),
                            "blackboard": snapshot.get("blackboard") or {}})
         self.tick_latencies_ms.append((time.perf_counter() - started) * 1000)
 

@@ -24,19 +24,26 @@ from console.log import LogEvent, read_events
 MAX_GAP_S = 1.5
 
 #: Events that are bookkeeping, not part of what the operator saw.
-QUIET_KINDS = frozenset({"world", "geometry", "contract", "tool_call"})
+QUIET_KINDS = frozenset({"world", "world_changed", "geometry", "contract", "tool_call"})
 
 #: How many of a rejected attempt's errors are put into words (the event's own line counts the rest).
 ERRORS_SHOWN = 8
 
 
 def load(path: Path) -> list[LogEvent]:
-    """Every whole event of a log file (a torn last line ends it)."""
-    return list(read_events(Path(path)))
+    """Every whole event of a log file (a torn last line ends it), without the idle ticks of older
+    logs (a tick that changed no node's status shows nothing; the console no longer logs them)."""
+    return [event for event in read_events(Path(path)) if not is_idle(event)]
+
+
+def is_idle(event: LogEvent) -> bool:
+    """A tick snapshot in which no node changed its status."""
+    return event.kind == "tick" and not (event.data.get("statuses") or {})
 
 
 def recorded_gap(previous_t: float | None, t: float, max_gap_s: float = MAX_GAP_S) -> float:
-    """Seconds between two logged events, capped so an idle stretch does not stall a replay."""
+    """Seconds between two logged events, capped so an idle stretch (a long drive, the operator
+    reading the confirmation) plays in at most ``max_gap_s`` at 1×."""
     return 0.0 if previous_t is None else max(0.0, min(t - previous_t, max_gap_s))
 
 

@@ -405,3 +405,89 @@ async def test_the_navigation_base_map_names_its_waypoints() -> None:
         named = [w for w in app.contract.vocabulary.waypoints if w.replace("_", " ").split()[0][:3] in drawn]
         assert len(named) >= len(app.contract.vocabulary.waypoints) - 1, (named, drawn)
         assert "vending machine" in drawn and "elevator" in drawn, drawn
+
+
+# --- replay pacing and what a session log holds ------------------------------------------------
+
+def with_an_idle_stretch(events: list[LogEvent], seconds: float = 20.0, period: float = 0.05) -> list[dict[str, Any]]:
+    """A log as the console wrote it before: the run's ticks, and ``seconds`` of ticks that changed
+    nothing after its start (a long drive), each one written."""
+    out: list[dict[str, Any]] = []
+    shift = 0.0
+    for event in events:
+        row = {**event.model_dump(), "t": event.t + shift}
+        out.append(row)
+        if event.kind == "execution_started":
+            for i in range(int(seconds / period)):
+                out.append({"seq": 0, "t": event.t + (i + 1) * period, "kind": "tick",
+                            "data": {"tick": 1000 + i, "statuses": {}, "full": False, "blackboard": {}}})
+            shift = seconds
+    for seq, row in enumerate(out, 1):
+        row["seq"] = seq
+    return out
+
+
+async def test_replay_caps_idle_stretches_jumps_to_the_end_and_reads_older_logs() -> None:
+    app = make_app(settings=console_settings(), remember=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        await run_to_the_end(pilot)
+        live = app.main.state()
+        await pilot.pause(0.3)
+        old = app.log_path.with_name("older.jsonl")
+        old.write_text("".join(json.dumps(row) + "\n" for row in with_an_idle_stretch(logged(app))))
+        app.open_replay(old)  # at 1x: 20 s of ticks that change nothing play as one capped pause
+        replay = await wait_until(pilot, lambda: isinstance(app.screen, ReplayScreen) and app.screen)
+        assert replay.speed == 1.0
+        await wait_until(pilot, lambda: replay.finished, timeout=10)
+        assert replay.state() == live
+        await pilot.press("escape")
+        await wait_until(pilot, lambda: app.screen is app.main)
+
+        app.open_replay(old)  # end: the rest at once, the recorded modal opening and closing on the way
+        replay = await wait_until(pilot, lambda: isinstance(app.screen, ReplayScreen) and app.screen)
+        await pilot.press("space")
+        await pilot.press("end")
+        await wait_until(pilot, lambda: replay.finished, timeout=3)
+        assert replay.state() == live
+        assert not any(isinstance(s, ConfirmScreen) for s in app.screen_stack)
+        assert "finished" in replay.status.activity
+
+
+async def test_a_session_log_holds_status_changes_and_world_changes_not_every_tick() -> None:
+    app = make_app(settings=console_settings(realtime=True), remember=False)  # a drive, stopped after a while
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        await type_command(pilot, "Go to the kitchen")
+        await until_confirm(pilot)
+        await pilot.press("x")
+        await wait_until(pilot, lambda: app.main.bt.statuses.get("root") == "RUNNING")
+        await pilot.pause(2.0)
+        await pilot.press("escape")
+        await wait_until(pilot, lambda: app.main.attempts.result, timeout=20)
+        live = app.main.state()
+        await pilot.pause(0.3)
+        events = logged(app)
+        ticks = [e for e in events if e.kind == "tick"]
+        finished = next(e for e in events if e.kind == "execution_finished")
+        assert ticks and all(e.data["statuses"] for e in ticks), "only ticks that changed a status are logged"
+        assert len(ticks) * 5 < finished.data["ticks"], (len(ticks), finished.data["ticks"])
+        moves = [e for e in events if e.kind == "world_changed"]
+        assert moves and all(set(e.data["changes"]) <= {"robot_pose", "robot_room", "robot_location"} for e in moves)
+        app.open_replay(app.log_path)
+        replay = await wait_until(pilot, lambda: isinstance(app.screen, ReplayScreen) and app.screen)
+        await pilot.press("end")
+        await wait_until(pilot, lambda: replay.finished, timeout=5)
+        assert replay.state() == live
+
+
+def test_world_changes_are_logged_as_deltas_and_a_waiting_base_logs_nothing() -> None:
+    from console.widgets.world import only_the_clock, world_delta
+
+    base = {"robot_location": "elevator", "robot_pose": {"x": 1.0, "y": 0.0, "yaw": 0.0},
+            "mobile_base": {"sim_time": 3.0, "distance_m": 2.0, "visited": ["elevator"]}}
+    waited = {**base, "mobile_base": {**base["mobile_base"], "sim_time": 4.5}}
+    moved = {**waited, "robot_pose": {"x": 1.5, "y": 0.0, "yaw": 0.0}}
+    assert only_the_clock(base, waited) and not only_the_clock(waited, moved)
+    assert world_delta(waited, moved) == {"robot_pose": {"x": 1.5, "y": 0.0, "yaw": 0.0}}
+    assert world_delta(None, moved) is None and world_delta({**moved, "gone": 1}, moved) is None

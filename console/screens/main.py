@@ -154,6 +154,11 @@ class MainScreen(Screen[None]):
             self.command.set_example(example_command(self.contract.vocabulary, self.world.state))
         self._show_scenario(d.get("state"))
 
+    def _on_world_changed(self, d: dict[str, Any]) -> None:
+        """Some fields of the world changed (the robot moved): merged into what is shown."""
+        if self.world.state is not None:
+            self.world.set_state({**self.world.state, **(d.get("changes") or {})})
+
     def _on_world_reset(self, d: dict[str, Any]) -> None:
         self.world.set_change([])
         if d.get("state"):

@@ -62,6 +62,35 @@ def _mobile_base_lines(base: dict[str, Any]) -> list[str]:
     return out
 
 
+#: Fields of a world state that move with the simulator's clock alone (a base's sim_time).
+CLOCK_FIELDS = {"mobile_base": ("sim_time",)}
+
+
+def world_delta(before: dict[str, Any] | None, after: dict[str, Any]) -> dict[str, Any] | None:
+    """The top-level fields of ``after`` that differ from ``before`` (None: send the whole state,
+    there is nothing to build on or a field went away). A session log stores the robot's moves
+    as these small changes, not the whole world five times a second."""
+    if not before or set(before) - set(after):
+        return None
+    return {key: value for key, value in after.items() if before.get(key) != value}
+
+
+def only_the_clock(before: dict[str, Any] | None, after: dict[str, Any]) -> bool:
+    """The two states differ only in the simulator's clock (a base waiting): nothing to log."""
+    if not before or set(before) != set(after):
+        return False
+    for key in set(before) | set(after):
+        a, b = before.get(key), after.get(key)
+        if a == b:
+            continue
+        clock = CLOCK_FIELDS.get(key)
+        if not clock or not isinstance(a, dict) or not isinstance(b, dict):
+            return False
+        if {k: v for k, v in a.items() if k not in clock} != {k: v for k, v in b.items() if k not in clock}:
+            return False
+    return True
+
+
 def world_change(before: dict[str, Any] | None, after: dict[str, Any] | None) -> list[str]:
     """What an execution changed, in words: robot place, held object, objects moved, doors."""
     if not before or not after:
