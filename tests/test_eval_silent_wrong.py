@@ -68,8 +68,8 @@ def test_a_robot_that_contradicts_the_environment_is_an_error(trees: Path, tmp_p
     suite = write_suite(tmp_path, "tiny_panther", "panther", [PANTHER_TASK])
     done = graft_eval(str(suite), "--bts", str(trees), "--robot", "pyrobosim")
     assert done.returncode == 2, done.stdout + done.stderr
-    assert "written for the panther robot (environment: panther)" in done.stdout
-    assert "--robot pyrobosim" in done.stdout and "Traceback" not in done.stderr
+    assert "written for the panther robot (environment: panther)" in done.stderr, "a usage error, on stderr"
+    assert "--robot pyrobosim" in done.stderr and "Traceback" not in done.stderr and not done.stdout
     with pytest.raises(ValueError, match="environment: panther"):
         evaluate([load_suite(suite)], EvalConfig(robot="pyrobosim", bts=str(trees)))
 
