@@ -401,3 +401,34 @@ def test_bring_whichever_you_get_delivers_the_alternative_in_hand(synth, runner)
 def test_two_things_for_the_operator_at_a_surface_are_put_down_there_one_by_one(synth, runner) -> None:
     run(synth, runner, "I'm sitting at the desk: bring me the bread and a soda.",
         {"must_place_category_at": {"category": "bread", "location": "desk"}, "must_hold_category": "soda"})
+
+
+def test_a_room_ruled_out_takes_its_furniture_out_of_every_search(synth, runner) -> None:
+    result = run(synth, runner, "Bring the butter to the desk without going through the kitchen.",
+                 {"must_place_category_at": {"category": "butter", "location": "desk"}}, variant={"move": {"butter": "table_tabletop"}})
+    searched = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    assert not {"fridge", "pantry", "kitchen"} & set(searched), searched
+    refused(synth, "Get the bread from the pantry to the table, but stay away from the pantry.", quoting="pantry")
+
+
+def test_not_from_one_place_then_another_narrows_the_search(synth, runner) -> None:
+    result = run(synth, runner, "Fetch the soda, but not from the fridge; try the desk.",
+                 {"must_hold_category": "soda"}, variant={"move": {"soda": "desk_desktop"}})
+    searched = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    assert "fridge" not in searched, searched
+
+
+def test_a_state_to_make_sure_of_is_the_order_that_makes_it(synth, runner) -> None:
+    result = run(synth, runner, "Take the snacks to the table and make sure the pantry is shut at the end.",
+                 {"must_place_category_at": {"category": "snacks", "location": "table"}})
+    assert [n for n in _walk(result.tree["root"]) if n.get("action") == "close"], result.tree
+
+
+@pytest.mark.parametrize("prompt", [
+    "move the waste on the desk over to the dumpster",
+    "can robot take trash from desk to dumpster? thank youuuu",
+    "get the waste off the desk. put dumpster.",
+])
+def test_terse_and_plain_errands_keep_their_source(synth, runner, prompt: str) -> None:
+    run(synth, runner, prompt, {"must_place_category_at": [{"category": "waste", "location": "dumpster"},
+                                                           {"category": "waste", "location": "bin"}]})

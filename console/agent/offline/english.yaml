@@ -228,7 +228,8 @@ fillers:
 
 # Politeness and framing in front of the verb ("Could you please ..."); matched longest first.
 lead_ins:
-  [after that, afterwards, alright so, also, and, any chance you could, attempt to, be a dear and,
+  [can robot, could robot, can the robot, could the robot, would the robot, will the robot, robot can you,
+   robot could you, robot please, after that, afterwards, alright so, also, and, any chance you could, attempt to, be a dear and,
    be kind enough to, be so kind as to, be sure to, begin by, can you, can you please,
    can you possibly, could you, could you go ahead and, could you please, could you possibly,
    do me a favor and, do me a favour and, do not forget to, do you mind, erm, feel free to, finally,

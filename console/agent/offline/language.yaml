@@ -218,7 +218,8 @@ idle_phrases: [wherever it is, wherever they are, wherever it may be, wherever y
 # Words that may stand after a thing without changing which thing it is ("the rubbish *sitting*
 # on the desk", "the one on the desk *alone*").
 trailing_participles: [sitting, lying, kept, stored, located, left, placed, waiting, standing,
-                       alone, there, here, over, out, again]
+                       alone, there, here, over, out, again, currently, presently, still, now, already,
+                       usually, normally, right now, at the moment]
 
 # "the first one", "the latter": a pick from the list of names the command gave just before.
 ordinals: {first: 0, former: 0, second: 1, third: 2, fourth: 3, fifth: 4, last: -1, latter: -1,

@@ -145,6 +145,11 @@ class Normalizer:
         """The contract word a misspelt ``word`` stands for, or ``word`` itself."""
         if word in PUNCTUATION or not word.isalpha() or word in self.known:
             return word
+        if re.search(r"(.)\1\1", word):  # "pleeeease", "sooo": a letter held down
+            for run in (2, 1):
+                squeezed = re.sub(r"(.)\1{2,}", lambda m: m.group(1) * run, word)
+                if squeezed in self.known or _english()[squeezed]:
+                    return squeezed
         frequency = _english()[word]
         if frequency and (frequency >= RARE_WORD or len(word) < 5):
             return word

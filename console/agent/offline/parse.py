@@ -564,6 +564,8 @@ class ClauseParser:
         """Whether a new clause (a verb, a statement, an out-of-contract request) starts at i."""
         if i < len(tokens) and tokens[i] in ("i", "we") and i + 1 < len(tokens) and tokens[i + 1] not in ("mean",):
             return True  # "..., I want to nibble on those": the operator speaks of themself
+        if _state_goal(tokens[i:]) != tokens[i:]:
+            return True  # "... and make sure the fridge is closed"
         i = _skip_lead_ins(tokens, i)
         if i < len(tokens) and (tokens[i] in ("not", "never", "without", "avoid")
                                 or tokens[i : i + 2] == ["do", "not"]):
@@ -596,7 +598,9 @@ class ClauseParser:
         special = self._operator_forms(clause, tokens)
         if special is not None:
             return special
-        tokens = _bulk_goal_as_move(_empty_as_move(tokens))
+        tokens = _state_goal(_bulk_goal_as_move(_empty_as_move(tokens)))
+        if "without" in chunk.markers and tokens and tokens[0] in GOING:
+            tokens = ["go", *tokens[1:]]  # "... without going through the kitchen": not going there
         same = _do_the_same(tokens)
         if same is not None and previous is not None and previous.verb is not None:
             clause.verb, clause.role, clause.inherited = previous.verb, previous.role, True
@@ -605,7 +609,7 @@ class ClauseParser:
                 if key in previous.args and key not in clause.args:
                     clause.args[key] = [m for m in previous.args[key] if m.kind != "thing"]
             return [clause] + (self.parse_chunk(Chunk({"and"}, more), sentence, clause) if more else [])
-        if tokens[:1] == ["not"] and len(tokens) > 2 and tokens[1] in ("in", "on", "at", "into", "onto", "to") \
+        if tokens[:1] == ["not"] and len(tokens) > 2 and tokens[1] in ("in", "on", "at", "into", "onto", "to", "from", "out") \
                 and previous is not None:
             tokens = ["except", *tokens[2:]]  # "..., not in the fridge, in the other cupboard"
         elif tokens[:1] == ["not"] and previous is not None and self.lex.match_verb(tokens, 1) is None \
@@ -988,6 +992,11 @@ class ClauseParser:
         """Read the direct object and prepositional phrases; returns the tokens of a second clause
         if another verb starts mid-way."""
         tokens = _drop_relative(tokens)
+        if clause.role == "place" and tokens and _match_prep(tokens, 0) is None and not clause.direct:
+            core = _strip_det([t for t in tokens if t not in FILLER_WORDS])
+            whole = self.grounder.longest(core, 0) if core else None
+            if whole is not None and whole[0] == len(core) and all(e.is_place for e in whole[1]):
+                tokens = ["it", "on", *tokens]  # "get bread. put desk.": put it on the desk
         segments: list[tuple[str, list[str]]] = []
         prep, current = "", []
         i = 0
@@ -1889,6 +1898,24 @@ def _goal_as_goes(tokens: list[str]) -> list[str]:
         hit = next((p for p in OBLIGATIONS if tuple(tokens[k : k + len(p)]) == p), None)
         if hit is not None and k + len(hit) < len(tokens) and _match_prep(tokens, k + len(hit)) is not None:
             return [*tokens[:k], "goes", *tokens[k + len(hit) :]]
+    return tokens
+
+
+GOING = frozenset({"going", "passing", "driving", "entering", "visiting", "stopping", "heading", "walking", "cutting"})
+STATE_GOALS = [tuple(p.split()) for p in ("make sure", "make sure that", "ensure", "ensure that", "see that",
+                                          "see to it that", "check that", "be sure")]
+
+
+def _state_goal(tokens: list[str]) -> list[str]:
+    """"Make sure the fridge is closed (at the end)": the state to bring about, as the order that
+    brings it about ("close the fridge"); "... stays open" likewise."""
+    lead = next((p for p in sorted(STATE_GOALS, key=len, reverse=True) if tuple(tokens[: len(p)]) == p), None)
+    if lead is None:
+        return tokens
+    rest = tokens[len(lead):]
+    for k in range(1, len(rest) - 1):
+        if rest[k] in ("is", "are", "stays", "remains", "gets", "ends") and rest[k + 1] in ("closed", "shut", "open"):
+            return ["close" if rest[k + 1] in ("closed", "shut") else "open", *rest[:k], *rest[k + 2 :]]
     return tokens
 
 

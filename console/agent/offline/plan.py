@@ -457,11 +457,14 @@ class Planner:
         back = verb.back or c.back
         things = self._things([m for m in c.direct if m.kind == "thing"])
         dests = [m for m in c.mentions("", "to", "at") if m.kind != "thing"]
-        if c.negated:
-            self._forbid_places(self._places(dests, c))
+        if c.negated:  # "don't go into the dining room", "without going through the kitchen"
+            self._forbid_places(self._places(dests + [m for m in c.mentions("via") if m.kind == "place"], c))
             return
         if things and verb.transfer and (dests or c.recipient):
             sources = [m for m in c.mentions("from") if m.kind != "thing"]
+            if not sources and c.mentions("to") and c.mentions("at"):  # "move the waste on the desk to the bin"
+                sources = [m for m in c.mentions("at") if m.kind == "place"]
+                dests = [m for m in dests if m not in sources]
             self._transfer(c, [m for m in c.direct if m.kind == "thing"], dests, sources)
             return
         for m in c.mentions("with"):  # "come back with the bread (from the pantry)"
@@ -507,6 +510,9 @@ class Planner:
         places = self._sources(place_m, c)
         self._exclude(c)
         s = self.last_search
+        if s is not None and s.guessed and places and thing in (None, s.thing) and s in _walk(self.target):
+            self._narrow(s, places)  # "fetch the butter, not from the fridge; try the table"
+            return
         if (s is not None and self.target and self.target[-1] is s and not s.pick
                 and (thing is None or s.thing is None or thing == s.thing)):
             if places:
@@ -1002,7 +1008,11 @@ class Planner:
             raise Refusal(f"the robot holds one object at a time: say where to put "
                           f"{', '.join(n for n in names[:-1] if n)} before it picks {names[-1]}")
         if self.avoid:
-            _drop_candidates(self.items, self.avoid)
+            _drop_candidates(self.items, self._inside(self.avoid))
+            for item in _walk(self.items):
+                if isinstance(item, Search) and item.guessed and item.thing is not None:
+                    self._forget_guess(item.thing)  # say the places the search kept
+                    self._note_guess(item.thing, item.candidates)
         for item in _walk(self.items):
             if isinstance(item, Search) and item.pick and item.thing in self.untouchable:
                 banned = self.untouchable[item.thing]
@@ -1061,6 +1071,13 @@ class Planner:
         known = "has no place that holds objects" if self.vocab.location_rooms else "is not said in the contract"
         self.notes.append(f"what stands in {where} {known}, so the robot searches every place that can hold objects")
         return self._all_places()
+
+    def _inside(self, places: set[str]) -> set[str]:
+        """The places and everything in them: a room's locations, a location's spawns."""
+        out = set(places)
+        out |= {loc for loc, room in self.vocab.location_rooms.items() if room in places}
+        out |= {spawn for spawn, loc in self.vocab.spawn_parents.items() if loc in out}
+        return out
 
     def _room_of(self, place: str) -> str | None:
         """The room a location or spawn stands in, if the vocabulary says."""
@@ -1178,8 +1195,14 @@ def _drop_opens(items: list[Item]) -> None:
 
 
 def _drop_candidates(items: list[Item], avoid: set[str]) -> None:
+    """Take the places the command rules out out of every search; a search left with nothing, or a
+    trip into one of them, is refused (the command contradicts itself)."""
     for item in _walk(items):
         if isinstance(item, Search):
             kept = [p for p in item.candidates if p not in avoid]
-            if kept:
-                item.candidates[:] = kept
+            if not kept:
+                raise Refusal(f"the command rules out {', '.join(sorted(set(item.candidates) & avoid))}, "
+                              f"but the {item.thing or 'search'} can only be looked for there")
+            item.candidates[:] = kept
+        elif isinstance(item, (Goto, Deliver)) and (where := getattr(item, "place", None) or getattr(item, "dest", None)) in avoid:
+            raise Refusal(f"the command both sends the robot to {where} and rules it out")
