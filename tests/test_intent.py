@@ -168,6 +168,13 @@ def test_a_negation_inside_a_condition_excludes_nothing(arm: ContractView) -> No
 # --- counts, durations, conditions ------------------------------------------------------------
 
 
+def test_where_the_operator_says_they_put_a_thing_is_where_it_is_not_where_it_goes(arm: ContractView) -> None:
+    prompt = "I might have left the bread in the fridge; fetch it and put it on the desk."
+    assert rules(prompt, arm, tree(seq(fetch("fridge", "bread"), *deliver("desk"))), world()) == []
+    assert rules("Put the bread in the fridge, then come to the desk.", arm,
+                 tree(seq(fetch("pantry", "bread"), act("navigate", target_location="desk"))), world()) != []
+
+
 @pytest.mark.parametrize("prompt", [
     "In case the butter has run out, leave the snacks on the table instead.",
     "If there's no butter left, put the snacks on the table.",

@@ -432,3 +432,14 @@ def test_a_state_to_make_sure_of_is_the_order_that_makes_it(synth, runner) -> No
 def test_terse_and_plain_errands_keep_their_source(synth, runner, prompt: str) -> None:
     run(synth, runner, prompt, {"must_place_category_at": [{"category": "waste", "location": "dumpster"},
                                                            {"category": "waste", "location": "bin"}]})
+
+
+def test_a_hedged_second_belief_is_one_more_place_to_look(synth, runner) -> None:
+    run(synth, runner, "The snacks are in the pantry, or maybe I put them on the desk. Bring them to the table.",
+        {"must_place_category_at": {"category": "snacks", "location": "table"}}, variant={"move": {"snacks": "desk_desktop"}})
+
+
+def test_a_place_ruled_out_for_putting_down_is_not_visited_at_all(synth) -> None:
+    result = synth.synthesize("Leave the bread somewhere in the office, anywhere but the bin.")
+    places = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    assert "bin" not in places and "desk" in places, places

@@ -704,6 +704,9 @@ class IntentReader:
         seg_tokens = [i for i in text_segments.get(segments[start], []) if i < start]
         if self._end_marker_in(tokens, seg_tokens):
             return Mention(name=name, kind=kind, words=words, role="end")
+        before = [tokens[i] for i in seg_tokens]
+        if any(w in _TELLERS and _told_placing(before[k + 1 : k + 4]) for k, w in enumerate(before)):
+            return Mention(name=name, kind=kind, words=words, role="source")  # "maybe I put it in the fridge"
         said = bool(self.release_skills) and self._preceded_by(tokens, start, self.put_preps, reach=1) and \
             self._governed_by(tokens, probe, segments, "release")
         carried = any(pos < start and segments[pos] == segments[start] for pos, _ in things) or bool(
@@ -961,6 +964,22 @@ class IntentReader:
 _ELSE_NOUNS = frozenset({"somewhere", "anywhere", "anything", "something", "nothing", "everything", "someone",
                          "anyone", "nowhere", "everywhere", "what", "who", "where", "everyone", "nobody",
                          "somebody", "anybody", "no", "one"})
+
+
+_TELLERS = frozenset({"i", "we", "someone", "somebody", "he", "she", "they", "my", "our"})
+_PUT_PAST = frozenset({"put", "left", "placed", "stuck", "dropped", "stored", "stashed", "set", "kept", "moved"})
+"""A subject and a past placing verb ("I left it on the desk") tell where a thing is, not where it goes."""
+
+
+def _told_placing(words: list[str]) -> bool:
+    """After a subject: a past placing verb, with at most auxiliaries and hedges in between."""
+    for word in words:
+        if word in _PUT_PAST:
+            return True
+        if word not in {"might", "may", "must", "have", "had", "probably", "maybe", "think", "already", "just",
+                        "accidentally", "perhaps", "guess", "believe"}:
+            return False
+    return False
 
 
 def _has_pair(tokens: list[str], pair: tuple[str, str]) -> bool:

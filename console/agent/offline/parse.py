@@ -562,6 +562,8 @@ class ClauseParser:
 
     def begins_clause(self, tokens: list[str], i: int) -> bool:
         """Whether a new clause (a verb, a statement, an out-of-contract request) starts at i."""
+        while i + 1 < len(tokens) and tokens[i] in HEDGES:
+            i += 1  # "..., or *maybe* I put it in the fridge"
         if i < len(tokens) and tokens[i] in ("i", "we") and i + 1 < len(tokens) and tokens[i + 1] not in ("mean",):
             return True  # "..., I want to nibble on those": the operator speaks of themself
         if _state_goal(tokens[i:]) != tokens[i:]:
@@ -1901,6 +1903,7 @@ def _goal_as_goes(tokens: list[str]) -> list[str]:
     return tokens
 
 
+HEDGES = frozenset({"maybe", "perhaps", "probably", "possibly"})
 GOING = frozenset({"going", "passing", "driving", "entering", "visiting", "stopping", "heading", "walking", "cutting"})
 STATE_GOALS = [tuple(p.split()) for p in ("make sure", "make sure that", "ensure", "ensure that", "see that",
                                           "see to it that", "check that", "be sure")]

@@ -830,7 +830,9 @@ class Planner:
         where = names[0]
         spots = set(self.vocab.spawns) | set(self.spawn_locations)
         if where not in spots and c.somewhere and where in self.vocab.rooms:
-            excluded = set(self._places([m for m in c.mentions("except") if m.kind == "place"], c)) | self.avoid
+            ruled_out = set(self._places([m for m in c.mentions("except") if m.kind == "place"], c))
+            self.avoid |= ruled_out  # "somewhere in the office, anywhere but the bin": not there at all
+            excluded = ruled_out | self.avoid
             inside = [p for p in self.vocab.locations if self.vocab.location_rooms.get(p) == where
                       and p not in excluded and p in self.spawn_locations]
             if not inside:
