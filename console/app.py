@@ -103,7 +103,7 @@ class GraftApp(App[None]):
         Binding("n", "replay_step", "Step", id="graft.replay.step", priority=True),
         Binding("plus,equals_sign", "replay_speed(True)", "Faster", id="graft.replay.faster", priority=True),
         Binding("minus", "replay_speed(False)", "Slower", id="graft.replay.slower", priority=True),
-        Binding("end", "replay_end", "Jump to end", id="graft.replay.end", priority=True),
+        Binding("end", "replay_end", "To end", id="graft.replay.end", priority=True),
     ]
 
     #: True while a tree runs on the robot; the footer offers "Cancel run" only then.

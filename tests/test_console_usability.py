@@ -491,3 +491,63 @@ def test_world_changes_are_logged_as_deltas_and_a_waiting_base_logs_nothing() ->
     assert only_the_clock(base, waited) and not only_the_clock(waited, moved)
     assert world_delta(waited, moved) == {"robot_pose": {"x": 1.5, "y": 0.0, "yaw": 0.0}}
     assert world_delta(None, moved) is None and world_delta({**moved, "gone": 1}, moved) is None
+
+
+# --- small terminals ----------------------------------------------------------------------------
+
+def inside(widget: Any, width: int, height: int) -> bool:
+    region = widget.region
+    return region.width > 0 and region.height > 0 and region.right <= width and region.bottom <= height
+
+
+async def test_at_80x24_one_panel_at_a_time_fits_with_its_borders() -> None:
+    from textual.widgets import Footer
+
+    app = make_app(settings=console_settings(), remember=False)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await ready(pilot)
+        await pilot.pause()
+        main = app.main
+        for widget in (main.bt, main.attempts, main.world, main.event_log):  # what is shown fits, borders and all
+            assert not widget.display or not widget.region.area or inside(widget, 80, 24), (widget, widget.region)
+        assert main.has_class("-narrow")
+        header = main.status.render().plain
+        assert len(header) <= 80 and "connected" in header and "pyrobosim" in header, header
+        footer = main.query_one(Footer)
+        assert inside(footer, 80, 24) and footer.region.y == 23
+        keys = list(footer.query("FooterKey"))
+        assert keys and all(inside(key, 80, 24) for key in keys), "the footer's keys are all on screen"
+        for view, shown in (("tree", (main.bt, main.attempts)), ("world", (main.world,)), ("events", (main.event_log,))):
+            assert main.view == view
+            for widget in shown:
+                assert widget.display and inside(widget, 80, 24), (view, widget, widget.region)
+            await pilot.press("f4")
+            await pilot.pause()
+        assert main.view == "tree"
+        await pilot.press("f4")
+        await pilot.pause()
+        world_map = main.world.query_one("#map")
+        assert inside(world_map, 80, 24) and world_map.region.height >= 6
+        assert "robot: dining" in "\n".join(main.world.lines())
+        await type_command(pilot, "Go to the kitchen")  # a command brings the tree back
+        await until_confirm(pilot)
+        assert main.view == "tree" and inside(app.screen.query_one("#confirm-buttons"), 80, 24)
+        await pilot.press("escape")
+        await pilot.press("f2")  # the contract panel takes the whole width
+        screen = await wait_until(pilot, lambda: isinstance(app.screen, ContractScreen) and app.screen)
+        await pilot.pause()
+        panel = screen.query_one("#contract-panel")
+        assert panel.region.width == 80 and inside(screen.query_one("#contract-detail"), 80, 24)
+
+
+async def test_a_wide_low_terminal_keeps_the_events_in_sight() -> None:
+    app = make_app(settings=console_settings(), remember=False)
+    async with app.run_test(size=(120, 24)) as pilot:
+        await ready(pilot)
+        await pilot.pause()
+        main = app.main
+        for widget in (main.bt, main.attempts, main.world, main.event_log):
+            assert widget.display and inside(widget, 120, 24), (widget, widget.region)
+        assert main.event_log.region.height >= 5, main.event_log.region
+        assert main.has_class("-wide") and main.has_class("-short")
+        assert not main.query_one("#views-bar").display

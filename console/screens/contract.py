@@ -40,6 +40,9 @@ class ContractTree(Tree[Any]):
 class ContractScreen(ModalScreen[None]):
     """A side panel over the main screen; escape (or F2) closes it."""
 
+    #: Narrower than this, the panel takes the whole width.
+    HORIZONTAL_BREAKPOINTS = [(0, "-narrow"), (100, "-wide")]
+
     BINDINGS = [
         Binding("escape,f2", "dismiss_screen", "Close", id="graft.contract.close"),
         Binding("1", "tab('skills')", "Skills", show=False, id="graft.contract.skills"),

@@ -4,6 +4,12 @@
 app feeds it events from the robot session, the agent loop and the execution (and logs each one);
 replay feeds it the same events from a session log. Nothing else writes to these widgets, so a
 replayed log reproduces the live screens.
+
+Below NARROW_BELOW columns the two columns do not fit: the screen (Textual's responsive
+breakpoints give it the class ``-narrow``) shows one panel at a time — tree and attempts, world,
+or events — under a row of tabs, and f4 (or a click on a tab) switches; a new command brings the
+tree back, an error the events. Below SHORT_BELOW rows (``-short``) the map and panels are
+lower. The layout itself is in console/styles/app.tcss.
 """
 
 from __future__ import annotations
@@ -14,7 +20,7 @@ from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
 from textual.screen import Screen
-from textual.widgets import Footer
+from textual.widgets import Footer, Label, Tab, Tabs
 
 from console.contract_view import ContractView
 from console.replay import duration
@@ -25,6 +31,12 @@ from console.widgets.status_line import StatusLine
 from console.widgets.tree_view import BTView
 from console.widgets.world import WorldPanel, world_change
 
+
+#: Narrower than this (columns), or lower than that (rows), the panels are laid out for a small terminal.
+NARROW_BELOW = 100
+SHORT_BELOW = 32
+#: The panels a narrow screen shows one at a time, in the order f4 goes through them.
+VIEWS = ("tree", "world", "events")
 
 #: What the tree's border says when a command ends without a plan (synthesis_finished kinds).
 ENDED_WITHOUT_A_PLAN = {"refused": "refused", "never_valid": "no valid tree", "not_started": "not started",
@@ -38,7 +50,10 @@ class MainScreen(Screen[None]):
         Binding("ctrl+t", "focus_tree", "Tree", id="graft.focus_tree"),
         Binding("ctrl+o", "focus_errors", "Errors", id="graft.focus_errors"),
         Binding("ctrl+l", "focus_command", "Command", id="graft.focus_command", show=False),
+        Binding("f4", "next_view", "Panel", id="graft.next_view", show=False),  # said beside the tabs
     ]
+    HORIZONTAL_BREAKPOINTS = [(0, "-narrow"), (NARROW_BELOW, "-wide")]
+    VERTICAL_BREAKPOINTS = [(0, "-short"), (SHORT_BELOW, "-tall")]
 
     def __init__(self, history: list[str] | None = None, live: bool = True, **kwargs: Any) -> None:
         super().__init__(**kwargs)
@@ -52,6 +67,9 @@ class MainScreen(Screen[None]):
 
     def compose(self) -> ComposeResult:
         yield StatusLine(id="status")
+        with Horizontal(id="views-bar"):
+            yield Tabs(*[Tab(view, id=f"view-{view}") for view in VIEWS], id="views")
+            yield Label("f4 next panel", id="views-help")
         with Horizontal(id="body"):
             with Vertical(id="left"):
                 yield BTView(id="tree")
@@ -63,10 +81,59 @@ class MainScreen(Screen[None]):
         yield Footer()
 
     def on_mount(self) -> None:
+        self.show_view("tree")
+        self.query_one(Tabs).can_focus = False  # f4 and clicks switch; tab stays in the command line
+        self.fit(self.app.size.width, self.app.size.height)
         if self.live:
             self.query_one(CommandInput).focus()
         else:
             self.query_one(BTView).focus()
+
+    # --- small terminals -----------------------------------------------------------------
+
+    @property
+    def narrow(self) -> bool:
+        return self.has_class("-narrow")
+
+    def fit(self, width: int, height: int) -> None:
+        """The breakpoint classes for this size (Textual sets them on a resize of the screen on
+        top; a screen under a modal catches up here when it comes back)."""
+        for breakpoints, dimension in ((self.HORIZONTAL_BREAKPOINTS, width), (self.VERTICAL_BREAKPOINTS, height)):
+            chosen = next((name for at, name in sorted(breakpoints or [], reverse=True) if dimension >= at), None)
+            for _, name in breakpoints or []:
+                self.set_class(name == chosen, name)
+        self.query_one(Footer).compact = self.narrow
+
+    def on_screen_resume(self) -> None:
+        self.fit(self.app.size.width, self.app.size.height)
+
+    def on_resize(self) -> None:
+        self.query_one(Footer).compact = self.narrow
+
+    @property
+    def view(self) -> str:
+        return next((view for view in VIEWS if self.has_class(f"-view-{view}")), "tree")
+
+    def show_view(self, view: str) -> None:
+        """Which panel a narrow screen shows (a wide one shows them all)."""
+        for name in VIEWS:
+            self.set_class(name == view, f"-view-{name}")
+        tabs = self.query_one(Tabs)
+        if tabs.active != f"view-{view}":
+            tabs.active = f"view-{view}"
+
+    def action_next_view(self) -> None:
+        self.show_view(VIEWS[(VIEWS.index(self.view) + 1) % len(VIEWS)])
+
+    def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
+        if action == "next_view":
+            return self.narrow
+        return True
+
+    def on_tabs_tab_activated(self, event: Tabs.TabActivated) -> None:
+        event.stop()
+        if event.tab is not None and event.tab.id:
+            self.show_view(event.tab.id.removeprefix("view-"))
 
     # --- widgets -------------------------------------------------------------------------
 
@@ -102,6 +169,12 @@ class MainScreen(Screen[None]):
         if handler is not None:
             handler(data)
         self.event_log.add(kind, data, t)
+        if self.narrow:  # one panel at a time: bring the one this event is about
+            if kind in ("command", "plan", "execution_started"):
+                self.show_view("tree")
+            elif kind in ("connection_failed", "refused", "command_queued") or (
+                    kind == "notice" and data.get("level") == "error"):
+                self.show_view("events")
 
     def _on_session_started(self, d: dict[str, Any]) -> None:
         status = self.status
@@ -157,7 +230,7 @@ class MainScreen(Screen[None]):
     def _on_world_changed(self, d: dict[str, Any]) -> None:
         """Some fields of the world changed (the robot moved): merged into what is shown."""
         if self.world.state is not None:
-            self.world.set_state({**self.world.state, **(d.get("changes") or {})})
+            self._on_world({"state": {**self.world.state, **(d.get("changes") or {})}})
 
     def _on_world_reset(self, d: dict[str, Any]) -> None:
         self.world.set_change([])
