@@ -443,3 +443,24 @@ def test_a_place_ruled_out_for_putting_down_is_not_visited_at_all(synth) -> None
     result = synth.synthesize("Leave the bread somewhere in the office, anywhere but the bin.")
     places = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
     assert "bin" not in places and "desk" in places, places
+
+
+def test_a_purpose_after_a_trip_is_the_next_step(synth, runner) -> None:
+    run(synth, runner, "Head over to the desk to pick up the waste, then drop it in the dumpster.",
+        {"must_place_category_at": {"category": "waste", "location": "dumpster"}})
+
+
+@pytest.mark.parametrize("prompt", [
+    "Take the soda to the desk, but keep out of the dining room.",
+    "take the soda to the desk and avoid the dining room pls",
+])
+def test_keeping_out_of_a_place_rules_it_out(synth, runner, prompt: str) -> None:
+    result = run(synth, runner, prompt, {"must_place_category_at": {"category": "soda", "location": "desk"}})
+    searched = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    assert "table" not in searched and "dining" not in searched, searched
+
+
+def test_a_route_note_and_texting_shorthand(synth, runner) -> None:
+    run(synth, runner, "fridge -> butter -> desk", {"must_place_category_at": {"category": "butter", "location": "desk"}})
+    run(synth, runner, "pls grab whatever's in the fridge n take it 2 the table",
+        {"must_place_category_at": [{"category": "butter", "location": "table"}, {"category": "soda", "location": "table"}]})

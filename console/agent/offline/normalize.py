@@ -180,6 +180,8 @@ def _clean(text: str) -> str:
     text = unicodedata.normalize("NFKC", text)
     text = _ARROWS.sub(" -> ", text)
     text = re.sub(r"(?<=\w)\s*[&+]\s*(?=\w)", " and ", text)  # "bread & butter", "soda+snacks"
+    text = re.sub(r"\b2 (?=(?:the|my|me|you|us|her|him|them)\b)", "to ", text, flags=re.IGNORECASE)  # "take it 2 the table"
+    text = re.sub(r"\b4 (?=(?:me|you|us|her|him|them)\b)", "for ", text, flags=re.IGNORECASE)  # "get it 4 me"
     out: list[str] = []
     for ch in text:
         if ch in "\u2018\u2019\u02bc`\u00b4":

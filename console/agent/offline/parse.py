@@ -600,7 +600,7 @@ class ClauseParser:
         special = self._operator_forms(clause, tokens)
         if special is not None:
             return special
-        tokens = _state_goal(_bulk_goal_as_move(_empty_as_move(tokens)))
+        tokens = _keep_out(self._route_note(_state_goal(_bulk_goal_as_move(_empty_as_move(tokens)))))
         if "without" in chunk.markers and tokens and tokens[0] in GOING:
             tokens = ["go", *tokens[1:]]  # "... without going through the kitchen": not going there
         same = _do_the_same(tokens)
@@ -1020,6 +1020,10 @@ class ClauseParser:
                 prep, current = "except", []
                 i += 1
                 continue
+            if token == "to" and (current or segments) and i + 1 < len(tokens) and self._verb_starts(tokens, i + 1) \
+                    and (prep != "" or segments):  # "go to the desk *to pick up* the waste": then that
+                segments.append((prep, current))
+                return self._finish(clause, segments, default_want) or tokens[i + 1 :]
             hit = _match_prep(tokens, i)
             if hit is not None and not (hit[0] == "at" and tokens[i] == "by" and i + 1 < len(tokens)
                                         and tokens[i + 1] == "way"):
@@ -1186,6 +1190,20 @@ class ClauseParser:
         if place is None:
             raise Refusal(f"I do not know where the {entity.name} is now ('{text}'): name the place")
         return self._remember(Mention("place", [place], text=text))
+
+    def _route_note(self, tokens: list[str]) -> list[str]:
+        """"pantry -> bread -> table": a place, a thing, a place — moving the thing from one to the other."""
+        if len(tokens) < 5 or tokens.count("to") != 2 or "," in tokens:
+            return tokens
+        first, second = tokens.index("to"), len(tokens) - 1 - tokens[::-1].index("to")
+
+        def only(words: list[str], place: bool) -> bool:
+            hit = self.grounder.longest(_strip_det(words), 0) if _strip_det(words) else None
+            return hit is not None and hit[0] == len(_strip_det(words)) and all(e.is_place == place for e in hit[1])
+
+        if only(tokens[:first], True) and only(tokens[first + 1 : second], False) and only(tokens[second + 1 :], True):
+            return ["move", *tokens[first + 1 : second], "from", *tokens[:first], "to", *tokens[second + 1 :]]
+        return tokens
 
     def _seen_at(self, category: str) -> str | None:
         """The one place the robot last saw objects of ``category``, said back in a note."""
@@ -1907,6 +1925,16 @@ HEDGES = frozenset({"maybe", "perhaps", "probably", "possibly"})
 GOING = frozenset({"going", "passing", "driving", "entering", "visiting", "stopping", "heading", "walking", "cutting"})
 STATE_GOALS = [tuple(p.split()) for p in ("make sure", "make sure that", "ensure", "ensure that", "see that",
                                           "see to it that", "check that", "be sure")]
+
+
+KEEP_OUT = [tuple(p.split()) for p in ("stay out of", "keep out of", "stay away from", "keep away from",
+                                      "steer clear of", "keep clear of", "stay clear of", "avoid")]
+
+
+def _keep_out(tokens: list[str]) -> list[str]:
+    """"..., but stay out of the kitchen", "avoid the dining room": a place ruled out."""
+    lead = next((p for p in KEEP_OUT if tuple(tokens[: len(p)]) == p), None)
+    return ["except", *tokens[len(lead):]] if lead is not None and len(tokens) > len(lead) else tokens
 
 
 def _state_goal(tokens: list[str]) -> list[str]:

@@ -550,6 +550,8 @@ class Planner:
         if c.recipient:
             dests.append(Mention("operator"))
         self._exclude(c)
+        if not thing_m and self.state.holding == UNKNOWN and self._deliver_unnamed(dests):
+            return  # "grab whatever is in the pantry, bring it to the table"
         if not thing_m:
             thing = self._implicit_thing(c)
             thing_m = [Mention("thing", [thing])]
@@ -585,12 +587,7 @@ class Planner:
                 not dests or all(m.pronoun or m.kind == "here" for m in dests)):
             self.notes.append(f"leaving the {thing} alone")  # "but leave the snacks there"
             return
-        if thing == UNKNOWN and self.holding_unnamed and dests and dests[0].kind == "place" and self.pending_unnamed:
-            if self.pending_unnamed.count == 1:
-                self.target.append(Deliver("place", dests[0].names[0]))  # what "any one thing" turned out to be
-            else:
-                self.pending_unnamed.deliver = Deliver("place", dests[0].names[0])  # each one found, there
-            self.state, self.holding_unnamed, self.pending_unnamed = _State(None, dests[0].names[0]), False, None
+        if thing == UNKNOWN and self._deliver_unnamed(dests):
             return
         if thing is None or thing == UNKNOWN:
             raise Refusal(f"I do not know what to put down in '{c.text}': name the object")
@@ -854,6 +851,18 @@ class Planner:
             self.beliefs[thing] = [where]  # it is there now, if anything asks for it again
         self.state.here = where
 
+    def _deliver_unnamed(self, dests: list[Mention]) -> bool:
+        """The destination of an unnamed pick still in hand ("grab any one thing ..., and leave it
+        on X"); False when there is none to deliver."""
+        if not (self.holding_unnamed and self.pending_unnamed and dests and dests[0].kind == "place"):
+            return False
+        if self.pending_unnamed.count == 1:
+            self.target.append(Deliver("place", dests[0].names[0]))  # what "any one thing" turned out to be
+        else:
+            self.pending_unnamed.deliver = Deliver("place", dests[0].names[0])  # each one found, there
+        self.state, self.holding_unnamed, self.pending_unnamed = _State(None, dests[0].names[0]), False, None
+        return True
+
     def _place_here(self, thing: str) -> None:
         here = self.state.here
         spots = set(self.vocab.spawns) | set(self.spawn_locations)
@@ -1015,6 +1024,10 @@ class Planner:
                 if isinstance(item, Search) and item.guessed and item.thing is not None:
                     self._forget_guess(item.thing)  # say the places the search kept
                     self._note_guess(item.thing, item.candidates)
+                    seen = [p for p in self.robot.places_of(item.thing, self.vocab.spawn_parents) if p not in item.candidates]
+                    if seen:
+                        self.notes.append(f"the robot last saw the {item.thing} at {', '.join(seen)}, which you "
+                                          "ruled out: it may not find it")
         for item in _walk(self.items):
             if isinstance(item, Search) and item.pick and item.thing in self.untouchable:
                 banned = self.untouchable[item.thing]
