@@ -212,3 +212,342 @@ async def test_the_session_reports_a_refused_token_as_a_robot_error(http_robot: 
     assert isinstance(raised.value, ConnectionRefused) and raised.value.status == 401
     async with RobotSession(RobotTarget(transport="http", url=http_robot.url, token=http_robot.token)) as robot:
         assert (await robot.call("get_world_state"))["robot_room"]
+
+
+# --- the command line ---------------------------------------------------------------------------
+
+async def test_tab_stays_in_the_command_line_and_focusing_it_keeps_the_text() -> None:
+    app = make_app(settings=console_settings(), remember=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        line = app.main.command
+        line.focus()
+        await pilot.press(*"go to qq")
+        await pilot.press("tab")  # nothing starts with "qq": nothing happens
+        await pilot.press(*"abc")
+        assert line.has_focus and line.value == "go to qqabc"
+        line.value = ""
+        await pilot.press(*"go to pan")
+        await wait_until(pilot, lambda: line._suggestion == "go to pantry")
+        await pilot.press("tab")
+        assert line.value == "go to pantry"
+        await pilot.press("tab")  # again: the next name with that start, and round
+        assert line.value == "go to pantry_storage"
+        await pilot.press("tab")
+        assert line.value == "go to pantry" and line.has_focus
+        await pilot.press("ctrl+t")
+        assert app.main.bt.has_focus
+        await pilot.press("ctrl+l")  # back to the line: the cursor at the end, nothing selected
+        await pilot.press(*" now")
+        assert line.has_focus and line.value == "go to pantry now"
+        assert line.cursor_position == len(line.value)
+
+
+async def test_the_placeholder_is_an_errand_of_the_robot_at_hand() -> None:
+    settings = console_settings()
+    settings.robot.robot = "panther"
+    app = make_app(settings=settings, remember=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        placeholder = str(app.main.command.placeholder)
+        assert "pantry" not in placeholder and "bread" not in placeholder, placeholder
+        assert "vending machine" in placeholder
+        await type_command(pilot, placeholder.split("e.g. ", 1)[1])  # and it is an errand it can do
+        confirm = await until_confirm(pilot)
+        assert confirm.plan["tree_id"]
+    app = make_app(settings=console_settings(), remember=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        await wait_until(pilot, lambda: "pantry" in str(app.main.command.placeholder))
+        assert "detect bread" in str(app.main.command.placeholder)
+
+
+# --- remembered settings and synthesizers from the palette ----------------------------------
+
+async def choose_in_palette(pilot: Any, text: str) -> None:
+    from textual.command import CommandPalette
+
+    await pilot.press("ctrl+p")
+    await wait_until(pilot, lambda: isinstance(pilot.app.screen, CommandPalette))
+    await pilot.press(*text)
+    await pilot.pause(0.5)
+    await pilot.press("enter")
+    await wait_until(pilot, lambda: not isinstance(pilot.app.screen, CommandPalette))
+
+
+async def test_rootstocks_off_says_it_is_remembered_and_the_header_shows_it() -> None:
+    from console.commands import RobotCommands
+    from console.settings import load_settings
+
+    app = make_app(settings=console_settings(), remember=True)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        items = {name: help_text for name, _, help_text in RobotCommands(app.screen).items()}
+        assert "(remembered)" in items["robot: rootstocks off (B1)"]
+        old = app.session
+        await choose_in_palette(pilot, "rootstocks off")
+        await wait_until(pilot, lambda: app.ready.is_set() and app.session not in (None, old))
+        assert "B1 (remembered)" in app.main.status.plain()
+        assert any("remembered for the next sessions" in e for e in app.main.event_log.entries)
+    assert load_settings().robot.rootstocks is False
+    app = make_app(remember=True)  # the next console, from the config file: B1, and it says why
+    app.settings.robot.realtime = False
+    app.target = app.target.model_copy(update={"command": []})
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        assert "--no-rootstocks" in app.target.server_command()
+        assert "B1 (remembered)" in app.main.status.plain()
+
+
+async def test_claude_without_a_key_is_refused_at_once_in_console_words() -> None:
+    from console.commands import SynthCommands
+    from console.settings import load_settings
+
+    app = make_app(settings=console_settings(), remember=True)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        items = {name: help_text for name, _, help_text in SynthCommands(app.screen).items()}
+        assert "ANTHROPIC_API_KEY is not set" in items["synth: claude"]
+        await choose_in_palette(pilot, "synth: claude")
+        await pilot.pause()
+        toasts = [n.message for n in app._notifications]
+        assert any("ANTHROPIC_API_KEY" in t and "still using offline" in t for t in toasts), toasts
+        assert app.synth_name == "offline" and "synth offline" in app.main.status.plain()
+    assert load_settings().synth.name is None, "an unusable choice is not remembered"
+
+    app = make_app(settings=console_settings(), synth="claude", remember=False)  # e.g. from the config file
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        assert any("ANTHROPIC_API_KEY" in e for e in app.main.event_log.entries), "warned on start"
+        await type_command(pilot, "Go to the kitchen")
+        await pilot.pause()
+        entries = app.main.event_log.entries
+        assert app.main.command.value == "Go to the kitchen", "the command stays in the line"
+        said = next(e for e in entries if e.startswith("not sent: "))
+        assert "ctrl+p, synth: offline" in said and "--synth" not in said
+        assert not any(e.startswith("synthesis done") for e in entries)
+    assert not [e for e in logged(app) if e.kind in ("command", "synthesis_finished")]
+
+
+# --- the contract panel -------------------------------------------------------------------------
+
+@pytest.mark.parametrize("size", [SIZE, (80, 24)])
+async def test_the_contract_panel_ends_long_lines_in_an_ellipsis_and_shows_them_in_full(size: tuple[int, int]) -> None:
+    from rich.style import Style
+
+    app = make_app(settings=console_settings(), remember=False)
+    async with app.run_test(size=size) as pilot:
+        await ready(pilot)
+        await pilot.press("f2")
+        screen = await wait_until(pilot, lambda: isinstance(app.screen, ContractScreen) and app.screen)
+        await pilot.pause()
+        tree = screen.query_one("#skills-tree")
+        first = tree.root.children[0]
+        assert screen.detail_text().startswith(first.label.plain.split()[0]), "the first skill, not another tab's line"
+        width = tree.scrollable_content_region.width
+        detail = screen.query_one("#contract-detail")
+        assert detail.region.height >= (10 if size == SIZE else 6), detail.region
+        skills = app.contract.skills
+        for index, node in enumerate(tree.root.children):
+            line = tree.render_label(node, Style(), Style())
+            assert line.cell_len <= width, (line.plain, width)
+            name = node.label.plain.split()[0]
+            if len(f"▶ {name}  {skills[name].description}") > width:
+                assert line.plain.endswith("…"), line.plain
+            if index:
+                await pilot.press("down")
+                await pilot.pause()
+            shown = screen.detail_text()
+            assert " ".join(skills[name].description.split()) in " ".join(shown.split()), (name, shown)
+            for param in skills[name].params:
+                assert param in shown
+        await pilot.press("4")
+        await pilot.pause()
+        assert screen.detail_text().startswith("rooms")
+
+
+# --- labels that outlive what they describe ---------------------------------------------------
+
+def timeline_text(app: Any) -> str:
+    return app.main.attempts.query_one("#timeline").content.plain
+
+
+async def test_a_refusal_and_a_declined_plan_leave_no_stale_labels() -> None:
+    app = make_app(settings=console_settings(), remember=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        await run_to_the_end(pilot)
+        assert app.main.bt.border_subtitle == "SUCCESS"
+        await type_command(pilot, "Please sing happy birthday to the guests.")
+        await wait_until(pilot, lambda: app.main.attempts.verdict)
+        await pilot.pause()
+        assert app.main.bt.border_subtitle == "refused", app.main.bt.border_subtitle
+        shown = timeline_text(app)
+        assert "refused: " in shown and "no attempts yet" not in shown, shown
+        assert "SUCCESS" not in shown
+        await type_command(pilot)  # a plan the operator declines is recorded as declined
+        confirm = await until_confirm(pilot)
+        await pilot.press("escape")
+        await wait_until(pilot, lambda: not isinstance(app.screen, ConfirmScreen))
+        await pilot.pause()
+        assert "declined by the operator: nothing moved" in timeline_text(app)
+        assert app.main.bt.border_subtitle == f"tree_id {confirm.plan['tree_id'][:12]} · declined"
+
+
+async def test_the_navigation_base_map_names_its_waypoints() -> None:
+    settings = console_settings()
+    settings.robot.robot = "panther"
+    app = make_app(settings=settings, remember=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        await pilot.pause()
+        drawn = app.main.world.query_one("#map").render().plain
+        named = [w for w in app.contract.vocabulary.waypoints if w.replace("_", " ").split()[0][:3] in drawn]
+        assert len(named) >= len(app.contract.vocabulary.waypoints) - 1, (named, drawn)
+        assert "vending machine" in drawn and "elevator" in drawn, drawn
+
+
+# --- replay pacing and what a session log holds ------------------------------------------------
+
+def with_an_idle_stretch(events: list[LogEvent], seconds: float = 20.0, period: float = 0.05) -> list[dict[str, Any]]:
+    """A log as the console wrote it before: the run's ticks, and ``seconds`` of ticks that changed
+    nothing after its start (a long drive), each one written."""
+    out: list[dict[str, Any]] = []
+    shift = 0.0
+    for event in events:
+        row = {**event.model_dump(), "t": event.t + shift}
+        out.append(row)
+        if event.kind == "execution_started":
+            for i in range(int(seconds / period)):
+                out.append({"seq": 0, "t": event.t + (i + 1) * period, "kind": "tick",
+                            "data": {"tick": 1000 + i, "statuses": {}, "full": False, "blackboard": {}}})
+            shift = seconds
+    for seq, row in enumerate(out, 1):
+        row["seq"] = seq
+    return out
+
+
+async def test_replay_caps_idle_stretches_jumps_to_the_end_and_reads_older_logs() -> None:
+    app = make_app(settings=console_settings(), remember=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        await run_to_the_end(pilot)
+        live = app.main.state()
+        await pilot.pause(0.3)
+        old = app.log_path.with_name("older.jsonl")
+        old.write_text("".join(json.dumps(row) + "\n" for row in with_an_idle_stretch(logged(app))))
+        app.open_replay(old)  # at 1x: 20 s of ticks that change nothing play as one capped pause
+        replay = await wait_until(pilot, lambda: isinstance(app.screen, ReplayScreen) and app.screen)
+        assert replay.speed == 1.0
+        await wait_until(pilot, lambda: replay.finished, timeout=10)
+        assert replay.state() == live
+        await pilot.press("escape")
+        await wait_until(pilot, lambda: app.screen is app.main)
+
+        app.open_replay(old)  # end: the rest at once, the recorded modal opening and closing on the way
+        replay = await wait_until(pilot, lambda: isinstance(app.screen, ReplayScreen) and app.screen)
+        await pilot.press("space")
+        await pilot.press("end")
+        await wait_until(pilot, lambda: replay.finished, timeout=3)
+        assert replay.state() == live
+        assert not any(isinstance(s, ConfirmScreen) for s in app.screen_stack)
+        assert "finished" in replay.status.activity
+
+
+async def test_a_session_log_holds_status_changes_and_world_changes_not_every_tick() -> None:
+    app = make_app(settings=console_settings(realtime=True), remember=False)  # a drive, stopped after a while
+    async with app.run_test(size=SIZE) as pilot:
+        await ready(pilot)
+        await type_command(pilot, "Go to the kitchen")
+        await until_confirm(pilot)
+        await pilot.press("x")
+        await wait_until(pilot, lambda: app.main.bt.statuses.get("root") == "RUNNING")
+        await pilot.pause(2.0)
+        await pilot.press("escape")
+        await wait_until(pilot, lambda: app.main.attempts.result, timeout=20)
+        live = app.main.state()
+        await pilot.pause(0.3)
+        events = logged(app)
+        ticks = [e for e in events if e.kind == "tick"]
+        finished = next(e for e in events if e.kind == "execution_finished")
+        assert ticks and all(e.data["statuses"] for e in ticks), "only ticks that changed a status are logged"
+        assert len(ticks) * 5 < finished.data["ticks"], (len(ticks), finished.data["ticks"])
+        moves = [e for e in events if e.kind == "world_changed"]
+        assert moves and all(set(e.data["changes"]) <= {"robot_pose", "robot_room", "robot_location"} for e in moves)
+        app.open_replay(app.log_path)
+        replay = await wait_until(pilot, lambda: isinstance(app.screen, ReplayScreen) and app.screen)
+        await pilot.press("end")
+        await wait_until(pilot, lambda: replay.finished, timeout=5)
+        assert replay.state() == live
+
+
+def test_world_changes_are_logged_as_deltas_and_a_waiting_base_logs_nothing() -> None:
+    from console.widgets.world import only_the_clock, world_delta
+
+    base = {"robot_location": "elevator", "robot_pose": {"x": 1.0, "y": 0.0, "yaw": 0.0},
+            "mobile_base": {"sim_time": 3.0, "distance_m": 2.0, "visited": ["elevator"]}}
+    waited = {**base, "mobile_base": {**base["mobile_base"], "sim_time": 4.5}}
+    moved = {**waited, "robot_pose": {"x": 1.5, "y": 0.0, "yaw": 0.0}}
+    assert only_the_clock(base, waited) and not only_the_clock(waited, moved)
+    assert world_delta(waited, moved) == {"robot_pose": {"x": 1.5, "y": 0.0, "yaw": 0.0}}
+    assert world_delta(None, moved) is None and world_delta({**moved, "gone": 1}, moved) is None
+
+
+# --- small terminals ----------------------------------------------------------------------------
+
+def inside(widget: Any, width: int, height: int) -> bool:
+    region = widget.region
+    return region.width > 0 and region.height > 0 and region.right <= width and region.bottom <= height
+
+
+async def test_at_80x24_one_panel_at_a_time_fits_with_its_borders() -> None:
+    from textual.widgets import Footer
+
+    app = make_app(settings=console_settings(), remember=False)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await ready(pilot)
+        await pilot.pause()
+        main = app.main
+        for widget in (main.bt, main.attempts, main.world, main.event_log):  # what is shown fits, borders and all
+            assert not widget.display or not widget.region.area or inside(widget, 80, 24), (widget, widget.region)
+        assert main.has_class("-narrow")
+        header = main.status.render().plain
+        assert len(header) <= 80 and "connected" in header and "pyrobosim" in header, header
+        footer = main.query_one(Footer)
+        assert inside(footer, 80, 24) and footer.region.y == 23
+        keys = list(footer.query("FooterKey"))
+        assert keys and all(inside(key, 80, 24) for key in keys), "the footer's keys are all on screen"
+        for view, shown in (("tree", (main.bt, main.attempts)), ("world", (main.world,)), ("events", (main.event_log,))):
+            assert main.view == view
+            for widget in shown:
+                assert widget.display and inside(widget, 80, 24), (view, widget, widget.region)
+            await pilot.press("f4")
+            await pilot.pause()
+        assert main.view == "tree"
+        await pilot.press("f4")
+        await pilot.pause()
+        world_map = main.world.query_one("#map")
+        assert inside(world_map, 80, 24) and world_map.region.height >= 6
+        assert "robot: dining" in "\n".join(main.world.lines())
+        await type_command(pilot, "Go to the kitchen")  # a command brings the tree back
+        await until_confirm(pilot)
+        assert main.view == "tree" and inside(app.screen.query_one("#confirm-buttons"), 80, 24)
+        await pilot.press("escape")
+        await pilot.press("f2")  # the contract panel takes the whole width
+        screen = await wait_until(pilot, lambda: isinstance(app.screen, ContractScreen) and app.screen)
+        await pilot.pause()
+        panel = screen.query_one("#contract-panel")
+        assert panel.region.width == 80 and inside(screen.query_one("#contract-detail"), 80, 24)
+
+
+async def test_a_wide_low_terminal_keeps_the_events_in_sight() -> None:
+    app = make_app(settings=console_settings(), remember=False)
+    async with app.run_test(size=(120, 24)) as pilot:
+        await ready(pilot)
+        await pilot.pause()
+        main = app.main
+        for widget in (main.bt, main.attempts, main.world, main.event_log):
+            assert widget.display and inside(widget, 120, 24), (widget, widget.region)
+        assert main.event_log.region.height >= 5, main.event_log.region
+        assert main.has_class("-wide") and main.has_class("-short")
+        assert not main.query_one("#views-bar").display

@@ -338,3 +338,129 @@ def test_a_condition_on_a_missing_thing_gates_what_follows(synth, runner, varian
 def test_conditions_written_with_arrows_or_inversion(synth, runner, prompt: str) -> None:
     run(synth, runner, prompt, {"must_place_category_at": {"category": "soda", "location": "table"}})
     run(synth, runner, prompt, {"robot_at": "charger", "not_holding": True}, variant={"remove": ["soda"]})
+
+
+@pytest.mark.parametrize("prompt", [
+    "Drop the bread off in the office. No wait, take it to the dining table.",
+    "Take the bread to the office desk - sorry, I mean to the dining table.",
+    "Put the bread on the desk, or rather on the table.",
+])
+def test_a_correction_replaces_the_order_before_it(synth, runner, prompt: str) -> None:
+    result = run(synth, runner, prompt, {"must_place_category_at": {"category": "bread", "location": "table"}})
+    assert any("as a correction of" in n for n in result.notes), result.notes
+
+
+def test_a_failed_search_the_command_opens_with_is_the_condition_not_a_prohibition(synth, runner) -> None:
+    prompt = "If you can't find the butter in the fridge, bring the snacks to the desk instead."
+    result = run(synth, runner, prompt, {"must_place_category_at": {"category": "snacks", "location": "desk"}},
+                 variant={"remove": ["butter"]})
+    assert not any("will not go to fridge" in n for n in result.notes), result.notes
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "snacks", "location": "pantry"}})
+
+
+def test_giving_up_ends_the_trying(synth, runner) -> None:
+    run(synth, runner, "Look for the soda in the pantry; if it's not there, give up and head to the charger.",
+        {"robot_at": "charger"})
+
+
+def test_a_condition_the_robot_cannot_check_is_refused_not_dropped(synth) -> None:
+    refused(synth, "Bring the butter to the desk, but only if the desk is tidy.", quoting="the desk is tidy")
+
+
+def test_attempts_counted_on_the_step_itself(synth, runner) -> None:
+    result = run(synth, runner, "Try to grab the bread from the pantry up to four times, then leave it on the desk.",
+                 {"must_place_category_at": {"category": "bread", "location": "desk"}}, variant={"fail": {"pick": 3}})
+    assert "the robot tries each pick up to 4 times" in result.notes
+    result = run(synth, runner, "Pick up the snacks. Keep trying if it doesn't work at first. Then put them on the table.",
+                 {"must_place_category_at": {"category": "snacks", "location": "table"}}, variant={"fail": {"pick": 2}})
+    assert any("up to 5 times" in n for n in result.notes), result.notes
+
+
+def test_do_the_same_in_the_next_sentence(synth, runner) -> None:
+    run(synth, runner, "Leave the bread on the desk. Then do the same with the snacks.",
+        {"must_place_category_at": [{"category": "bread", "location": "desk"}, {"category": "snacks", "location": "desk"}]})
+
+
+def test_a_bare_thing_then_a_bare_place_is_where_it_goes(synth, runner) -> None:
+    result = run(synth, runner, "Um, so, the snacks. Desk, please.",
+                 {"must_place_category_at": {"category": "snacks", "location": "desk"}})
+    assert any("where to take the snacks" in n for n in result.notes), result.notes
+
+
+def test_an_obligation_says_where_a_thing_should_end_up(synth, runner) -> None:
+    run(synth, runner, "The snacks have to be on the dining table before lunch.",
+        {"must_place_category_at": {"category": "snacks", "location": "table"}})
+
+
+def test_bring_whichever_you_get_delivers_the_alternative_in_hand(synth, runner) -> None:
+    prompt = "Fetch the bread from the pantry; if there's none, the snacks will do. Take whichever you get to the desk."
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "bread", "location": "desk"}})
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "snacks", "location": "desk"}}, variant={"remove": ["bread"]})
+
+
+def test_two_things_for_the_operator_at_a_surface_are_put_down_there_one_by_one(synth, runner) -> None:
+    run(synth, runner, "I'm sitting at the desk: bring me the bread and a soda.",
+        {"must_place_category_at": {"category": "bread", "location": "desk"}, "must_hold_category": "soda"})
+
+
+def test_a_room_ruled_out_takes_its_furniture_out_of_every_search(synth, runner) -> None:
+    result = run(synth, runner, "Bring the butter to the desk without going through the kitchen.",
+                 {"must_place_category_at": {"category": "butter", "location": "desk"}}, variant={"move": {"butter": "table_tabletop"}})
+    searched = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    assert not {"fridge", "pantry", "kitchen"} & set(searched), searched
+    refused(synth, "Get the bread from the pantry to the table, but stay away from the pantry.", quoting="pantry")
+
+
+def test_not_from_one_place_then_another_narrows_the_search(synth, runner) -> None:
+    result = run(synth, runner, "Fetch the soda, but not from the fridge; try the desk.",
+                 {"must_hold_category": "soda"}, variant={"move": {"soda": "desk_desktop"}})
+    searched = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    assert "fridge" not in searched, searched
+
+
+def test_a_state_to_make_sure_of_is_the_order_that_makes_it(synth, runner) -> None:
+    result = run(synth, runner, "Take the snacks to the table and make sure the pantry is shut at the end.",
+                 {"must_place_category_at": {"category": "snacks", "location": "table"}})
+    assert [n for n in _walk(result.tree["root"]) if n.get("action") == "close"], result.tree
+
+
+@pytest.mark.parametrize("prompt", [
+    "move the waste on the desk over to the dumpster",
+    "can robot take trash from desk to dumpster? thank youuuu",
+    "get the waste off the desk. put dumpster.",
+])
+def test_terse_and_plain_errands_keep_their_source(synth, runner, prompt: str) -> None:
+    run(synth, runner, prompt, {"must_place_category_at": [{"category": "waste", "location": "dumpster"},
+                                                           {"category": "waste", "location": "bin"}]})
+
+
+def test_a_hedged_second_belief_is_one_more_place_to_look(synth, runner) -> None:
+    run(synth, runner, "The snacks are in the pantry, or maybe I put them on the desk. Bring them to the table.",
+        {"must_place_category_at": {"category": "snacks", "location": "table"}}, variant={"move": {"snacks": "desk_desktop"}})
+
+
+def test_a_place_ruled_out_for_putting_down_is_not_visited_at_all(synth) -> None:
+    result = synth.synthesize("Leave the bread somewhere in the office, anywhere but the bin.")
+    places = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    assert "bin" not in places and "desk" in places, places
+
+
+def test_a_purpose_after_a_trip_is_the_next_step(synth, runner) -> None:
+    run(synth, runner, "Head over to the desk to pick up the waste, then drop it in the dumpster.",
+        {"must_place_category_at": {"category": "waste", "location": "dumpster"}})
+
+
+@pytest.mark.parametrize("prompt", [
+    "Take the soda to the desk, but keep out of the dining room.",
+    "take the soda to the desk and avoid the dining room pls",
+])
+def test_keeping_out_of_a_place_rules_it_out(synth, runner, prompt: str) -> None:
+    result = run(synth, runner, prompt, {"must_place_category_at": {"category": "soda", "location": "desk"}})
+    searched = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    assert "table" not in searched and "dining" not in searched, searched
+
+
+def test_a_route_note_and_texting_shorthand(synth, runner) -> None:
+    run(synth, runner, "fridge -> butter -> desk", {"must_place_category_at": {"category": "butter", "location": "desk"}})
+    run(synth, runner, "pls grab whatever's in the fridge n take it 2 the table",
+        {"must_place_category_at": [{"category": "butter", "location": "table"}, {"category": "soda", "location": "table"}]})

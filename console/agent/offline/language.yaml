@@ -56,6 +56,13 @@ abbreviations:
   whats: what is
   wheres: where is
   teh: the
+  n: and
+  bc: because
+  cuz: because
+  coz: because
+  pl: please
+  sth: something
+  smth: something
 
 # Words and phrases that carry no task content anywhere (politeness, greetings, chatter glue).
 # Each is consumed as filler by the coverage accounting; longest phrases first is the reader's job.
@@ -204,12 +211,15 @@ idle_phrases: [wherever it is, wherever they are, wherever it may be, wherever y
                if you get a chance, when you can, if you can, heads up, just so you know, fyi,
                by the way, not sure which, not sure where, no idea which, i am not sure which,
                i do not know which, not sure, i guess, i think, i suppose, i reckon, obviously,
-               of course, to be honest, honestly, you know]
+               of course, to be honest, honestly, you know, until further notice, until i say otherwise,
+               until i tell you otherwise, until you hear from me, until i say so, until i am back,
+               while you are there, while you are at it, while you are in there, while you are over there]
 
 # Words that may stand after a thing without changing which thing it is ("the rubbish *sitting*
 # on the desk", "the one on the desk *alone*").
 trailing_participles: [sitting, lying, kept, stored, located, left, placed, waiting, standing,
-                       alone, there, here, over, out, again]
+                       alone, there, here, over, out, again, currently, presently, still, now, already,
+                       usually, normally, right now, at the moment]
 
 # "the first one", "the latter": a pick from the list of names the command gave just before.
 ordinals: {first: 0, former: 0, second: 1, third: 2, fourth: 3, fifth: 4, last: -1, latter: -1,
@@ -224,7 +234,7 @@ retry_phrases: [try again, retry, try once more, try it again, have another go, 
                 another go, another try, have another try, keep trying, try a second time, redo it,
                 attempt it again, try that again]
 failure_words: [fails, fail, failed, slips, slipped, misses, missed, drops, dropped, does not work,
-                did not work, goes wrong, went wrong, is unsuccessful]
+                did not work, goes wrong, went wrong, is unsuccessful, not work, not working]
 attempt_words: [goes, tries, attempts, times, shots]
 
 # A time limit on the whole task: "within two minutes", "give up after 90 seconds".

@@ -145,6 +145,11 @@ class Normalizer:
         """The contract word a misspelt ``word`` stands for, or ``word`` itself."""
         if word in PUNCTUATION or not word.isalpha() or word in self.known:
             return word
+        if re.search(r"(.)\1\1", word):  # "pleeeease", "sooo": a letter held down
+            for run in (2, 1):
+                squeezed = re.sub(r"(.)\1{2,}", lambda m: m.group(1) * run, word)
+                if squeezed in self.known or _english()[squeezed]:
+                    return squeezed
         frequency = _english()[word]
         if frequency and (frequency >= RARE_WORD or len(word) < 5):
             return word
@@ -174,6 +179,9 @@ def _clean(text: str) -> str:
     """Lower case, plain quotes and dashes, no emoji or symbols, arrows as '->', no '!!!'."""
     text = unicodedata.normalize("NFKC", text)
     text = _ARROWS.sub(" -> ", text)
+    text = re.sub(r"(?<=\w)\s*[&+]\s*(?=\w)", " and ", text)  # "bread & butter", "soda+snacks"
+    text = re.sub(r"\b2 (?=(?:the|my|me|you|us|her|him|them)\b)", "to ", text, flags=re.IGNORECASE)  # "take it 2 the table"
+    text = re.sub(r"\b4 (?=(?:me|you|us|her|him|them)\b)", "for ", text, flags=re.IGNORECASE)  # "get it 4 me"
     out: list[str] = []
     for ch in text:
         if ch in "\u2018\u2019\u02bc`\u00b4":

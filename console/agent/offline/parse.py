@@ -232,7 +232,7 @@ class ClauseParser:
         if not sentences:
             raise Refusal("the command is empty: say what the robot should do")
         clauses: list[Clause] = []
-        self.unread: list[tuple[list[str], Refusal]] = []
+        self.unread: list[tuple[list[str], Refusal, set[str]]] = []
         self.last_verbal: Clause | None = None
         self.retries: dict[str, int] = {}
         self.time_limit: float | None = None
@@ -253,6 +253,7 @@ class ClauseParser:
                 self.consumed_aside = following
             clauses += self._sentence(condition or sentence.tokens, number, condition is not None)
         self._judge_unread(clauses)
+        _corrected(clauses, self.notes)
         _scratched(clauses, self.notes)
         _put_away(clauses, self.notes)
         _announcements(clauses)
@@ -301,9 +302,9 @@ class ClauseParser:
         return True  # "Soda check: should the fridge have one, ...": "one" is a soda
 
     def _merged(self, heading: Sentence, body: Sentence) -> Sentence | None:
-        if heading.tokens[:1] in (["empty"], ["clear"], ["tidy"]) and not {"to", "into", "onto"} & set(heading.tokens):
+        if heading.tokens[:1] in (["empty"], ["clear"], ["tidy"], ["clean"]) and not {"to", "into", "onto"} & set(heading.tokens):
             moved = _bulk_goal_as_move(body.tokens)  # "clear out the kitchen: everything in the fridge goes ..."
-            if moved != body.tokens:
+            if moved != body.tokens or _goal_as_goes(body.tokens) != body.tokens or set(body.tokens) & GOAL_VERBS:
                 self.notes.append(f"read '{' '.join(heading.tokens)}' as the heading of what follows it")
                 return Sentence(moved, question=body.question)
         head = [t for t in heading.tokens if t not in DETERMINERS]
@@ -348,8 +349,11 @@ class ClauseParser:
     def _judge_unread(self, clauses: list[Clause]) -> None:
         named = {name for c in clauses for m in c.mentions("", *c.args) for name in m.names}
         named |= {m for c in clauses for m in ([self.discourse.operator_at] if c.role == "operator_at" else [])}
-        for tokens, refusal in self.unread:
+        for tokens, refusal, markers in self.unread:
             text = " ".join(tokens)
+            if markers & CONDITION_MARKERS and self.carries_meaning(tokens):
+                raise Refusal(f"I can not check '{text}' with this robot's skills ({self._capabilities()}), "
+                              "and the command depends on it")
             if not self.carries_meaning(tokens):
                 self.notes.append(f"ignored '{text}': nothing in it for the robot to do")
                 continue
@@ -418,8 +422,10 @@ class ClauseParser:
         return False
 
     def _sentence(self, tokens: list[str], number: int, condition: bool) -> list[Clause]:
+        self.sentence_tokens = tokens
         out: list[Clause] = []
         previous: Clause | None = None
+        tokens = _drop_idle_clauses(tokens)
         for chunk in self.split_clauses(_bulk_goals_as_moves(_inverted_condition(tokens))):
             if condition and not out:
                 chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
@@ -444,7 +450,7 @@ class ClauseParser:
                 continue
             if self._bare_list(chunk.tokens):
                 continue  # "I'll name three spots: the desk, the charger, the table.
-            if previous is None and (chunk.markers & {"otherwise", "if_needed"} or (
+            if previous is None and (chunk.markers & {"otherwise", "if_needed"} or _do_the_same(chunk.tokens) is not None or (
                     chunk.markers & {"then", "and"} and not self.has_command(chunk.tokens))):
                 previous = self.last_verbal  # "Get me a soda. If there's none, butter's fine." / "Then the bread."
             try:
@@ -456,7 +462,7 @@ class ClauseParser:
                 tail = chunk.tokens[len(chunk.tokens) - chunk.tokens[::-1].index(",") :] if "," in chunk.tokens else []
                 if tail and not self.has_command(chunk.tokens) and self._bare_list(tail):
                     continue  # "the kitchen has two cupboards, the fridge and the pantry"
-                self.unread.append((chunk.tokens, refusal))
+                self.unread.append((chunk.tokens, refusal, set(chunk.markers)))
                 continue
             for clause in parsed:
                 out.append(clause)
@@ -556,8 +562,12 @@ class ClauseParser:
 
     def begins_clause(self, tokens: list[str], i: int) -> bool:
         """Whether a new clause (a verb, a statement, an out-of-contract request) starts at i."""
+        while i + 1 < len(tokens) and tokens[i] in HEDGES:
+            i += 1  # "..., or *maybe* I put it in the fridge"
         if i < len(tokens) and tokens[i] in ("i", "we") and i + 1 < len(tokens) and tokens[i + 1] not in ("mean",):
             return True  # "..., I want to nibble on those": the operator speaks of themself
+        if _state_goal(tokens[i:]) != tokens[i:]:
+            return True  # "... and make sure the fridge is closed"
         i = _skip_lead_ins(tokens, i)
         if i < len(tokens) and (tokens[i] in ("not", "never", "without", "avoid")
                                 or tokens[i : i + 2] == ["do", "not"]):
@@ -590,7 +600,9 @@ class ClauseParser:
         special = self._operator_forms(clause, tokens)
         if special is not None:
             return special
-        tokens = _bulk_goal_as_move(_empty_as_move(tokens))
+        tokens = _keep_out(self._route_note(_state_goal(_bulk_goal_as_move(_empty_as_move(tokens)))))
+        if "without" in chunk.markers and tokens and tokens[0] in GOING:
+            tokens = ["go", *tokens[1:]]  # "... without going through the kitchen": not going there
         same = _do_the_same(tokens)
         if same is not None and previous is not None and previous.verb is not None:
             clause.verb, clause.role, clause.inherited = previous.verb, previous.role, True
@@ -599,7 +611,7 @@ class ClauseParser:
                 if key in previous.args and key not in clause.args:
                     clause.args[key] = [m for m in previous.args[key] if m.kind != "thing"]
             return [clause] + (self.parse_chunk(Chunk({"and"}, more), sentence, clause) if more else [])
-        if tokens[:1] == ["not"] and len(tokens) > 2 and tokens[1] in ("in", "on", "at", "into", "onto", "to") \
+        if tokens[:1] == ["not"] and len(tokens) > 2 and tokens[1] in ("in", "on", "at", "into", "onto", "to", "from", "out") \
                 and previous is not None:
             tokens = ["except", *tokens[2:]]  # "..., not in the fridge, in the other cupboard"
         elif tokens[:1] == ["not"] and previous is not None and self.lex.match_verb(tokens, 1) is None \
@@ -688,6 +700,10 @@ class ClauseParser:
 
     def _verb(self, clause: Clause, tokens: list[str], previous: Clause | None) -> list[str]:
         """Find the clause's verb; returns the tokens after it."""
+        give_up = next((p for p in GIVE_UP if tuple(tokens[: len(p)]) == p), None)
+        if give_up is not None:
+            clause.role = "scratch"  # "..., give up and go to the charger": the trying ends there
+            return [t for t in tokens[len(give_up):] if t not in ("on", "it", "that", "them", "trying")]
         hit = self.lex.match_verb(tokens, 0)
         if hit is None:
             fixed = self._verb_typo(tokens)
@@ -741,6 +757,19 @@ class ClauseParser:
         if previous is not None and previous.verb is not None:
             clause.verb, clause.role, clause.inherited = previous.verb, previous.role, True
             return tokens
+        bare = _strip_det([t for t in tokens if t not in FILLER_WORDS and t not in (",", "the")])
+        named = self.grounder.ground(bare, THING + PLACE) if bare and len(bare) <= 4 else None
+        if named is not None and named.entity is not None and not named.corrections:
+            if not named.entity.is_place:  # "So, um, the butter... it's in the fridge": what the command is about
+                self._remember(Mention("thing", [named.entity.name], [named.entity.kind], text=" ".join(bare)))
+                self.notes.append(f"read '{' '.join(bare)}' as what the command is about")
+                clause.role = "noop"
+                return []
+            if self.discourse.things and (sense := self._transfer_sense()) is not None:
+                thing = self.discourse.things[0]  # "... Table, please.": where that thing goes
+                self.notes.append(f"read '{' '.join(tokens)}' as where to take the {thing}")
+                clause.verb, clause.role = sense, sense.role
+                return ["it", "to", *bare]
         raise Refusal(f"no skill for '{' '.join(tokens[:3])}': this robot can only {self._capabilities()}")
 
     def _verbless_transfer(self, tokens: list[str]) -> VerbSense | None:
@@ -827,6 +856,7 @@ class ClauseParser:
             return self._operator_at(clause, tokens)
         if tokens[0] == "there" and len(tokens) > 1 and tokens[1] in COPULAS:
             return self._belief(clause, tokens[2:], subject=None)
+        tokens = _goal_as_goes(tokens)  # "the butter needs to be in the fridge": it goes there
         verbs = COPULAS | GOAL_VERBS  # "the bread goes in the fridge", "it ends up on the table"
         for p in range(1, min(len(tokens), 14)):
             if tokens[p] in verbs and self._looks_like_subject(tokens[:p]):
@@ -880,7 +910,8 @@ class ClauseParser:
         if any(t in ("no", "not", "nothing", "none") for t in rest[:3]):
             clause.absence = True
             rest = [t for t in rest if t not in ("none", "nothing")]  # "if there are none"
-        while rest and (rest[0] in COPULA_FILLERS or rest[0] in ("no", "some", "any")):
+        while rest and (rest[0] in COPULA_FILLERS or rest[0] in ("no", "some", "any")) \
+                and not (clause.goal and rest[0] == "to"):  # "the soda goes *to* the desk"
             rest = rest[1:]
         if rest[:1] == ["gone"] and len(rest) > 1 and _match_prep(rest, 1) is None and rest[1] not in ("and", ","):
             rest = rest[2:]  # "the bread has gone stale": how it is, not that it is missing
@@ -963,6 +994,11 @@ class ClauseParser:
         """Read the direct object and prepositional phrases; returns the tokens of a second clause
         if another verb starts mid-way."""
         tokens = _drop_relative(tokens)
+        if clause.role == "place" and tokens and _match_prep(tokens, 0) is None and not clause.direct:
+            core = _strip_det([t for t in tokens if t not in FILLER_WORDS])
+            whole = self.grounder.longest(core, 0) if core else None
+            if whole is not None and whole[0] == len(core) and all(e.is_place for e in whole[1]):
+                tokens = ["it", "on", *tokens]  # "get bread. put desk.": put it on the desk
         segments: list[tuple[str, list[str]]] = []
         prep, current = "", []
         i = 0
@@ -984,6 +1020,10 @@ class ClauseParser:
                 prep, current = "except", []
                 i += 1
                 continue
+            if token == "to" and (current or segments) and i + 1 < len(tokens) and self._verb_starts(tokens, i + 1) \
+                    and (prep != "" or segments):  # "go to the desk *to pick up* the waste": then that
+                segments.append((prep, current))
+                return self._finish(clause, segments, default_want) or tokens[i + 1 :]
             hit = _match_prep(tokens, i)
             if hit is not None and not (hit[0] == "at" and tokens[i] == "by" and i + 1 < len(tokens)
                                         and tokens[i + 1] == "way"):
@@ -1043,7 +1083,7 @@ class ClauseParser:
     def _verb_starts(self, tokens: list[str], i: int) -> bool:
         if tokens[i - 1] in DETERMINERS or self.grounder.is_name_start(tokens, i):
             return False
-        if i >= 2 and tokens[i - 2] in ("where", "wherever") and tokens[i - 1] in ("you", "i", "we", "it", "they"):
+        if i >= 2 and tokens[i - 2] in ("where", "wherever", "whichever", "whatever") and tokens[i - 1] in ("you", "i", "we", "it", "they"):
             return False  # "to where you started": a place described by a clause, not a new order
         if self._inside_name(tokens, i):
             return False  # "a soft *drink*": part of a vocabulary phrase that began earlier
@@ -1150,6 +1190,20 @@ class ClauseParser:
         if place is None:
             raise Refusal(f"I do not know where the {entity.name} is now ('{text}'): name the place")
         return self._remember(Mention("place", [place], text=text))
+
+    def _route_note(self, tokens: list[str]) -> list[str]:
+        """"pantry -> bread -> table": a place, a thing, a place — moving the thing from one to the other."""
+        if len(tokens) < 5 or tokens.count("to") != 2 or "," in tokens:
+            return tokens
+        first, second = tokens.index("to"), len(tokens) - 1 - tokens[::-1].index("to")
+
+        def only(words: list[str], place: bool) -> bool:
+            hit = self.grounder.longest(_strip_det(words), 0) if _strip_det(words) else None
+            return hit is not None and hit[0] == len(_strip_det(words)) and all(e.is_place == place for e in hit[1])
+
+        if only(tokens[:first], True) and only(tokens[first + 1 : second], False) and only(tokens[second + 1 :], True):
+            return ["move", *tokens[first + 1 : second], "from", *tokens[:first], "to", *tokens[second + 1 :]]
+        return tokens
 
     def _seen_at(self, category: str) -> str | None:
         """The one place the robot last saw objects of ``category``, said back in a note."""
@@ -1328,8 +1382,16 @@ class ClauseParser:
         """Clauses about trying a step again: "if the grab fails" (which step) and "just try again
         (two or three goes is fine)" (how often). They become ``self.retries``: role -> attempts."""
         tokens = chunk.tokens
+        if self._inline_attempts(chunk):
+            return False
+        if chunk.markers & {"if", "if_so", "otherwise"} and _has_phrase(self.sentence_tokens, RETRY_PHRASES) \
+                and _has_phrase(self.sentence_tokens, FAILURE_WORDS) and not self.has_command(tokens) \
+                and not self.names_in(tokens):
+            return True  # "keep trying *if it does not work the first time*": when to retry, said with the retry
         if "if" in chunk.markers and _has_phrase(tokens, FAILURE_WORDS):
             role = self._role_named(tokens)
+            if role is None and _has_phrase(self.sentence_tokens, RETRY_PHRASES) and self.last_verbal is not None:
+                role = self.last_verbal.role  # "keep trying if it does not work the first time"
             if role is not None:
                 self.retry_role = role
                 if not _has_phrase(tokens, RETRY_PHRASES):
@@ -1340,10 +1402,34 @@ class ClauseParser:
         if role is None:
             return False
         counts = [n for n in (_number(t) for t in [*tokens, *self.next_aside]) if n]  # "(two or three goes)"
-        attempts = max(counts) if counts else 2
+        attempts = max(counts) if counts else KEEP_TRYING if _has_phrase(tokens, [("keep", "trying")]) else 2
         self.retries[role] = max(attempts, 2)
         self.notes.append(f"the robot tries each {role} up to {self.retries[role]} times")
         return True
+
+    def _inline_attempts(self, chunk: Chunk) -> bool:
+        """"Try to pick up the soda up to three times": the count of attempts is on the step itself.
+        Sets the retries for that step's role and takes the count out of the clause."""
+        tokens = chunk.tokens
+        start = _skip_lead_ins(tokens, 0)
+        if not {"try", "attempt"} & set(tokens[: start + 1]):
+            return False
+        start = max(k for k in range(start + 1) if tokens[k] in ("try", "attempt"))
+        for k in range(start + 1, len(tokens) - 1):
+            number = _number(tokens[k])
+            if number and tokens[k + 1] in ATTEMPT_WORDS | {"time", "try", "attempt", "go"}:
+                cut = k - 2 if tokens[k - 2 : k] == ["up", "to"] else k - 1 if tokens[k - 1] in ("max", "maximum") else k
+                rest = [*tokens[:cut], *tokens[k + 2 :]]
+                body = rest[start + 1 :]
+                body = body[1:] if body[:1] in (["to"], ["and"]) else body
+                role = self.lex.match_verb(body, 0)
+                if role is None:
+                    return False
+                self.retries[role[0].role] = max(number, 1)
+                self.notes.append(f"the robot tries each {role[0].role} up to {number} times")
+                chunk.tokens = rest
+                return True
+        return False
 
     def _role_named(self, tokens: list[str]) -> str | None:
         """The skill role a clause names by a verb or its noun ("the grab", "the pick-up")."""
@@ -1431,6 +1517,8 @@ class ClauseParser:
                     return None
                 exclude, words = [left.entity.name], words[:k]
         core = [w for w in words if w not in DETERMINERS or w in ("one", "all", "both", "every", "each", "any")]
+        if set(core) & {"them", "they", "those", "these", "it"}:
+            return None  # "put them both on the table": the things just named
         if not core or not set(core) & VAGUE_HEADS or _ordinal(words) is not None or "other" in core:
             return None
         if set(core) <= {"both", "all", "each", "one", "every", "any"} and not exclude:
@@ -1502,6 +1590,8 @@ class ClauseParser:
 
 NUMBERS: dict[str, int] = LANGUAGE["numbers"]
 RETRY_PHRASES = [tuple(p.split()) for p in LANGUAGE["retry_phrases"]]
+KEEP_TRYING = 5
+"""Attempts for "keep trying" with no count: bounded, and said in a note."""
 FAILURE_WORDS = [tuple(p.split()) for p in LANGUAGE["failure_words"]]
 ATTEMPT_WORDS = frozenset(LANGUAGE["attempt_words"])
 
@@ -1549,6 +1639,10 @@ FILLER_WORDS = FILLERS | frozenset(w for w in LANGUAGE["filler"] if " " not in w
 SCRATCH_VERBS = [tuple(p.split()) for p in ("scratch", "forget", "forget about", "cancel", "never mind",
                                           "leave out", "cross out", "cross off", "strike", "scrap")]
 SWAP_VERBS = {"swap", "switch", "exchange", "trade", "interchange"}
+GIVE_UP = [tuple(p.split()) for p in ("give up", "stop trying", "quit trying", "call it off", "call it a day",
+                                      "abandon it", "abort", "quit")]
+CONDITION_MARKERS = frozenset({"if", "unless", "if_so", "while", "if_needed"})
+"""Connective tags of a clause the rest of the command depends on: never set aside as a remark."""
 SUBJECTS = frozenset({"i", "we", "someone", "somebody", "they", "he", "she", "you", "my", "our", "your"})
 PUT_PAST = frozenset({"left", "put", "dropped", "placed", "stored", "kept", "forgot", "set", "stashed", "stuck"})
 MODALS = frozenset({"might", "may", "must", "could", "probably", "have", "has", "had", "maybe", "think", "i", "already"})
@@ -1559,6 +1653,24 @@ TRAILING_PARTICIPLES = frozenset(LANGUAGE["trailing_participles"])
 ORDINALS: dict[str, int] = LANGUAGE["ordinals"]
 LIST_WORDS = frozenset({"one", "ones", "of", "them", "those", "these", "two", "three", "four", "spots",
                         "places", "things", "items", "mentioned", "named", "listed", "i", "said"})
+
+
+def _drop_idle_clauses(tokens: list[str]) -> list[str]:
+    """Idle phrases that begin with a connective ("until further notice", "if you get a chance",
+    "when you can"), removed before the sentence is cut at that connective."""
+    out: list[str] = []
+    i = 0
+    while i < len(tokens):
+        hit = next((p for p in IDLE_PHRASES if match_marker(list(p), 0) is not None and len(p) > 1
+                    and tuple(tokens[i : i + len(p)]) == p), None)
+        after = tokens[i + len(hit)] if hit is not None and i + len(hit) < len(tokens) else None
+        if hit is not None and (after is None or after in (",", ".", ";", "!", "?")
+                                or match_marker(tokens, i + len(hit)) is not None):  # not "if you can *not* ..."
+            i += len(hit)
+            continue
+        out.append(tokens[i])
+        i += 1
+    return out
 
 
 def _drop_idle(tokens: list[str]) -> list[str]:
@@ -1794,6 +1906,50 @@ def _inverted_condition(tokens: list[str]) -> list[str]:
     return [*tokens[:k], "if", *tokens[k + 1 : comma], *tokens[comma:]]
 
 
+OBLIGATIONS = [tuple(p.split()) for p in ("needs to be", "need to be", "has to be", "have to be", "must be",
+                                          "ought to be", "needs to go", "need to go", "has to go", "have to go",
+                                          "must go", "ought to go", "needs to end up", "has to end up", "must end up")]
+
+
+def _goal_as_goes(tokens: list[str]) -> list[str]:
+    """"X needs to be / has to go / must end up in Y" is where X should go (not a belief about where
+    it is, which "should be" may be)."""
+    for k in range(1, len(tokens)):
+        hit = next((p for p in OBLIGATIONS if tuple(tokens[k : k + len(p)]) == p), None)
+        if hit is not None and k + len(hit) < len(tokens) and _match_prep(tokens, k + len(hit)) is not None:
+            return [*tokens[:k], "goes", *tokens[k + len(hit) :]]
+    return tokens
+
+
+HEDGES = frozenset({"maybe", "perhaps", "probably", "possibly"})
+GOING = frozenset({"going", "passing", "driving", "entering", "visiting", "stopping", "heading", "walking", "cutting"})
+STATE_GOALS = [tuple(p.split()) for p in ("make sure", "make sure that", "ensure", "ensure that", "see that",
+                                          "see to it that", "check that", "be sure")]
+
+
+KEEP_OUT = [tuple(p.split()) for p in ("stay out of", "keep out of", "stay away from", "keep away from",
+                                      "steer clear of", "keep clear of", "stay clear of", "avoid")]
+
+
+def _keep_out(tokens: list[str]) -> list[str]:
+    """"..., but stay out of the kitchen", "avoid the dining room": a place ruled out."""
+    lead = next((p for p in KEEP_OUT if tuple(tokens[: len(p)]) == p), None)
+    return ["except", *tokens[len(lead):]] if lead is not None and len(tokens) > len(lead) else tokens
+
+
+def _state_goal(tokens: list[str]) -> list[str]:
+    """"Make sure the fridge is closed (at the end)": the state to bring about, as the order that
+    brings it about ("close the fridge"); "... stays open" likewise."""
+    lead = next((p for p in sorted(STATE_GOALS, key=len, reverse=True) if tuple(tokens[: len(p)]) == p), None)
+    if lead is None:
+        return tokens
+    rest = tokens[len(lead):]
+    for k in range(1, len(rest) - 1):
+        if rest[k] in ("is", "are", "stays", "remains", "gets", "ends") and rest[k + 1] in ("closed", "shut", "open"):
+            return ["close" if rest[k + 1] in ("closed", "shut") else "open", *rest[:k], *rest[k + 2 :]]
+    return tokens
+
+
 def _bulk_goals_as_moves(tokens: list[str]) -> list[str]:
     """:func:`_bulk_goal_as_move` on every part of a sentence that begins after ';' (before the
     sentence is cut into clauses, whose "and" would split the subject)."""
@@ -1830,6 +1986,27 @@ def _put_away(clauses: list[Clause], notes: list[str]) -> None:
         if things and things <= placed:
             clause.role = "noop"
             notes.append(f"read '{clause.text}' as the step before")
+
+
+def _corrected(clauses: list[Clause], notes: list[str]) -> None:
+    """"Take the snacks to the office. No wait, take them to the table": a clause after a
+    correction replaces the order before it; one with no verb of its own ("..., I mean to the
+    table") changes only what it names (where to, where from)."""
+    for i, clause in enumerate(clauses):
+        if "correction" not in clause.markers or clause.role in (None, "noop"):
+            continue
+        earlier = next((c for c in reversed(clauses[:i]) if c.verb is not None and c.role not in ("noop", "belief")), None)
+        if earlier is None:
+            continue
+        if clause.inherited:
+            for key in ("to", "at", "from"):
+                if clause.args.get(key):
+                    earlier.args[key] = list(clause.args[key])
+            earlier.direct = [m for m in clause.direct if not m.pronoun] or earlier.direct
+            clause.role = "noop"
+        else:
+            earlier.role = "noop"
+        notes.append(f"read '{clause.text}' as a correction of '{earlier.text}'")
 
 
 def _scratched(clauses: list[Clause], notes: list[str]) -> None:
@@ -1933,9 +2110,15 @@ def _lemma_in(word: str, bases: set[str]) -> bool:
 
 
 def _skip_lead_ins(tokens: list[str], i: int) -> int:
+    """Past politeness and framing in front of the verb, and the commas between them ("so, um, ...")."""
     changed = True
+    start = i
     while changed and i < len(tokens):
         changed = False
+        if i > start and tokens[i] == ",":
+            i += 1
+            changed = True
+            continue
         for phrase in LEAD_INS:
             if tuple(tokens[i : i + len(phrase)]) == phrase:
                 i += len(phrase)

@@ -299,6 +299,11 @@ class Planner:
         if c.role == "belief" and things and (places or s is None):  # "if there is no soda in X", "if the soda is gone"
             self._start_branch(Search(things[0], places or self._default_places(things[0])), mode="fallback")
             return True
+        if s is None and c.role in ("detect", "pick") and things and "if" in c.markers:
+            # "if you can't find the soda in the fridge, ...": that search, and what follows if it fails
+            self._start_branch(Search(things[0], places or self._default_places(things[0]), pick=c.role == "pick"),
+                               mode="fallback")
+            return True
         self._open_fallback()
         return False
 
@@ -452,11 +457,14 @@ class Planner:
         back = verb.back or c.back
         things = self._things([m for m in c.direct if m.kind == "thing"])
         dests = [m for m in c.mentions("", "to", "at") if m.kind != "thing"]
-        if c.negated:
-            self._forbid_places(self._places(dests, c))
+        if c.negated:  # "don't go into the dining room", "without going through the kitchen"
+            self._forbid_places(self._places(dests + [m for m in c.mentions("via") if m.kind == "place"], c))
             return
         if things and verb.transfer and (dests or c.recipient):
             sources = [m for m in c.mentions("from") if m.kind != "thing"]
+            if not sources and c.mentions("to") and c.mentions("at"):  # "move the waste on the desk to the bin"
+                sources = [m for m in c.mentions("at") if m.kind == "place"]
+                dests = [m for m in dests if m not in sources]
             self._transfer(c, [m for m in c.direct if m.kind == "thing"], dests, sources)
             return
         for m in c.mentions("with"):  # "come back with the bread (from the pantry)"
@@ -502,6 +510,9 @@ class Planner:
         places = self._sources(place_m, c)
         self._exclude(c)
         s = self.last_search
+        if s is not None and s.guessed and places and thing in (None, s.thing) and s in _walk(self.target):
+            self._narrow(s, places)  # "fetch the butter, not from the fridge; try the table"
+            return
         if (s is not None and self.target and self.target[-1] is s and not s.pick
                 and (thing is None or s.thing is None or thing == s.thing)):
             if places:
@@ -539,6 +550,8 @@ class Planner:
         if c.recipient:
             dests.append(Mention("operator"))
         self._exclude(c)
+        if not thing_m and self.state.holding == UNKNOWN and self._deliver_unnamed(dests):
+            return  # "grab whatever is in the pantry, bring it to the table"
         if not thing_m:
             thing = self._implicit_thing(c)
             thing_m = [Mention("thing", [thing])]
@@ -574,12 +587,7 @@ class Planner:
                 not dests or all(m.pronoun or m.kind == "here" for m in dests)):
             self.notes.append(f"leaving the {thing} alone")  # "but leave the snacks there"
             return
-        if thing == UNKNOWN and self.holding_unnamed and dests and dests[0].kind == "place" and self.pending_unnamed:
-            if self.pending_unnamed.count == 1:
-                self.target.append(Deliver("place", dests[0].names[0]))  # what "any one thing" turned out to be
-            else:
-                self.pending_unnamed.deliver = Deliver("place", dests[0].names[0])  # each one found, there
-            self.state, self.holding_unnamed, self.pending_unnamed = _State(None, dests[0].names[0]), False, None
+        if thing == UNKNOWN and self._deliver_unnamed(dests):
             return
         if thing is None or thing == UNKNOWN:
             raise Refusal(f"I do not know what to put down in '{c.text}': name the object")
@@ -704,6 +712,13 @@ class Planner:
         if self.state.holding not in (None, thing) and "pick" in self.lex.needs_empty_gripper:
             if self._defer(thing, sources):
                 return
+            if self._hand_over_at_a_spot():
+                return self._acquire(thing, sources, dest)
+            last = self.target[-1] if self.target else None
+            if self.state.holding == UNKNOWN and isinstance(last, Branch) and any(
+                    isinstance(i, Search) and i.pick and i.thing == thing for i in _walk([last])):
+                self.notes.append(f"read '{thing}' as whichever of the alternatives the robot got")
+                return  # "get a soda; if there is none, butter is fine. Bring whichever you get to me"
             holding = "something" if self.state.holding == UNKNOWN else self.state.holding
             raise Refusal(f"the robot holds one object at a time and would still hold {holding} "
                           f"when picking {thing}: say where to put the {holding} first")
@@ -741,6 +756,21 @@ class Planner:
         self.pending += [held, self._search_for(thing, sources)]
         self.state.holding = None
         self.state.here = None
+        return True
+
+    def _hand_over_at_a_spot(self) -> bool:
+        """"Bring me the snacks and a soda, I'm at the table": the held thing was carried to the
+        operator's place; when that place has a surface, it is put down there, which frees the
+        gripper for the next pick."""
+        last = self.target[-1] if self.target else None
+        spots = set(self.vocab.spawns) | set(self.spawn_locations)
+        if not (isinstance(last, Deliver) and last.mode == "return" and last.dest in spots
+                and last.dest == self.operator_at and "place" in self.lex.skills and "place" not in self.forbidden):
+            return False
+        self.notes.append(f"the robot puts the {self.state.holding} down at {last.dest}, where you are, "
+                          "to have its gripper free for the next thing")
+        last.mode = "place"
+        self.state.holding = None
         return True
 
     def _deliver_pending(self, c: Clause, dests: list[Mention]) -> bool:
@@ -797,7 +827,9 @@ class Planner:
         where = names[0]
         spots = set(self.vocab.spawns) | set(self.spawn_locations)
         if where not in spots and c.somewhere and where in self.vocab.rooms:
-            excluded = set(self._places([m for m in c.mentions("except") if m.kind == "place"], c)) | self.avoid
+            ruled_out = set(self._places([m for m in c.mentions("except") if m.kind == "place"], c))
+            self.avoid |= ruled_out  # "somewhere in the office, anywhere but the bin": not there at all
+            excluded = ruled_out | self.avoid
             inside = [p for p in self.vocab.locations if self.vocab.location_rooms.get(p) == where
                       and p not in excluded and p in self.spawn_locations]
             if not inside:
@@ -818,6 +850,18 @@ class Planner:
             self.state.holding = None
             self.beliefs[thing] = [where]  # it is there now, if anything asks for it again
         self.state.here = where
+
+    def _deliver_unnamed(self, dests: list[Mention]) -> bool:
+        """The destination of an unnamed pick still in hand ("grab any one thing ..., and leave it
+        on X"); False when there is none to deliver."""
+        if not (self.holding_unnamed and self.pending_unnamed and dests and dests[0].kind == "place"):
+            return False
+        if self.pending_unnamed.count == 1:
+            self.target.append(Deliver("place", dests[0].names[0]))  # what "any one thing" turned out to be
+        else:
+            self.pending_unnamed.deliver = Deliver("place", dests[0].names[0])  # each one found, there
+        self.state, self.holding_unnamed, self.pending_unnamed = _State(None, dests[0].names[0]), False, None
+        return True
 
     def _place_here(self, thing: str) -> None:
         here = self.state.here
@@ -975,7 +1019,15 @@ class Planner:
             raise Refusal(f"the robot holds one object at a time: say where to put "
                           f"{', '.join(n for n in names[:-1] if n)} before it picks {names[-1]}")
         if self.avoid:
-            _drop_candidates(self.items, self.avoid)
+            _drop_candidates(self.items, self._inside(self.avoid))
+            for item in _walk(self.items):
+                if isinstance(item, Search) and item.guessed and item.thing is not None:
+                    self._forget_guess(item.thing)  # say the places the search kept
+                    self._note_guess(item.thing, item.candidates)
+                    seen = [p for p in self.robot.places_of(item.thing, self.vocab.spawn_parents) if p not in item.candidates]
+                    if seen:
+                        self.notes.append(f"the robot last saw the {item.thing} at {', '.join(seen)}, which you "
+                                          "ruled out: it may not find it")
         for item in _walk(self.items):
             if isinstance(item, Search) and item.pick and item.thing in self.untouchable:
                 banned = self.untouchable[item.thing]
@@ -1034,6 +1086,13 @@ class Planner:
         known = "has no place that holds objects" if self.vocab.location_rooms else "is not said in the contract"
         self.notes.append(f"what stands in {where} {known}, so the robot searches every place that can hold objects")
         return self._all_places()
+
+    def _inside(self, places: set[str]) -> set[str]:
+        """The places and everything in them: a room's locations, a location's spawns."""
+        out = set(places)
+        out |= {loc for loc, room in self.vocab.location_rooms.items() if room in places}
+        out |= {spawn for spawn, loc in self.vocab.spawn_parents.items() if loc in out}
+        return out
 
     def _room_of(self, place: str) -> str | None:
         """The room a location or spawn stands in, if the vocabulary says."""
@@ -1151,8 +1210,14 @@ def _drop_opens(items: list[Item]) -> None:
 
 
 def _drop_candidates(items: list[Item], avoid: set[str]) -> None:
+    """Take the places the command rules out out of every search; a search left with nothing, or a
+    trip into one of them, is refused (the command contradicts itself)."""
     for item in _walk(items):
         if isinstance(item, Search):
             kept = [p for p in item.candidates if p not in avoid]
-            if kept:
-                item.candidates[:] = kept
+            if not kept:
+                raise Refusal(f"the command rules out {', '.join(sorted(set(item.candidates) & avoid))}, "
+                              f"but the {item.thing or 'search'} can only be looked for there")
+            item.candidates[:] = kept
+        elif isinstance(item, (Goto, Deliver)) and (where := getattr(item, "place", None) or getattr(item, "dest", None)) in avoid:
+            raise Refusal(f"the command both sends the robot to {where} and rules it out")
