@@ -464,3 +464,26 @@ def test_a_route_note_and_texting_shorthand(synth, runner) -> None:
     run(synth, runner, "fridge -> butter -> desk", {"must_place_category_at": {"category": "butter", "location": "desk"}})
     run(synth, runner, "pls grab whatever's in the fridge n take it 2 the table",
         {"must_place_category_at": [{"category": "butter", "location": "table"}, {"category": "soda", "location": "table"}]})
+
+
+@pytest.mark.parametrize("prompt, place", [
+    ("Grab the bread. Wait, no, grab the snacks instead. Take them to the desk.", "desk"),
+    ("Put the snacks on the table... no, on the desk.", "desk"),
+])
+def test_an_interjected_no_takes_back_what_was_just_said(synth, runner, prompt: str, place: str) -> None:
+    result = run(synth, runner, prompt, {"must_place_category_at": {"category": "snacks", "location": place}})
+    assert not any("will not go" in n for n in result.notes), result.notes
+    assert "bread" not in [n["params"].get("object") for n in _walk(result.tree["root"]) if n.get("action") == "pick"]
+
+
+def test_the_order_to_take_things_in(synth, runner) -> None:
+    result = run(synth, runner, "Put the bread and the butter on the desk, the butter first.",
+                 {"must_place_category_at": [{"category": "bread", "location": "desk"}, {"category": "butter", "location": "desk"}]})
+    picks = [n["params"].get("object") for n in _walk(result.tree["root"]) if n.get("action") == "pick"]
+    assert list(dict.fromkeys(picks)) == ["butter", "bread"], picks
+
+
+def test_terse_alternatives_then_a_delivery(synth, runner) -> None:
+    prompt = "get butter. if no butter, get bread. deliver to table."
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "butter", "location": "table"}})
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "bread", "location": "table"}}, variant={"remove": ["butter"]})

@@ -320,7 +320,7 @@ markers:
      make that, correction, on second thought, on second thoughts, change of plan, change of plans,
      never mind that, sorry i mean, no sorry, sorry no, no no, wait actually]
   otherwise:
-    [if no, if nope, if the answer is no, otherwise, else, or else, failing that, if not, if that fails, if unsuccessful,
+    ["if no ,", if nope, if the answer is no, otherwise, else, or else, failing that, if not, if that fails, if unsuccessful,
      if that does not work, if no luck, no luck there, no luck, if no luck there, if it is not,
      if it is not there, if not there, if not found, when not found, and if not]
   always:

@@ -425,7 +425,7 @@ class ClauseParser:
         self.sentence_tokens = tokens
         out: list[Clause] = []
         previous: Clause | None = None
-        tokens = _drop_idle_clauses(tokens)
+        tokens = _first_then_tail(_drop_idle_clauses(_interjected_corrections(tokens)))
         for chunk in self.split_clauses(_bulk_goals_as_moves(_inverted_condition(tokens))):
             if condition and not out:
                 chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
@@ -630,9 +630,12 @@ class ClauseParser:
             statement = self._statement(clause, tokens)
             if statement is not None:
                 return statement
+        tokens, order = _order_tail(tokens)
         rest = self._verb(clause, tokens, previous)
         antecedent = (list(self.discourse.things), list(self.discourse.thing_kinds), self.discourse.unnamed)
         more = self._arguments(clause, rest)
+        if order:
+            self._reorder(clause, order)
         if clause.negated:  # "grab any one thing, not the soda, and leave *it* on the desk"
             self.discourse.things, self.discourse.thing_kinds, self.discourse.unnamed = antecedent
         substitute = "instead" in tokens and "otherwise" in clause.markers | set(chunk.markers)
@@ -760,6 +763,11 @@ class ClauseParser:
         bare = _strip_det([t for t in tokens if t not in FILLER_WORDS and t not in (",", "the")])
         named = self.grounder.ground(bare, THING + PLACE) if bare and len(bare) <= 4 else None
         if named is not None and named.entity is not None and not named.corrections:
+            if not named.entity.is_place and clause.markers & CONDITION_MARKERS | {"otherwise"}:
+                clause.role = "belief"  # "if no soda, ...": a condition on that thing
+                clause.direct.append(self._remember(Mention("thing", [named.entity.name], [named.entity.kind],
+                                                            text=" ".join(bare))))
+                return []
             if not named.entity.is_place:  # "So, um, the butter... it's in the fridge": what the command is about
                 self._remember(Mention("thing", [named.entity.name], [named.entity.kind], text=" ".join(bare)))
                 self.notes.append(f"read '{' '.join(bare)}' as what the command is about")
@@ -1204,6 +1212,21 @@ class ClauseParser:
         if only(tokens[:first], True) and only(tokens[first + 1 : second], False) and only(tokens[second + 1 :], True):
             return ["move", *tokens[first + 1 : second], "from", *tokens[:first], "to", *tokens[second + 1 :]]
         return tokens
+
+    def _reorder(self, clause: Clause, order: list[list[str]]) -> None:
+        """"..., the bread first": the things the clause names, in the order the operator gave."""
+        wanted: list[str] = []
+        for words in order:
+            hit = self.grounder.ground(_strip_det(words), THING)
+            if hit.entity is None or hit.entity.is_place:
+                raise Refusal(f"I do not know which thing '{' '.join(words)}' is, to do it first")
+            wanted.append(hit.entity.name)
+        named = [n for m in clause.direct if m.kind == "thing" for n in m.names]
+        if not set(wanted) <= set(named):
+            raise Refusal(f"'{' '.join(order[0])} first' names something the clause does not")
+        rank = {name: k for k, name in enumerate(wanted)}
+        clause.direct.sort(key=lambda m: min((rank.get(n, len(rank)) for n in m.names), default=len(rank)))
+        self.notes.append(f"the robot takes the {wanted[0]} first, as you said")
 
     def _seen_at(self, category: str) -> str | None:
         """The one place the robot last saw objects of ``category``, said back in a note."""
@@ -1655,6 +1678,31 @@ LIST_WORDS = frozenset({"one", "ones", "of", "them", "those", "these", "two", "t
                         "places", "things", "items", "mentioned", "named", "listed", "i", "said"})
 
 
+INTERJECTIONS = frozenset({"no", "wait", "actually", "sorry", "oops", "hmm", "erm", "um", "uh", "nope", "oh"})
+SELF_CORRECTING = frozenset({"no", "wait", "sorry", "oops", "nope"})
+"""("actually" alone adds as often as it corrects: "actually, grab the soda too")"""
+
+
+def _interjected_corrections(tokens: list[str]) -> list[str]:
+    """"Wait, no, pick up the snacks instead", "... no, in the fridge": interjections set off by
+    commas that take back what was just said, read as the connective "no wait" (a correction)."""
+    out: list[str] = []
+    i = 0
+    while i < len(tokens):
+        if (i == 0 or tokens[i - 1] == ",") and tokens[i] in INTERJECTIONS:
+            j = i
+            while j < len(tokens) and (tokens[j] in INTERJECTIONS or tokens[j] == ","):
+                j += 1
+            run = tokens[i:j]
+            if "," in run and set(run) & SELF_CORRECTING and j < len(tokens) and tokens[j] not in ("need", "problem"):
+                out += ["no", "wait"]
+                i = j
+                continue
+        out.append(tokens[i])
+        i += 1
+    return out
+
+
 def _drop_idle_clauses(tokens: list[str]) -> list[str]:
     """Idle phrases that begin with a connective ("until further notice", "if you get a chance",
     "when you can"), removed before the sentence is cut at that connective."""
@@ -1937,6 +1985,38 @@ def _keep_out(tokens: list[str]) -> list[str]:
     return ["except", *tokens[len(lead):]] if lead is not None and len(tokens) > len(lead) else tokens
 
 
+def _first_then_tail(tokens: list[str]) -> list[str]:
+    """"..., soda first then snacks" at the end of a sentence: only the first one says the order
+    (the rest follow), so the "then ..." is not cut off as a clause of its own."""
+    if "," not in tokens:
+        return tokens
+    k = len(tokens) - 1 - tokens[::-1].index(",")
+    tail = tokens[k + 1 :]
+    if "first" in tail and "then" in tail and tail.index("first") + 1 == tail.index("then") and len(tail) <= 8 \
+            and not any(t in ("go", "come", "put", "bring", "take") for t in tail):
+        return tokens[: k + 1 + tail.index("first") + 1]
+    return tokens
+
+
+def _order_tail(tokens: list[str]) -> tuple[list[str], list[list[str]]]:
+    """"Take the bread and the butter to the table, the butter first" / "..., soda first then
+    snacks": the order to handle the things in, cut off the clause."""
+    if "first" not in tokens or "," not in tokens:
+        return tokens, []
+    k = len(tokens) - 1 - tokens[::-1].index(",")
+    tail = [t for t in tokens[k + 1 :] if t not in ("and", "please")]
+    if "first" not in tail or tail.index("first") == 0:
+        return tokens, []
+    f = tail.index("first")
+    order = [tail[:f]]
+    after = tail[f + 1 :]
+    if after[:1] == ["then"] and len(after) > 1:
+        order.append(after[1:])
+    elif after:
+        return tokens, []
+    return tokens[:k], order
+
+
 def _state_goal(tokens: list[str]) -> list[str]:
     """"Make sure the fridge is closed (at the end)": the state to bring about, as the order that
     brings it about ("close the fridge"); "... stays open" likewise."""
@@ -1993,7 +2073,7 @@ def _corrected(clauses: list[Clause], notes: list[str]) -> None:
     correction replaces the order before it; one with no verb of its own ("..., I mean to the
     table") changes only what it names (where to, where from)."""
     for i, clause in enumerate(clauses):
-        if "correction" not in clause.markers or clause.role in (None, "noop"):
+        if "correction" not in clause.markers or clause.role in (None, "noop", "scratch"):
             continue
         earlier = next((c for c in reversed(clauses[:i]) if c.verb is not None and c.role not in ("noop", "belief")), None)
         if earlier is None:

@@ -291,6 +291,9 @@ class Planner:
         if not places and not things and c.role in ("noop", "belief", "detect", "empty"):
             self.pending_negative = True
             return True
+        if s is not None and not places and c.role == "belief" and things == [s.thing]:
+            self.pending_negative = True  # "fetch soda. If no soda, ...": if that search fails
+            return True
         if s is not None and places and self._extends_search(c, s, places, things):
             self._extend(s, places, things[0] if things else None)
             if c.role == "pick" and not s.pick:
@@ -588,6 +591,12 @@ class Planner:
             self.notes.append(f"leaving the {thing} alone")  # "but leave the snacks there"
             return
         if thing == UNKNOWN and self._deliver_unnamed(dests):
+            return
+        last = self.target[-1] if self.target else None
+        if thing == UNKNOWN and dests and isinstance(last, Branch) and _picks([last]):
+            self.notes.append("the robot puts down whichever of the alternatives it got")
+            self._deliver("one it got", dests[0], c, placing=True)  # "fetch soda; if none, snacks. Deliver to desk."
+            self.state.holding = None
             return
         if thing is None or thing == UNKNOWN:
             raise Refusal(f"I do not know what to put down in '{c.text}': name the object")
