@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from textual import events
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
@@ -102,13 +103,16 @@ class MainScreen(Screen[None]):
             chosen = next((name for at, name in sorted(breakpoints or [], reverse=True) if dimension >= at), None)
             for _, name in breakpoints or []:
                 self.set_class(name == chosen, name)
-        self.query_one(Footer).compact = self.narrow
+        self.query_one(Footer).compact = self.compact_footer()
+
+    def compact_footer(self) -> bool:
+        return self.narrow
 
     def on_screen_resume(self) -> None:
         self.fit(self.app.size.width, self.app.size.height)
 
-    def on_resize(self) -> None:
-        self.query_one(Footer).compact = self.narrow
+    def on_resize(self, event: events.Resize) -> None:
+        self.fit(event.size.width, event.size.height)  # (runs before Screen's own breakpoint update)
 
     @property
     def view(self) -> str:

@@ -43,8 +43,10 @@ class ReplayScreen(MainScreen):
         #: Set by jump_to_end(): the rest of the log is applied without pauses.
         self.to_end = False
 
-    def on_mount(self) -> None:
-        super().on_mount()
+    def compact_footer(self) -> bool:
+        return True  # its own keys (end, space, n, +, -, esc) come on top of the console's
+
+    def on_mount(self) -> None:  # (MainScreen.on_mount runs after this one, as Textual calls both)
         self.command.display = False  # nothing to type: replay never talks to a robot
         self._show_progress()
         self.play()
