@@ -404,3 +404,17 @@ def test_names_said_before_a_reference_by_position_are_not_required(arm: Contrac
     prompt = "Three places: the desk, the charger and the table. Put the bread on the second of them."
     report = cross_check(prompt, arm, tree(seq(fetch("pantry", "bread"), *deliver("charger"))), world())
     assert report.ok and report.cross_checked and "the second of them" in report.unread
+
+
+def test_a_correction_voids_the_place_it_takes_back(arm: ContractView) -> None:
+    prompt = "Put the soda in the pantry... no, in the fridge."
+    assert rules(prompt, arm, tree(seq(fetch("table", "soda"), *deliver("fridge"))), world()) == []
+    assert rules(prompt, arm, tree(seq(fetch("table", "soda"), *deliver("pantry"))), world()) != []
+
+
+def test_each_thing_goes_where_its_own_phrase_says(arm: ContractView) -> None:
+    prompt = "Bring the soda to the table and the butter to the desk."
+    right = tree(seq(fetch("fridge", "soda"), *deliver("table"), fetch("fridge", "butter"), *deliver("desk")))
+    assert rules(prompt, arm, right, world()) == []
+    swapped = tree(seq(fetch("fridge", "soda"), *deliver("desk"), fetch("fridge", "butter"), *deliver("table")))
+    assert rules(prompt, arm, swapped, world()) != []

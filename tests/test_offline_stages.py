@@ -487,3 +487,26 @@ def test_terse_alternatives_then_a_delivery(synth, runner) -> None:
     prompt = "get butter. if no butter, get bread. deliver to table."
     run(synth, runner, prompt, {"must_place_category_at": {"category": "butter", "location": "table"}})
     run(synth, runner, prompt, {"must_place_category_at": {"category": "bread", "location": "table"}}, variant={"remove": ["butter"]})
+
+
+@pytest.mark.parametrize("variant, success", [
+    ({}, {"must_place_category_at": {"category": "bread", "location": "desk"}}),
+    ({"move": {"bread": "table_tabletop"}}, {"must_place_category_at": {"category": "bread", "location": "table"}}),
+])
+def test_a_condition_after_its_clause_gates_it(synth, runner, variant, success) -> None:
+    run(synth, runner, "Put the bread on the desk, but only if you find it in the pantry.", success, variant=variant)
+
+
+def test_a_thing_in_one_place_put_into_another(synth, runner) -> None:
+    result = run(synth, runner, "Put the waste that's in the bin into the dumpster.",
+                 {"must_place_category_at": [{"category": "waste", "location": "dumpster"}, {"category": "waste", "location": "desk"}]})
+    assert result.tree is not None
+
+
+def test_the_substitute_goes_where_the_first_choice_would_have(synth, runner) -> None:
+    run(synth, runner, "I'm at the desk. Bring me the butter, and if there's none, the snacks.",
+        {"must_hold_category": "snacks", "robot_at": "desk"}, variant={"remove": ["butter"]})
+
+
+def test_a_condition_on_an_unnamed_something_is_refused(synth) -> None:
+    refused(synth, "Bring the soda to the desk unless there's something on it already.", quoting="something")

@@ -632,6 +632,8 @@ class IntentReader:
         for i, seg in enumerate(segments):
             text_segments.setdefault(seg, []).append(i)
         operator: Mention | None = None
+        self._prev_place = -1
+        """Where the last place of the segment so far starts (what is put there comes after it)."""
         things: list[tuple[int, Mention]] = []  # objects by position: what "it" and "them" may be
         places: list[tuple[int, Mention]] = []
         for span in spans:
@@ -665,6 +667,7 @@ class IntentReader:
             if self._preceded_by(tokens, span.start, self.operator_place, reach=2):
                 operator = Mention(name=name, kind=kind, words=words, role="operator")
                 continue
+            self._prev_place = max((st for st, _ in places if segments[st] == segments[span.start]), default=-1)
             mention = self._place_role(tokens, span.start, name, kind, words, segments, text_segments, things)
             places.append((span.start, mention))
         taken = -1
@@ -677,6 +680,11 @@ class IntentReader:
                 last = earlier[-1]
                 places.append((i, self._place_role(tokens, i, last.name, last.kind, " ".join(same), segments,
                                                    text_segments, things)))
+        taken_back = _taken_back_at(tokens)
+        if taken_back is not None:  # "put it in the pantry... no, in the fridge": the pantry no longer counts
+            later = {m.role for start, m in places if start > taken_back}
+            places = [(start, m) for start, m in places
+                      if start > taken_back or m.role not in later | {"put", "destination", "end"}]
         intent.places.extend(m for _, m in sorted(places, key=lambda pair: pair[0]))
         wants = any(_match(tokens, i, self.operator_wants) for i in range(len(tokens)))
         intent.to_operator = wants
@@ -705,6 +713,13 @@ class IntentReader:
         if self._end_marker_in(tokens, seg_tokens):
             return Mention(name=name, kind=kind, words=words, role="end")
         before = [tokens[i] for i in seg_tokens]
+        later = [tokens[i] for i in text_segments.get(segments[start], []) if i > start]
+        lead = start - 1
+        while lead > 0 and tokens[lead] in ("the", "a", "an", "my", "your", "our", "this", "that"):
+            lead -= 1
+        if lead >= 0 and tokens[lead] in ("in", "on", "at") and set(later) & {"into", "onto", "to"} \
+                and (any(pos < start for pos, _ in things) or before[-3:-1] in (["that", "is"], ["which", "is"])):
+            return Mention(name=name, kind=kind, words=words, role="source")  # "the waste in the bin into the dumpster"
         if any(w in _TELLERS and _told_placing(before[k + 1 : k + 4]) for k, w in enumerate(before)):
             return Mention(name=name, kind=kind, words=words, role="source")  # "maybe I put it in the fridge"
         said = bool(self.release_skills) and self._preceded_by(tokens, start, self.put_preps, reach=1) and \
@@ -714,7 +729,9 @@ class IntentReader:
         implied = bool(self.release_skills) and not said and carried and kind in ("location", "spawn") and \
             self._preceded_by(tokens, start, self.dest_preps, reach=1) and self._governed_by(tokens, probe, segments, "grasp")
         if said or implied:  # "put it on the desk": something is put down there, and which things
-            mine = [m.name for pos, m in things if pos < start and segments[pos] == segments[start]]
+            after = self._prev_place  # "the soda to the table and the butter to the desk"
+            mine = [m.name for pos, m in things if after < pos < start and segments[pos] == segments[start]] or [
+                m.name for pos, m in things if pos < start and segments[pos] == segments[start]]
             seg_words = [tokens[i] for i in seg_tokens]
             if not mine and set(seg_words) & {"it", "them"}:  # "put it on the desk": the thing said last
                 before = [m.name for pos, m in things if pos < start]
@@ -969,6 +986,24 @@ _ELSE_NOUNS = frozenset({"somewhere", "anywhere", "anything", "something", "noth
 _TELLERS = frozenset({"i", "we", "someone", "somebody", "he", "she", "they", "my", "our"})
 _PUT_PAST = frozenset({"put", "left", "placed", "stuck", "dropped", "stored", "stashed", "set", "kept", "moved"})
 """A subject and a past placing verb ("I left it on the desk") tell where a thing is, not where it goes."""
+
+
+_TAKE_BACK = [tuple(p.split()) for p in ("no wait", "wait no", "actually no", "no actually", "i mean", "or rather",
+                                         "make that", "scratch that", "on second thought", "on second thoughts",
+                                         "change of plan", "sorry i mean", "no sorry")]
+_INTERJECTED = frozenset({"no", "wait", "sorry", "oops", "nope"})
+
+
+def _taken_back_at(tokens: list[str]) -> int | None:
+    """Where the operator takes back what they just said ("no wait", "..., no, in the fridge",
+    "I mean"): the token index, or None."""
+    for i in range(len(tokens)):
+        if any(tuple(tokens[i : i + len(p)]) == p for p in _TAKE_BACK):
+            return i
+        if (i == 0 or tokens[i - 1] in (",", ".", "!", "?", ";")) and tokens[i] in _INTERJECTED \
+                and i + 1 < len(tokens) and tokens[i + 1] == "," and i > 0:
+            return i
+    return None
 
 
 def _told_placing(words: list[str]) -> bool:

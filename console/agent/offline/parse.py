@@ -645,6 +645,8 @@ class ClauseParser:
             key = "to" if previous.args.get("to") else "at" if previous.role == "place" and previous.args.get("at") else None
             if key is not None:
                 clause.args[key] = [m for m in previous.args[key] if m.kind != "thing"]
+            elif previous.recipient:
+                clause.recipient = True  # "bring me the soda, and if there's none, the snacks"
         if clause.role == "detect" and clause.recipient and not clause.direct and (sense := self._go_sense()):
             clause.verb, clause.role = sense, "navigate"  # "come find me in the closet": go to the operator
             clause.args.setdefault("to", []).append(Mention("operator", text="me"))

@@ -111,6 +111,7 @@ def order_clauses(clauses: list[Clause]) -> list[Clause]:
         sentences[-1].append(clause)
     for s in sentences:
         _move_after_group(s)
+        _move_if_group(s)
         _move_before_group(s)
     out: list[list[Clause]] = []
     for s in sentences:
@@ -140,6 +141,20 @@ def _group_end(s: list[Clause], start: int) -> int:
 def _move_after_group(s: list[Clause]) -> None:
     for i in range(1, len(s)):
         if "after" in s[i].markers and _group_end(s, i) == len(s):
+            s[:] = s[i:] + s[:i]
+            return
+
+
+def _move_if_group(s: list[Clause]) -> None:
+    """"Put the snacks on the table only if you find them in the pantry": a condition that ends
+    its sentence gates the clause before it, so it goes in front (an else-condition — "if there
+    is none" — stays where it is: it is the fallback of what precedes it)."""
+    if len(s) < 2 or s[0].markers & {"if", "unless", "otherwise", "if_needed", "if_so"}:
+        return
+    for i in range(1, len(s)):
+        c = s[i]
+        if c.markers & {"if"} and not c.absence and not c.negated and not c.markers & {"otherwise", "if_needed"} \
+                and c.role in ("detect", "belief") and _group_end(s, i) == len(s):
             s[:] = s[i:] + s[:i]
             return
 
@@ -245,6 +260,9 @@ class Planner:
     def _clause(self, c: Clause) -> None:
         self._operator_in(c)
         vague = [m for m in c.direct if m.kind == "any"]
+        if vague and c.role == "belief" and c.markers & {"if", "unless", "while"}:
+            raise Refusal(f"I can not make the command depend on whether there is '{vague[0].text}' somewhere "
+                          f"('{c.text}'): name the object to look for")
         if vague and (c.role in ("pick", "place") or c.verb is not None and c.verb.transfer):
             self._unnamed(c, vague[0])
             return
@@ -579,6 +597,9 @@ class Planner:
                 raise Refusal(f"I do not know where the {thing or 'thing'} was before ('{c.text}'): name the place")
             dests = [Mention("place", [origin], text="where it was")]
         sources = [m for m in c.mentions("from") if m.kind != "thing"]
+        if not sources and c.mentions("to") and c.mentions("at") and thing_m:  # "put the waste in the bin into the dumpster"
+            sources = [m for m in c.mentions("at") if m.kind == "place"]
+            dests = [m for m in dests if m not in sources]
         if (c.recipient or c.desire) and not dests:
             dests.append(Mention("operator"))  # "give me the soda", "I'd like a soda"
         if len(thing_m) > 1 or any(m.quantifier for m in thing_m) or (
