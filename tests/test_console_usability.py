@@ -524,7 +524,14 @@ async def test_at_80x24_one_panel_at_a_time_fits_with_its_borders() -> None:
             await pilot.press("f4")
             await pilot.pause()
         assert main.view == "tree"
-        await pilot.press("f4")
+        for _ in range(3):  # lines that arrive while the events are hidden are wrapped to the panel once shown
+            app.emit("notice", {"level": "info", "message": "a line long enough to be wrapped at ten columns " * 2})
+        await pilot.press("f4", "f4")
+        await pilot.pause()
+        assert main.view == "events"
+        widths = [len(line.text.rstrip()) for line in main.event_log.lines]
+        assert len(widths) <= 12, widths  # not folded into a ten-column strip
+        await pilot.press("f4", "f4")
         await pilot.pause()
         world_map = main.world.query_one("#map")
         assert inside(world_map, 80, 24) and world_map.region.height >= 6
