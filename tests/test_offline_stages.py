@@ -510,3 +510,33 @@ def test_the_substitute_goes_where_the_first_choice_would_have(synth, runner) ->
 
 def test_a_condition_on_an_unnamed_something_is_refused(synth) -> None:
     refused(synth, "Bring the soda to the desk unless there's something on it already.", quoting="something")
+
+
+def test_a_number_of_a_category_is_that_many_objects(synth, runner) -> None:
+    run(synth, runner, "Take two bits of rubbish out to the dumpster.",
+        {"must_place_category_at": {"category": "waste", "location": "dumpster", "count": 2}})
+    refused(synth, "Bring four sodas to the desk.", quoting="4 soda")
+
+
+def test_all_of_a_kind_but_the_one_somewhere(synth, runner) -> None:
+    run(synth, runner, "Put all the rubbish in the dumpster, but not the one in the bin.",
+        {"must_place_category_at": [{"category": "waste", "location": "dumpster"}, {"category": "waste", "location": "bin"}]})
+
+
+def test_a_place_not_to_put_it_leaves_putting_it_elsewhere(synth, runner) -> None:
+    run(synth, runner, "Take the snacks to the desk, and don't put them on the table.",
+        {"must_place_category_at": {"category": "snacks", "location": "desk"}, "not_holding": True})
+
+
+def test_nothing_from_a_place_means_searching_elsewhere(synth, runner) -> None:
+    run(synth, runner, "Don't take anything out of the fridge. Bring the soda to the desk.",
+        {"must_place_category_at": {"category": "soda", "location": "desk"}}, variant={"move": {"soda": "table_tabletop"}})
+
+
+def test_every_room_and_every_spot_in_a_room(synth, runner) -> None:
+    result = run(synth, runner, "Go through all the rooms, then park at the charger.", {"robot_at": "charger"})
+    places = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    assert set(places) >= {"closet", "dining", "kitchen", "office", "trash"}, places
+    result = run(synth, runner, "Look at every spot in the kitchen.", {"robot_at": "pantry"})
+    places = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    assert places == ["fridge", "pantry"], places

@@ -320,12 +320,15 @@ class IntentReader:
         intent._contract = self.contract
         masked = self._mask(tokens)
         self._masked = masked
+        self._which_one = False
         spans = self._spans(tokens, masked)
         segments = self._segments(tokens)
         covered = {i for span in spans for i in range(span.start, span.end)}
         excluded_spans, absent_spans = self._negations(tokens, spans, segments, intent, masked)
         self._mentions(tokens, spans, segments, excluded_spans, absent_spans, intent)
         self._numbers(tokens, spans, covered, segments, intent, masked)
+        if self._which_one:  # "all of them but not the one in the bin": how many is not read
+            intent.counts = [c for c in intent.counts if c.n is not None]
         self._conditions(tokens, segments, intent, masked)
         ruled_out = {e.name for e in intent.excluded if e.name is not None and e.skill is None}
         ruled_out |= self._not_needed
@@ -515,6 +518,10 @@ class IntentReader:
                     lemma in harmless for lemma in _lemmas(tokens[start]))):
                 i = start  # "not before ...", "without dropping it": nothing the tree could show
                 continue
+            if tokens[start : start + 2] in (["the", "one"], ["the", "ones"], ["that", "one"]):
+                self._which_one = True  # "all the waste, but not the one in the bin": which object, not a place
+                i = start + 2
+                continue
             scope = self._scope(tokens, start, spans, segments)
             verb = self._verb_at(tokens, start)
             words = " ".join(tokens[i : (scope[-1].end if scope else min(len(tokens), start + 3))])
@@ -592,8 +599,8 @@ class IntentReader:
 
     def _verb_at(self, tokens: list[str], i: int) -> tuple[tuple[str, ...], int] | None:
         """The contract verb at ``i`` (inflected or split: "opening", "put it down"): (phrase, length)."""
-        if i >= len(tokens):
-            return None
+        if i >= len(tokens) or (i > 0 and tokens[i - 1] in ("the", "a", "an", "every", "each", "all", "these", "those")):
+            return None  # "all the places": a noun
         for phrase in self.verb_phrases:
             first = phrase[0]
             if tokens[i] != first and first not in _lemmas(tokens[i]):
@@ -766,7 +773,8 @@ class IntentReader:
             if tokens[j] in ("if", "whether", "unless", "until", "when", "whenever") or j in self._masked:
                 return False
             verb = self._verb_at(tokens, j)
-            english = any(lemma in extra for lemma in _lemmas(tokens[j]))
+            noun = j > 0 and tokens[j - 1] in ("the", "a", "an", "every", "each", "all", "these", "those")
+            english = not noun and any(lemma in extra for lemma in _lemmas(tokens[j]))
             if verb is not None and self.verb_skills.get(verb[0]):
                 return bool(self.verb_skills[verb[0]] & skills) or english  # "move the snacks": not a drive
             if english:

@@ -147,6 +147,8 @@ class Mention:
     """An unnamed quantity ("two things": 2, "something": 1); None with kind "any" is all of them."""
     exclude: list[str] = field(default_factory=list)
     """Things an unnamed quantity leaves out ("anything but the bread")."""
+    not_at: list[str] = field(default_factory=list)
+    """Places a quantity of things is not taken from ("all the waste, but not the one in the bin")."""
 
 
 @dataclass
@@ -611,6 +613,15 @@ class ClauseParser:
                 if key in previous.args and key not in clause.args:
                     clause.args[key] = [m for m in previous.args[key] if m.kind != "thing"]
             return [clause] + (self.parse_chunk(Chunk({"and"}, more), sentence, clause) if more else [])
+        if tokens[:3] in (["not", "the", "one"], ["not", "the", "ones"], ["not", "that", "one"]) and previous is not None \
+                and len(tokens) > 4 and _match_prep(tokens, 3) is not None:  # "all the waste, but not the one in the bin"
+            place = self._ground_np(_strip_det(tokens[3 + _match_prep(tokens, 3)[1] :]), SOURCE, "place")
+            quantities = [m for m in previous.direct if m.kind == "thing" and m.quantifier]
+            if place is not None and place.kind == "place" and quantities:
+                quantities[0].not_at += place.names
+                self.notes.append(f"leaves the {quantities[0].names[0]} at {', '.join(place.names)} where it is")
+                clause.role = "noop"
+                return [clause]
         if tokens[:1] == ["not"] and len(tokens) > 2 and tokens[1] in ("in", "on", "at", "into", "onto", "to", "from", "out") \
                 and previous is not None:
             tokens = ["except", *tokens[2:]]  # "..., not in the fridge, in the other cupboard"
@@ -1314,6 +1325,11 @@ class ClauseParser:
         text = " ".join(words)
         if tuple(words) in EVERYWHERE or tuple(_strip_det(words)) in EVERYWHERE:
             return Mention("everywhere", text=text)
+        if _strip_det(words) in (["room"], ["rooms"]) and set(words) & {"every", "each", "all", "the"} - (
+                {"the"} if _strip_det(words) == ["room"] else set()):
+            rooms = list(self.grounder.vocab.rooms)  # "visit every room", "through all the rooms"
+            self.notes.append(f"read '{text}' as {', '.join(rooms)}")
+            return Mention("place", rooms, ["room"] * len(rooms), text=text)
         if set(words) & QUANTITY_WORDS or any(_number(w) for w in words[:2]):
             vague = self._vague(words, text)  # "any one thing", "two things": before "the thing" as a pronoun
             if vague is not None:
@@ -1337,6 +1353,7 @@ class ClauseParser:
             return None
         if tuple(core) in EVERYWHERE or tuple(words) in EVERYWHERE:
             return Mention("everywhere", text=text)
+
         if core[0] in OPERATOR_WORDS or core in (["where", "i", "am"], ["my", "location"]):
             return Mention("operator", text=text)
         ordinal = _ordinal(core)
@@ -1383,6 +1400,9 @@ class ClauseParser:
                               [result.entity.kind], quantifier=quantifier, text=text)
             if mention.kind == "thing":
                 mention.scope = self._modifier_places(core)
+                number = next((n for n in (_number(w) for w in words[:2]) if n), None)
+                if number is not None and result.entity.kind == "category":  # "two pieces of trash"
+                    mention.count, mention.quantifier = number, True
             return self._remember(mention)
         if result.wrong_kind is not None:
             return self._wrong_kind(result.wrong_kind, text, what)
@@ -1542,6 +1562,8 @@ class ClauseParser:
                     return None
                 exclude, words = [left.entity.name], words[:k]
         core = [w for w in words if w not in DETERMINERS or w in ("one", "all", "both", "every", "each", "any")]
+        if core[:1] in (["whatever"], ["whichever"]) and core[1:2] in (["you"], ["i"], ["we"]):
+            return None  # "bring whatever you find to the desk": the thing found, not an unnamed quantity
         if set(core) & {"them", "they", "those", "these", "it"}:
             return None  # "put them both on the table": the things just named
         if not core or not set(core) & VAGUE_HEADS or _ordinal(words) is not None or "other" in core:

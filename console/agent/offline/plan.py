@@ -263,7 +263,7 @@ class Planner:
         if vague and c.role == "belief" and c.markers & {"if", "unless", "while"}:
             raise Refusal(f"I can not make the command depend on whether there is '{vague[0].text}' somewhere "
                           f"('{c.text}'): name the object to look for")
-        if vague and (c.role in ("pick", "place") or c.verb is not None and c.verb.transfer):
+        if vague and not c.negated and (c.role in ("pick", "place") or c.verb is not None and c.verb.transfer):
             self._unnamed(c, vague[0])
             return
         if "always" in c.markers:
@@ -504,6 +504,9 @@ class Planner:
             self._goto(self.operator_at, back=True)
             return
         places = self._places(dests, c)
+        rooms = [n for m in dests if m.kind == "place" for n in m.names if n in self.vocab.rooms]
+        if any(m.kind == "everywhere" for m in dests) and rooms:  # "go to all the places in the kitchen"
+            places = [p for p in self.spawn_locations if self._room_of(p) in rooms]
         if not places:
             if c.mentions("with") or via:
                 return
@@ -545,6 +548,10 @@ class Planner:
                 return
         if thing is None and not places:
             return  # "... after you have found it": the pick that follows is detect-gated anyway
+        if thing is None and len(places) > 1:  # "check every spot in the office": look at each in turn
+            for place in places:
+                self._emit_search(Search(None, [place]))
+            return
         if thing is not None and len(things) > 1:
             raise Refusal("the robot looks for one object at a time: name one, or say what to do with each")
         if not places:
@@ -585,6 +592,10 @@ class Planner:
 
     def _role_place(self, c: Clause) -> None:
         if c.negated:
+            where = self._places([m for m in c.mentions("to", "at") if m.kind == "place" and not m.pronoun], c)
+            if where:  # "don't put it on the table": not there; putting it down elsewhere is still asked
+                self._forbid_places(where)
+                return
             self._forbid("place", c)
             return
         thing_m = [m for m in c.direct if m.kind == "thing"]
@@ -695,8 +706,7 @@ class Planner:
             names = self._things([m])
             if m.quantifier:
                 for name in names:
-                    instances = self.g.instances(name) if name in self.vocab.categories else []
-                    things.extend(instances or [name])
+                    things.extend(self._instances(name, m))
             else:
                 things.extend(names)
         things = list(dict.fromkeys(things))
@@ -722,6 +732,25 @@ class Planner:
             self._acquire(thing, source_places, dest=dests[0] if dests else None)
             if dests:
                 self._deliver(thing, dests[0], c, placing=c.role == "place")
+
+    def _instances(self, category: str, m: Mention) -> list[str]:
+        """The objects "all the waste" / "two pieces of trash" means: the category's instances, less
+        those the robot last saw where the command leaves them ("but not the one in the bin"),
+        ``m.count`` of them when a number is given."""
+        if category not in self.vocab.categories:
+            return [category]
+        instances = self.g.instances(category) or [category]
+        if m.not_at:
+            ruled = self._inside(set(m.not_at))
+            instances = [i for i in instances if not set(self.robot.places_of(i, self.vocab.spawn_parents)) & ruled]
+            if not instances:
+                raise Refusal(f"'{m.text}' leaves no {category} to take")
+        if m.count is not None:
+            if m.count > len(instances):
+                raise Refusal(f"the command asks for {m.count} {category} ('{m.text}'), but the world has "
+                              f"{len(instances)}")
+            instances = instances[: m.count]
+        return instances
 
     def _errand_items(self, thing: str, sources: list[str], dests: list[Mention], c: Clause) -> list[Item]:
         """The items of one errand, built aside (for one branch of an alternative)."""
@@ -931,6 +960,15 @@ class Planner:
 
     def _forbid(self, role: str, c: Clause) -> None:
         things = self._things([m for m in c.direct if m.kind == "thing"])
+        vague = [m for m in c.direct if m.kind == "any"]
+        places = self._places([m for m in c.mentions("at", "from") if m.kind == "place"], c)
+        if role == "pick" and not things and vague and places:  # "don't touch anything in the fridge"
+            spots = self._inside(set(places))
+            for kind in self.vocab.categories:
+                if kind not in vague[0].exclude:
+                    self.untouchable.setdefault(kind, set()).update(spots)
+            self.notes.append(f"will not take anything from {', '.join(places)}, as you asked")
+            return
         if role == "pick" and things:
             # "leave the one on the desk alone", "no need to touch the bread": those, not every pick
             places = self._places([m for m in c.mentions("at", "from") if m.kind == "place"], c)
