@@ -20,19 +20,21 @@ from console.log import LogEvent, read_events
 from console.screens.confirm import ConfirmScreen
 from console.screens.contract import ContractScreen
 from console.screens.replay import ReplayScreen
-
-SIZE = (120, 40)
-
-
-async def type_command(pilot: Any, prompt: str = PROMPT) -> None:
-    app = pilot.app
-    app.main.command.focus()
-    app.main.command.value = prompt
-    await pilot.press("enter")
+from test_app import SIZE, type_command, until_confirm
+from test_app_scenarios import panther
 
 
-async def until_confirm(pilot: Any) -> ConfirmScreen:
-    return await wait_until(pilot, lambda: isinstance(pilot.app.screen, ConfirmScreen) and pilot.app.screen)
+async def start_executing(pilot: Any, prompt: str = PROMPT) -> None:
+    """Enter a command, Execute its plan, and wait until the robot is on its first step."""
+    await type_command(pilot, prompt)
+    await until_confirm(pilot)
+    await pilot.press("x")
+    await wait_until(pilot, lambda: pilot.app.main.bt.statuses.get("root") == "RUNNING")
+
+
+def palette_items(app: Any, provider: Any) -> dict[str, str]:
+    """A palette provider's commands, name -> help text."""
+    return {name: help_text for name, _, help_text in provider(app.screen).items()}
 
 
 async def run_to_the_end(pilot: Any, prompt: str = PROMPT) -> None:
@@ -116,10 +118,7 @@ async def test_escape_closes_an_overlay_and_leaves_the_run_alone() -> None:
     app = make_app(settings=console_settings(realtime=True), remember=False)
     async with app.run_test(size=SIZE) as pilot:
         await ready(pilot)
-        await type_command(pilot)
-        await until_confirm(pilot)
-        await pilot.press("x")
-        await wait_until(pilot, lambda: app.main.bt.statuses.get("root/0") == "RUNNING")
+        await start_executing(pilot)
         await pilot.press("f2")
         await wait_until(pilot, lambda: isinstance(app.screen, ContractScreen))
         await pilot.press("escape")
@@ -244,9 +243,7 @@ async def test_tab_stays_in_the_command_line_and_focusing_it_keeps_the_text() ->
 
 
 async def test_the_placeholder_is_an_errand_of_the_robot_at_hand() -> None:
-    settings = console_settings()
-    settings.robot.robot = "panther"
-    app = make_app(settings=settings, remember=False)
+    app = panther()
     async with app.run_test(size=SIZE) as pilot:
         await ready(pilot)
         placeholder = str(app.main.command.placeholder)
@@ -282,8 +279,7 @@ async def test_rootstocks_off_says_it_is_remembered_and_the_header_shows_it() ->
     app = make_app(settings=console_settings(), remember=True)
     async with app.run_test(size=SIZE) as pilot:
         await ready(pilot)
-        items = {name: help_text for name, _, help_text in RobotCommands(app.screen).items()}
-        assert "(remembered)" in items["robot: rootstocks off (B1)"]
+        assert "(remembered)" in palette_items(app, RobotCommands)["robot: rootstocks off (B1)"]
         old = app.session
         await choose_in_palette(pilot, "rootstocks off")
         await wait_until(pilot, lambda: app.ready.is_set() and app.session not in (None, old))
@@ -306,8 +302,7 @@ async def test_claude_without_a_key_is_refused_at_once_in_console_words() -> Non
     app = make_app(settings=console_settings(), remember=True)
     async with app.run_test(size=SIZE) as pilot:
         await ready(pilot)
-        items = {name: help_text for name, _, help_text in SynthCommands(app.screen).items()}
-        assert "ANTHROPIC_API_KEY is not set" in items["synth: claude"]
+        assert "ANTHROPIC_API_KEY is not set" in palette_items(app, SynthCommands)["synth: claude"]
         await choose_in_palette(pilot, "synth: claude")
         await pilot.pause()
         toasts = [n.message for n in app._notifications]
@@ -395,9 +390,7 @@ async def test_a_refusal_and_a_declined_plan_leave_no_stale_labels() -> None:
 
 
 async def test_the_navigation_base_map_names_its_waypoints() -> None:
-    settings = console_settings()
-    settings.robot.robot = "panther"
-    app = make_app(settings=settings, remember=False)
+    app = panther()
     async with app.run_test(size=SIZE) as pilot:
         await ready(pilot)
         await pilot.pause()
@@ -458,10 +451,7 @@ async def test_a_session_log_holds_status_changes_and_world_changes_not_every_ti
     app = make_app(settings=console_settings(realtime=True), remember=False)  # a drive, stopped after a while
     async with app.run_test(size=SIZE) as pilot:
         await ready(pilot)
-        await type_command(pilot, "Go to the kitchen")
-        await until_confirm(pilot)
-        await pilot.press("x")
-        await wait_until(pilot, lambda: app.main.bt.statuses.get("root") == "RUNNING")
+        await start_executing(pilot, "Go to the kitchen")
         await pilot.pause(2.0)
         await pilot.press("escape")
         await wait_until(pilot, lambda: app.main.attempts.result, timeout=20)
@@ -500,15 +490,21 @@ def inside(widget: Any, width: int, height: int) -> bool:
     return region.width > 0 and region.height > 0 and region.right <= width and region.bottom <= height
 
 
+async def console_at(pilot: Any) -> Any:
+    """The main screen once the robot is there, and its four panels."""
+    await ready(pilot)
+    await pilot.pause()
+    main = pilot.app.main
+    return main, (main.bt, main.attempts, main.world, main.event_log)
+
+
 async def test_at_80x24_one_panel_at_a_time_fits_with_its_borders() -> None:
     from textual.widgets import Footer
 
     app = make_app(settings=console_settings(), remember=False)
     async with app.run_test(size=(80, 24)) as pilot:
-        await ready(pilot)
-        await pilot.pause()
-        main = app.main
-        for widget in (main.bt, main.attempts, main.world, main.event_log):  # what is shown fits, borders and all
+        main, panels = await console_at(pilot)
+        for widget in panels:  # what is shown fits, borders and all
             assert not widget.display or not widget.region.area or inside(widget, 80, 24), (widget, widget.region)
         assert main.has_class("-narrow")
         header = main.status.render().plain
@@ -550,10 +546,8 @@ async def test_at_80x24_one_panel_at_a_time_fits_with_its_borders() -> None:
 async def test_a_wide_low_terminal_keeps_the_events_in_sight() -> None:
     app = make_app(settings=console_settings(), remember=False)
     async with app.run_test(size=(120, 24)) as pilot:
-        await ready(pilot)
-        await pilot.pause()
-        main = app.main
-        for widget in (main.bt, main.attempts, main.world, main.event_log):
+        main, panels = await console_at(pilot)
+        for widget in panels:
             assert widget.display and inside(widget, 120, 24), (widget, widget.region)
         assert main.event_log.region.height >= 5, main.event_log.region
         assert main.has_class("-wide") and main.has_class("-short")
