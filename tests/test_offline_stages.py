@@ -540,3 +540,33 @@ def test_every_room_and_every_spot_in_a_room(synth, runner) -> None:
     result = run(synth, runner, "Look at every spot in the kitchen.", {"robot_at": "pantry"})
     places = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
     assert places == ["fridge", "pantry"], places
+
+
+def test_numbered_steps(synth, runner) -> None:
+    run(synth, runner, "First, put the soda on the table. Second, take the bread to the desk. Third, go charge.",
+        {"must_place_category_at": [{"category": "soda", "location": "table"}, {"category": "bread", "location": "desk"}],
+         "robot_at": "charger"})
+
+
+def test_beside_a_thing_the_command_has_moved_is_where_it_now_is(synth, runner) -> None:
+    result = run(synth, runner, "Put the butter on the desk, then bring the bread and set it down beside the butter.",
+                 {"must_place_category_at": [{"category": "butter", "location": "desk"}, {"category": "bread", "location": "desk"}]})
+    assert any("will be at desk" in n for n in result.notes), result.notes
+
+
+def test_put_it_back_after_moving_it_is_where_it_came_from(synth, runner) -> None:
+    run(synth, runner, "Take the snacks over to the table, then put them back.",
+        {"must_place_category_at": {"category": "snacks", "location": "pantry"}})
+
+
+@pytest.mark.parametrize("prompt", [
+    "I'd like the snacks brought over to the table, please and thank you.",
+    "Head back to the pantry and get the snacks for the table.",
+])
+def test_what_should_happen_to_a_thing_said_after_it(synth, runner, prompt: str) -> None:
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "snacks", "location": "table"}})
+
+
+def test_the_operator_at_a_desk_in_a_room_is_at_the_desk(synth, runner) -> None:
+    run(synth, runner, "Bring me a drink from the kitchen; I'm sitting in the office at my desk.",
+        {"must_hold_category": "soda", "robot_at": "desk"})

@@ -213,13 +213,15 @@ idle_phrases: [wherever it is, wherever they are, wherever it may be, wherever y
                i do not know which, not sure, i guess, i think, i suppose, i reckon, obviously,
                of course, to be honest, honestly, you know, until further notice, until i say otherwise,
                until i tell you otherwise, until you hear from me, until i say so, until i am back,
-               while you are there, while you are at it, while you are in there, while you are over there]
+               while you are there, while you are at it, while you are in there, while you are over there,
+               please and thank you, and thank you, thank you very much, thank you so much, many thanks]
 
 # Words that may stand after a thing without changing which thing it is ("the rubbish *sitting*
 # on the desk", "the one on the desk *alone*").
 trailing_participles: [sitting, lying, kept, stored, located, left, placed, waiting, standing,
                        alone, there, here, over, out, again, currently, presently, still, now, already,
-                       usually, normally, right now, at the moment]
+                       usually, normally, right now, at the moment, brought, taken, moved, carried, delivered,
+                       returned, fetched]
 
 # "the first one", "the latter": a pick from the list of names the command gave just before.
 ordinals: {first: 0, former: 0, second: 1, third: 2, fourth: 3, fifth: 4, last: -1, latter: -1,

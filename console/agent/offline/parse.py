@@ -220,6 +220,8 @@ class ClauseParser:
         """Where the robot stands as the command is given, if the robot said."""
         self.robot = robot or RobotState()
         """The robot's state: where objects were last seen gives "next to the soda" a place."""
+        self.moved: dict[str, str] = {}
+        """Thing -> where the command puts it (read before the robot's state for "beside the soda")."""
         self.notes: list[str] = []
         self.discourse = Discourse()
 
@@ -427,7 +429,7 @@ class ClauseParser:
         self.sentence_tokens = tokens
         out: list[Clause] = []
         previous: Clause | None = None
-        tokens = _first_then_tail(_drop_idle_clauses(_interjected_corrections(tokens)))
+        tokens = _first_then_tail(_drop_idle_clauses(_interjected_corrections(_enumerator(tokens))))
         for chunk in self.split_clauses(_bulk_goals_as_moves(_inverted_condition(tokens))):
             if condition and not out:
                 chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
@@ -468,6 +470,7 @@ class ClauseParser:
                 continue
             for clause in parsed:
                 out.append(clause)
+                self._note_moves(clause)
                 if clause.verb is not None:
                     previous = self.last_verbal = clause
         return out
@@ -912,7 +915,12 @@ class ClauseParser:
                 inner = next((k for k in range(1, len(np)) if np[k] in ("in", "on", "at")), None)
                 if inner is not None:  # "at the desk in the office": the desk, which is in the office
                     first = self.grounder.ground(_strip_det(np[:inner]), PLACE)
-                    if first.entity is not None:
+                    second = self.grounder.ground(_strip_det(np[inner + 1 :]), PLACE)
+                    vocab = self.grounder.vocab
+                    if first.entity is not None and second.entity is not None and first.entity.name in vocab.rooms \
+                            and vocab.location_rooms.get(second.entity.name) == first.entity.name:
+                        np = np[inner + 1 :]  # "in the office at my desk": the desk
+                    elif first.entity is not None:
                         np = np[:inner]
                 mention = self._ground_np(np, PLACE, "place")
                 if mention is not None and mention.kind == "place":
@@ -1108,6 +1116,9 @@ class ClauseParser:
             return False  # "to where you started": a place described by a clause, not a new order
         if self._inside_name(tokens, i):
             return False  # "a soft *drink*": part of a vocabulary phrase that began earlier
+        if tokens[i] in PARTICIPLES and tokens[i] not in ("put", "set") and self._inside_name(tokens, i - 1) \
+                or tokens[i] in PARTICIPLES and tokens[i] not in ("put", "set") and self.grounder.is_name_start(tokens, i - 1):
+            return False  # "I'd like the snacks *brought* to the table": what should happen to them
         if _after_auxiliary(tokens, i) and len(lemma_candidates(tokens[i])) > 1:
             return False  # "where the bread is *kept*": a passive participle, not an order
         return self.lex.match_verb(tokens, i) is not None or _ooc_verb(tokens, i) is not None
@@ -1133,6 +1144,10 @@ class ClauseParser:
             words = [w for w in words if w != "first" or keep_first]
             if not words:
                 continue
+            if prep == "for" and clause.verb is not None and clause.verb.transfer:
+                place = self.grounder.longest(_strip_det(words), 0) if _strip_det(words) else None
+                if place is not None and place[0] == len(_strip_det(words)) and all(e.is_place for e in place[1]):
+                    prep = "to"  # "get the bread for the table": to the table
             if prep == "with" and words in (["you"], ["yourself"], ["you", "back"]):
                 clause.with_you = True
                 continue  # "bring the bread with you": the robot carries it
@@ -1241,8 +1256,24 @@ class ClauseParser:
         clause.direct.sort(key=lambda m: min((rank.get(n, len(rank)) for n in m.names), default=len(rank)))
         self.notes.append(f"the robot takes the {wanted[0]} first, as you said")
 
+    def _note_moves(self, clause: Clause) -> None:
+        """Where the command has put each thing so far ("put the soda on the desk, then the butter
+        beside it": the desk)."""
+        if clause.verb is None or clause.negated or not (clause.role == "place" or clause.verb.transfer):
+            return
+        dests = [m for m in clause.args.get("to", []) + (clause.args.get("at", []) if clause.role == "place" else [])
+                 if m.kind == "place" and len(m.names) == 1]
+        things = [n for m in clause.direct if m.kind == "thing" for n in m.names] or list(self.discourse.things)
+        if dests:
+            for thing in things:
+                self.moved[thing] = dests[-1].names[0]
+
     def _seen_at(self, category: str) -> str | None:
-        """The one place the robot last saw objects of ``category``, said back in a note."""
+        """The place the command has put ``category`` at, or else the one place the robot last saw
+        objects of it, said back in a note."""
+        if category in self.moved:
+            self.notes.append(f"the {category} will be at {self.moved[category]} by then")
+            return self.moved[category]
         places = self.robot.places_of(category, self.grounder.vocab.spawn_parents)
         if len(places) != 1:
             return None
@@ -1705,6 +1736,16 @@ LIST_WORDS = frozenset({"one", "ones", "of", "them", "those", "these", "two", "t
 INTERJECTIONS = frozenset({"no", "wait", "actually", "sorry", "oops", "hmm", "erm", "um", "uh", "nope", "oh"})
 SELF_CORRECTING = frozenset({"no", "wait", "sorry", "oops", "nope"})
 """("actually" alone adds as often as it corrects: "actually, grab the soda too")"""
+
+
+ENUMERATORS = frozenset({"second", "secondly", "third", "thirdly", "fourth", "fourthly", "fifth", "next"})
+
+
+def _enumerator(tokens: list[str]) -> list[str]:
+    """"Second, grab the bread ...", "Third, ...": the steps of a numbered list, in the order said."""
+    if len(tokens) > 2 and tokens[0] in ENUMERATORS and tokens[1] in (",", ":"):
+        return ["then", *tokens[2:]]
+    return tokens
 
 
 def _interjected_corrections(tokens: list[str]) -> list[str]:

@@ -601,9 +601,16 @@ class Planner:
         thing_m = [m for m in c.direct if m.kind == "thing"]
         dests = [m for m in c.mentions("to", "at") if m.kind != "thing"]
         dests += [m for m in c.direct if m.kind in ("here", "operator")]
-        if any(m.kind == "origin" for m in dests):  # "put it back where you found it"
+        moved = (self._things(thing_m) or [self.state.holding or self.last_thing])[0]
+        if c.back and not dests and moved is not None and moved in self.origins and self.state.holding != moved:
+            dests = [Mention("origin", text="back")]  # "take the bread to the table, then put it back"
+        if any(m.kind == "origin" for m in dests):  # "put it back where you found it", "put it back"
             thing = (self._things(thing_m) or [self.state.holding or self.last_thing])[0]
             origin = self.origins.get(thing) if thing else None
+            seen = self.robot.places_of(thing, self.vocab.spawn_parents) if thing and origin is None else []
+            if origin is None and len(seen) == 1:
+                origin = seen[0]  # searched for in several places: where the robot saw it before the command
+                self.notes.append(f"'{c.text}': back to {origin}, where the robot last saw the {thing}")
             if origin is None:
                 raise Refusal(f"I do not know where the {thing or 'thing'} was before ('{c.text}'): name the place")
             dests = [Mention("place", [origin], text="where it was")]
