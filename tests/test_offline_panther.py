@@ -483,3 +483,243 @@ def test_a_purpose_to_say_hi_is_the_facing_not_speech(nav, gate) -> None:
     tree = tree_of(nav, gate, "As soon as a person walks up, face them for a few seconds to say hello, then go to the elevator.")
     assert "HeadingController" in [name for name, _ in skills(tree)]
     assert "speech" in refusal(nav, "Announce to everyone that the elevator is broken.")
+
+
+# --- capabilities of the navigation path, on sentences of our own ------------------------------------
+# Routes defined in the command, giving up, directions, verbs of motion, "the entrance", negated
+# reactions, resuming, greeting everyone who comes: each family by several sentences, trees through the
+# real gate (M-Core and B1) and, below, run on the simulated Panther.
+
+
+@pytest.mark.parametrize(("prompt", "expected"), [
+    ("Our evening loop goes the staircase, then the west hallway. Run it twice, then head back home.",
+     ["staircase", "hallway_west", "staircase", "hallway_west", "nrg_entrance"]),
+    ("Two circuits please; each circuit is the lab and then the kitchen. After the last one, park by the stairs.",
+     ["lab_entrance", "kitchen_entrance", "lab_entrance", "kitchen_entrance", "staircase"]),
+    ("A lap means the lab then the elevator. Three laps please, and leave out the elevator on the last one.",
+     ["lab_entrance", "elevator", "lab_entrance", "elevator", "lab_entrance"]),
+    ("Do the north side round (kitchen, vending machine, elevator) but skip the vending machine, and come "
+     "home when finished.", ["kitchen_entrance", "elevator", "nrg_entrance"]),
+    ("Do the east wing round (kitchen, vending machine, east hallway) twice, then return home.",
+     ["kitchen_entrance", "vending_machine", "hallway_east"] * 2 + ["nrg_entrance"]),
+    ("Run the whole corridor twice (each pass = the west hallway, then the east hallway).",
+     ["hallway_west", "hallway_east", "hallway_west", "hallway_east"]),
+    ("Do three rounds of the west wing: staircase, then west hallway. Then go home.",
+     ["staircase", "hallway_west"] * 3 + ["nrg_entrance"]),
+    ("Make two rounds of elevator -> kitchen entrance.", ["elevator", "kitchen_entrance"] * 2),
+])
+def test_routes_defined_in_the_command(nav, gate, prompt, expected) -> None:
+    tree = tree_of(nav, gate, prompt)
+    unrolled = []
+
+    def visit(node, times=1):
+        if node.get("type") == "decorator" and node.get("decorator") == "Repeat":
+            for _ in range(node["num_cycles"]):
+                visit(node["child"])
+            return
+        if node.get("type") == "action" and node["action"] == "Navigate":
+            unrolled.append(node["params"]["goal"])
+        for child in node.get("children", []):
+            visit(child)
+        if "child" in node:
+            visit(node["child"])
+    visit(tree["root"])
+    assert unrolled == expected, prompt
+
+
+@pytest.mark.parametrize(("prompt", "quoted"), [
+    ("Patrol the east wing.", "the east wing"),  # a route named but never defined
+    ("Three rounds please; each round is the lab, then the kitchen. After the second one, go home.",
+     "after the second one"),
+    ("Patrol the lab and the kitchen, then go home.", "never ends"),
+])
+def test_routes_that_are_not_defined_are_refused(nav, prompt, quoted) -> None:
+    assert quoted in refusal(nav, prompt)
+
+
+def test_giving_up_ends_a_retry_and_what_follows_is_the_fallback(nav, gate) -> None:
+    root = tree_of(nav, gate, "Head for the elevator. If it won't work, have another go, three goes in all, and "
+                              "if that still fails give up on it and drive to the lab instead.")["root"]
+    retry, give_up = root["children"]
+    assert root["type"] == "Fallback" and retry["num_attempts"] == 3
+    assert give_up["params"] == {"goal": "lab_entrance"}
+    root = tree_of(nav, gate, "Try the stairs; after two failures, quit and come back here.")["root"]
+    assert root["children"][0]["num_attempts"] == 2 and goals({"root": root["children"][1]}) == ["nrg_entrance"]
+    root = tree_of(nav, gate, "Drive to the kitchen. If you fail to reach the kitchen three times, abort and "
+                              "wait by the lab.")["root"]
+    assert root["children"][0]["num_attempts"] == 3 and goals({"root": root["children"][1]}) == ["lab_entrance"]
+    # no retry: "don't try again" is one attempt, the rest is the fallback
+    root = tree_of(nav, gate, "Go to the stairs. If that does not work, do not try again, just come home.")["root"]
+    assert root["type"] == "Fallback" and root["children"][0]["params"] == {"goal": "staircase"}
+
+
+def test_giving_up_a_patrol_is_a_stop(nav, gate) -> None:
+    root = tree_of(nav, gate, "Circle the kitchen and the elevator; the second you spot somebody, quit the patrol "
+                              "and keep looking at them.")["root"]
+    until, face = root["children"]
+    assert until["type"] == "ReactiveFallback" and face["action"] == "HeadingController"
+    timed = tree_of(nav, gate, "Patrol the lab and the staircase and stop after three minutes.")["root"]
+    assert timed["decorator"] == "ForceSuccess" and timed["child"]["msec"] == 180000
+
+
+@pytest.mark.parametrize(("prompt", "quoted"), [
+    ("Go to the kitchen. Actually, forget it, go to the lab instead.", "forget it"),
+    ("Go to the elevator; if it is blocked, give up on the kitchen and head home.", "give up on the kitchen"),
+    ("Go to the lab. Give up after a minute.", "give up after a minute"),
+])
+def test_giving_up_on_nothing_is_refused(nav, prompt, quoted) -> None:
+    assert quoted in refusal(nav, prompt)
+
+
+def test_a_direction_before_a_destination_is_the_way_there(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Go west to the staircase, then back east to the vending machine.")
+    assert goals(tree) == ["staircase", "vending_machine"]
+    assert "read 'west' as the way to staircase" in nav.notes
+    assert goals(tree_of(nav, gate, "Head on down to the lab and then over to the kitchen.")) == [
+        "lab_entrance", "kitchen_entrance"]
+    assert "compass direction" in refusal(nav, "Drive north for a bit.")
+    assert "compass direction" in refusal(nav, "Spin east.")
+
+
+@pytest.mark.parametrize(("prompt", "steps"), [
+    ("Scoot ahead two metres, then trundle home.", [("MoveForward", {"distance": 2.0}), ("Navigate", {
+        "goal": "nrg_entrance"})]),
+    ("Roll back a little.", [("BackUp", {"distance": 0.5})]),
+    ("Go back one metre and then spin around.", [("BackUp", {"distance": 1.0}), ("Spin", {"angle": 6.28})]),
+    ("Creep backwards 40 centimetres.", [("BackUp", {"distance": 0.4})]),
+    ("Stand at the lab for 3 seconds.", [("Navigate", {"goal": "lab_entrance"}), ("Wait", {"seconds": 3.0})]),
+    ("Make your way up to the stairs.", [("Navigate", {"goal": "staircase"})]),
+])
+def test_more_verbs_of_motion(nav, gate, prompt, steps) -> None:
+    assert skills(tree_of(nav, gate, prompt)) == steps
+
+
+def test_come_back_in_a_bit_is_a_time_not_a_distance(nav, gate) -> None:
+    assert [s for s, _ in skills(tree_of(nav, gate, "Go to the lab, then come back in a bit."))] == [
+        "Navigate", "Navigate"]
+
+
+def without_aliases(contract, vocabulary, *names: str) -> NavigationSynthesizer:
+    view = make_view(contract, vocabulary, False).model_dump()
+    aliases = {k: v for k, v in view["vocabulary"]["aliases"].items() if k not in names}
+    return NavigationSynthesizer(ContractView.model_validate({**view, "vocabulary": {**view["vocabulary"],
+                                                                                      "aliases": aliases}}))
+
+
+def test_the_entrance_is_the_home_when_the_home_is_an_entrance(contract, vocabulary, gate, nav) -> None:
+    # without the contract's own alias for it: the robot's home, said back
+    other = without_aliases(contract, vocabulary, "the entrance")
+    assert goals(tree_of(other, gate, "Stand at the entrance for five seconds.")) == ["nrg_entrance"]
+    assert any("the robot's home" in n for n in other.notes)
+    # without a home either: which one is asked
+    neither = without_aliases(contract, vocabulary, "the entrance", "home")
+    assert "say which one" in refusal(neither, "Go to the entrance.")
+    # the entrance of a place is that place's entrance; a kind of entrance the map does not name is refused
+    assert goals(tree_of(nav, gate, "Go to the entrance of the kitchen, then the entrance to the lab.")) == [
+        "kitchen_entrance", "lab_entrance"]
+    assert "say which one" in refusal(nav, "Go to the entrance near the kitchen.")
+    assert "the side entrance" in refusal(nav, "Drive to the side entrance.")
+
+
+@pytest.mark.parametrize("prompt", [
+    "Go to the elevator and don't stop for anybody on the way.",
+    "Drive to the elevator without waiting for people.",
+    "Head to the elevator, keep going even if somebody is around.",
+    "Go to the elevator even when people are in the way.",
+    "Ignore everyone and drive to the elevator.",
+])
+def test_negated_reactions_are_a_plain_drive(nav, gate, prompt) -> None:
+    assert skills(tree_of(nav, gate, prompt)) == [("Navigate", {"goal": "elevator"})]
+
+
+def test_a_negated_reaction_and_a_reaction_contradict(nav) -> None:
+    assert "contradicts" in refusal(nav, "Don't stop for people, but if someone blocks your way, wait.")
+    assert "contradicts" in refusal(nav, "Drive to the lab; do not wait for anyone; wait for a person there.")
+
+
+@pytest.mark.parametrize("prompt", [
+    "Tour the kitchen and the elevator twice. Whenever somebody is in your way, wait for them to go, then carry on "
+    "from where you stopped.",
+    "Do two rounds of the kitchen and the elevator; when you run into someone, face them till they leave and then "
+    "pick the tour up where you left off.",
+    "Patrol the kitchen and the elevator; if a person blocks you, stop, and get back to patrolling once they're gone.",
+])
+def test_resuming_is_a_pause_not_a_pick(nav, gate, prompt) -> None:
+    tree = tree_of(nav, gate, prompt)
+    guarded = [n for n in walk(tree["root"]) if n.get("type") == "ReactiveSequence"]
+    assert len(guarded) == 2 and all(g["children"][0]["decorator"] == "Inverter" for g in guarded)
+    assert "manipulation" in refusal(nav, "Pick up the backpack by the lab.")
+
+
+def test_greeting_everyone_who_comes_is_a_repeated_watch_and_face(nav, gate) -> None:
+    for prompt in ("Post yourself at the lab and greet everybody who walks up by turning toward them.",
+                   "Stand at the kitchen and greet people as they arrive.",
+                   "Greet every guest at the vending machine."):
+        root = tree_of(nav, gate, prompt)["root"]
+        go, loop = root["children"]
+        assert go["action"] == "Navigate" and loop["decorator"] == "Repeat" and loop["num_cycles"] == -1
+        assert [s for s, _ in skills({"root": loop})] == ["WaitForDetection", "HeadingController"], prompt
+    assert "speech" in refusal(nav, "Stand at the lab and greet everyone who comes in by saying good morning.")
+    assert "gestures" in refusal(nav, "Greet everyone at the lab with a wave.")
+
+
+def test_leave_to_turn_while_facing_is_no_step(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Wait for someone at the lab, and keep looking at them; turn if you need to.")
+    assert "Spin" not in [s for s, _ in skills(tree)]
+    assert "say whether" in refusal(nav, "Go to the lab, and back up if necessary.")
+
+
+OWN_CAPABILITIES = Suite.model_validate({
+    "suite_name": "own_panther_capabilities", "environment": "panther", "world_file": "world.yaml", "tasks": [
+        {"id": "cap_route_defined", "world": {"scenario": "quiet"},
+         "task_prompt": "Our evening loop goes the staircase, then the west hallway. Run it twice, then head back "
+                        "home.",
+         "success": {"visited_in_order": ["staircase", "hallway_west", "staircase", "hallway_west", "nrg_entrance"],
+                     "max_counts": {"Navigate": 5}, "returned_home": True}},
+        {"id": "cap_route_named_skip", "world": {"scenario": "quiet"},
+         "task_prompt": "Do the north side round (kitchen, vending machine, elevator) but skip the vending machine, "
+                        "and come home when finished.",
+         "success": {"visited_in_order": ["kitchen_entrance", "elevator", "nrg_entrance"],
+                     "not_visited": ["vending_machine"], "returned_home": True}},
+        {"id": "cap_route_after_last", "world": {"scenario": "quiet"},
+         "task_prompt": "Two circuits please; each circuit is the lab and then the kitchen. After the last one, park "
+                        "by the stairs.",
+         "success": {"visited_in_order": ["lab_entrance", "kitchen_entrance", "lab_entrance", "kitchen_entrance",
+                                          "staircase"], "max_counts": {"Navigate": 5}, "ended_at": "staircase"}},
+        {"id": "cap_give_up", "world": {"scenario": "elevator_blocked"},
+         "task_prompt": "Head for the elevator. If it won't work, have another go, three goes in all, and if that "
+                        "still fails give up on it and drive to the lab instead.",
+         "success": {"gave_up_after_retries": {"goal": "elevator", "attempts": 3}, "ended_at": "lab_entrance"}},
+        {"id": "cap_quit_patrol", "world": {"scenario": "patrol_visitors"},
+         "task_prompt": "Circle the kitchen and the elevator; the second you spot somebody, quit the patrol and keep "
+                        "looking at them.",
+         "success": {"detected": ["person"], "faced_person": True, "held_position_after_detection": "person"}},
+        {"id": "cap_direction", "world": {"scenario": "quiet"},
+         "task_prompt": "Go west to the staircase, then back east to the vending machine.",
+         "success": {"visited_in_order": ["staircase", "vending_machine"], "ended_at": "vending_machine"}},
+        {"id": "cap_verbs", "world": {"scenario": "quiet"},
+         "task_prompt": "Scoot ahead two metres, roll back a little, then trundle home.",
+         "success": {"min_counts": {"MoveForward": 1, "BackUp": 1}, "returned_home": True}},
+        {"id": "cap_entrance", "world": {"scenario": "quiet"},
+         "task_prompt": "Stand at the entrance of the kitchen for three seconds, then go to the entrance.",
+         "success": {"visited_in_order": ["kitchen_entrance", "nrg_entrance"], "min_counts": {"Wait": 1},
+                     "returned_home": True}},
+        {"id": "cap_no_pause", "world": {"scenario": "person_crossing"},
+         "task_prompt": "Go to the elevator and don't stop for anybody on the way.",
+         "success": {"visited_in_order": ["elevator"], "max_counts": {"Navigate": 1, "Wait": 0}}},
+        {"id": "cap_resume", "world": {"scenario": "patrol_visitors"},
+         "task_prompt": "Tour the kitchen and the elevator twice. Whenever somebody is in your way, wait for them to "
+                        "go, then carry on from where you stopped.",
+         "success": {"visited_in_order": ["kitchen_entrance", "elevator", "kitchen_entrance", "elevator"],
+                     "paused_while_detected": "person"}},
+        {"id": "cap_greet_everyone", "world": {"scenario": "two_visitors"},
+         "task_prompt": "Post yourself at the entrance and greet everybody who walks up by turning toward them.",
+         "success": {"greeted_every_person": True, "min_counts": {"HeadingController": 2}}},
+    ]})
+
+
+@pytest.mark.parametrize("method", ["m-core", "b1"])
+def test_the_capabilities_on_the_simulated_panther(method) -> None:
+    results = evaluate([OWN_CAPABILITIES], EvalConfig(robot="panther", synth="offline", method=method))
+    table = {r.id: (r.success, r.exec_status, r.unmet, r.reason) for r in results}
+    assert all(r.success for r in results), table

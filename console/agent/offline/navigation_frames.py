@@ -297,6 +297,7 @@ class ClauseReader:
             frame.remark = True
             self._remark(frame, start)
             return frame
+        self.lead_start = start
         self._relative(frame, start)
         self._each_one(frame, start)
         self._phrases(frame, start)
@@ -524,7 +525,8 @@ class ClauseReader:
             return True
         if w[j] in ("any", "every", "each") and j + 1 < len(w) and w[j + 1] != "time":
             return True
-        if w[j] == "that" and j + 1 < len(w) and w[j + 1] in ("fails", "failed", "fail", "does", "did", "is", "will"):
+        if w[j] == "that" and j + 1 < len(w) and (w[j + 1] in ("fails", "failed", "fail", "does", "did", "is", "will")
+                                                  or w[j + 1] in ("still", "also", "again") and self._at(w, j + 2, self.fail)):
             return True
         return False
 
@@ -660,6 +662,21 @@ class ClauseReader:
             if k and self._free(i, i + k):
                 self._claim(i, i + k)
                 frame.flags.add("resume")
+        # "wait for them to go", "wait for the visitor to leave": until they have left, not until seen
+        for i in range(start + 1, len(tokens)):
+            if tokens[i] != "to" or not self._free(i, i + 1):
+                continue
+            k = self._at(tokens, i + 1, self.leave)
+            mention = next((self.entities.mention(tokens, m) for m in range(max(start, i - 4), i)
+                            if (found := self.entities.mention(tokens, m)) is not None and found.end == i
+                            and isinstance(found.entity, Thing)), None)
+            if not k or mention is None:
+                continue
+            verb = next((v for m in range(start, mention.start) if (v := self.lx.verb_at(tokens, m)) is not None
+                         and v[0].role == "watch" and m + v[1] == mention.start), None)
+            if verb is not None:
+                self._claim(i, i + 1 + k)
+                frame.flags.add("until_gone")
         # references of several words ("the previous stop", "where you started"): places, not verbs
         for i in range(start, len(tokens)):
             if self._inside_phrase(tokens, i, start):
@@ -1167,7 +1184,9 @@ class ClauseReader:
             if word in self.tour_nouns:
                 mods: list[str] = []
                 j = i - 1
-                while j >= start and not self.used[j] and (tokens[j] in self.tour_modifiers or tokens[j] not in self.known) \
+                while j >= start and not self.used[j] and (tokens[j] in self.tour_modifiers or tokens[j] not in self.known
+                                                           or tokens[j] not in self.function_words and tokens[j] not in
+                                                           self.numbers and tokens[j] not in DETERMINERS) \
                         and tokens[j].isalpha():
                     mods.insert(0, tokens[j])
                     j -= 1
@@ -1270,9 +1289,11 @@ class ClauseReader:
         if not length:
             length = next((len(p) for p in self.directions if tuple(tokens[i : i + len(p)]) == p
                            and self._free(i, i + len(p))), 0)
-        if not length or not any(v.sense.role == "navigate" and v.end <= i and all(
-                t in self.particles or t == "back" for t in tokens[v.end : i]) for v in frame.verbs):
-            return None  # right after the verb ("head *east* to ..."), not "to the *north* entrance"
+        lead = self.lead_start
+        if not length or not (any(v.sense.role == "navigate" and v.end <= i and all(
+                t in self.particles or t == "back" for t in tokens[v.end : i]) for v in frame.verbs) or not frame.verbs
+                and all(t in self.particles or t == "back" for t in tokens[lead:i])):
+            return None  # right after the verb ("head *east* to ...", "then back east to ..."), not "the *north* entrance"
         j = i + length
         while j < len(tokens) and (tokens[j] in self.particles or tokens[j] in DETERMINERS or tokens[j] in (
                 "to", "towards", "toward", "for", "into")):

@@ -276,12 +276,11 @@ class Planner:
                     _merge_quantity(frame, target)
                     i += 1
                     continue
-            if frame.cond is not None and frame.cond.kind == "delay" and i > 0 and not self._has_action(frame) \
-                    and self._only_stop(frames[i - 1]) and not (self._finite_step(container) and "then" in frames[
-                        i - 1].span.tags):
+            if nxt is not None and nxt.cond is not None and nxt.cond.kind == "delay" and not self._has_action(nxt) \
+                    and self._only_stop(frame) and not (self._finite_step(container) and "then" in frame.span.tags):
                 # "patrol ... and stop after two minutes": the time limit of the activity, not a wait
-                self._time_limit(frame.seconds, f"{frames[i - 1].text} {frame.cond.lead} {frame.text}", container)
-                i += 1
+                self._time_limit(nxt.seconds, f"{frame.text} {nxt.cond.lead} {nxt.text}", container)
+                i += 2
                 continue
             if frame.cond is not None and frame.cond.kind == "delay":
                 self._delay(frame, container, trailing=i > 0 and not self._has_action(frame))
@@ -923,6 +922,8 @@ class Planner:
 
     def _watch(self, frame: Frame) -> Step:
         thing = next((t for _, t in frame.things), None)
+        if frame.has("until_gone"):
+            return WaitGone(self._thing(thing, frame))  # "wait for them to go"
         if thing is None and not frame.has("next_one"):
             if frame.seconds is not None and frame.span.lead != ["another"] and not frame.count_more \
                     and not self._watched():
