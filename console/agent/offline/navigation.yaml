@@ -924,7 +924,7 @@ units:
   degrees: [degree, degrees, deg]
   radians: [radian, radians, rad, rads]
   times: [time, times, x, turn, turns, spins, circles, full turns]
-  laps: [lap, laps, round, rounds, loop, loops, circuit, circuits, pass, passes, cycle, cycles, sweep, sweeps,
+  laps: [lap, laps, round, rounds, loop, loops, circuit, circuits, pass, passes, cycle, cycles, sweep, sweeps, tour, tours,
          patrol, patrols, run, runs, rotation, rotations, out-and-back, out-and-backs, round-trip, round-trips,
          trip, trips]
   tries: [try, tries, attempt, attempts, go, goes, shot, shots, failure, failures]

@@ -293,7 +293,8 @@ class ClauseReader:
         start = self._prefixes(tokens, start)
         if start >= len(tokens) and frame.cond is None:
             return frame  # only politeness
-        if frame.cond is None and self._is_remark(tokens, start):
+        if frame.cond is None and self._is_remark(tokens, start) and not any(
+                self._definition_verb(tokens, k, start) for k in range(start, min(len(tokens), start + 8))):
             frame.remark = True
             self._remark(frame, start)
             return frame
@@ -715,7 +716,7 @@ class ClauseReader:
                     frame.flags.add("allow")
                     i += 1
                     continue
-            k = self._definition_verb(tokens, i, start)
+            k = self._definition_verb(tokens, i, start, claim=True)
             if k:
                 self._claim(i, i + k)  # "each round *goes* A, then B": the stops of a round, not a drive
                 i += k
@@ -803,15 +804,23 @@ class ClauseReader:
                 frame.flags.add(kind)
             i += length
 
-    def _definition_verb(self, tokens: list[str], i: int, start: int) -> int:
+    def _definition_verb(self, tokens: list[str], i: int, start: int, claim: bool = False) -> int:
         """"each round *goes* A, then B", "one lap *is* ...", "the route *covers* ...": the verb of a definition."""
         k = self._at(tokens, i, self.definition_verbs)
-        if not k or i - 1 < start or tokens[i - 1] not in self.tour_nouns:
+        n = i - 1
+        while n > start and n > i - 4 and tokens[n] in ("for", "today", "tonight", "this", "morning", "afternoon",
+                                                         "evening", "now", "usually", "normally"):
+            n -= 1  # "the route for today is ..."
+        if not k or n < start or tokens[n] not in self.tour_nouns:
             return 0
-        j = i - 2
+        j = n - 1
         while j >= start and tokens[j] in self.tour_modifiers:
             j -= 1
-        return k if j == start and tokens[j] in self.definition_words else 0
+        if not (j == start and tokens[j] in self.definition_words):
+            return 0
+        if claim:
+            self._claim(n + 1, i)
+        return k
 
     def _inside_phrase(self, tokens: list[str], i: int, start: int) -> bool:
         """"stop *where you are*", "turn *in place*": words of a longer phrase, not a place."""
@@ -894,9 +903,13 @@ class ClauseReader:
             j += 1
         if j < len(tokens) and tokens[j] == "the":
             j += 1
-        if j < len(tokens) and tokens[j] in self.ordinals and j + 1 < len(tokens) and (
-                tokens[j + 1] in self.lap_nouns or tokens[j + 1] == "one" and j - 2 >= 0 and j - 2 >= i
-                and tokens[j - 2] in ("on", "in", "during", "for")):  # "on the last one": the last lap
+        scoped = j - 2 >= i and tokens[j - 2] in ("on", "in", "during", "for")
+        if j < len(tokens) and tokens[j] in self.ordinals and (j + 1 < len(tokens) and (
+                tokens[j + 1] in self.lap_nouns or tokens[j + 1] == "one" and scoped)
+                or scoped and (j + 1 == len(tokens) or tokens[j + 1] in ",;.")):
+            # "on the last one", "skipping the kitchen on the second": that lap
+            if j + 1 == len(tokens) or tokens[j + 1] in ",;.":
+                return self.ordinals[tokens[j]], j + 1
             end = j + 2
             if end < len(tokens) and tokens[end] in ("round", "around"):
                 end += 1

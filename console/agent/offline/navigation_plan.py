@@ -375,12 +375,24 @@ class Planner:
         """"Do the round (A, B, C) twice, then ...": a count right after a parenthesis is the clause's before it."""
         out: list[Frame] = []
         for index, frame in enumerate(frames):
-            before = [f for f in frames[:index] if not f.span.aside]
-            if index >= 2 and frames[index - 1].span.aside and not [w for w in frame.span.lead if w != ","] \
-                    and self._only_quantity(frame) and frame.seconds is None and before \
-                    and before[-1].count is None and not before[-1].span.aside:
-                _merge_quantity(frame, before[-1])
+            nxt = frames[index + 1] if index + 1 < len(frames) else None
+            if frame.exclude_lap is not None and not (frame.verbs or frame.places or frame.excluded or frame.things
+                                                      or frame.cond or frame.flags) and nxt is not None \
+                    and nxt.excluded and nxt.exclude_lap is None:
+                nxt.exclude_lap = frame.exclude_lap  # "on the second, leave out the lab"
                 continue
+            before = [f for f in frames[:index] if not f.span.aside]
+            if index >= 2 and not [w for w in frame.span.lead if w not in (",", "-", "--")] \
+                    and self._only_quantity(frame) and frame.seconds is None:
+                listed = frames[index - 1]
+                bare = not listed.verbs and listed.destinations and not listed.span.lead and listed.cond is None
+                if listed.span.aside and before and before[-1].count is None and not before[-1].span.aside:
+                    _merge_quantity(frame, before[-1])
+                    continue
+                tour = frames[index - 2]
+                if bare and tour.tour is not None and tour.count is None and not tour.destinations:
+                    _merge_quantity(frame, tour)  # "do the standard loop - A, B, C - three times"
+                    continue
             out.append(frame)
         return out
 
