@@ -415,6 +415,10 @@ ignore:
   - ignoring
   - pay no attention to
   - paying no attention to
+# Keeping on driving, said as a negation ("go to the elevator and don't stop, even if ..."): no step, and
+# no stop or pause may be asked for elsewhere in the command.
+keep_going: [do not stop, do not pause, do not halt, do not slow down, never stop, never pause, without stopping,
+             without pausing, no stopping, no pausing, do not stop moving, do not stop driving]
 # In front of a condition that changes nothing: "keep driving *even if* somebody is around".
 concessive: [even if, even when, even though, even while, whether or not, regardless of whether, no matter whether,
              no matter if]
@@ -1071,7 +1075,7 @@ remark_subjects: [i, we, they, he, she, it, my, our, their, his, her, its, there
                   everybody, nobody, people, the, this, that, these, those]
 
 # "try to get to the elevator": the drive is an attempt (a count after it counts attempts).
-attempt: [try to, try and, attempt to, see if you can, make an attempt to, try]
+attempt: [try to, try and, attempt to, see if you can, make an attempt to, try, attempt, have a go at, have a try at]
 # "give it 5 seconds" (a time limit for the wait) / "give it two goes" (attempts).
 allow: [give it, give them, give him, give her, allow it, allow them, give that, give yourself]
 # Words a tour noun's modifiers may be ("the usual east route", "a full sweep").

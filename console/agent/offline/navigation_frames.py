@@ -178,6 +178,7 @@ class ClauseReader:
             (kind, lexicon.phrases(key)) for kind, key in (
                 ("no_resume", "no_resume"), ("stay_in_place", "stay_in_place"), ("next_one", "next_one"),
                 ("resume", "resume"), ("stop", "stop"), ("give_up", "give_up"), ("no_retry", "no_retry"),
+                ("keep_going", "keep_going"),
                 ("retry", "retry"),
                 ("repeat", "repeat"),
                 ("exclude", "exclude"), ("in_place", "in_place"), ("periodic", "periodic"), ("pan", "pan"),
@@ -446,7 +447,8 @@ class ClauseReader:
             if w[j + 1 : j + 2] in (["do"], ["did"]) and not neg and self._at(w, j + 2, self.see) == 0:
                 return Cond("pro", lead, repeat=repeat), j + 2
             k = self._at(w, j2, self.fail)
-            if k and (neg or w[j2] in ("fail", "fails", "failed") or "not" in w[j:j2 + k]):
+            if k and (neg or w[j2] in ("fail", "fails", "failed") or "not" in w[j:j2 + k]
+                      or {"stuck", "blocked"} & set(w[j2 : j2 + k])):  # "if you get stuck"
                 return Cond("failed", lead), j2 + k
             k = self._at(w, j2, self.see)
             if k:
@@ -490,6 +492,8 @@ class ClauseReader:
             k = self._at(w, end, self.appear)
             if k:
                 cond = Cond("unseen" if thing.negated else "seen", lead, thing, repeat=repeat, qualifier=qualifier)
+                # "someone is in your way", "blocks your path": in the way of the drive (a pause, not a check after)
+                cond.in_way = bool({"way", "path", "blocking", "blocks", "block", "road"} & set(w[end : end + k]))
                 return cond, self._cond_tail(w, end + k, cond)
             k = self._at(w, end, self.leave)
             if k:

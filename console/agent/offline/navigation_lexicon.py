@@ -220,6 +220,8 @@ class NavigationLexicon:
                 picked = True
             else:
                 k = j
+            if tokens[k : k + 2] == ["back", "up"] and not up:
+                k += 1  # "pick it back up"
             if k < len(tokens) and tokens[k] == "up" and not up:
                 up = True
                 k += 1

@@ -189,6 +189,8 @@ class Planner:
         self.open_patrol: tuple[Loop, int] | None = None
         """The patrol just said, and its sentence: places listed after it are more of its stops."""
         self.ignored: dict[str, str] = {}
+        self.keep_going = ""
+        """The words that said not to stop at all ("don't stop, even if ..."), if any."""
         """Classes that are no reason to react ("don't stop for people") -> the words that said so."""
 
     # ------------------------------------------------------------------ the command
@@ -201,6 +203,8 @@ class Planner:
             for thing in frame.ignored:
                 klass = thing.name if thing.kind == "class" else self._thing(thing)
                 self.ignored.setdefault(klass, frame.text)
+            if frame.has("keep_going") and not frame.has("stop"):
+                self.keep_going = self.keep_going or frame.text
             if sentences and sentences[-1][0].span.sentence == frame.span.sentence:
                 sentences[-1].append(frame)
             else:
@@ -1631,6 +1635,8 @@ class Planner:
             if klass is not None and klass in self.ignored:
                 raise Refusal(f"'{self.ignored[klass]}' contradicts what the rest of the request asks for a "
                               f"{klass}; say whether to react to them")
+            if self.keep_going and isinstance(step, (Guard, Until)):
+                raise Refusal(f"'{self.keep_going}' contradicts the stop or pause the rest of the request asks for")
             for inner in _children(step):
                 self._contradictions(inner)
             if isinstance(step, Guard):
