@@ -267,6 +267,10 @@ verbs:
   coast: move
   ease: move
   slide: move
+  sit at: wait
+  sit by: wait
+  sit near: wait
+  meet: greet
   stroll: go
   amble: go
   saunter: go

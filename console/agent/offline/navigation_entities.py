@@ -144,6 +144,9 @@ class EntityIndex:
         """The longest place or thing named at ``tokens[i]`` (determiners included)."""
         for n in range(min(6, len(tokens) - i), 0, -1):
             ref = self.refs.get(tuple(tokens[i : i + n]))
+            if ref is not None and ref.kind == "all" and i + n < len(tokens) and (
+                    self.is_place_word(tokens[i + n]) and tokens[i + n] not in ("here",)):
+                ref = None  # "the building entrance": a modifier of the place after it, not the whole map
             if ref is not None:
                 end = i + n
                 for tail in self.scope_tails:

@@ -110,6 +110,8 @@ class Frame:
     attempts: int | None = None
     seconds: float | None = None
     seconds_vague: bool = False
+    seconds_over: bool = False
+    """Said after a comma or as "for the next ..." : the duration of the whole clause."""
     seconds_prep: str = ""
     """The word in front of the duration: "for", "after", "in", "within", "up to"."""
     bounded: bool = False
@@ -772,6 +774,9 @@ class ClauseReader:
                     k = len(phrase)
                     if tuple(tokens[i : i + k]) != phrase or not self._free(i, i + k):
                         continue
+                    if kind == "next_one" and self.units.get(tokens[i + k] if i + k < len(tokens) else "") in (
+                            "seconds", "minutes", "hours"):
+                        continue  # "for the next minute": a duration
                     if k > best[0] or (k == best[0] and kind in ("no_resume", "stay_in_place")):
                         best = (k, kind, None)
                     break
@@ -806,6 +811,10 @@ class ClauseReader:
                     frame.flags.add("repeat_all")
             else:
                 frame.flags.add(kind)
+                if kind == "next_one":
+                    named = self.entities.mention(tokens, i + length - 1)
+                    if named is not None and isinstance(named.entity, Thing) and named.entity.kind == "class":
+                        frame.things.append((i + length - 1, named.entity))  # "the next visitor": a person
             i += length
 
     def _definition_verb(self, tokens: list[str], i: int, start: int, claim: bool = False) -> int:
@@ -1010,6 +1019,10 @@ class ClauseReader:
                 more = True
                 j += 1
             quantity = self._quantity(tokens, j)
+            if quantity is None and j - i == 3 and tokens[j - 1] in ("next", "following") and j < len(tokens) \
+                    and self.units.get(tokens[j]) in ("seconds", "minutes", "hours"):
+                scale = {"seconds": 1.0, "minutes": 60.0, "hours": 3600.0}[self.units[tokens[j]]]
+                quantity = ("seconds", scale, j + 1)  # "for the next minute"
             if quantity is None or not self._free(i, quantity[2]):
                 i += 1
                 continue
@@ -1042,6 +1055,8 @@ class ClauseReader:
             elif kind == "seconds":
                 frame.seconds = value
                 frame.seconds_prep = " ".join(tokens[i:j]) if j > i else ""
+                # "greet each person who arrives, for two minutes": the whole of it, not each greeting
+                frame.seconds_over = i > start and tokens[i - 1] == "," or j - i == 3
             elif kind == "metres":
                 frame.metres = value
                 frame.metres_prep = " ".join(tokens[i:j]) if j > i else ""

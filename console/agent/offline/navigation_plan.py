@@ -949,7 +949,9 @@ class Planner:
                 return Stay(watch=True, timeout=frame.seconds)
             return WaitFor(klass, frame.seconds)
         if frame.has("next_one"):
-            return Stay(watch=True, klass=self._watched())
+            # "wait for the next visitor": that class (else the one watched before)
+            return Stay(watch=True, klass=self._thing(thing, frame) if thing is not None and thing.kind == "class"
+                        else self._watched())
         return WaitFor(self._thing(thing, frame), frame.seconds)
 
     def _watched(self) -> str | None:
@@ -1111,6 +1113,8 @@ class Planner:
             count = frame.count + (1 if frame.count_more else 0)
         else:
             count = 2
+        if frame.has("next_one") and isinstance(body[0], Face):
+            body.insert(0, WaitFor(body[0].klass))  # "face the visitor, then watch for the next one": wait for each
         del container[scope_start:]
         container.append(Loop(body, count))
 
@@ -1470,6 +1474,21 @@ class Planner:
 
     def _seen(self, cond: Cond, frames: list[Frame], container: list[Step], arrived: bool = False) -> list[Step]:
         """``arrived``: the drive before is only how the robot got to where it watches (not interrupted)."""
+        over = None
+        if cond.repeat:
+            for f in frames:
+                if f.seconds_over and f.seconds is not None and not f.seconds_vague:
+                    over, f.seconds = f.seconds, None  # "greet each one who comes, for two minutes"
+        before = len(container)
+        out = self._seen_steps(cond, frames, container, arrived)
+        if over is not None:
+            last = out[-1] if len(out) >= before and out else None
+            if not (isinstance(last, Loop) and last.count == -1):
+                raise Refusal(f"I did not understand what lasts {over:g} seconds in '{cond.words}'")
+            out[-1] = Timed([last], over)
+        return out
+
+    def _seen_steps(self, cond: Cond, frames: list[Frame], container: list[Step], arrived: bool) -> list[Step]:
         klass = self._thing(cond.thing)
         if cond.qualifier:
             self.notes.append(f"the detector reports any {klass}; '{cond.qualifier}' is not checked")
