@@ -116,6 +116,14 @@ filler:
   - you know
   - safely
   - all the way
+  - at any point
+  - at any time
+  - at some point
+  - along the way
+  - on the way
+  - on your way
+  - on the way there
+  - as you go
 
 # Leave to do what the clause next to it says ("turn if you need to"): not a condition, not a command.
 permission: [if you need to, if you have to, if you must, if necessary, if needed, if need be, if required,
@@ -539,7 +547,7 @@ forever: [forever, continuously, indefinitely, nonstop, non-stop, endlessly, all
 # Nouns of a tour: "do 3 laps", "the usual route", "one round = A, B".
 tour_nouns: [sweep, sweeps, tour, tours, route, routes, round, rounds, lap, laps, loop, loops, circuit,
              circuits, patrol, patrols, pass, passes, run, runs, out-and-back, round-trip, trip, trips,
-             rotation, rotations]
+             rotation, rotations, check, checks, inspection, inspections, walkthrough, walkthroughs, beat]
 # The whole map, as a scope: "every waypoint", "the whole floor".
 everywhere:
   - every waypoint

@@ -281,6 +281,8 @@ class ClauseReader:
             self._claim(0, len(tokens))
             return frame
         k = self._at([*core, *tokens], 0, self.sorted_filler) if core else 0
+        if k >= len(core) > 0 and [*core, *tokens][k : k + 1] in (["not"], ["no"], ["never"]):
+            k = 0  # "if you can *not* get there": a condition, not politeness
         if k >= len(core) > 0:
             # "when you get a chance", "if you can": politeness, not a condition
             start = k - len(core)
@@ -544,6 +546,10 @@ class ClauseReader:
             if k:
                 cond.in_way = True
                 end += k
+                continue
+            k = self._at(w, end, self.sorted_filler)
+            if k and w[end] not in ("in", "for", "within"):
+                end += k  # "if somebody is blocking you *at any point*"
                 continue
             k = self._at(w, end, self.in_that_time)
             if k:

@@ -264,6 +264,8 @@ class Planner:
                 continue
             self.pending = None if frame.verbs else self.pending
             nxt = frames[i + 1] if i + 1 < len(frames) else None
+            if frame.cond is not None or frame.relative is not None:
+                self._materialize(container)
             if frame.cond is not None and frame.cond.kind in ("earlier", "later"):
                 # "return home after visiting the kitchen": this clause comes first
                 steps = self._steps(frame, container)
@@ -301,14 +303,22 @@ class Planner:
                 continue
             if frame.relative is not None:
                 end = self._group_end(frames, i + 1)
-                station = self._station(frame) if frame.verbs and not any(
-                    v.sense.role == "navigate" for v in frame.verbs) else None
-                if station is not None:
+                end = next((k for k in range(i + 1, end) if "then" in frames[k].span.tags), end)
+                nav = [v for v in frame.verbs if v.sense.role == "navigate"]
+                station = self._station(frame) if frame.verbs and not nav else None
+                arrived = False
+                if nav and frame.destinations and len(nav) < len(frame.verbs):
+                    # "head over to the lab and stand there greeting whoever comes by": the drive comes first
+                    container.extend(self._drive(frame, container, verbs=nav, stay_there=False))
+                    frame.places = [p for p in frame.places if p[1] == "from"]
+                    frame.verbs = [v for v in frame.verbs if v not in nav]
+                    arrived = True
+                elif station is not None:
                     # "greet every visitor at the lab": go there first, then each one that comes
                     container.append(Go(station))
                     frame.places = [p for p in frame.places if p[1] == "from"]
-                container = self._seen(frame.relative, [frame, *frames[i + 1 : end]], container,
-                                       arrived=station is not None)
+                    arrived = True
+                container = self._seen(frame.relative, [frame, *frames[i + 1 : end]], container, arrived=arrived)
                 i = end
                 continue
             if frame.excluded and nxt is not None and nxt.cond is not None and nxt.cond.kind in ("seen", "unseen") \
@@ -640,7 +650,7 @@ class Planner:
         if frame.has("no_retry") and not acts and not frame.destinations and container is self.top:
             raise Refusal(f"I did not understand '{frame.text}': say what should fail first")
         if frame.has("give_up") and (frame.destinations or container is self.top and not isinstance(
-                container[-1] if container else None, Retry)) and not acts:
+                container[-1] if container else None, (Retry, Until, Timed, Loop))) and not acts:
             # "forget it, go to the lab instead" (a correction?), "give up on the kitchen" with no drive to it
             # failing: nothing says what is given up
             raise Refusal(f"I did not understand '{frame.text}': say what to give up on, and what to do then")
@@ -1054,6 +1064,17 @@ class Planner:
                               named=bool(tour and tour.name))
         self.pending = pending
         return [pending]
+
+    def _materialize(self, container: list[Step]) -> None:
+        """A round whose stops were said, before a condition on it ("Do the round (A, B). If someone blocks
+        you, wait, then carry on."): the drives themselves, so the condition can guard or end them."""
+        last = container[-1] if container else None
+        if isinstance(last, PendingTour) and last.members and not (last.definition and last.count is None):
+            if last.named:
+                self.notes.append(f"read '{last.said}' as the route {' -> '.join(_dedupe(last.members))}")
+            container[-1] = Loop([Go(p) for p in _dedupe(last.members)], last.count if last.count is not None else 1)
+            if self.pending is last:
+                self.pending = None
 
     def _defining(self, container: list[Step], places: list[str]) -> bool:
         """"One round = A, then B": the waypoints of the tour said just before."""
@@ -1536,8 +1557,9 @@ class Planner:
             if others and not all(isinstance(s, Motion) for s in others):
                 raise Refusal(f"I did not understand what to do when a {klass} is in the way "
                               f"('{cond.words}'): say whether to wait, to face them or to stop")
-            if repeat and isinstance(previous, Go):
-                # "visit the lab and the stairs; whenever someone is in the way, ...": every drive of the run
+            if (repeat or resume) and isinstance(previous, Go):
+                # "visit the lab and the stairs; whenever someone is in the way, ...", "... then carry on":
+                # every drive of the run
                 k = len(container) - 1
                 while k > 0 and isinstance(container[k - 1], Go):
                     k -= 1
