@@ -136,6 +136,19 @@ class NavigationSynthesizer:
                     self.notes.append(f"read '{token}' as '{rule['read']}'")
                     token = rule["read"]
             out.append(token)
+        forever = sorted((tuple(p.split()) for p in self.lexicon.data["forever"] if p.startswith("until ")),
+                         key=len, reverse=True)
+        unglued: list[str] = []
+        k = 0
+        while k < len(out):
+            phrase = next((p for p in forever if tuple(out[k : k + len(p)]) == p), None)
+            if phrase is not None:
+                unglued.append("+".join(phrase))  # "until I say stop": forever, not a condition
+                k += len(phrase)
+                continue
+            unglued.append(out[k])
+            k += 1
+        out = unglued
         concessive = {tuple(p.split()) for p in self.lexicon.data["concessive"]}
         merged: list[str] = []
         for token in out:

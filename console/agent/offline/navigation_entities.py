@@ -176,6 +176,10 @@ class EntityIndex:
                 words = tuple(tokens[start : start + n])
                 if words in self.places:
                     end = self._heads(tokens, start + n)
+                    if len(words) == 1 and words[0] in self.groups and quantifier and start == j:
+                        # "each entrance", "every hallway": all of them, not the one an alias names
+                        return Mention(i, end, Place("group", words[0], self.groups[words[0]],
+                                                     said=" ".join(tokens[i:end])))
                     if len(words) == 1 and words[0] in self.groups:
                         qualified = self._qualified(tokens, i, end, words[0])
                         if qualified is not None:

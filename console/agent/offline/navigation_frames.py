@@ -205,6 +205,7 @@ class ClauseReader:
         self.tour_modifiers = frozenset(data["tour_modifiers"])
         self.directions = {tuple(w.split()): d for d, words in data["directions"].items() for w in words}
         self.compass = frozenset(data["compass"])
+        self.partial = frozenset(data["partial"])
         self.particles = frozenset(data["particles"])
         self.speeds = {tuple(w.split()): s for s, words in data["speeds"].items() for w in words}
         self.prepositions = sorted((tuple(p.split()) for p in data["place_prepositions"]), key=len, reverse=True)
@@ -497,7 +498,8 @@ class ClauseReader:
             if k:
                 cond = Cond("unseen" if thing.negated else "seen", lead, thing, repeat=repeat, qualifier=qualifier)
                 # "someone is in your way", "blocks your path": in the way of the drive (a pause, not a check after)
-                cond.in_way = bool({"way", "path", "blocking", "blocks", "block", "road"} & set(w[end : end + k]))
+                cond.in_way = bool({"way", "path", "blocking", "blocks", "block", "road", "corridor", "front"}
+                                   & set(w[end : end + k]))
                 return cond, self._cond_tail(w, end + k, cond)
             k = self._at(w, end, self.leave)
             if k:
@@ -1407,6 +1409,9 @@ class ClauseReader:
                 raise Refusal(f"I did not understand '{_quote(tokens, max(start, i - 2), 4)}'")
             if word in CONDITION_WORDS:
                 raise Refusal(f"I did not understand '{_quote(tokens, i, 5)}'")
+            if word in self.partial:
+                raise Refusal(f"I did not understand '{_quote(tokens, max(start, i - 1), 4)}': this robot drives to "
+                              f"waypoints, not part of the way")
             if word in self.compass:  # "spin north", "drive east for a bit": no skill takes a heading
                 raise Refusal(f"I did not understand '{_quote(tokens, max(start, i - 1), 4)}': this robot drives "
                               f"to waypoints, not in a compass direction")

@@ -1547,7 +1547,7 @@ class Planner:
             return container
         motion = self._motion(previous) and not arrived
         pauses = any(isinstance(s, (Motion, Stay)) and (not isinstance(s, Motion) or s.role == "wait")
-                     for s in reaction)
+                     or isinstance(s, WaitGone) for s in reaction)
         if motion and (resume or cond.lead == "while" or (repeat or cond.in_way) and not stop
                        and (isinstance(previous, (Loop, Timed, Guard)) or pauses)):
             face = next((s for s in reaction if isinstance(s, Face)), None)
@@ -1557,7 +1557,7 @@ class Planner:
             if others and not all(isinstance(s, Motion) for s in others):
                 raise Refusal(f"I did not understand what to do when a {klass} is in the way "
                               f"('{cond.words}'): say whether to wait, to face them or to stop")
-            if (repeat or resume) and isinstance(previous, Go):
+            if (repeat or resume or cond.in_way) and isinstance(previous, Go):
                 # "visit the lab and the stairs; whenever someone is in the way, ...", "... then carry on":
                 # every drive of the run
                 k = len(container) - 1
