@@ -723,3 +723,55 @@ def test_the_capabilities_on_the_simulated_panther(method) -> None:
     results = evaluate([OWN_CAPABILITIES], EvalConfig(robot="panther", synth="offline", method=method))
     table = {r.id: (r.success, r.exec_status, r.unmet, r.reason) for r in results}
     assert all(r.success for r in results), table
+
+
+@pytest.mark.parametrize(("prompt", "expected"), [
+    # a failure's recovery is kept, in order, before what follows it
+    ("Go to the elevator; if it fails, back up and go home.", ["Navigate", "BackUp", "Navigate"]),
+    # a description in parentheses is no stop
+    ("Go to the lab (the one near the kitchen).", ["Navigate"]),
+    # places listed after a patrol are more of its stops, not steps after a patrol that never ends
+    ("Patrol the kitchen, then the vending machine.", ["Navigate", "Navigate"]),
+    # "once they have left" waits for it
+    ("Go to the lab. Once the visitor has left, go home.", ["Navigate", "CheckDetection", "Wait", "Navigate"]),
+    # "the next visitor" is a person to wait for
+    ("Wait for the next visitor and face them.", ["WaitForDetection", "HeadingController"]),
+    # "each entrance" is every entrance, not the one "the entrance" names
+    ("Visit each entrance once, then park by the vending machine.", ["Navigate"] * 4),
+    # "if you can't get there" is a condition, not "if you can"
+    ("Go to the vending machine, and if you can't get there after two tries, give up and come back here.",
+     ["Navigate", "Navigate"]),
+])
+def test_readings_that_used_to_drop_meaning(nav, gate, prompt, expected) -> None:
+    assert [s for s, _ in skills(tree_of(nav, gate, prompt))] == expected, prompt
+
+
+def test_a_round_said_with_its_stops_is_what_a_pause_guards(nav, gate) -> None:
+    for prompt in ("Do the usual round (lab, kitchen). If someone blocks you, wait, then carry on.",
+                   "Make your way to the kitchen, then over to the lab. If anyone is in the corridor, just wait for "
+                   "them to pass."):
+        guarded = [n for n in walk(tree_of(nav, gate, prompt)["root"]) if n.get("type") == "ReactiveSequence"]
+        assert [g["children"][1]["params"]["goal"] for g in guarded] == ["lab_entrance", "kitchen_entrance"] or [
+            g["children"][1]["params"]["goal"] for g in guarded] == ["kitchen_entrance", "lab_entrance"], prompt
+
+
+def test_a_greeting_for_a_while_then_more(nav, gate) -> None:
+    root = tree_of(nav, gate, "Head over to the vending machine and stand there greeting whoever comes by, for a "
+                              "minute, then come home.")["root"]
+    go, timed, back = root["children"]
+    assert go["params"] == {"goal": "vending_machine"} and back["params"] == {"goal": "nrg_entrance"}
+    assert timed["child"]["msec"] == 60000 and timed["child"]["child"]["num_cycles"] == -1
+
+
+@pytest.mark.parametrize(("prompt", "quoted"), [
+    ("Go halfway to the lab.", "halfway"),
+    ("Drive to the building entrance.", "the building entrance"),
+    ("Go to the lab and don't stop; if someone is in your way, wait.", "contradicts"),
+])
+def test_more_refusals_that_quote_the_words(nav, prompt, quoted) -> None:
+    assert quoted in refusal(nav, prompt)
+
+
+def test_until_told_to_stop_is_forever(nav, gate) -> None:
+    root = tree_of(nav, gate, "Patrol the lab and the kitchen until I tell you to stop.")["root"]
+    assert root["decorator"] == "Repeat" and root["num_cycles"] == -1
