@@ -464,3 +464,79 @@ def test_a_route_note_and_texting_shorthand(synth, runner) -> None:
     run(synth, runner, "fridge -> butter -> desk", {"must_place_category_at": {"category": "butter", "location": "desk"}})
     run(synth, runner, "pls grab whatever's in the fridge n take it 2 the table",
         {"must_place_category_at": [{"category": "butter", "location": "table"}, {"category": "soda", "location": "table"}]})
+
+
+@pytest.mark.parametrize("prompt, place", [
+    ("Grab the bread. Wait, no, grab the snacks instead. Take them to the desk.", "desk"),
+    ("Put the snacks on the table... no, on the desk.", "desk"),
+])
+def test_an_interjected_no_takes_back_what_was_just_said(synth, runner, prompt: str, place: str) -> None:
+    result = run(synth, runner, prompt, {"must_place_category_at": {"category": "snacks", "location": place}})
+    assert not any("will not go" in n for n in result.notes), result.notes
+    assert "bread" not in [n["params"].get("object") for n in _walk(result.tree["root"]) if n.get("action") == "pick"]
+
+
+def test_the_order_to_take_things_in(synth, runner) -> None:
+    result = run(synth, runner, "Put the bread and the butter on the desk, the butter first.",
+                 {"must_place_category_at": [{"category": "bread", "location": "desk"}, {"category": "butter", "location": "desk"}]})
+    picks = [n["params"].get("object") for n in _walk(result.tree["root"]) if n.get("action") == "pick"]
+    assert list(dict.fromkeys(picks)) == ["butter", "bread"], picks
+
+
+def test_terse_alternatives_then_a_delivery(synth, runner) -> None:
+    prompt = "get butter. if no butter, get bread. deliver to table."
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "butter", "location": "table"}})
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "bread", "location": "table"}}, variant={"remove": ["butter"]})
+
+
+@pytest.mark.parametrize("variant, success", [
+    ({}, {"must_place_category_at": {"category": "bread", "location": "desk"}}),
+    ({"move": {"bread": "table_tabletop"}}, {"must_place_category_at": {"category": "bread", "location": "table"}}),
+])
+def test_a_condition_after_its_clause_gates_it(synth, runner, variant, success) -> None:
+    run(synth, runner, "Put the bread on the desk, but only if you find it in the pantry.", success, variant=variant)
+
+
+def test_a_thing_in_one_place_put_into_another(synth, runner) -> None:
+    result = run(synth, runner, "Put the waste that's in the bin into the dumpster.",
+                 {"must_place_category_at": [{"category": "waste", "location": "dumpster"}, {"category": "waste", "location": "desk"}]})
+    assert result.tree is not None
+
+
+def test_the_substitute_goes_where_the_first_choice_would_have(synth, runner) -> None:
+    run(synth, runner, "I'm at the desk. Bring me the butter, and if there's none, the snacks.",
+        {"must_hold_category": "snacks", "robot_at": "desk"}, variant={"remove": ["butter"]})
+
+
+def test_a_condition_on_an_unnamed_something_is_refused(synth) -> None:
+    refused(synth, "Bring the soda to the desk unless there's something on it already.", quoting="something")
+
+
+def test_a_number_of_a_category_is_that_many_objects(synth, runner) -> None:
+    run(synth, runner, "Take two bits of rubbish out to the dumpster.",
+        {"must_place_category_at": {"category": "waste", "location": "dumpster", "count": 2}})
+    refused(synth, "Bring four sodas to the desk.", quoting="4 soda")
+
+
+def test_all_of_a_kind_but_the_one_somewhere(synth, runner) -> None:
+    run(synth, runner, "Put all the rubbish in the dumpster, but not the one in the bin.",
+        {"must_place_category_at": [{"category": "waste", "location": "dumpster"}, {"category": "waste", "location": "bin"}]})
+
+
+def test_a_place_not_to_put_it_leaves_putting_it_elsewhere(synth, runner) -> None:
+    run(synth, runner, "Take the snacks to the desk, and don't put them on the table.",
+        {"must_place_category_at": {"category": "snacks", "location": "desk"}, "not_holding": True})
+
+
+def test_nothing_from_a_place_means_searching_elsewhere(synth, runner) -> None:
+    run(synth, runner, "Don't take anything out of the fridge. Bring the soda to the desk.",
+        {"must_place_category_at": {"category": "soda", "location": "desk"}}, variant={"move": {"soda": "table_tabletop"}})
+
+
+def test_every_room_and_every_spot_in_a_room(synth, runner) -> None:
+    result = run(synth, runner, "Go through all the rooms, then park at the charger.", {"robot_at": "charger"})
+    places = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    assert set(places) >= {"closet", "dining", "kitchen", "office", "trash"}, places
+    result = run(synth, runner, "Look at every spot in the kitchen.", {"robot_at": "pantry"})
+    places = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    assert places == ["fridge", "pantry"], places

@@ -320,12 +320,15 @@ class IntentReader:
         intent._contract = self.contract
         masked = self._mask(tokens)
         self._masked = masked
+        self._which_one = False
         spans = self._spans(tokens, masked)
         segments = self._segments(tokens)
         covered = {i for span in spans for i in range(span.start, span.end)}
         excluded_spans, absent_spans = self._negations(tokens, spans, segments, intent, masked)
         self._mentions(tokens, spans, segments, excluded_spans, absent_spans, intent)
         self._numbers(tokens, spans, covered, segments, intent, masked)
+        if self._which_one:  # "all of them but not the one in the bin": how many is not read
+            intent.counts = [c for c in intent.counts if c.n is not None]
         self._conditions(tokens, segments, intent, masked)
         ruled_out = {e.name for e in intent.excluded if e.name is not None and e.skill is None}
         ruled_out |= self._not_needed
@@ -515,6 +518,10 @@ class IntentReader:
                     lemma in harmless for lemma in _lemmas(tokens[start]))):
                 i = start  # "not before ...", "without dropping it": nothing the tree could show
                 continue
+            if tokens[start : start + 2] in (["the", "one"], ["the", "ones"], ["that", "one"]):
+                self._which_one = True  # "all the waste, but not the one in the bin": which object, not a place
+                i = start + 2
+                continue
             scope = self._scope(tokens, start, spans, segments)
             verb = self._verb_at(tokens, start)
             words = " ".join(tokens[i : (scope[-1].end if scope else min(len(tokens), start + 3))])
@@ -592,8 +599,8 @@ class IntentReader:
 
     def _verb_at(self, tokens: list[str], i: int) -> tuple[tuple[str, ...], int] | None:
         """The contract verb at ``i`` (inflected or split: "opening", "put it down"): (phrase, length)."""
-        if i >= len(tokens):
-            return None
+        if i >= len(tokens) or (i > 0 and tokens[i - 1] in ("the", "a", "an", "every", "each", "all", "these", "those")):
+            return None  # "all the places": a noun
         for phrase in self.verb_phrases:
             first = phrase[0]
             if tokens[i] != first and first not in _lemmas(tokens[i]):
@@ -632,6 +639,8 @@ class IntentReader:
         for i, seg in enumerate(segments):
             text_segments.setdefault(seg, []).append(i)
         operator: Mention | None = None
+        self._prev_place = -1
+        """Where the last place of the segment so far starts (what is put there comes after it)."""
         things: list[tuple[int, Mention]] = []  # objects by position: what "it" and "them" may be
         places: list[tuple[int, Mention]] = []
         for span in spans:
@@ -665,6 +674,7 @@ class IntentReader:
             if self._preceded_by(tokens, span.start, self.operator_place, reach=2):
                 operator = Mention(name=name, kind=kind, words=words, role="operator")
                 continue
+            self._prev_place = max((st for st, _ in places if segments[st] == segments[span.start]), default=-1)
             mention = self._place_role(tokens, span.start, name, kind, words, segments, text_segments, things)
             places.append((span.start, mention))
         taken = -1
@@ -677,6 +687,11 @@ class IntentReader:
                 last = earlier[-1]
                 places.append((i, self._place_role(tokens, i, last.name, last.kind, " ".join(same), segments,
                                                    text_segments, things)))
+        taken_back = _taken_back_at(tokens)
+        if taken_back is not None:  # "put it in the pantry... no, in the fridge": the pantry no longer counts
+            later = {m.role for start, m in places if start > taken_back}
+            places = [(start, m) for start, m in places
+                      if start > taken_back or m.role not in later | {"put", "destination", "end"}]
         intent.places.extend(m for _, m in sorted(places, key=lambda pair: pair[0]))
         wants = any(_match(tokens, i, self.operator_wants) for i in range(len(tokens)))
         intent.to_operator = wants
@@ -705,6 +720,13 @@ class IntentReader:
         if self._end_marker_in(tokens, seg_tokens):
             return Mention(name=name, kind=kind, words=words, role="end")
         before = [tokens[i] for i in seg_tokens]
+        later = [tokens[i] for i in text_segments.get(segments[start], []) if i > start]
+        lead = start - 1
+        while lead > 0 and tokens[lead] in ("the", "a", "an", "my", "your", "our", "this", "that"):
+            lead -= 1
+        if lead >= 0 and tokens[lead] in ("in", "on", "at") and set(later) & {"into", "onto", "to"} \
+                and (any(pos < start for pos, _ in things) or before[-3:-1] in (["that", "is"], ["which", "is"])):
+            return Mention(name=name, kind=kind, words=words, role="source")  # "the waste in the bin into the dumpster"
         if any(w in _TELLERS and _told_placing(before[k + 1 : k + 4]) for k, w in enumerate(before)):
             return Mention(name=name, kind=kind, words=words, role="source")  # "maybe I put it in the fridge"
         said = bool(self.release_skills) and self._preceded_by(tokens, start, self.put_preps, reach=1) and \
@@ -714,7 +736,9 @@ class IntentReader:
         implied = bool(self.release_skills) and not said and carried and kind in ("location", "spawn") and \
             self._preceded_by(tokens, start, self.dest_preps, reach=1) and self._governed_by(tokens, probe, segments, "grasp")
         if said or implied:  # "put it on the desk": something is put down there, and which things
-            mine = [m.name for pos, m in things if pos < start and segments[pos] == segments[start]]
+            after = self._prev_place  # "the soda to the table and the butter to the desk"
+            mine = [m.name for pos, m in things if after < pos < start and segments[pos] == segments[start]] or [
+                m.name for pos, m in things if pos < start and segments[pos] == segments[start]]
             seg_words = [tokens[i] for i in seg_tokens]
             if not mine and set(seg_words) & {"it", "them"}:  # "put it on the desk": the thing said last
                 before = [m.name for pos, m in things if pos < start]
@@ -749,7 +773,8 @@ class IntentReader:
             if tokens[j] in ("if", "whether", "unless", "until", "when", "whenever") or j in self._masked:
                 return False
             verb = self._verb_at(tokens, j)
-            english = any(lemma in extra for lemma in _lemmas(tokens[j]))
+            noun = j > 0 and tokens[j - 1] in ("the", "a", "an", "every", "each", "all", "these", "those")
+            english = not noun and any(lemma in extra for lemma in _lemmas(tokens[j]))
             if verb is not None and self.verb_skills.get(verb[0]):
                 return bool(self.verb_skills[verb[0]] & skills) or english  # "move the snacks": not a drive
             if english:
@@ -969,6 +994,24 @@ _ELSE_NOUNS = frozenset({"somewhere", "anywhere", "anything", "something", "noth
 _TELLERS = frozenset({"i", "we", "someone", "somebody", "he", "she", "they", "my", "our"})
 _PUT_PAST = frozenset({"put", "left", "placed", "stuck", "dropped", "stored", "stashed", "set", "kept", "moved"})
 """A subject and a past placing verb ("I left it on the desk") tell where a thing is, not where it goes."""
+
+
+_TAKE_BACK = [tuple(p.split()) for p in ("no wait", "wait no", "actually no", "no actually", "i mean", "or rather",
+                                         "make that", "scratch that", "on second thought", "on second thoughts",
+                                         "change of plan", "sorry i mean", "no sorry")]
+_INTERJECTED = frozenset({"no", "wait", "sorry", "oops", "nope"})
+
+
+def _taken_back_at(tokens: list[str]) -> int | None:
+    """Where the operator takes back what they just said ("no wait", "..., no, in the fridge",
+    "I mean"): the token index, or None."""
+    for i in range(len(tokens)):
+        if any(tuple(tokens[i : i + len(p)]) == p for p in _TAKE_BACK):
+            return i
+        if (i == 0 or tokens[i - 1] in (",", ".", "!", "?", ";")) and tokens[i] in _INTERJECTED \
+                and i + 1 < len(tokens) and tokens[i + 1] == "," and i > 0:
+            return i
+    return None
 
 
 def _told_placing(words: list[str]) -> bool:

@@ -147,6 +147,8 @@ class Mention:
     """An unnamed quantity ("two things": 2, "something": 1); None with kind "any" is all of them."""
     exclude: list[str] = field(default_factory=list)
     """Things an unnamed quantity leaves out ("anything but the bread")."""
+    not_at: list[str] = field(default_factory=list)
+    """Places a quantity of things is not taken from ("all the waste, but not the one in the bin")."""
 
 
 @dataclass
@@ -425,7 +427,7 @@ class ClauseParser:
         self.sentence_tokens = tokens
         out: list[Clause] = []
         previous: Clause | None = None
-        tokens = _drop_idle_clauses(tokens)
+        tokens = _first_then_tail(_drop_idle_clauses(_interjected_corrections(tokens)))
         for chunk in self.split_clauses(_bulk_goals_as_moves(_inverted_condition(tokens))):
             if condition and not out:
                 chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
@@ -611,6 +613,15 @@ class ClauseParser:
                 if key in previous.args and key not in clause.args:
                     clause.args[key] = [m for m in previous.args[key] if m.kind != "thing"]
             return [clause] + (self.parse_chunk(Chunk({"and"}, more), sentence, clause) if more else [])
+        if tokens[:3] in (["not", "the", "one"], ["not", "the", "ones"], ["not", "that", "one"]) and previous is not None \
+                and len(tokens) > 4 and _match_prep(tokens, 3) is not None:  # "all the waste, but not the one in the bin"
+            place = self._ground_np(_strip_det(tokens[3 + _match_prep(tokens, 3)[1] :]), SOURCE, "place")
+            quantities = [m for m in previous.direct if m.kind == "thing" and m.quantifier]
+            if place is not None and place.kind == "place" and quantities:
+                quantities[0].not_at += place.names
+                self.notes.append(f"leaves the {quantities[0].names[0]} at {', '.join(place.names)} where it is")
+                clause.role = "noop"
+                return [clause]
         if tokens[:1] == ["not"] and len(tokens) > 2 and tokens[1] in ("in", "on", "at", "into", "onto", "to", "from", "out") \
                 and previous is not None:
             tokens = ["except", *tokens[2:]]  # "..., not in the fridge, in the other cupboard"
@@ -630,9 +641,12 @@ class ClauseParser:
             statement = self._statement(clause, tokens)
             if statement is not None:
                 return statement
+        tokens, order = _order_tail(tokens)
         rest = self._verb(clause, tokens, previous)
         antecedent = (list(self.discourse.things), list(self.discourse.thing_kinds), self.discourse.unnamed)
         more = self._arguments(clause, rest)
+        if order:
+            self._reorder(clause, order)
         if clause.negated:  # "grab any one thing, not the soda, and leave *it* on the desk"
             self.discourse.things, self.discourse.thing_kinds, self.discourse.unnamed = antecedent
         substitute = "instead" in tokens and "otherwise" in clause.markers | set(chunk.markers)
@@ -642,6 +656,8 @@ class ClauseParser:
             key = "to" if previous.args.get("to") else "at" if previous.role == "place" and previous.args.get("at") else None
             if key is not None:
                 clause.args[key] = [m for m in previous.args[key] if m.kind != "thing"]
+            elif previous.recipient:
+                clause.recipient = True  # "bring me the soda, and if there's none, the snacks"
         if clause.role == "detect" and clause.recipient and not clause.direct and (sense := self._go_sense()):
             clause.verb, clause.role = sense, "navigate"  # "come find me in the closet": go to the operator
             clause.args.setdefault("to", []).append(Mention("operator", text="me"))
@@ -760,6 +776,11 @@ class ClauseParser:
         bare = _strip_det([t for t in tokens if t not in FILLER_WORDS and t not in (",", "the")])
         named = self.grounder.ground(bare, THING + PLACE) if bare and len(bare) <= 4 else None
         if named is not None and named.entity is not None and not named.corrections:
+            if not named.entity.is_place and clause.markers & CONDITION_MARKERS | {"otherwise"}:
+                clause.role = "belief"  # "if no soda, ...": a condition on that thing
+                clause.direct.append(self._remember(Mention("thing", [named.entity.name], [named.entity.kind],
+                                                            text=" ".join(bare))))
+                return []
             if not named.entity.is_place:  # "So, um, the butter... it's in the fridge": what the command is about
                 self._remember(Mention("thing", [named.entity.name], [named.entity.kind], text=" ".join(bare)))
                 self.notes.append(f"read '{' '.join(bare)}' as what the command is about")
@@ -1205,6 +1226,21 @@ class ClauseParser:
             return ["move", *tokens[first + 1 : second], "from", *tokens[:first], "to", *tokens[second + 1 :]]
         return tokens
 
+    def _reorder(self, clause: Clause, order: list[list[str]]) -> None:
+        """"..., the bread first": the things the clause names, in the order the operator gave."""
+        wanted: list[str] = []
+        for words in order:
+            hit = self.grounder.ground(_strip_det(words), THING)
+            if hit.entity is None or hit.entity.is_place:
+                raise Refusal(f"I do not know which thing '{' '.join(words)}' is, to do it first")
+            wanted.append(hit.entity.name)
+        named = [n for m in clause.direct if m.kind == "thing" for n in m.names]
+        if not set(wanted) <= set(named):
+            raise Refusal(f"'{' '.join(order[0])} first' names something the clause does not")
+        rank = {name: k for k, name in enumerate(wanted)}
+        clause.direct.sort(key=lambda m: min((rank.get(n, len(rank)) for n in m.names), default=len(rank)))
+        self.notes.append(f"the robot takes the {wanted[0]} first, as you said")
+
     def _seen_at(self, category: str) -> str | None:
         """The one place the robot last saw objects of ``category``, said back in a note."""
         places = self.robot.places_of(category, self.grounder.vocab.spawn_parents)
@@ -1289,6 +1325,11 @@ class ClauseParser:
         text = " ".join(words)
         if tuple(words) in EVERYWHERE or tuple(_strip_det(words)) in EVERYWHERE:
             return Mention("everywhere", text=text)
+        if _strip_det(words) in (["room"], ["rooms"]) and set(words) & {"every", "each", "all", "the"} - (
+                {"the"} if _strip_det(words) == ["room"] else set()):
+            rooms = list(self.grounder.vocab.rooms)  # "visit every room", "through all the rooms"
+            self.notes.append(f"read '{text}' as {', '.join(rooms)}")
+            return Mention("place", rooms, ["room"] * len(rooms), text=text)
         if set(words) & QUANTITY_WORDS or any(_number(w) for w in words[:2]):
             vague = self._vague(words, text)  # "any one thing", "two things": before "the thing" as a pronoun
             if vague is not None:
@@ -1312,6 +1353,7 @@ class ClauseParser:
             return None
         if tuple(core) in EVERYWHERE or tuple(words) in EVERYWHERE:
             return Mention("everywhere", text=text)
+
         if core[0] in OPERATOR_WORDS or core in (["where", "i", "am"], ["my", "location"]):
             return Mention("operator", text=text)
         ordinal = _ordinal(core)
@@ -1358,6 +1400,9 @@ class ClauseParser:
                               [result.entity.kind], quantifier=quantifier, text=text)
             if mention.kind == "thing":
                 mention.scope = self._modifier_places(core)
+                number = next((n for n in (_number(w) for w in words[:2]) if n), None)
+                if number is not None and result.entity.kind == "category":  # "two pieces of trash"
+                    mention.count, mention.quantifier = number, True
             return self._remember(mention)
         if result.wrong_kind is not None:
             return self._wrong_kind(result.wrong_kind, text, what)
@@ -1517,6 +1562,8 @@ class ClauseParser:
                     return None
                 exclude, words = [left.entity.name], words[:k]
         core = [w for w in words if w not in DETERMINERS or w in ("one", "all", "both", "every", "each", "any")]
+        if core[:1] in (["whatever"], ["whichever"]) and core[1:2] in (["you"], ["i"], ["we"]):
+            return None  # "bring whatever you find to the desk": the thing found, not an unnamed quantity
         if set(core) & {"them", "they", "those", "these", "it"}:
             return None  # "put them both on the table": the things just named
         if not core or not set(core) & VAGUE_HEADS or _ordinal(words) is not None or "other" in core:
@@ -1653,6 +1700,31 @@ TRAILING_PARTICIPLES = frozenset(LANGUAGE["trailing_participles"])
 ORDINALS: dict[str, int] = LANGUAGE["ordinals"]
 LIST_WORDS = frozenset({"one", "ones", "of", "them", "those", "these", "two", "three", "four", "spots",
                         "places", "things", "items", "mentioned", "named", "listed", "i", "said"})
+
+
+INTERJECTIONS = frozenset({"no", "wait", "actually", "sorry", "oops", "hmm", "erm", "um", "uh", "nope", "oh"})
+SELF_CORRECTING = frozenset({"no", "wait", "sorry", "oops", "nope"})
+"""("actually" alone adds as often as it corrects: "actually, grab the soda too")"""
+
+
+def _interjected_corrections(tokens: list[str]) -> list[str]:
+    """"Wait, no, pick up the snacks instead", "... no, in the fridge": interjections set off by
+    commas that take back what was just said, read as the connective "no wait" (a correction)."""
+    out: list[str] = []
+    i = 0
+    while i < len(tokens):
+        if (i == 0 or tokens[i - 1] == ",") and tokens[i] in INTERJECTIONS:
+            j = i
+            while j < len(tokens) and (tokens[j] in INTERJECTIONS or tokens[j] == ","):
+                j += 1
+            run = tokens[i:j]
+            if "," in run and set(run) & SELF_CORRECTING and j < len(tokens) and tokens[j] not in ("need", "problem"):
+                out += ["no", "wait"]
+                i = j
+                continue
+        out.append(tokens[i])
+        i += 1
+    return out
 
 
 def _drop_idle_clauses(tokens: list[str]) -> list[str]:
@@ -1937,6 +2009,38 @@ def _keep_out(tokens: list[str]) -> list[str]:
     return ["except", *tokens[len(lead):]] if lead is not None and len(tokens) > len(lead) else tokens
 
 
+def _first_then_tail(tokens: list[str]) -> list[str]:
+    """"..., soda first then snacks" at the end of a sentence: only the first one says the order
+    (the rest follow), so the "then ..." is not cut off as a clause of its own."""
+    if "," not in tokens:
+        return tokens
+    k = len(tokens) - 1 - tokens[::-1].index(",")
+    tail = tokens[k + 1 :]
+    if "first" in tail and "then" in tail and tail.index("first") + 1 == tail.index("then") and len(tail) <= 8 \
+            and not any(t in ("go", "come", "put", "bring", "take") for t in tail):
+        return tokens[: k + 1 + tail.index("first") + 1]
+    return tokens
+
+
+def _order_tail(tokens: list[str]) -> tuple[list[str], list[list[str]]]:
+    """"Take the bread and the butter to the table, the butter first" / "..., soda first then
+    snacks": the order to handle the things in, cut off the clause."""
+    if "first" not in tokens or "," not in tokens:
+        return tokens, []
+    k = len(tokens) - 1 - tokens[::-1].index(",")
+    tail = [t for t in tokens[k + 1 :] if t not in ("and", "please")]
+    if "first" not in tail or tail.index("first") == 0:
+        return tokens, []
+    f = tail.index("first")
+    order = [tail[:f]]
+    after = tail[f + 1 :]
+    if after[:1] == ["then"] and len(after) > 1:
+        order.append(after[1:])
+    elif after:
+        return tokens, []
+    return tokens[:k], order
+
+
 def _state_goal(tokens: list[str]) -> list[str]:
     """"Make sure the fridge is closed (at the end)": the state to bring about, as the order that
     brings it about ("close the fridge"); "... stays open" likewise."""
@@ -1993,7 +2097,7 @@ def _corrected(clauses: list[Clause], notes: list[str]) -> None:
     correction replaces the order before it; one with no verb of its own ("..., I mean to the
     table") changes only what it names (where to, where from)."""
     for i, clause in enumerate(clauses):
-        if "correction" not in clause.markers or clause.role in (None, "noop"):
+        if "correction" not in clause.markers or clause.role in (None, "noop", "scratch"):
             continue
         earlier = next((c for c in reversed(clauses[:i]) if c.verb is not None and c.role not in ("noop", "belief")), None)
         if earlier is None:

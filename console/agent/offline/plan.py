@@ -111,6 +111,7 @@ def order_clauses(clauses: list[Clause]) -> list[Clause]:
         sentences[-1].append(clause)
     for s in sentences:
         _move_after_group(s)
+        _move_if_group(s)
         _move_before_group(s)
     out: list[list[Clause]] = []
     for s in sentences:
@@ -140,6 +141,20 @@ def _group_end(s: list[Clause], start: int) -> int:
 def _move_after_group(s: list[Clause]) -> None:
     for i in range(1, len(s)):
         if "after" in s[i].markers and _group_end(s, i) == len(s):
+            s[:] = s[i:] + s[:i]
+            return
+
+
+def _move_if_group(s: list[Clause]) -> None:
+    """"Put the snacks on the table only if you find them in the pantry": a condition that ends
+    its sentence gates the clause before it, so it goes in front (an else-condition — "if there
+    is none" — stays where it is: it is the fallback of what precedes it)."""
+    if len(s) < 2 or s[0].markers & {"if", "unless", "otherwise", "if_needed", "if_so"}:
+        return
+    for i in range(1, len(s)):
+        c = s[i]
+        if c.markers & {"if"} and not c.absence and not c.negated and not c.markers & {"otherwise", "if_needed"} \
+                and c.role in ("detect", "belief") and _group_end(s, i) == len(s):
             s[:] = s[i:] + s[:i]
             return
 
@@ -245,7 +260,10 @@ class Planner:
     def _clause(self, c: Clause) -> None:
         self._operator_in(c)
         vague = [m for m in c.direct if m.kind == "any"]
-        if vague and (c.role in ("pick", "place") or c.verb is not None and c.verb.transfer):
+        if vague and c.role == "belief" and c.markers & {"if", "unless", "while"}:
+            raise Refusal(f"I can not make the command depend on whether there is '{vague[0].text}' somewhere "
+                          f"('{c.text}'): name the object to look for")
+        if vague and not c.negated and (c.role in ("pick", "place") or c.verb is not None and c.verb.transfer):
             self._unnamed(c, vague[0])
             return
         if "always" in c.markers:
@@ -290,6 +308,9 @@ class Planner:
             return True
         if not places and not things and c.role in ("noop", "belief", "detect", "empty"):
             self.pending_negative = True
+            return True
+        if s is not None and not places and c.role == "belief" and things == [s.thing]:
+            self.pending_negative = True  # "fetch soda. If no soda, ...": if that search fails
             return True
         if s is not None and places and self._extends_search(c, s, places, things):
             self._extend(s, places, things[0] if things else None)
@@ -483,6 +504,9 @@ class Planner:
             self._goto(self.operator_at, back=True)
             return
         places = self._places(dests, c)
+        rooms = [n for m in dests if m.kind == "place" for n in m.names if n in self.vocab.rooms]
+        if any(m.kind == "everywhere" for m in dests) and rooms:  # "go to all the places in the kitchen"
+            places = [p for p in self.spawn_locations if self._room_of(p) in rooms]
         if not places:
             if c.mentions("with") or via:
                 return
@@ -524,6 +548,10 @@ class Planner:
                 return
         if thing is None and not places:
             return  # "... after you have found it": the pick that follows is detect-gated anyway
+        if thing is None and len(places) > 1:  # "check every spot in the office": look at each in turn
+            for place in places:
+                self._emit_search(Search(None, [place]))
+            return
         if thing is not None and len(things) > 1:
             raise Refusal("the robot looks for one object at a time: name one, or say what to do with each")
         if not places:
@@ -564,6 +592,10 @@ class Planner:
 
     def _role_place(self, c: Clause) -> None:
         if c.negated:
+            where = self._places([m for m in c.mentions("to", "at") if m.kind == "place" and not m.pronoun], c)
+            if where:  # "don't put it on the table": not there; putting it down elsewhere is still asked
+                self._forbid_places(where)
+                return
             self._forbid("place", c)
             return
         thing_m = [m for m in c.direct if m.kind == "thing"]
@@ -576,6 +608,9 @@ class Planner:
                 raise Refusal(f"I do not know where the {thing or 'thing'} was before ('{c.text}'): name the place")
             dests = [Mention("place", [origin], text="where it was")]
         sources = [m for m in c.mentions("from") if m.kind != "thing"]
+        if not sources and c.mentions("to") and c.mentions("at") and thing_m:  # "put the waste in the bin into the dumpster"
+            sources = [m for m in c.mentions("at") if m.kind == "place"]
+            dests = [m for m in dests if m not in sources]
         if (c.recipient or c.desire) and not dests:
             dests.append(Mention("operator"))  # "give me the soda", "I'd like a soda"
         if len(thing_m) > 1 or any(m.quantifier for m in thing_m) or (
@@ -588,6 +623,12 @@ class Planner:
             self.notes.append(f"leaving the {thing} alone")  # "but leave the snacks there"
             return
         if thing == UNKNOWN and self._deliver_unnamed(dests):
+            return
+        last = self.target[-1] if self.target else None
+        if thing == UNKNOWN and dests and isinstance(last, Branch) and _picks([last]):
+            self.notes.append("the robot puts down whichever of the alternatives it got")
+            self._deliver("one it got", dests[0], c, placing=True)  # "fetch soda; if none, snacks. Deliver to desk."
+            self.state.holding = None
             return
         if thing is None or thing == UNKNOWN:
             raise Refusal(f"I do not know what to put down in '{c.text}': name the object")
@@ -665,8 +706,7 @@ class Planner:
             names = self._things([m])
             if m.quantifier:
                 for name in names:
-                    instances = self.g.instances(name) if name in self.vocab.categories else []
-                    things.extend(instances or [name])
+                    things.extend(self._instances(name, m))
             else:
                 things.extend(names)
         things = list(dict.fromkeys(things))
@@ -692,6 +732,25 @@ class Planner:
             self._acquire(thing, source_places, dest=dests[0] if dests else None)
             if dests:
                 self._deliver(thing, dests[0], c, placing=c.role == "place")
+
+    def _instances(self, category: str, m: Mention) -> list[str]:
+        """The objects "all the waste" / "two pieces of trash" means: the category's instances, less
+        those the robot last saw where the command leaves them ("but not the one in the bin"),
+        ``m.count`` of them when a number is given."""
+        if category not in self.vocab.categories:
+            return [category]
+        instances = self.g.instances(category) or [category]
+        if m.not_at:
+            ruled = self._inside(set(m.not_at))
+            instances = [i for i in instances if not set(self.robot.places_of(i, self.vocab.spawn_parents)) & ruled]
+            if not instances:
+                raise Refusal(f"'{m.text}' leaves no {category} to take")
+        if m.count is not None:
+            if m.count > len(instances):
+                raise Refusal(f"the command asks for {m.count} {category} ('{m.text}'), but the world has "
+                              f"{len(instances)}")
+            instances = instances[: m.count]
+        return instances
 
     def _errand_items(self, thing: str, sources: list[str], dests: list[Mention], c: Clause) -> list[Item]:
         """The items of one errand, built aside (for one branch of an alternative)."""
@@ -901,6 +960,15 @@ class Planner:
 
     def _forbid(self, role: str, c: Clause) -> None:
         things = self._things([m for m in c.direct if m.kind == "thing"])
+        vague = [m for m in c.direct if m.kind == "any"]
+        places = self._places([m for m in c.mentions("at", "from") if m.kind == "place"], c)
+        if role == "pick" and not things and vague and places:  # "don't touch anything in the fridge"
+            spots = self._inside(set(places))
+            for kind in self.vocab.categories:
+                if kind not in vague[0].exclude:
+                    self.untouchable.setdefault(kind, set()).update(spots)
+            self.notes.append(f"will not take anything from {', '.join(places)}, as you asked")
+            return
         if role == "pick" and things:
             # "leave the one on the desk alone", "no need to touch the bread": those, not every pick
             places = self._places([m for m in c.mentions("at", "from") if m.kind == "place"], c)
