@@ -136,6 +136,19 @@ class NavigationSynthesizer:
                     self.notes.append(f"read '{token}' as '{rule['read']}'")
                     token = rule["read"]
             out.append(token)
+        forever = sorted((tuple(p.split()) for p in self.lexicon.data["forever"] if p.startswith("until ")),
+                         key=len, reverse=True)
+        unglued: list[str] = []
+        k = 0
+        while k < len(out):
+            phrase = next((p for p in forever if tuple(out[k : k + len(p)]) == p), None)
+            if phrase is not None:
+                unglued.append("+".join(phrase))  # "until I say stop": forever, not a condition
+                k += len(phrase)
+                continue
+            unglued.append(out[k])
+            k += 1
+        out = unglued
         concessive = {tuple(p.split()) for p in self.lexicon.data["concessive"]}
         merged: list[str] = []
         for token in out:
@@ -149,8 +162,10 @@ class NavigationSynthesizer:
         while i < len(out):
             pair = tuple(out[i : i + 2])
             after = out[i + 2] if i + 2 < len(out) else ""
+            before = glued[-1] if glued else ""
             if pair in (("the", "next"), ("once", "more"), ("once", "again")) or (pair in GLUED_CONNECTIVES and after and after not in self.subjects
-                                           and after not in PUNCTUATION):
+                                           and after not in PUNCTUATION) or (
+                    pair == ("the", "second") and before in ("on", "in", "during", "for")):  # "on the second": a lap
                 glued.append("+".join(pair))
                 i += 2
                 continue

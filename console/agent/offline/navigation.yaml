@@ -116,6 +116,14 @@ filler:
   - you know
   - safely
   - all the way
+  - at any point
+  - at any time
+  - at some point
+  - along the way
+  - on the way
+  - on your way
+  - on the way there
+  - as you go
 
 # Leave to do what the clause next to it says ("turn if you need to"): not a condition, not a command.
 permission: [if you need to, if you have to, if you must, if necessary, if needed, if need be, if required,
@@ -267,6 +275,10 @@ verbs:
   coast: move
   ease: move
   slide: move
+  sit at: wait
+  sit by: wait
+  sit near: wait
+  meet: greet
   stroll: go
   amble: go
   saunter: go
@@ -415,6 +427,10 @@ ignore:
   - ignoring
   - pay no attention to
   - paying no attention to
+# Keeping on driving, said as a negation ("go to the elevator and don't stop, even if ..."): no step, and
+# no stop or pause may be asked for elsewhere in the command.
+keep_going: [do not stop, do not pause, do not halt, do not slow down, never stop, never pause, without stopping,
+             without pausing, no stopping, no pausing, do not stop moving, do not stop driving]
 # In front of a condition that changes nothing: "keep driving *even if* somebody is around".
 concessive: [even if, even when, even though, even while, whether or not, regardless of whether, no matter whether,
              no matter if]
@@ -526,12 +542,15 @@ next_one:
 
 # Forever: "keep patrolling", "patrol forever".
 forever: [forever, continuously, indefinitely, nonstop, non-stop, endlessly, all day,
-          all the time, constantly, until further notice, until i say stop, until i tell you to stop]
+          all the time, constantly, until further notice, until i say stop, until i tell you to stop,
+          until i say so, until told otherwise, until told to stop, until i call you back, until stopped]
+# Part of a way: no skill drives part of the way to a waypoint (refused, quoted).
+partial: [halfway, half-way, partway, part-way, midway]
 
 # Nouns of a tour: "do 3 laps", "the usual route", "one round = A, B".
 tour_nouns: [sweep, sweeps, tour, tours, route, routes, round, rounds, lap, laps, loop, loops, circuit,
              circuits, patrol, patrols, pass, passes, run, runs, out-and-back, round-trip, trip, trips,
-             rotation, rotations]
+             rotation, rotations, check, checks, inspection, inspections, walkthrough, walkthroughs, beat]
 # The whole map, as a scope: "every waypoint", "the whole floor".
 everywhere:
   - every waypoint
@@ -924,7 +943,7 @@ units:
   degrees: [degree, degrees, deg]
   radians: [radian, radians, rad, rads]
   times: [time, times, x, turn, turns, spins, circles, full turns]
-  laps: [lap, laps, round, rounds, loop, loops, circuit, circuits, pass, passes, cycle, cycles, sweep, sweeps,
+  laps: [lap, laps, round, rounds, loop, loops, circuit, circuits, pass, passes, cycle, cycles, sweep, sweeps, tour, tours,
          patrol, patrols, run, runs, rotation, rotations, out-and-back, out-and-backs, round-trip, round-trips,
          trip, trips]
   tries: [try, tries, attempt, attempts, go, goes, shot, shots, failure, failures]
@@ -1071,7 +1090,7 @@ remark_subjects: [i, we, they, he, she, it, my, our, their, his, her, its, there
                   everybody, nobody, people, the, this, that, these, those]
 
 # "try to get to the elevator": the drive is an attempt (a count after it counts attempts).
-attempt: [try to, try and, attempt to, see if you can, make an attempt to, try]
+attempt: [try to, try and, attempt to, see if you can, make an attempt to, try, attempt, have a go at, have a try at]
 # "give it 5 seconds" (a time limit for the wait) / "give it two goes" (attempts).
 allow: [give it, give them, give him, give her, allow it, allow them, give that, give yourself]
 # Words a tour noun's modifiers may be ("the usual east route", "a full sweep").

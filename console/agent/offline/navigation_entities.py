@@ -144,6 +144,9 @@ class EntityIndex:
         """The longest place or thing named at ``tokens[i]`` (determiners included)."""
         for n in range(min(6, len(tokens) - i), 0, -1):
             ref = self.refs.get(tuple(tokens[i : i + n]))
+            if ref is not None and ref.kind == "all" and i + n < len(tokens) and (
+                    self.is_place_word(tokens[i + n]) and tokens[i + n] not in ("here",)):
+                ref = None  # "the building entrance": a modifier of the place after it, not the whole map
             if ref is not None:
                 end = i + n
                 for tail in self.scope_tails:
@@ -173,6 +176,10 @@ class EntityIndex:
                 words = tuple(tokens[start : start + n])
                 if words in self.places:
                     end = self._heads(tokens, start + n)
+                    if len(words) == 1 and words[0] in self.groups and quantifier and start == j:
+                        # "each entrance", "every hallway": all of them, not the one an alias names
+                        return Mention(i, end, Place("group", words[0], self.groups[words[0]],
+                                                     said=" ".join(tokens[i:end])))
                     if len(words) == 1 and words[0] in self.groups:
                         qualified = self._qualified(tokens, i, end, words[0])
                         if qualified is not None:

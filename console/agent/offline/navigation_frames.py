@@ -110,6 +110,8 @@ class Frame:
     attempts: int | None = None
     seconds: float | None = None
     seconds_vague: bool = False
+    seconds_over: bool = False
+    """Said after a comma or as "for the next ..." : the duration of the whole clause."""
     seconds_prep: str = ""
     """The word in front of the duration: "for", "after", "in", "within", "up to"."""
     bounded: bool = False
@@ -178,6 +180,7 @@ class ClauseReader:
             (kind, lexicon.phrases(key)) for kind, key in (
                 ("no_resume", "no_resume"), ("stay_in_place", "stay_in_place"), ("next_one", "next_one"),
                 ("resume", "resume"), ("stop", "stop"), ("give_up", "give_up"), ("no_retry", "no_retry"),
+                ("keep_going", "keep_going"),
                 ("retry", "retry"),
                 ("repeat", "repeat"),
                 ("exclude", "exclude"), ("in_place", "in_place"), ("periodic", "periodic"), ("pan", "pan"),
@@ -202,6 +205,7 @@ class ClauseReader:
         self.tour_modifiers = frozenset(data["tour_modifiers"])
         self.directions = {tuple(w.split()): d for d, words in data["directions"].items() for w in words}
         self.compass = frozenset(data["compass"])
+        self.partial = frozenset(data["partial"])
         self.particles = frozenset(data["particles"])
         self.speeds = {tuple(w.split()): s for s, words in data["speeds"].items() for w in words}
         self.prepositions = sorted((tuple(p.split()) for p in data["place_prepositions"]), key=len, reverse=True)
@@ -278,6 +282,8 @@ class ClauseReader:
             self._claim(0, len(tokens))
             return frame
         k = self._at([*core, *tokens], 0, self.sorted_filler) if core else 0
+        if k >= len(core) > 0 and [*core, *tokens][k : k + 1] in (["not"], ["no"], ["never"]):
+            k = 0  # "if you can *not* get there": a condition, not politeness
         if k >= len(core) > 0:
             # "when you get a chance", "if you can": politeness, not a condition
             start = k - len(core)
@@ -293,10 +299,12 @@ class ClauseReader:
         start = self._prefixes(tokens, start)
         if start >= len(tokens) and frame.cond is None:
             return frame  # only politeness
-        if frame.cond is None and self._is_remark(tokens, start):
+        if frame.cond is None and self._is_remark(tokens, start) and not any(
+                self._definition_verb(tokens, k, start) for k in range(start, min(len(tokens), start + 8))):
             frame.remark = True
             self._remark(frame, start)
             return frame
+        self.lead_start = start
         self._relative(frame, start)
         self._each_one(frame, start)
         self._phrases(frame, start)
@@ -444,7 +452,8 @@ class ClauseReader:
             if w[j + 1 : j + 2] in (["do"], ["did"]) and not neg and self._at(w, j + 2, self.see) == 0:
                 return Cond("pro", lead, repeat=repeat), j + 2
             k = self._at(w, j2, self.fail)
-            if k and (neg or w[j2] in ("fail", "fails", "failed") or "not" in w[j:j2 + k]):
+            if k and (neg or w[j2] in ("fail", "fails", "failed") or "not" in w[j:j2 + k]
+                      or {"stuck", "blocked"} & set(w[j2 : j2 + k])):  # "if you get stuck"
                 return Cond("failed", lead), j2 + k
             k = self._at(w, j2, self.see)
             if k:
@@ -488,6 +497,9 @@ class ClauseReader:
             k = self._at(w, end, self.appear)
             if k:
                 cond = Cond("unseen" if thing.negated else "seen", lead, thing, repeat=repeat, qualifier=qualifier)
+                # "someone is in your way", "blocks your path": in the way of the drive (a pause, not a check after)
+                cond.in_way = bool({"way", "path", "blocking", "blocks", "block", "road", "corridor", "front"}
+                                   & set(w[end : end + k]))
                 return cond, self._cond_tail(w, end + k, cond)
             k = self._at(w, end, self.leave)
             if k:
@@ -524,7 +536,8 @@ class ClauseReader:
             return True
         if w[j] in ("any", "every", "each") and j + 1 < len(w) and w[j + 1] != "time":
             return True
-        if w[j] == "that" and j + 1 < len(w) and w[j + 1] in ("fails", "failed", "fail", "does", "did", "is", "will"):
+        if w[j] == "that" and j + 1 < len(w) and (w[j + 1] in ("fails", "failed", "fail", "does", "did", "is", "will")
+                                                  or w[j + 1] in ("still", "also", "again") and self._at(w, j + 2, self.fail)):
             return True
         return False
 
@@ -535,6 +548,10 @@ class ClauseReader:
             if k:
                 cond.in_way = True
                 end += k
+                continue
+            k = self._at(w, end, self.sorted_filler)
+            if k and w[end] not in ("in", "for", "within"):
+                end += k  # "if somebody is blocking you *at any point*"
                 continue
             k = self._at(w, end, self.in_that_time)
             if k:
@@ -660,6 +677,21 @@ class ClauseReader:
             if k and self._free(i, i + k):
                 self._claim(i, i + k)
                 frame.flags.add("resume")
+        # "wait for them to go", "wait for the visitor to leave": until they have left, not until seen
+        for i in range(start + 1, len(tokens)):
+            if tokens[i] != "to" or not self._free(i, i + 1):
+                continue
+            k = self._at(tokens, i + 1, self.leave)
+            mention = next((self.entities.mention(tokens, m) for m in range(max(start, i - 4), i)
+                            if (found := self.entities.mention(tokens, m)) is not None and found.end == i
+                            and isinstance(found.entity, Thing)), None)
+            if not k or mention is None:
+                continue
+            verb = next((v for m in range(start, mention.start) if (v := self.lx.verb_at(tokens, m)) is not None
+                         and v[0].role == "watch" and m + v[1] == mention.start), None)
+            if verb is not None:
+                self._claim(i, i + 1 + k)
+                frame.flags.add("until_gone")
         # references of several words ("the previous stop", "where you started"): places, not verbs
         for i in range(start, len(tokens)):
             if self._inside_phrase(tokens, i, start):
@@ -698,7 +730,7 @@ class ClauseReader:
                     frame.flags.add("allow")
                     i += 1
                     continue
-            k = self._definition_verb(tokens, i, start)
+            k = self._definition_verb(tokens, i, start, claim=True)
             if k:
                 self._claim(i, i + k)  # "each round *goes* A, then B": the stops of a round, not a drive
                 i += k
@@ -750,6 +782,9 @@ class ClauseReader:
                     k = len(phrase)
                     if tuple(tokens[i : i + k]) != phrase or not self._free(i, i + k):
                         continue
+                    if kind == "next_one" and self.units.get(tokens[i + k] if i + k < len(tokens) else "") in (
+                            "seconds", "minutes", "hours"):
+                        continue  # "for the next minute": a duration
                     if k > best[0] or (k == best[0] and kind in ("no_resume", "stay_in_place")):
                         best = (k, kind, None)
                     break
@@ -784,17 +819,29 @@ class ClauseReader:
                     frame.flags.add("repeat_all")
             else:
                 frame.flags.add(kind)
+                if kind == "next_one":
+                    named = self.entities.mention(tokens, i + length - 1)
+                    if named is not None and isinstance(named.entity, Thing) and named.entity.kind == "class":
+                        frame.things.append((i + length - 1, named.entity))  # "the next visitor": a person
             i += length
 
-    def _definition_verb(self, tokens: list[str], i: int, start: int) -> int:
+    def _definition_verb(self, tokens: list[str], i: int, start: int, claim: bool = False) -> int:
         """"each round *goes* A, then B", "one lap *is* ...", "the route *covers* ...": the verb of a definition."""
         k = self._at(tokens, i, self.definition_verbs)
-        if not k or i - 1 < start or tokens[i - 1] not in self.tour_nouns:
+        n = i - 1
+        while n > start and n > i - 4 and tokens[n] in ("for", "today", "tonight", "this", "morning", "afternoon",
+                                                         "evening", "now", "usually", "normally"):
+            n -= 1  # "the route for today is ..."
+        if not k or n < start or tokens[n] not in self.tour_nouns:
             return 0
-        j = i - 2
+        j = n - 1
         while j >= start and tokens[j] in self.tour_modifiers:
             j -= 1
-        return k if j == start and tokens[j] in self.definition_words else 0
+        if not (j == start and tokens[j] in self.definition_words):
+            return 0
+        if claim:
+            self._claim(n + 1, i)
+        return k
 
     def _inside_phrase(self, tokens: list[str], i: int, start: int) -> bool:
         """"stop *where you are*", "turn *in place*": words of a longer phrase, not a place."""
@@ -877,9 +924,13 @@ class ClauseReader:
             j += 1
         if j < len(tokens) and tokens[j] == "the":
             j += 1
-        if j < len(tokens) and tokens[j] in self.ordinals and j + 1 < len(tokens) and (
-                tokens[j + 1] in self.lap_nouns or tokens[j + 1] == "one" and j - 2 >= 0 and j - 2 >= i
-                and tokens[j - 2] in ("on", "in", "during", "for")):  # "on the last one": the last lap
+        scoped = j - 2 >= i and tokens[j - 2] in ("on", "in", "during", "for")
+        if j < len(tokens) and tokens[j] in self.ordinals and (j + 1 < len(tokens) and (
+                tokens[j + 1] in self.lap_nouns or tokens[j + 1] == "one" and scoped)
+                or scoped and (j + 1 == len(tokens) or tokens[j + 1] in ",;.")):
+            # "on the last one", "skipping the kitchen on the second": that lap
+            if j + 1 == len(tokens) or tokens[j + 1] in ",;.":
+                return self.ordinals[tokens[j]], j + 1
             end = j + 2
             if end < len(tokens) and tokens[end] in ("round", "around"):
                 end += 1
@@ -976,6 +1027,10 @@ class ClauseReader:
                 more = True
                 j += 1
             quantity = self._quantity(tokens, j)
+            if quantity is None and j - i == 3 and tokens[j - 1] in ("next", "following") and j < len(tokens) \
+                    and self.units.get(tokens[j]) in ("seconds", "minutes", "hours"):
+                scale = {"seconds": 1.0, "minutes": 60.0, "hours": 3600.0}[self.units[tokens[j]]]
+                quantity = ("seconds", scale, j + 1)  # "for the next minute"
             if quantity is None or not self._free(i, quantity[2]):
                 i += 1
                 continue
@@ -1008,6 +1063,8 @@ class ClauseReader:
             elif kind == "seconds":
                 frame.seconds = value
                 frame.seconds_prep = " ".join(tokens[i:j]) if j > i else ""
+                # "greet each person who arrives, for two minutes": the whole of it, not each greeting
+                frame.seconds_over = i > start and tokens[i - 1] == "," or j - i == 3
             elif kind == "metres":
                 frame.metres = value
                 frame.metres_prep = " ".join(tokens[i:j]) if j > i else ""
@@ -1167,7 +1224,9 @@ class ClauseReader:
             if word in self.tour_nouns:
                 mods: list[str] = []
                 j = i - 1
-                while j >= start and not self.used[j] and (tokens[j] in self.tour_modifiers or tokens[j] not in self.known) \
+                while j >= start and not self.used[j] and (tokens[j] in self.tour_modifiers or tokens[j] not in self.known
+                                                           or tokens[j] not in self.function_words and tokens[j] not in
+                                                           self.numbers and tokens[j] not in DETERMINERS) \
                         and tokens[j].isalpha():
                     mods.insert(0, tokens[j])
                     j -= 1
@@ -1270,9 +1329,11 @@ class ClauseReader:
         if not length:
             length = next((len(p) for p in self.directions if tuple(tokens[i : i + len(p)]) == p
                            and self._free(i, i + len(p))), 0)
-        if not length or not any(v.sense.role == "navigate" and v.end <= i and all(
-                t in self.particles or t == "back" for t in tokens[v.end : i]) for v in frame.verbs):
-            return None  # right after the verb ("head *east* to ..."), not "to the *north* entrance"
+        lead = self.lead_start
+        if not length or not (any(v.sense.role == "navigate" and v.end <= i and all(
+                t in self.particles or t == "back" for t in tokens[v.end : i]) for v in frame.verbs) or not frame.verbs
+                and all(t in self.particles or t == "back" for t in tokens[lead:i])):
+            return None  # right after the verb ("head *east* to ...", "then back east to ..."), not "the *north* entrance"
         j = i + length
         while j < len(tokens) and (tokens[j] in self.particles or tokens[j] in DETERMINERS or tokens[j] in (
                 "to", "towards", "toward", "for", "into")):
@@ -1348,6 +1409,9 @@ class ClauseReader:
                 raise Refusal(f"I did not understand '{_quote(tokens, max(start, i - 2), 4)}'")
             if word in CONDITION_WORDS:
                 raise Refusal(f"I did not understand '{_quote(tokens, i, 5)}'")
+            if word in self.partial:
+                raise Refusal(f"I did not understand '{_quote(tokens, max(start, i - 1), 4)}': this robot drives to "
+                              f"waypoints, not part of the way")
             if word in self.compass:  # "spin north", "drive east for a bit": no skill takes a heading
                 raise Refusal(f"I did not understand '{_quote(tokens, max(start, i - 1), 4)}': this robot drives "
                               f"to waypoints, not in a compass direction")

@@ -189,6 +189,8 @@ class Planner:
         self.open_patrol: tuple[Loop, int] | None = None
         """The patrol just said, and its sentence: places listed after it are more of its stops."""
         self.ignored: dict[str, str] = {}
+        self.keep_going = ""
+        """The words that said not to stop at all ("don't stop, even if ..."), if any."""
         """Classes that are no reason to react ("don't stop for people") -> the words that said so."""
 
     # ------------------------------------------------------------------ the command
@@ -201,6 +203,8 @@ class Planner:
             for thing in frame.ignored:
                 klass = thing.name if thing.kind == "class" else self._thing(thing)
                 self.ignored.setdefault(klass, frame.text)
+            if frame.has("keep_going") and not frame.has("stop"):
+                self.keep_going = self.keep_going or frame.text
             if sentences and sentences[-1][0].span.sentence == frame.span.sentence:
                 sentences[-1].append(frame)
             else:
@@ -260,6 +264,8 @@ class Planner:
                 continue
             self.pending = None if frame.verbs else self.pending
             nxt = frames[i + 1] if i + 1 < len(frames) else None
+            if frame.cond is not None or frame.relative is not None:
+                self._materialize(container)
             if frame.cond is not None and frame.cond.kind in ("earlier", "later"):
                 # "return home after visiting the kitchen": this clause comes first
                 steps = self._steps(frame, container)
@@ -276,12 +282,11 @@ class Planner:
                     _merge_quantity(frame, target)
                     i += 1
                     continue
-            if frame.cond is not None and frame.cond.kind == "delay" and i > 0 and not self._has_action(frame) \
-                    and self._only_stop(frames[i - 1]) and not (self._finite_step(container) and "then" in frames[
-                        i - 1].span.tags):
+            if nxt is not None and nxt.cond is not None and nxt.cond.kind == "delay" and not self._has_action(nxt) \
+                    and self._only_stop(frame) and not (self._finite_step(container) and "then" in frame.span.tags):
                 # "patrol ... and stop after two minutes": the time limit of the activity, not a wait
-                self._time_limit(frame.seconds, f"{frames[i - 1].text} {frame.cond.lead} {frame.text}", container)
-                i += 1
+                self._time_limit(nxt.seconds, f"{frame.text} {nxt.cond.lead} {nxt.text}", container)
+                i += 2
                 continue
             if frame.cond is not None and frame.cond.kind == "delay":
                 self._delay(frame, container, trailing=i > 0 and not self._has_action(frame))
@@ -298,14 +303,22 @@ class Planner:
                 continue
             if frame.relative is not None:
                 end = self._group_end(frames, i + 1)
-                station = self._station(frame) if frame.verbs and not any(
-                    v.sense.role == "navigate" for v in frame.verbs) else None
-                if station is not None:
+                end = next((k for k in range(i + 1, end) if "then" in frames[k].span.tags), end)
+                nav = [v for v in frame.verbs if v.sense.role == "navigate"]
+                station = self._station(frame) if frame.verbs and not nav else None
+                arrived = False
+                if nav and frame.destinations and len(nav) < len(frame.verbs):
+                    # "head over to the lab and stand there greeting whoever comes by": the drive comes first
+                    container.extend(self._drive(frame, container, verbs=nav, stay_there=False))
+                    frame.places = [p for p in frame.places if p[1] == "from"]
+                    frame.verbs = [v for v in frame.verbs if v not in nav]
+                    arrived = True
+                elif station is not None:
                     # "greet every visitor at the lab": go there first, then each one that comes
                     container.append(Go(station))
                     frame.places = [p for p in frame.places if p[1] == "from"]
-                container = self._seen(frame.relative, [frame, *frames[i + 1 : end]], container,
-                                       arrived=station is not None)
+                    arrived = True
+                container = self._seen(frame.relative, [frame, *frames[i + 1 : end]], container, arrived=arrived)
                 i = end
                 continue
             if frame.excluded and nxt is not None and nxt.cond is not None and nxt.cond.kind in ("seen", "unseen") \
@@ -376,12 +389,24 @@ class Planner:
         """"Do the round (A, B, C) twice, then ...": a count right after a parenthesis is the clause's before it."""
         out: list[Frame] = []
         for index, frame in enumerate(frames):
-            before = [f for f in frames[:index] if not f.span.aside]
-            if index >= 2 and frames[index - 1].span.aside and not [w for w in frame.span.lead if w != ","] \
-                    and self._only_quantity(frame) and frame.seconds is None and before \
-                    and before[-1].count is None and not before[-1].span.aside:
-                _merge_quantity(frame, before[-1])
+            nxt = frames[index + 1] if index + 1 < len(frames) else None
+            if frame.exclude_lap is not None and not (frame.verbs or frame.places or frame.excluded or frame.things
+                                                      or frame.cond or frame.flags) and nxt is not None \
+                    and nxt.excluded and nxt.exclude_lap is None:
+                nxt.exclude_lap = frame.exclude_lap  # "on the second, leave out the lab"
                 continue
+            before = [f for f in frames[:index] if not f.span.aside]
+            if index >= 2 and not [w for w in frame.span.lead if w not in (",", "-", "--")] \
+                    and self._only_quantity(frame) and frame.seconds is None:
+                listed = frames[index - 1]
+                bare = not listed.verbs and listed.destinations and not listed.span.lead and listed.cond is None
+                if listed.span.aside and before and before[-1].count is None and not before[-1].span.aside:
+                    _merge_quantity(frame, before[-1])
+                    continue
+                tour = frames[index - 2]
+                if bare and tour.tour is not None and tour.count is None and not tour.destinations:
+                    _merge_quantity(frame, tour)  # "do the standard loop - A, B, C - three times"
+                    continue
             out.append(frame)
         return out
 
@@ -625,7 +650,7 @@ class Planner:
         if frame.has("no_retry") and not acts and not frame.destinations and container is self.top:
             raise Refusal(f"I did not understand '{frame.text}': say what should fail first")
         if frame.has("give_up") and (frame.destinations or container is self.top and not isinstance(
-                container[-1] if container else None, Retry)) and not acts:
+                container[-1] if container else None, (Retry, Until, Timed, Loop))) and not acts:
             # "forget it, go to the lab instead" (a correction?), "give up on the kitchen" with no drive to it
             # failing: nothing says what is given up
             raise Refusal(f"I did not understand '{frame.text}': say what to give up on, and what to do then")
@@ -923,6 +948,8 @@ class Planner:
 
     def _watch(self, frame: Frame) -> Step:
         thing = next((t for _, t in frame.things), None)
+        if frame.has("until_gone"):
+            return WaitGone(self._thing(thing, frame))  # "wait for them to go"
         if thing is None and not frame.has("next_one"):
             if frame.seconds is not None and frame.span.lead != ["another"] and not frame.count_more \
                     and not self._watched():
@@ -932,7 +959,9 @@ class Planner:
                 return Stay(watch=True, timeout=frame.seconds)
             return WaitFor(klass, frame.seconds)
         if frame.has("next_one"):
-            return Stay(watch=True, klass=self._watched())
+            # "wait for the next visitor": that class (else the one watched before)
+            return Stay(watch=True, klass=self._thing(thing, frame) if thing is not None and thing.kind == "class"
+                        else self._watched())
         return WaitFor(self._thing(thing, frame), frame.seconds)
 
     def _watched(self) -> str | None:
@@ -1036,6 +1065,17 @@ class Planner:
         self.pending = pending
         return [pending]
 
+    def _materialize(self, container: list[Step]) -> None:
+        """A round whose stops were said, before a condition on it ("Do the round (A, B). If someone blocks
+        you, wait, then carry on."): the drives themselves, so the condition can guard or end them."""
+        last = container[-1] if container else None
+        if isinstance(last, PendingTour) and last.members and not (last.definition and last.count is None):
+            if last.named:
+                self.notes.append(f"read '{last.said}' as the route {' -> '.join(_dedupe(last.members))}")
+            container[-1] = Loop([Go(p) for p in _dedupe(last.members)], last.count if last.count is not None else 1)
+            if self.pending is last:
+                self.pending = None
+
     def _defining(self, container: list[Step], places: list[str]) -> bool:
         """"One round = A, then B": the waypoints of the tour said just before."""
         target = next((s for s in reversed(container) if isinstance(s, PendingTour)), None)
@@ -1094,6 +1134,8 @@ class Planner:
             count = frame.count + (1 if frame.count_more else 0)
         else:
             count = 2
+        if frame.has("next_one") and isinstance(body[0], Face):
+            body.insert(0, WaitFor(body[0].klass))  # "face the visitor, then watch for the next one": wait for each
         del container[scope_start:]
         container.append(Loop(body, count))
 
@@ -1453,6 +1495,21 @@ class Planner:
 
     def _seen(self, cond: Cond, frames: list[Frame], container: list[Step], arrived: bool = False) -> list[Step]:
         """``arrived``: the drive before is only how the robot got to where it watches (not interrupted)."""
+        over = None
+        if cond.repeat:
+            for f in frames:
+                if f.seconds_over and f.seconds is not None and not f.seconds_vague:
+                    over, f.seconds = f.seconds, None  # "greet each one who comes, for two minutes"
+        before = len(container)
+        out = self._seen_steps(cond, frames, container, arrived)
+        if over is not None:
+            last = out[-1] if len(out) >= before and out else None
+            if not (isinstance(last, Loop) and last.count == -1):
+                raise Refusal(f"I did not understand what lasts {over:g} seconds in '{cond.words}'")
+            out[-1] = Timed([last], over)
+        return out
+
+    def _seen_steps(self, cond: Cond, frames: list[Frame], container: list[Step], arrived: bool) -> list[Step]:
         klass = self._thing(cond.thing)
         if cond.qualifier:
             self.notes.append(f"the detector reports any {klass}; '{cond.qualifier}' is not checked")
@@ -1490,7 +1547,7 @@ class Planner:
             return container
         motion = self._motion(previous) and not arrived
         pauses = any(isinstance(s, (Motion, Stay)) and (not isinstance(s, Motion) or s.role == "wait")
-                     for s in reaction)
+                     or isinstance(s, WaitGone) for s in reaction)
         if motion and (resume or cond.lead == "while" or (repeat or cond.in_way) and not stop
                        and (isinstance(previous, (Loop, Timed, Guard)) or pauses)):
             face = next((s for s in reaction if isinstance(s, Face)), None)
@@ -1500,8 +1557,9 @@ class Planner:
             if others and not all(isinstance(s, Motion) for s in others):
                 raise Refusal(f"I did not understand what to do when a {klass} is in the way "
                               f"('{cond.words}'): say whether to wait, to face them or to stop")
-            if repeat and isinstance(previous, Go):
-                # "visit the lab and the stairs; whenever someone is in the way, ...": every drive of the run
+            if (repeat or resume or cond.in_way) and isinstance(previous, Go):
+                # "visit the lab and the stairs; whenever someone is in the way, ...", "... then carry on":
+                # every drive of the run
                 k = len(container) - 1
                 while k > 0 and isinstance(container[k - 1], Go):
                     k -= 1
@@ -1618,6 +1676,8 @@ class Planner:
             if klass is not None and klass in self.ignored:
                 raise Refusal(f"'{self.ignored[klass]}' contradicts what the rest of the request asks for a "
                               f"{klass}; say whether to react to them")
+            if self.keep_going and isinstance(step, (Guard, Until)):
+                raise Refusal(f"'{self.keep_going}' contradicts the stop or pause the rest of the request asks for")
             for inner in _children(step):
                 self._contradictions(inner)
             if isinstance(step, Guard):
