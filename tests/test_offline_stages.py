@@ -570,3 +570,23 @@ def test_what_should_happen_to_a_thing_said_after_it(synth, runner, prompt: str)
 def test_the_operator_at_a_desk_in_a_room_is_at_the_desk(synth, runner) -> None:
     run(synth, runner, "Bring me a drink from the kitchen; I'm sitting in the office at my desk.",
         {"must_hold_category": "soda", "robot_at": "desk"})
+
+
+@pytest.mark.parametrize("prompt", [
+    "If there's soda in the fridge, take it to the desk; otherwise take the snacks.",
+    "Take the soda to the desk. If you can't find it, take the snacks instead.",
+    "Soda to the desk, please. No soda? Then the snacks.",
+    "Take the soda to the desk if there is one in the fridge, or else the snacks.",
+])
+def test_the_other_choice_goes_where_the_first_would_have(synth, runner, prompt: str) -> None:
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "soda", "location": "desk"}})
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "snacks", "location": "desk"}}, variant={"remove": ["soda"]})
+
+
+@pytest.mark.parametrize("prompt", [
+    "Check whether the pantry has snacks. If it does, put them on the table. If it doesn't, go to the charger.",
+    "Are the snacks in the pantry? Put them on the table if so, otherwise head to the charger.",
+])
+def test_a_question_or_check_then_both_answers(synth, runner, prompt: str) -> None:
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "snacks", "location": "table"}})
+    run(synth, runner, prompt, {"robot_at": "charger", "not_holding": True}, variant={"remove": ["snacks"]})

@@ -245,6 +245,9 @@ class ClauseParser:
         self.next_aside: list[str] = []
         self.consumed_aside: list[str] | None = None
         for number, sentence in enumerate(sentences):
+            if sentence.question and number > 0 and _absence_question(sentence.tokens):
+                self.pending_markers = {"otherwise"}  # "Get the bread to the desk. No bread? Then snacks."
+                continue
             last = number == len(sentences) - 1
             condition = _existence_question(sentence) if not last else None
             if condition is None:
@@ -478,7 +481,21 @@ class ClauseParser:
     # ------------------------------------------------------------------ splitting
 
     def split_clauses(self, tokens: list[str]) -> list[Chunk]:
-        """Cut a sentence at connectives; "and" and "," only cut when a clause follows them."""
+        """Cut a sentence at connectives; "and" and "," only cut when a clause follows them. A
+        trailing "if so" belongs to the clause before it ("bring it to the desk if so, ...")."""
+        chunks = self._split(tokens)
+        out: list[Chunk] = []
+        for chunk in chunks:
+            if not chunk.tokens and chunk.markers == {"if_so"} and out:
+                out[-1].markers.add("if_so")
+                continue
+            if {"if_so", "otherwise"} <= chunk.markers and out:  # "... if so, otherwise ..."
+                out[-1].markers.add("if_so")
+                chunk.markers.discard("if_so")
+            out.append(chunk)
+        return out
+
+    def _split(self, tokens: list[str]) -> list[Chunk]:
         chunks: list[Chunk] = []
         current = Chunk(set(), [])
         i = 0
@@ -2209,6 +2226,11 @@ def _is_desire(tokens: list[str]) -> bool:
     return bool(rest) and rest[0] not in ("you", "to", "it", "that")
 
 
+def _absence_question(tokens: list[str]) -> bool:
+    """"No bread?", "None left?", "Not there?": a terse "if there is none" for what follows."""
+    return 0 < len(tokens) <= 4 and tokens[0] in ("no", "none", "nothing", "not") and not {"go", "come"} & set(tokens)
+
+
 def _existence_question(sentence: Sentence) -> list[str] | None:
     """"Is there waste there?" followed by more instructions is a condition on what follows;
     the tokens as a statement ("there is waste there"), or None for any other sentence."""
@@ -2222,6 +2244,10 @@ def _existence_question(sentence: Sentence) -> list[str] | None:
         return [*t[1:k], "has", *t[k + 1 :]]
     if t[0] in ("any", "some") and any(w in ("in", "on", "at", "inside") for w in t[2:5]):
         return ["there", "is", *t]  # "Any soda in the fridge?"
+    if t[0] in ("is", "are") and t[1] in ("the", "a", "any", "some", "my", "our") and any(
+            w in ("in", "on", "at", "inside") for w in t[3:6]):
+        k = next(i for i in range(3, 6) if t[i] in ("in", "on", "at", "inside"))
+        return [*t[1:k], t[0], *t[k:]]  # "Is the soda in the fridge?": "the soda is in the fridge"
     return None
 
 

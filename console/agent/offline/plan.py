@@ -112,6 +112,7 @@ def order_clauses(clauses: list[Clause]) -> list[Clause]:
     for s in sentences:
         _move_after_group(s)
         _move_if_group(s)
+        _move_if_before_else(s)
         _move_before_group(s)
     out: list[list[Clause]] = []
     for s in sentences:
@@ -156,6 +157,20 @@ def _move_if_group(s: list[Clause]) -> None:
         if c.markers & {"if"} and not c.absence and not c.negated and not c.markers & {"otherwise", "if_needed"} \
                 and c.role in ("detect", "belief") and _group_end(s, i) == len(s):
             s[:] = s[i:] + s[:i]
+            return
+
+
+def _move_if_before_else(s: list[Clause]) -> None:
+    """"Take the soda to the table if there is one in the fridge, or else the butter": the
+    condition goes in front of what it gates; the else-clause stays behind."""
+    if len(s) < 3 or s[0].markers & {"if", "unless", "otherwise", "if_needed", "if_so"}:
+        return
+    for i in range(1, len(s) - 1):
+        c = s[i]
+        if c.markers & {"if"} and not c.absence and not c.negated and c.role in ("detect", "belief") \
+                and not c.markers & {"otherwise", "if_needed"} \
+                and all("otherwise" in later.markers or later.inherited for later in s[i + 1 :]):
+            s[:] = [c, *s[:i], *s[i + 1 :]]
             return
 
 
@@ -577,6 +592,8 @@ class Planner:
         dests += [m for m in c.direct if m.kind in ("here", "operator")]  # "bring it here"
         if c.recipient:
             dests.append(Mention("operator"))
+        if not dests and c.verb is not None and c.verb.transfer and thing_m:
+            dests = self._primary_destination()  # "..., otherwise bring the snacks": to the same place
         self._exclude(c)
         if not thing_m and self.state.holding == UNKNOWN and self._deliver_unnamed(dests):
             return  # "grab whatever is in the pantry, bring it to the table"
@@ -916,6 +933,19 @@ class Planner:
             self.state.holding = None
             self.beliefs[thing] = [where]  # it is there now, if anything asks for it again
         self.state.here = where
+
+    def _primary_destination(self) -> list[Mention]:
+        """In the else-branch of an errand: where the errand it replaces delivers (empty if none)."""
+        if self.branch is None or self.branch_mode != "fallback" or self.target is not self.branch.fallback:
+            return []
+        delivers = [i for i in _walk(self.branch.primary) if isinstance(i, Deliver) and i.dest is not None]
+        if not delivers:
+            return []
+        last = delivers[-1]
+        if last.mode == "return" and last.dest == self.operator_at:
+            return [Mention("operator")]
+        self.notes.append(f"the other choice goes to {last.dest} too")
+        return [Mention("place", [last.dest], text=last.dest)]
 
     def _deliver_unnamed(self, dests: list[Mention]) -> bool:
         """The destination of an unnamed pick still in hand ("grab any one thing ..., and leave it
