@@ -590,3 +590,11 @@ def test_the_other_choice_goes_where_the_first_would_have(synth, runner, prompt:
 def test_a_question_or_check_then_both_answers(synth, runner, prompt: str) -> None:
     run(synth, runner, prompt, {"must_place_category_at": {"category": "snacks", "location": "table"}})
     run(synth, runner, prompt, {"robot_at": "charger", "not_holding": True}, variant={"remove": ["snacks"]})
+
+
+@pytest.mark.parametrize("prompt, quoting", [
+    ("Toss the snacks at me, I'm at the table.", "throwing"),
+    ("Take the soda to the desk and open it for me.", "can not be opened"),
+])
+def test_what_the_skills_cannot_do_to_a_thing_is_refused(synth, prompt: str, quoting: str) -> None:
+    refused(synth, prompt, quoting=quoting)

@@ -736,6 +736,11 @@ class ClauseParser:
 
     def _verb(self, clause: Clause, tokens: list[str], previous: Clause | None) -> list[str]:
         """Find the clause's verb; returns the tokens after it."""
+        if tokens and _lemma_in(tokens[0], {"throw", "toss", "chuck", "fling", "hurl"}) and any(
+                tokens[k] == "at" and tokens[k + 1] in OPERATOR_WORDS | {"you", "him", "her", "them", "someone"}
+                for k in range(1, len(tokens) - 1)):
+            raise Refusal(f"no skill for throwing things at someone ('{' '.join(tokens)}'): this robot can only "
+                          f"{self._capabilities()}")
         give_up = next((p for p in GIVE_UP if tuple(tokens[: len(p)]) == p), None)
         if give_up is not None:
             clause.role = "scratch"  # "..., give up and go to the charger": the trying ends there

@@ -712,7 +712,11 @@ class Planner:
             if place is None:
                 raise Refusal(f"I do not know what to {action} in '{c.text}': name the place")
             places = [place]
+        openable = set(self.vocab.openable)
         for place in places:
+            if openable and place not in openable and self.vocab.spawn_parents.get(place) not in openable:
+                raise Refusal(f"{place} can not be {'opened' if action == 'open' else 'closed'}: this robot can "
+                              f"{action} only {', '.join(sorted(openable))}")
             if self.state.holding is not None and action in self.lex.needs_empty_gripper:
                 raise Refusal(f"the robot cannot {action} {place} while holding {self.state.holding}: "
                               f"{self.lex.skills[action]} needs an empty gripper")
