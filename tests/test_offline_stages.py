@@ -598,3 +598,18 @@ def test_a_question_or_check_then_both_answers(synth, runner, prompt: str) -> No
 ])
 def test_what_the_skills_cannot_do_to_a_thing_is_refused(synth, prompt: str, quoting: str) -> None:
     refused(synth, prompt, quoting=quoting)
+
+
+@pytest.mark.parametrize("prompt, success", [
+    ("ugh, the dining room is a mess. Put the butter back in the fridge please.",
+     {"must_place_category_at": {"category": "butter", "location": "fridge"}}),
+    ("my flatmate left the bread on the desk again, could you put it away in the pantry",
+     {"must_place_category_at": {"category": "bread", "location": "pantry"}}),
+    ("When you have a minute, fetch me something to drink, I'm at the desk. No rush.",
+     {"must_hold_category": "soda", "robot_at": "desk"}),
+    ("I'd appreciate the snacks being moved over to the desk, if you don't mind.",
+     {"must_place_category_at": {"category": "snacks", "location": "desk"}}),
+])
+def test_chatty_operators(synth, runner, prompt: str, success: dict[str, Any]) -> None:
+    variant = {"move": {"butter": "table_tabletop", "bread": "desk_desktop"}}
+    run(synth, runner, prompt, success, variant=variant)

@@ -214,7 +214,11 @@ idle_phrases: [wherever it is, wherever they are, wherever it may be, wherever y
                of course, to be honest, honestly, you know, until further notice, until i say otherwise,
                until i tell you otherwise, until you hear from me, until i say so, until i am back,
                while you are there, while you are at it, while you are in there, while you are over there,
-               please and thank you, and thank you, thank you very much, thank you so much, many thanks]
+               please and thank you, and thank you, thank you very much, thank you so much, many thanks,
+               when you get a moment, when you have a moment, when you get a minute, when you have a minute,
+               whenever you have a moment, whenever you have a minute, no rush, no hurry, take your time,
+               at your convenience, when you are free, if it is not too much trouble, if you do not mind,
+               if you would not mind, when you have time, whenever you have time]
 
 # Words that may stand after a thing without changing which thing it is ("the rubbish *sitting*
 # on the desk", "the one on the desk *alone*").

@@ -365,6 +365,9 @@ class ClauseParser:
                 self.notes.append(f"ignored '{text}': nothing in it for the robot to do")
                 continue
             names = self.names_in(tokens)
+            if names and not self.has_command(tokens) and clauses and self._opinion(tokens):
+                self.notes.append(f"read '{text}' as a remark")  # "ugh, the kitchen is a disaster"
+                continue
             if names and names <= named and not self.has_command(tokens) and clauses and self._statement_like(tokens):
                 self.notes.append(f"read '{text}' as a remark: the rest of the command says what to do "
                                   f"with {', '.join(sorted(names))}")
@@ -372,6 +375,20 @@ class ClauseParser:
             if str(refusal).startswith("no skill for") and self.has_command(tokens, contract_only=False):
                 raise refusal
             raise Refusal(f"I did not understand '{text}' ({refusal})")
+
+    def _opinion(self, tokens: list[str]) -> bool:
+        """"The kitchen is a disaster", "the table is a mess": a verdict on a place, with nothing
+        after the copula that names, places, counts or negates."""
+        k = next((i for i, t in enumerate(tokens) if t in ("is", "are", "was", "looks", "seems")), None)
+        if k is None or k == 0:
+            return False
+        subject, verdict = tokens[:k], tokens[k + 1 :]
+        places = self.names_in(subject)
+        return bool(verdict) and bool(places) and all(n in self.grounder.vocab.rooms or n in self.grounder.vocab.locations
+                                                      for n in places) \
+            and not self.names_in(verdict) and not any(_match_prep(verdict, i) for i in range(len(verdict))) \
+            and not set(verdict) & {"not", "no", "never", "closed", "open", "shut", "empty", "full", "locked"} \
+            and not any(_number(t) for t in verdict)
 
     def _statement_like(self, tokens: list[str]) -> bool:
         """Whether words open like a statement (a subject first: "my sister swears ...", "the soda
@@ -622,7 +639,7 @@ class ClauseParser:
         special = self._operator_forms(clause, tokens)
         if special is not None:
             return special
-        tokens = _keep_out(self._route_note(_state_goal(_bulk_goal_as_move(_empty_as_move(tokens)))))
+        tokens = _keep_out(self._route_note(_state_goal(_bulk_goal_as_move(_empty_as_move(self._something_to(tokens))))))
         if "without" in chunk.markers and tokens and tokens[0] in GOING:
             tokens = ["go", *tokens[1:]]  # "... without going through the kitchen": not going there
         same = _do_the_same(tokens)
@@ -898,6 +915,10 @@ class ClauseParser:
             return [clause]  # "somebody shut the pantry": it is closed now
         if len(tokens) > k + 2 and tokens[0] in SUBJECTS and tokens[k] in PUT_PAST:
             return self._belief(clause, tokens[k + 1 :], subject=None)
+        teller = next((j for j in range(1, 4) if j < len(tokens) - 2 and tokens[j] in PUT_PAST), None)
+        if teller is not None and tokens[0] in ("my", "our", "your", "the", "someone", "somebody") \
+                and not self.names_in(tokens[:teller]):
+            return self._belief(clause, tokens[teller + 1 :], subject=None)  # "my kid left the snacks on the desk"
         if tokens[0] == "i" or tokens[:2] == ["we", "are"]:
             return self._operator_at(clause, tokens)
         if tokens[0] == "there" and len(tokens) > 1 and tokens[1] in COPULAS:
@@ -1138,8 +1159,9 @@ class ClauseParser:
             return False  # "to where you started": a place described by a clause, not a new order
         if self._inside_name(tokens, i):
             return False  # "a soft *drink*": part of a vocabulary phrase that began earlier
-        if tokens[i] in PARTICIPLES and tokens[i] not in ("put", "set") and self._inside_name(tokens, i - 1) \
-                or tokens[i] in PARTICIPLES and tokens[i] not in ("put", "set") and self.grounder.is_name_start(tokens, i - 1):
+        participle = tokens[i] in PARTICIPLES | TRAILING_PARTICIPLES and tokens[i] not in ("put", "set")
+        if participle and (self._inside_name(tokens, i - 1) or self.grounder.is_name_start(tokens, i - 1)
+                           or tokens[i - 1] == "being"):
             return False  # "I'd like the snacks *brought* to the table": what should happen to them
         if _after_auxiliary(tokens, i) and len(lemma_candidates(tokens[i])) > 1:
             return False  # "where the bread is *kept*": a passive participle, not an order
@@ -1248,6 +1270,17 @@ class ClauseParser:
         if place is None:
             raise Refusal(f"I do not know where the {entity.name} is now ('{text}'): name the place")
         return self._remember(Mention("place", [place], text=text))
+
+    def _something_to(self, tokens: list[str]) -> list[str]:
+        """"something to drink" is a drink when the world has one by that name; "something to eat"
+        is something (which of the world's objects are food is not said in the contract)."""
+        for k in range(len(tokens) - 2):
+            if tokens[k] in ("something", "anything") and tokens[k + 1] == "to" and tokens[k + 2] in (
+                    "eat", "drink", "munch", "nibble", "snack"):
+                named = self.grounder.ground([tokens[k + 2]], THING).entity
+                head = ["a", tokens[k + 2]] if named is not None and not named.is_place else [tokens[k]]
+                return [*tokens[:k], *head, *tokens[k + 3 :]]
+        return tokens
 
     def _route_note(self, tokens: list[str]) -> list[str]:
         """"pantry -> bread -> table": a place, a thing, a place — moving the thing from one to the other."""
@@ -2215,6 +2248,7 @@ def _announcements(clauses: list[Clause]) -> None:
 def _desire_object(tokens: list[str]) -> list[str]:
     """What "I want ...", "I'd like ...", "I'd love to have ..." asks for."""
     rest = tokens[3:] if tokens[1] == "would" else tokens[2:]
+    rest = [t for t in rest if t != "being"]  # "I'd appreciate the soda being moved to the desk"
     return rest[2:] if rest[:2] == ["to", "have"] else rest
 
 
@@ -2222,8 +2256,9 @@ def _is_desire(tokens: list[str]) -> bool:
     """"I want the soda on the table" (but not "I want you to ...")."""
     if tokens[:2] in (["i", "want"], ["i", "need"], ["we", "want"], ["we", "need"]):
         rest = tokens[2:]
-    elif tokens[:3] in (["i", "would", "like"], ["we", "would", "like"], ["i", "would", "love"], ["we", "would", "love"]):
-        rest = tokens[3:]
+    elif tokens[:3] in (["i", "would", "like"], ["we", "would", "like"], ["i", "would", "love"], ["we", "would", "love"],
+                        ["i", "would", "appreciate"], ["we", "would", "appreciate"], ["i", "would", "prefer"]):
+        rest = [t for t in tokens[3:] if t != "being"]
         if rest[:2] == ["to", "have"]:
             return len(rest) > 2  # "I'd love to have it here"
     else:

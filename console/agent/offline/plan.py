@@ -1102,6 +1102,8 @@ class Planner:
                 self.notes.append(f"for '{item.text}' the robot tries each of {', '.join(kinds)} at "
                                   f"{', '.join(item.sources)} (one of each)")
                 continue
+            if present:  # what the robot last saw there is tried first
+                kinds = list(dict.fromkeys([k for k in present if k in kinds] + kinds))
             for _ in range(item.count):  # the first kind found each time
                 chain: list[Item] = errand(kinds[-1])
                 for k in reversed(kinds[:-1]):
