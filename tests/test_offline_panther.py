@@ -775,3 +775,13 @@ def test_more_refusals_that_quote_the_words(nav, prompt, quoted) -> None:
 def test_until_told_to_stop_is_forever(nav, gate) -> None:
     root = tree_of(nav, gate, "Patrol the lab and the kitchen until I tell you to stop.")["root"]
     assert root["decorator"] == "Repeat" and root["num_cycles"] == -1
+
+
+@pytest.mark.parametrize("prompt", [
+    "Visit the supply room, the lab and the kitchen.",
+    "Patrol the supply room and the lab.",
+    "Tour the server room, then the kitchen.",
+    "Go to the lab and then visit the copy room.",
+])
+def test_a_place_the_map_does_not_have_is_never_dropped(nav, prompt) -> None:
+    assert "waypoint" in refusal(nav, prompt)

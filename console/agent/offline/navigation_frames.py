@@ -1306,7 +1306,7 @@ class ClauseReader:
             return ""  # "three rounds of the lab and the kitchen": places, not a name
         k = j
         while k < len(tokens) and not self.used[k] and tokens[k].isalpha() and self.entities.mention(tokens, k) is None \
-                and (
+                and (tokens[k] in ("room", "rooms", "place", "area") and k > j or
                 tokens[k] not in self.function_words or tokens[k] == "of" and k > j
                 or tokens[k] in DETERMINERS and tokens[k - 1] == "of") \
                 and not self._at(tokens, k, self.sorted_filler) and tokens[k] not in self.numbers \
@@ -1429,7 +1429,8 @@ class ClauseReader:
                               f"{', '.join(self.entities.waypoints)}")
         # an unknown word where a destination should be: "drive to the cafeteria"
         for i in left:
-            if i > start and self._after_place_preposition(tokens, i) and tokens[i] not in self.known \
+            if i > start and (self._after_place_preposition(tokens, i) or self._in_place_position(frame, i)) \
+                    and tokens[i] not in self.known \
                     and tokens[i].isalpha() and not self.entities.is_place_word(tokens[i]):
                 words = [tokens[i]]
                 k = i + 1
@@ -1446,6 +1447,20 @@ class ClauseReader:
             if role is not None:  # "spin around" to a robot that cannot turn in place
                 raise Refusal(f"this robot has no skill to {ROLE_WORDS[role]} ('{tokens[head]}')")
             raise Refusal(f"I did not understand '{_quote(tokens, head, 4)}'")
+
+    def _in_place_position(self, frame: Frame, i: int) -> bool:
+        """Where a waypoint is named: right after a verb of driving ("visit *the supply room*") or in a list of
+        places ("the lab, *the server room* and the kitchen")."""
+        tokens = self.tokens
+        j = i - 1
+        while j >= 0 and tokens[j] in DETERMINERS and not self.used[j]:
+            j -= 1
+        if j < 0:
+            return False
+        if any(v.sense.role == "navigate" and v.end - 1 == j for v in frame.verbs):
+            return True
+        return tokens[j] in (",", "and", "then", "or") and bool(frame.destinations) and j >= 1 and any(
+            m.end == j and isinstance(m.entity, Place) for m in frame.mentions)
 
     def _after_place_preposition(self, tokens: list[str], i: int) -> bool:
         j = i - 1

@@ -1060,8 +1060,10 @@ class Planner:
             if frame.seconds and not frame.seconds_vague and isinstance(step, Loop):
                 step = Timed([step], frame.seconds)
             return [step]
+        if not places and frame.route_name and not (tour and tour.name):
+            said = frame.route_name  # "tour the server room": a route by a name the map does not have
         pending = PendingTour(said, frame.count, list(places), known=bool(places), sentence=frame.span.sentence,
-                              named=bool(tour and tour.name))
+                              named=bool(tour and tour.name) or bool(frame.route_name and not places))
         self.pending = pending
         return [pending]
 
@@ -1100,6 +1102,8 @@ class Planner:
             return False
         if pending.defined and frame.span.sentence != pending.sentence:
             return False  # "(each lap = A, then B). Back to the entrance ...": the list of stops was said
+        if pending.named and not pending.members and "then" in frame.span.tags and not frame.span.aside:
+            return False  # "tour the server room, then the kitchen": a stop after it, not its stops
         places = self._places(frame)
         pending.sentence = frame.span.sentence
         if pending.defined or (pending.members and not pending.known):
