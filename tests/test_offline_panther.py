@@ -785,3 +785,18 @@ def test_until_told_to_stop_is_forever(nav, gate) -> None:
 ])
 def test_a_place_the_map_does_not_have_is_never_dropped(nav, prompt) -> None:
     assert "waypoint" in refusal(nav, prompt)
+
+
+def test_not_giving_up_is_trying_until_it_works(nav, gate) -> None:
+    assert tree_of(nav, gate, "Go to the elevator and don't give up.")["root"]["num_attempts"] == -1
+    assert tree_of(nav, gate, "Go to the elevator; if it fails, don't give up.")["root"]["num_attempts"] == -1
+    # a number of attempts said with it wins
+    assert tree_of(nav, gate, "Go to the elevator, and if it fails, don't give up: try again three "
+                              "times.")["root"]["num_attempts"] == 3
+
+
+def test_a_place_after_after_comes_first(nav, gate) -> None:
+    assert goals(tree_of(nav, gate, "Don't forget to come back home after the lab.")) == ["lab_entrance",
+                                                                                          "nrg_entrance"]
+    assert goals(tree_of(nav, gate, "Go to the kitchen. After the lab, go home.")) == [
+        "kitchen_entrance", "lab_entrance", "nrg_entrance"]

@@ -75,6 +75,9 @@ modal_prefixes:
   - make sure to
   - make sure you
   - remember to
+  - do not forget to
+  - never forget to
+  - do remember to
   - feel free to
   - try and
   - please
@@ -435,6 +438,10 @@ keep_going: [do not stop, do not pause, do not halt, do not slow down, never sto
 concessive: [even if, even when, even though, even while, whether or not, regardless of whether, no matter whether,
              no matter if]
 
+# Not giving up: "keep trying to reach the elevator, don't give up" (attempts until it works, unless a number
+# of them is said).
+persist: [do not give up, never give up, do not quit, do not stop trying, never stop trying, keep at it,
+          do not give up on it, never give up on it]
 # No more attempts after a failure: "if that doesn't work, don't try again, just come home".
 no_retry: [do not try again, do not retry, no retries, no retrying, do not keep trying, do not bother trying again,
            no second try, no second attempt, without retrying, without trying again]

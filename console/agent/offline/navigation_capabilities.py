@@ -34,7 +34,7 @@ class Capabilities:
             for word in lists.get("words", []):
                 self.words.setdefault(tuple(word.split()), capability)
         own = [p for key in ("idioms", "in_place", "stay_in_place", "start_refs", "everywhere", "previous_refs",
-                             "there_refs", "no_resume", "resume", "stop", "give_up", "no_retry", "ignore", "retry", "repeat",
+                             "there_refs", "no_resume", "resume", "stop", "give_up", "no_retry", "ignore", "retry", "repeat", "persist",
                              "forever") for p in lexicon.data[key]]
         self.idioms = sorted((tuple(p.split()) for p in own), key=len, reverse=True)
         self.idioms_by_first: dict[str, list[Phrase]] = {}

@@ -180,7 +180,7 @@ class ClauseReader:
             (kind, lexicon.phrases(key)) for kind, key in (
                 ("no_resume", "no_resume"), ("stay_in_place", "stay_in_place"), ("next_one", "next_one"),
                 ("resume", "resume"), ("stop", "stop"), ("give_up", "give_up"), ("no_retry", "no_retry"),
-                ("keep_going", "keep_going"),
+                ("keep_going", "keep_going"), ("persist", "persist"),
                 ("retry", "retry"),
                 ("repeat", "repeat"),
                 ("exclude", "exclude"), ("in_place", "in_place"), ("periodic", "periodic"), ("pan", "pan"),
@@ -388,6 +388,11 @@ class ClauseReader:
         verb = self.lx.verb_at(tokens, i) if i < len(tokens) else None
         if words and words[-1] in ("after", "before") and verb is not None and verb[2]:
             # "return home after visiting the kitchen": that is done first
+            return Cond("earlier" if words[-1] == "after" else "later", words[-1]), i
+        place = self.entities.mention(tokens, i) if words and words[-1] in ("after", "before") else None
+        if place is not None and isinstance(place.entity, Place) and place.entity.kind == "waypoint" and all(
+                t in PUNCTUATION_MARKS for t in tokens[place.end:]):
+            # "come back home after the lab": the lab first
             return Cond("earlier" if words[-1] == "after" else "later", words[-1]), i
         if "unless" in words or lead_text in ("except if", "except when"):
             raise Refusal(f"I did not understand '{' '.join([*words, *tokens[i : i + 6]])}': say it with "

@@ -269,7 +269,8 @@ class Planner:
             if frame.cond is not None and frame.cond.kind in ("earlier", "later"):
                 # "return home after visiting the kitchen": this clause comes first
                 steps = self._steps(frame, container)
-                if frame.cond.kind == "earlier" and self.last_frame is not None and self.last_frame[0] is container:
+                if frame.cond.kind == "earlier" and self.last_frame is not None and self.last_frame[0] is container \
+                        and (i > 0 or frame.verbs):  # "after the lab, go home" leads its sentence: in order
                     container[self.last_frame[1]:self.last_frame[1]] = steps
                 else:
                     container.extend(steps)
@@ -679,6 +680,16 @@ class Planner:
                 container.extend(self._steps(frame, container))
                 frame.count, frame.flags, frame.count_over = count, flags, over
             self._repeat(frame, container)
+            return out
+        if frame.has("persist") and not acts and not frame.destinations:
+            # "keep trying to reach the elevator, don't give up": attempts until it works
+            go = self._last_go(container)
+            if go is None:
+                raise Refusal(f"I did not understand '{frame.text}': say what to keep trying")
+            retry = next((a for a in self.alternatives if isinstance(a, Retry) and a.goal is go), None)
+            if retry is None or retry.defaulted:
+                retry = self._retry_on(go, container, -1)
+                retry.attempts, retry.defaulted = -1, False
             return out
         if frame.has("retry") and not acts:
             # "retry twice if it fails": more attempts at the drive before
@@ -1303,6 +1314,8 @@ class Planner:
         retried = False
         attempts: int | None = cond.count
         after: list[Frame] = []
+        persist = any(f.has("persist") and not f.verbs for f in frames)
+        frames = [f for f in frames if not (f.has("persist") and not f.verbs and not f.destinations)]
         for frame in frames:
             if retried and frame.attempts is not None and not frame.verbs and not frame.destinations:
                 attempts = frame.attempts  # "... and retry, up to 4 tries"
@@ -1331,6 +1344,8 @@ class Planner:
                 recovery.extend(self._pause(s) for s in steps)
             else:
                 after.append(frame)
+        if persist and not retried:
+            retried, attempts = True, attempts if attempts is not None else -1  # "if it fails, don't give up"
         if not retried:
             # "after two failed attempts, give up and ...": that many attempts; "if it fails, back up and go
             # home": what it says, in order, once the drive has failed
@@ -1342,7 +1357,8 @@ class Planner:
             return retry.give_up
         defaulted = attempts is None
         if attempts is None:
-            attempts = int(self.d["retries_when_unsaid"])
+            attempts = -1 if persist else int(self.d["retries_when_unsaid"])
+            defaulted = not persist
         retry = self._retry_on(go, container, attempts)
         retry.recovery = recovery
         retry.defaulted = defaulted
