@@ -712,6 +712,10 @@ OWN_CAPABILITIES = Suite.model_validate({
                         "go, then carry on from where you stopped.",
          "success": {"visited_in_order": ["kitchen_entrance", "elevator", "kitchen_entrance", "elevator"],
                      "paused_while_detected": "person"}},
+        {"id": "cap_search_gives_up", "world": {"scenario": "quiet"},
+         "task_prompt": "Look around for a backpack at the kitchen; if you don't find one in 10 seconds, go home.",
+         "success": {"visited_in_order": ["kitchen_entrance", "nrg_entrance"], "min_counts": {"Spin": 1},
+                     "returned_home": True}},
         {"id": "cap_greet_everyone", "world": {"scenario": "two_visitors"},
          "task_prompt": "Post yourself at the entrance and greet everybody who walks up by turning toward them.",
          "success": {"greeted_every_person": True, "min_counts": {"HeadingController": 2}}},
@@ -800,3 +804,10 @@ def test_a_place_after_after_comes_first(nav, gate) -> None:
                                                                                           "nrg_entrance"]
     assert goals(tree_of(nav, gate, "Go to the kitchen. After the lab, go home.")) == [
         "kitchen_entrance", "lab_entrance", "nrg_entrance"]
+
+
+def test_a_search_with_a_time_limit_and_an_else_branch(nav, gate) -> None:
+    root = tree_of(nav, gate, "Spin until you see a chair; if you don't see one within 15 seconds, go to the lab.")["root"]
+    limited, otherwise = root["children"]
+    assert root["type"] == "Fallback" and limited["decorator"] == "Timeout" and limited["msec"] == 15000
+    assert limited["child"]["type"] == "ReactiveFallback" and otherwise["params"] == {"goal": "lab_entrance"}

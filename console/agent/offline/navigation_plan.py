@@ -97,6 +97,8 @@ class Loop:
 class Timed:
     body: list[Step]
     seconds: float
+    otherwise: list[Step] = field(default_factory=list)
+    """What to do when the time ran out first ("look for a backpack; if you don't find one in 20 s, go home")."""
 
 
 @dataclass
@@ -1192,6 +1194,14 @@ class Planner:
         assert cond is not None
         frames = ([cond_frame] if self._has_action(cond_frame) else []) + rest
         if cond.kind == "unseen":
+            search = container[-1] if container else None
+            if isinstance(search, Until) and cond.within and cond.within > 0 and (
+                    cond.thing is None or cond.thing.kind == "pronoun" or self._thing(cond.thing) == search.klass):
+                # "look around for a backpack; if you don't find one in 20 seconds, go home": the search has
+                # that long, then the else-branch
+                timed = Timed([search], cond.within)
+                container[-1] = timed
+                return self._fill(timed.otherwise, [f for f in frames if not (f.has("give_up") and not f.verbs)])
             branch = self._open_wait(container, cond)
             return self._fill(branch.otherwise, frames)
         if cond.kind == "otherwise":
@@ -1886,7 +1896,9 @@ def _replace(steps: list[Step], old: Step, new: Step) -> bool:
 
 
 def _children(step: Step) -> list[list[Step]]:
-    if isinstance(step, (Loop, Timed, Until)):
+    if isinstance(step, Timed):
+        return [step.body, step.otherwise]
+    if isinstance(step, (Loop, Until)):
         return [step.body]
     if isinstance(step, (Branch, IfSeen)):
         return [step.then, step.otherwise]

@@ -119,7 +119,10 @@ class TreeBuilder:
             return body if step.count == 1 else self.deco("Repeat", body, num_cycles=step.count)
         if isinstance(step, Timed):
             body = self.seq([self.node(s) for s in step.body])
-            return self.deco("ForceSuccess", self.deco("Timeout", body, msec=int(step.seconds * 1000)))
+            limited = self.deco("Timeout", body, msec=int(step.seconds * 1000))
+            if step.otherwise:
+                return self.comp("Fallback", [limited, self.seq([self.node(s) for s in step.otherwise])])
+            return self.deco("ForceSuccess", limited)
         if isinstance(step, Until):
             body = self.seq([self.node(s) for s in step.body])
             return self.comp("ReactiveFallback", [self.check(step.klass), body], name=f"until a {step.klass} is seen")
