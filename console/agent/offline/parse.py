@@ -220,6 +220,8 @@ class ClauseParser:
         """Where the robot stands as the command is given, if the robot said."""
         self.robot = robot or RobotState()
         """The robot's state: where objects were last seen gives "next to the soda" a place."""
+        self.moved: dict[str, str] = {}
+        """Thing -> where the command puts it (read before the robot's state for "beside the soda")."""
         self.notes: list[str] = []
         self.discourse = Discourse()
 
@@ -243,6 +245,9 @@ class ClauseParser:
         self.next_aside: list[str] = []
         self.consumed_aside: list[str] | None = None
         for number, sentence in enumerate(sentences):
+            if sentence.question and number > 0 and _absence_question(sentence.tokens):
+                self.pending_markers = {"otherwise"}  # "Get the bread to the desk. No bread? Then snacks."
+                continue
             last = number == len(sentences) - 1
             condition = _existence_question(sentence) if not last else None
             if condition is None:
@@ -427,7 +432,7 @@ class ClauseParser:
         self.sentence_tokens = tokens
         out: list[Clause] = []
         previous: Clause | None = None
-        tokens = _first_then_tail(_drop_idle_clauses(_interjected_corrections(tokens)))
+        tokens = _first_then_tail(_drop_idle_clauses(_interjected_corrections(_enumerator(tokens))))
         for chunk in self.split_clauses(_bulk_goals_as_moves(_inverted_condition(tokens))):
             if condition and not out:
                 chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
@@ -468,6 +473,7 @@ class ClauseParser:
                 continue
             for clause in parsed:
                 out.append(clause)
+                self._note_moves(clause)
                 if clause.verb is not None:
                     previous = self.last_verbal = clause
         return out
@@ -475,7 +481,21 @@ class ClauseParser:
     # ------------------------------------------------------------------ splitting
 
     def split_clauses(self, tokens: list[str]) -> list[Chunk]:
-        """Cut a sentence at connectives; "and" and "," only cut when a clause follows them."""
+        """Cut a sentence at connectives; "and" and "," only cut when a clause follows them. A
+        trailing "if so" belongs to the clause before it ("bring it to the desk if so, ...")."""
+        chunks = self._split(tokens)
+        out: list[Chunk] = []
+        for chunk in chunks:
+            if not chunk.tokens and chunk.markers == {"if_so"} and out:
+                out[-1].markers.add("if_so")
+                continue
+            if {"if_so", "otherwise"} <= chunk.markers and out:  # "... if so, otherwise ..."
+                out[-1].markers.add("if_so")
+                chunk.markers.discard("if_so")
+            out.append(chunk)
+        return out
+
+    def _split(self, tokens: list[str]) -> list[Chunk]:
         chunks: list[Chunk] = []
         current = Chunk(set(), [])
         i = 0
@@ -716,6 +736,11 @@ class ClauseParser:
 
     def _verb(self, clause: Clause, tokens: list[str], previous: Clause | None) -> list[str]:
         """Find the clause's verb; returns the tokens after it."""
+        if tokens and _lemma_in(tokens[0], {"throw", "toss", "chuck", "fling", "hurl"}) and any(
+                tokens[k] == "at" and tokens[k + 1] in OPERATOR_WORDS | {"you", "him", "her", "them", "someone"}
+                for k in range(1, len(tokens) - 1)):
+            raise Refusal(f"no skill for throwing things at someone ('{' '.join(tokens)}'): this robot can only "
+                          f"{self._capabilities()}")
         give_up = next((p for p in GIVE_UP if tuple(tokens[: len(p)]) == p), None)
         if give_up is not None:
             clause.role = "scratch"  # "..., give up and go to the charger": the trying ends there
@@ -912,7 +937,12 @@ class ClauseParser:
                 inner = next((k for k in range(1, len(np)) if np[k] in ("in", "on", "at")), None)
                 if inner is not None:  # "at the desk in the office": the desk, which is in the office
                     first = self.grounder.ground(_strip_det(np[:inner]), PLACE)
-                    if first.entity is not None:
+                    second = self.grounder.ground(_strip_det(np[inner + 1 :]), PLACE)
+                    vocab = self.grounder.vocab
+                    if first.entity is not None and second.entity is not None and first.entity.name in vocab.rooms \
+                            and vocab.location_rooms.get(second.entity.name) == first.entity.name:
+                        np = np[inner + 1 :]  # "in the office at my desk": the desk
+                    elif first.entity is not None:
                         np = np[:inner]
                 mention = self._ground_np(np, PLACE, "place")
                 if mention is not None and mention.kind == "place":
@@ -1108,6 +1138,9 @@ class ClauseParser:
             return False  # "to where you started": a place described by a clause, not a new order
         if self._inside_name(tokens, i):
             return False  # "a soft *drink*": part of a vocabulary phrase that began earlier
+        if tokens[i] in PARTICIPLES and tokens[i] not in ("put", "set") and self._inside_name(tokens, i - 1) \
+                or tokens[i] in PARTICIPLES and tokens[i] not in ("put", "set") and self.grounder.is_name_start(tokens, i - 1):
+            return False  # "I'd like the snacks *brought* to the table": what should happen to them
         if _after_auxiliary(tokens, i) and len(lemma_candidates(tokens[i])) > 1:
             return False  # "where the bread is *kept*": a passive participle, not an order
         return self.lex.match_verb(tokens, i) is not None or _ooc_verb(tokens, i) is not None
@@ -1133,6 +1166,10 @@ class ClauseParser:
             words = [w for w in words if w != "first" or keep_first]
             if not words:
                 continue
+            if prep == "for" and clause.verb is not None and clause.verb.transfer:
+                place = self.grounder.longest(_strip_det(words), 0) if _strip_det(words) else None
+                if place is not None and place[0] == len(_strip_det(words)) and all(e.is_place for e in place[1]):
+                    prep = "to"  # "get the bread for the table": to the table
             if prep == "with" and words in (["you"], ["yourself"], ["you", "back"]):
                 clause.with_you = True
                 continue  # "bring the bread with you": the robot carries it
@@ -1241,8 +1278,24 @@ class ClauseParser:
         clause.direct.sort(key=lambda m: min((rank.get(n, len(rank)) for n in m.names), default=len(rank)))
         self.notes.append(f"the robot takes the {wanted[0]} first, as you said")
 
+    def _note_moves(self, clause: Clause) -> None:
+        """Where the command has put each thing so far ("put the soda on the desk, then the butter
+        beside it": the desk)."""
+        if clause.verb is None or clause.negated or not (clause.role == "place" or clause.verb.transfer):
+            return
+        dests = [m for m in clause.args.get("to", []) + (clause.args.get("at", []) if clause.role == "place" else [])
+                 if m.kind == "place" and len(m.names) == 1]
+        things = [n for m in clause.direct if m.kind == "thing" for n in m.names] or list(self.discourse.things)
+        if dests:
+            for thing in things:
+                self.moved[thing] = dests[-1].names[0]
+
     def _seen_at(self, category: str) -> str | None:
-        """The one place the robot last saw objects of ``category``, said back in a note."""
+        """The place the command has put ``category`` at, or else the one place the robot last saw
+        objects of it, said back in a note."""
+        if category in self.moved:
+            self.notes.append(f"the {category} will be at {self.moved[category]} by then")
+            return self.moved[category]
         places = self.robot.places_of(category, self.grounder.vocab.spawn_parents)
         if len(places) != 1:
             return None
@@ -1707,6 +1760,16 @@ SELF_CORRECTING = frozenset({"no", "wait", "sorry", "oops", "nope"})
 """("actually" alone adds as often as it corrects: "actually, grab the soda too")"""
 
 
+ENUMERATORS = frozenset({"second", "secondly", "third", "thirdly", "fourth", "fourthly", "fifth", "next"})
+
+
+def _enumerator(tokens: list[str]) -> list[str]:
+    """"Second, grab the bread ...", "Third, ...": the steps of a numbered list, in the order said."""
+    if len(tokens) > 2 and tokens[0] in ENUMERATORS and tokens[1] in (",", ":"):
+        return ["then", *tokens[2:]]
+    return tokens
+
+
 def _interjected_corrections(tokens: list[str]) -> list[str]:
     """"Wait, no, pick up the snacks instead", "... no, in the fridge": interjections set off by
     commas that take back what was just said, read as the connective "no wait" (a correction)."""
@@ -2168,6 +2231,11 @@ def _is_desire(tokens: list[str]) -> bool:
     return bool(rest) and rest[0] not in ("you", "to", "it", "that")
 
 
+def _absence_question(tokens: list[str]) -> bool:
+    """"No bread?", "None left?", "Not there?": a terse "if there is none" for what follows."""
+    return 0 < len(tokens) <= 4 and tokens[0] in ("no", "none", "nothing", "not") and not {"go", "come"} & set(tokens)
+
+
 def _existence_question(sentence: Sentence) -> list[str] | None:
     """"Is there waste there?" followed by more instructions is a condition on what follows;
     the tokens as a statement ("there is waste there"), or None for any other sentence."""
@@ -2181,6 +2249,10 @@ def _existence_question(sentence: Sentence) -> list[str] | None:
         return [*t[1:k], "has", *t[k + 1 :]]
     if t[0] in ("any", "some") and any(w in ("in", "on", "at", "inside") for w in t[2:5]):
         return ["there", "is", *t]  # "Any soda in the fridge?"
+    if t[0] in ("is", "are") and t[1] in ("the", "a", "any", "some", "my", "our") and any(
+            w in ("in", "on", "at", "inside") for w in t[3:6]):
+        k = next(i for i in range(3, 6) if t[i] in ("in", "on", "at", "inside"))
+        return [*t[1:k], t[0], *t[k:]]  # "Is the soda in the fridge?": "the soda is in the fridge"
     return None
 
 

@@ -112,6 +112,7 @@ def order_clauses(clauses: list[Clause]) -> list[Clause]:
     for s in sentences:
         _move_after_group(s)
         _move_if_group(s)
+        _move_if_before_else(s)
         _move_before_group(s)
     out: list[list[Clause]] = []
     for s in sentences:
@@ -156,6 +157,20 @@ def _move_if_group(s: list[Clause]) -> None:
         if c.markers & {"if"} and not c.absence and not c.negated and not c.markers & {"otherwise", "if_needed"} \
                 and c.role in ("detect", "belief") and _group_end(s, i) == len(s):
             s[:] = s[i:] + s[:i]
+            return
+
+
+def _move_if_before_else(s: list[Clause]) -> None:
+    """"Take the soda to the table if there is one in the fridge, or else the butter": the
+    condition goes in front of what it gates; the else-clause stays behind."""
+    if len(s) < 3 or s[0].markers & {"if", "unless", "otherwise", "if_needed", "if_so"}:
+        return
+    for i in range(1, len(s) - 1):
+        c = s[i]
+        if c.markers & {"if"} and not c.absence and not c.negated and c.role in ("detect", "belief") \
+                and not c.markers & {"otherwise", "if_needed"} \
+                and all("otherwise" in later.markers or later.inherited for later in s[i + 1 :]):
+            s[:] = [c, *s[:i], *s[i + 1 :]]
             return
 
 
@@ -577,6 +592,8 @@ class Planner:
         dests += [m for m in c.direct if m.kind in ("here", "operator")]  # "bring it here"
         if c.recipient:
             dests.append(Mention("operator"))
+        if not dests and c.verb is not None and c.verb.transfer and thing_m:
+            dests = self._primary_destination()  # "..., otherwise bring the snacks": to the same place
         self._exclude(c)
         if not thing_m and self.state.holding == UNKNOWN and self._deliver_unnamed(dests):
             return  # "grab whatever is in the pantry, bring it to the table"
@@ -601,9 +618,16 @@ class Planner:
         thing_m = [m for m in c.direct if m.kind == "thing"]
         dests = [m for m in c.mentions("to", "at") if m.kind != "thing"]
         dests += [m for m in c.direct if m.kind in ("here", "operator")]
-        if any(m.kind == "origin" for m in dests):  # "put it back where you found it"
+        moved = (self._things(thing_m) or [self.state.holding or self.last_thing])[0]
+        if c.back and not dests and moved is not None and moved in self.origins and self.state.holding != moved:
+            dests = [Mention("origin", text="back")]  # "take the bread to the table, then put it back"
+        if any(m.kind == "origin" for m in dests):  # "put it back where you found it", "put it back"
             thing = (self._things(thing_m) or [self.state.holding or self.last_thing])[0]
             origin = self.origins.get(thing) if thing else None
+            seen = self.robot.places_of(thing, self.vocab.spawn_parents) if thing and origin is None else []
+            if origin is None and len(seen) == 1:
+                origin = seen[0]  # searched for in several places: where the robot saw it before the command
+                self.notes.append(f"'{c.text}': back to {origin}, where the robot last saw the {thing}")
             if origin is None:
                 raise Refusal(f"I do not know where the {thing or 'thing'} was before ('{c.text}'): name the place")
             dests = [Mention("place", [origin], text="where it was")]
@@ -688,7 +712,11 @@ class Planner:
             if place is None:
                 raise Refusal(f"I do not know what to {action} in '{c.text}': name the place")
             places = [place]
+        openable = set(self.vocab.openable)
         for place in places:
+            if openable and place not in openable and self.vocab.spawn_parents.get(place) not in openable:
+                raise Refusal(f"{place} can not be {'opened' if action == 'open' else 'closed'}: this robot can "
+                              f"{action} only {', '.join(sorted(openable))}")
             if self.state.holding is not None and action in self.lex.needs_empty_gripper:
                 raise Refusal(f"the robot cannot {action} {place} while holding {self.state.holding}: "
                               f"{self.lex.skills[action]} needs an empty gripper")
@@ -909,6 +937,19 @@ class Planner:
             self.state.holding = None
             self.beliefs[thing] = [where]  # it is there now, if anything asks for it again
         self.state.here = where
+
+    def _primary_destination(self) -> list[Mention]:
+        """In the else-branch of an errand: where the errand it replaces delivers (empty if none)."""
+        if self.branch is None or self.branch_mode != "fallback" or self.target is not self.branch.fallback:
+            return []
+        delivers = [i for i in _walk(self.branch.primary) if isinstance(i, Deliver) and i.dest is not None]
+        if not delivers:
+            return []
+        last = delivers[-1]
+        if last.mode == "return" and last.dest == self.operator_at:
+            return [Mention("operator")]
+        self.notes.append(f"the other choice goes to {last.dest} too")
+        return [Mention("place", [last.dest], text=last.dest)]
 
     def _deliver_unnamed(self, dests: list[Mention]) -> bool:
         """The destination of an unnamed pick still in hand ("grab any one thing ..., and leave it
