@@ -712,6 +712,10 @@ OWN_CAPABILITIES = Suite.model_validate({
                         "go, then carry on from where you stopped.",
          "success": {"visited_in_order": ["kitchen_entrance", "elevator", "kitchen_entrance", "elevator"],
                      "paused_while_detected": "person"}},
+        {"id": "cap_search_gives_up", "world": {"scenario": "quiet"},
+         "task_prompt": "Look around for a backpack at the kitchen; if you don't find one in 10 seconds, go home.",
+         "success": {"visited_in_order": ["kitchen_entrance", "nrg_entrance"], "min_counts": {"Spin": 1},
+                     "returned_home": True}},
         {"id": "cap_greet_everyone", "world": {"scenario": "two_visitors"},
          "task_prompt": "Post yourself at the entrance and greet everybody who walks up by turning toward them.",
          "success": {"greeted_every_person": True, "min_counts": {"HeadingController": 2}}},
@@ -775,3 +779,35 @@ def test_more_refusals_that_quote_the_words(nav, prompt, quoted) -> None:
 def test_until_told_to_stop_is_forever(nav, gate) -> None:
     root = tree_of(nav, gate, "Patrol the lab and the kitchen until I tell you to stop.")["root"]
     assert root["decorator"] == "Repeat" and root["num_cycles"] == -1
+
+
+@pytest.mark.parametrize("prompt", [
+    "Visit the supply room, the lab and the kitchen.",
+    "Patrol the supply room and the lab.",
+    "Tour the server room, then the kitchen.",
+    "Go to the lab and then visit the copy room.",
+])
+def test_a_place_the_map_does_not_have_is_never_dropped(nav, prompt) -> None:
+    assert "waypoint" in refusal(nav, prompt)
+
+
+def test_not_giving_up_is_trying_until_it_works(nav, gate) -> None:
+    assert tree_of(nav, gate, "Go to the elevator and don't give up.")["root"]["num_attempts"] == -1
+    assert tree_of(nav, gate, "Go to the elevator; if it fails, don't give up.")["root"]["num_attempts"] == -1
+    # a number of attempts said with it wins
+    assert tree_of(nav, gate, "Go to the elevator, and if it fails, don't give up: try again three "
+                              "times.")["root"]["num_attempts"] == 3
+
+
+def test_a_place_after_after_comes_first(nav, gate) -> None:
+    assert goals(tree_of(nav, gate, "Don't forget to come back home after the lab.")) == ["lab_entrance",
+                                                                                          "nrg_entrance"]
+    assert goals(tree_of(nav, gate, "Go to the kitchen. After the lab, go home.")) == [
+        "kitchen_entrance", "lab_entrance", "nrg_entrance"]
+
+
+def test_a_search_with_a_time_limit_and_an_else_branch(nav, gate) -> None:
+    root = tree_of(nav, gate, "Spin until you see a chair; if you don't see one within 15 seconds, go to the lab.")["root"]
+    limited, otherwise = root["children"]
+    assert root["type"] == "Fallback" and limited["decorator"] == "Timeout" and limited["msec"] == 15000
+    assert limited["child"]["type"] == "ReactiveFallback" and otherwise["params"] == {"goal": "lab_entrance"}

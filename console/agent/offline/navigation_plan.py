@@ -97,6 +97,8 @@ class Loop:
 class Timed:
     body: list[Step]
     seconds: float
+    otherwise: list[Step] = field(default_factory=list)
+    """What to do when the time ran out first ("look for a backpack; if you don't find one in 20 s, go home")."""
 
 
 @dataclass
@@ -269,7 +271,8 @@ class Planner:
             if frame.cond is not None and frame.cond.kind in ("earlier", "later"):
                 # "return home after visiting the kitchen": this clause comes first
                 steps = self._steps(frame, container)
-                if frame.cond.kind == "earlier" and self.last_frame is not None and self.last_frame[0] is container:
+                if frame.cond.kind == "earlier" and self.last_frame is not None and self.last_frame[0] is container \
+                        and (i > 0 or frame.verbs):  # "after the lab, go home" leads its sentence: in order
                     container[self.last_frame[1]:self.last_frame[1]] = steps
                 else:
                     container.extend(steps)
@@ -680,6 +683,16 @@ class Planner:
                 frame.count, frame.flags, frame.count_over = count, flags, over
             self._repeat(frame, container)
             return out
+        if frame.has("persist") and not acts and not frame.destinations:
+            # "keep trying to reach the elevator, don't give up": attempts until it works
+            go = self._last_go(container)
+            if go is None:
+                raise Refusal(f"I did not understand '{frame.text}': say what to keep trying")
+            retry = next((a for a in self.alternatives if isinstance(a, Retry) and a.goal is go), None)
+            if retry is None or retry.defaulted:
+                retry = self._retry_on(go, container, -1)
+                retry.attempts, retry.defaulted = -1, False
+            return out
         if frame.has("retry") and not acts:
             # "retry twice if it fails": more attempts at the drive before
             go = self._last_go(container)
@@ -1060,8 +1073,10 @@ class Planner:
             if frame.seconds and not frame.seconds_vague and isinstance(step, Loop):
                 step = Timed([step], frame.seconds)
             return [step]
+        if not places and frame.route_name and not (tour and tour.name):
+            said = frame.route_name  # "tour the server room": a route by a name the map does not have
         pending = PendingTour(said, frame.count, list(places), known=bool(places), sentence=frame.span.sentence,
-                              named=bool(tour and tour.name))
+                              named=bool(tour and tour.name) or bool(frame.route_name and not places))
         self.pending = pending
         return [pending]
 
@@ -1100,6 +1115,8 @@ class Planner:
             return False
         if pending.defined and frame.span.sentence != pending.sentence:
             return False  # "(each lap = A, then B). Back to the entrance ...": the list of stops was said
+        if pending.named and not pending.members and "then" in frame.span.tags and not frame.span.aside:
+            return False  # "tour the server room, then the kitchen": a stop after it, not its stops
         places = self._places(frame)
         pending.sentence = frame.span.sentence
         if pending.defined or (pending.members and not pending.known):
@@ -1177,6 +1194,14 @@ class Planner:
         assert cond is not None
         frames = ([cond_frame] if self._has_action(cond_frame) else []) + rest
         if cond.kind == "unseen":
+            search = container[-1] if container else None
+            if isinstance(search, Until) and cond.within and cond.within > 0 and (
+                    cond.thing is None or cond.thing.kind == "pronoun" or self._thing(cond.thing) == search.klass):
+                # "look around for a backpack; if you don't find one in 20 seconds, go home": the search has
+                # that long, then the else-branch
+                timed = Timed([search], cond.within)
+                container[-1] = timed
+                return self._fill(timed.otherwise, [f for f in frames if not (f.has("give_up") and not f.verbs)])
             branch = self._open_wait(container, cond)
             return self._fill(branch.otherwise, frames)
         if cond.kind == "otherwise":
@@ -1299,6 +1324,8 @@ class Planner:
         retried = False
         attempts: int | None = cond.count
         after: list[Frame] = []
+        persist = any(f.has("persist") and not f.verbs for f in frames)
+        frames = [f for f in frames if not (f.has("persist") and not f.verbs and not f.destinations)]
         for frame in frames:
             if retried and frame.attempts is not None and not frame.verbs and not frame.destinations:
                 attempts = frame.attempts  # "... and retry, up to 4 tries"
@@ -1327,6 +1354,8 @@ class Planner:
                 recovery.extend(self._pause(s) for s in steps)
             else:
                 after.append(frame)
+        if persist and not retried:
+            retried, attempts = True, attempts if attempts is not None else -1  # "if it fails, don't give up"
         if not retried:
             # "after two failed attempts, give up and ...": that many attempts; "if it fails, back up and go
             # home": what it says, in order, once the drive has failed
@@ -1338,7 +1367,8 @@ class Planner:
             return retry.give_up
         defaulted = attempts is None
         if attempts is None:
-            attempts = int(self.d["retries_when_unsaid"])
+            attempts = -1 if persist else int(self.d["retries_when_unsaid"])
+            defaulted = not persist
         retry = self._retry_on(go, container, attempts)
         retry.recovery = recovery
         retry.defaulted = defaulted
@@ -1866,7 +1896,9 @@ def _replace(steps: list[Step], old: Step, new: Step) -> bool:
 
 
 def _children(step: Step) -> list[list[Step]]:
-    if isinstance(step, (Loop, Timed, Until)):
+    if isinstance(step, Timed):
+        return [step.body, step.otherwise]
+    if isinstance(step, (Loop, Until)):
         return [step.body]
     if isinstance(step, (Branch, IfSeen)):
         return [step.then, step.otherwise]
