@@ -613,3 +613,16 @@ def test_what_the_skills_cannot_do_to_a_thing_is_refused(synth, prompt: str, quo
 def test_chatty_operators(synth, runner, prompt: str, success: dict[str, Any]) -> None:
     variant = {"move": {"butter": "table_tabletop", "bread": "desk_desktop"}}
     run(synth, runner, prompt, success, variant=variant)
+
+
+@pytest.mark.parametrize("prompt", [
+    "move snacks pantry->desk pls",
+    "Put the snacks on the desk (the one in the office), k thx",
+    "bring the snaks too the desk thnx",
+])
+def test_shorthand_and_asides(synth, runner, prompt: str) -> None:
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "snacks", "location": "desk"}, "not_holding": True})
+
+
+def test_an_aside_that_contradicts_the_place_is_refused(synth) -> None:
+    refused(synth, "Put the snacks on the desk (the one in the kitchen).", quoting="not in the kitchen")

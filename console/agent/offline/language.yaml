@@ -57,6 +57,13 @@ abbreviations:
   wheres: where is
   teh: the
   n: and
+  k: okay
+  kk: okay
+  thnx: thanks
+  thanx: thanks
+  thnks: thanks
+  tnx: thanks
+  thks: thanks
   bc: because
   cuz: because
   coz: because

@@ -182,6 +182,7 @@ def _clean(text: str) -> str:
     text = re.sub(r"(?<=\w)\s*[&+]\s*(?=\w)", " and ", text)  # "bread & butter", "soda+snacks"
     text = re.sub(r"\b2 (?=(?:the|my|me|you|us|her|him|them)\b)", "to ", text, flags=re.IGNORECASE)  # "take it 2 the table"
     text = re.sub(r"\b4 (?=(?:me|you|us|her|him|them)\b)", "for ", text, flags=re.IGNORECASE)  # "get it 4 me"
+    text = re.sub(r"\btoo (?=(?:the|my|your|our)\b)", "to ", text, flags=re.IGNORECASE)  # "bring it too the table"
     out: list[str] = []
     for ch in text:
         if ch in "\u2018\u2019\u02bc`\u00b4":

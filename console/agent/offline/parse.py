@@ -245,6 +245,8 @@ class ClauseParser:
         self.next_aside: list[str] = []
         self.consumed_aside: list[str] | None = None
         for number, sentence in enumerate(sentences):
+            if number > 0 and self._describes_place(sentence.tokens, clauses):
+                continue  # "Put the snacks on the desk (the one in the office)."
             if sentence.question and number > 0 and _absence_question(sentence.tokens):
                 self.pending_markers = {"otherwise"}  # "Get the bread to the desk. No bread? Then snacks."
                 continue
@@ -1271,6 +1273,26 @@ class ClauseParser:
             raise Refusal(f"I do not know where the {entity.name} is now ('{text}'): name the place")
         return self._remember(Mention("place", [place], text=text))
 
+    def _describes_place(self, tokens: list[str], clauses: list[Clause]) -> bool:
+        """"(the one in the office)" after a place: which one is meant; said back when it fits the
+        place named just before, refused when it does not."""
+        if tokens[:2] not in (["the", "one"], ["that", "one"], ["which", "is"], ["the", "one", "that"][:2]) or len(tokens) < 4:
+            return False
+        hit = _match_prep(tokens, 2)
+        if hit is None or not clauses:
+            return False
+        room = self.grounder.ground(_strip_det(tokens[2 + hit[1] :]), PLACE).entity
+        last = next((m.names[0] for c in reversed(clauses) for ms in [c.args.get("to", []), c.args.get("at", [])]
+                     for m in ms if m.kind == "place" and len(m.names) == 1), None)
+        if room is None or last is None:
+            return False
+        vocab = self.grounder.vocab
+        where = vocab.location_rooms.get(vocab.spawn_parents.get(last, last))
+        if where is not None and where != room.name and room.name in vocab.rooms:
+            raise Refusal(f"{last} is in the {where}, not in the {room.name}: say which place you mean")
+        self.notes.append(f"read '{' '.join(tokens)}' as describing {last}")
+        return True
+
     def _something_to(self, tokens: list[str]) -> list[str]:
         """"something to drink" is a drink when the world has one by that name; "something to eat"
         is something (which of the world's objects are food is not said in the contract)."""
@@ -1283,7 +1305,19 @@ class ClauseParser:
         return tokens
 
     def _route_note(self, tokens: list[str]) -> list[str]:
-        """"pantry -> bread -> table": a place, a thing, a place — moving the thing from one to the other."""
+        """"pantry -> bread -> table": a place, a thing, a place — moving the thing from one to the
+        other; "move soda fridge -> desk": a thing, then where from and where to."""
+        if len(tokens) >= 5 and tokens.count("to") == 1 and "," not in tokens and "from" not in tokens:
+            hit = self.lex.match_verb(tokens, 0)
+            k = tokens.index("to")
+            if hit is not None and hit[0].transfer:
+                body = tokens[hit[1] : k]
+                for cut in range(1, len(body)):
+                    thing = self.grounder.longest(_strip_det(body[:cut]), 0) if _strip_det(body[:cut]) else None
+                    place = self.grounder.longest(_strip_det(body[cut:]), 0) if _strip_det(body[cut:]) else None
+                    if thing and place and thing[0] == len(_strip_det(body[:cut])) and place[0] == len(_strip_det(body[cut:])) \
+                            and all(not e.is_place for e in thing[1]) and all(e.is_place for e in place[1]):
+                        return [*tokens[: hit[1]], *body[:cut], "from", *body[cut:], *tokens[k:]]
         if len(tokens) < 5 or tokens.count("to") != 2 or "," in tokens:
             return tokens
         first, second = tokens.index("to"), len(tokens) - 1 - tokens[::-1].index("to")
