@@ -418,3 +418,10 @@ def test_each_thing_goes_where_its_own_phrase_says(arm: ContractView) -> None:
     assert rules(prompt, arm, right, world()) == []
     swapped = tree(seq(fetch("fridge", "soda"), *deliver("desk"), fetch("fridge", "butter"), *deliver("table")))
     assert rules(prompt, arm, swapped, world()) != []
+
+
+def test_even_if_is_a_concession_not_a_condition(base: ContractView) -> None:
+    prompt = "Drive to the elevator and keep going even if somebody is around."
+    assert "condition" not in rules(prompt, base, xml('<Navigate goal="elevator"/>'), {"robot_location": "nrg_entrance"})
+    assert "condition" in rules("Drive to the elevator if somebody is around.", base,
+                                xml('<Navigate goal="elevator"/>'), {"robot_location": "nrg_entrance"})

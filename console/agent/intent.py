@@ -399,6 +399,8 @@ class IntentReader:
         while start > 0 and segments[start - 1] == segments[span.start]:
             start -= 1
         before = tokens[start : span.start]
+        if _has_pair(tokens[max(0, start - 1) : span.start], ("even", "if")):
+            return False  # "even if the bread is there": a concession, nothing to check
         return bool(set(before) & {"if", "unless", "whether"}) or _has_pair(before, ("in", "case"))
 
     def _segments(self, tokens: list[str]) -> list[int]:
@@ -975,7 +977,8 @@ class IntentReader:
             condition = _match(tokens, i, self.conditions)
             if condition is not None:
                 after = tuple(tokens[i + len(condition) : i + len(condition) + 2])
-                if condition == ("whether",) or after in not_after:
+                concession = i > 0 and tokens[i - 1] == "even"  # "keep driving even if somebody is around"
+                if condition == ("whether",) or after in not_after or concession:
                     i += len(condition)
                     continue
                 intent.conditions.append(ConditionWord(kind="condition", words=" ".join(condition)))
