@@ -811,3 +811,13 @@ def test_a_search_with_a_time_limit_and_an_else_branch(nav, gate) -> None:
     limited, otherwise = root["children"]
     assert root["type"] == "Fallback" and limited["decorator"] == "Timeout" and limited["msec"] == 15000
     assert limited["child"]["type"] == "ReactiveFallback" and otherwise["params"] == {"goal": "lab_entrance"}
+
+
+@pytest.mark.parametrize("prompt, want", [
+    ("Go to the lab and then find your way back to where you started.", ["lab_entrance", "nrg_entrance"]),
+    ("Make your way back to where you started.", ["nrg_entrance"]),
+])
+def test_finding_or_making_your_way_back_is_a_return(nav, gate, prompt: str, want: list[str]) -> None:
+    tree = tree_of(nav, gate, prompt, start="nrg_entrance")
+    assert "Spin" not in [skill for skill, _ in skills(tree)], skills(tree)
+    assert goals(tree) == want

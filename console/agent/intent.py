@@ -539,6 +539,9 @@ class IntentReader:
                     else:
                         self._exclude(tokens, span, verb, intent, words)
                         excluded.add(span.start)
+            elif scope and _lap_scoped(tokens, scope[-1].end, segments):
+                for span in scope:  # "skip the kitchen on the second lap": one lap, not the whole tour
+                    excluded.add(span.start)
             elif scope:
                 for span in scope:
                     self._exclude(tokens, span, verb, intent, words)
@@ -1015,6 +1018,16 @@ def _taken_back_at(tokens: list[str]) -> int | None:
                 and i + 1 < len(tokens) and tokens[i + 1] == "," and i > 0:
             return i
     return None
+
+
+_LAP_ORDINALS = frozenset({"first", "second", "third", "fourth", "fifth", "last", "final", "next", "other"})
+_LAP_NOUNS = frozenset({"time", "lap", "round", "loop", "pass", "trip", "run", "go", "circuit", "tour"})
+
+
+def _lap_scoped(tokens: list[str], end: int, segments: list[int]) -> bool:
+    """Whether what follows an exclusion limits it to one lap ("... the second time", "on the last round")."""
+    tail = [t for i, t in enumerate(tokens[end : end + 5], start=end) if segments[i] == segments[end - 1]]
+    return any(a in _LAP_ORDINALS and b in _LAP_NOUNS for a, b in zip(tail, tail[1:]))
 
 
 def _told_placing(words: list[str]) -> bool:

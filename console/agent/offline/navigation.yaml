@@ -142,6 +142,9 @@ verbs:
   make your way to: go
   make your way over to: go
   make your way back to: return
+  make your way back: return
+  find your way back to: return
+  find your way back: return
   find your way to: go
   pop over to: go
   pop to: go
@@ -844,6 +847,12 @@ leave:
   - are no longer there
   - is no longer there
   - are no longer in view
+  - move
+  - moves
+  - step aside
+  - steps aside
+  - move aside
+  - moves aside
 # A drive that failed: "if you can't get through", "after three failed tries".
 fail:
   - can not get through
