@@ -1,0 +1,13 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence>
+      <Repeat num_cycles="3">
+        <Sequence>
+          <Navigate goal="hallway_west"/>
+          <Navigate goal="hallway_east"/>
+        </Sequence>
+      </Repeat>
+      <Navigate goal="nrg_entrance"/>
+    </Sequence>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,13 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence>
+      <WaitForDetection class="person"/>
+      <ForceSuccess>
+        <Timeout msec="3000">
+          <HeadingController class="person"/>
+        </Timeout>
+      </ForceSuccess>
+      <MoveForward distance="1.0"/>
+    </Sequence>
+  </BehaviorTree>
+</root>

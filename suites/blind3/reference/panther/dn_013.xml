@@ -1,0 +1,10 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Repeat num_cycles="-1">
+      <Sequence>
+        <WaitForDetection class="person"/>
+        <HeadingController class="person"/>
+      </Sequence>
+    </Repeat>
+  </BehaviorTree>
+</root>

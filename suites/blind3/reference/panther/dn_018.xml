@@ -1,0 +1,14 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence>
+      <Repeat num_cycles="2">
+        <Sequence>
+          <Navigate goal="lab_entrance"/>
+          <Navigate goal="kitchen_entrance"/>
+          <Navigate goal="vending_machine"/>
+        </Sequence>
+      </Repeat>
+      <Navigate goal="nrg_entrance"/>
+    </Sequence>
+  </BehaviorTree>
+</root>

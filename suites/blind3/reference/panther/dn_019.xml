@@ -1,0 +1,9 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence>
+      <Spin angle="3.14"/>
+      <WaitForDetection class="person"/>
+      <HeadingController class="person"/>
+    </Sequence>
+  </BehaviorTree>
+</root>

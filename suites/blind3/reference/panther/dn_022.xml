@@ -1,0 +1,11 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence>
+      <Navigate goal="kitchen_entrance"/>
+      <Wait seconds="10"/>
+      <Navigate goal="vending_machine"/>
+      <Wait seconds="15"/>
+      <Navigate goal="nrg_entrance"/>
+    </Sequence>
+  </BehaviorTree>
+</root>

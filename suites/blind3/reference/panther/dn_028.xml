@@ -1,0 +1,8 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence>
+      <MoveForward distance="2.0"/>
+      <BackUp distance="1.0"/>
+    </Sequence>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,14 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence>
+      <ReactiveFallback>
+        <CheckDetection class="person"/>
+        <Sequence>
+          <Navigate goal="lab_entrance"/>
+          <Navigate goal="vending_machine"/>
+        </Sequence>
+      </ReactiveFallback>
+      <Navigate goal="nrg_entrance"/>
+    </Sequence>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,12 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence>
+      <WaitForDetection class="person"/>
+      <ForceSuccess>
+        <Timeout msec="3000">
+          <HeadingController class="person"/>
+        </Timeout>
+      </ForceSuccess>
+    </Sequence>
+  </BehaviorTree>
+</root>
