@@ -821,3 +821,9 @@ def test_finding_or_making_your_way_back_is_a_return(nav, gate, prompt: str, wan
     tree = tree_of(nav, gate, prompt, start="nrg_entrance")
     assert "Spin" not in [skill for skill, _ in skills(tree)], skills(tree)
     assert goals(tree) == want
+
+
+def test_do_the_same_at_another_place_is_that_action_there(nav, gate) -> None:
+    tree = tree_of(nav, gate, "At the lab do one full turn on the spot, then do the same at the kitchen, then go home.")
+    assert goals(tree) == ["lab_entrance", "kitchen_entrance", "nrg_entrance"]
+    assert [skill for skill, _ in skills(tree)].count("Spin") == 2, skills(tree)

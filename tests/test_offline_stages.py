@@ -626,3 +626,14 @@ def test_shorthand_and_asides(synth, runner, prompt: str) -> None:
 
 def test_an_aside_that_contradicts_the_place_is_refused(synth) -> None:
     refused(synth, "Put the snacks on the desk (the one in the kitchen).", quoting="not in the kitchen")
+
+
+def test_find_it_for_me_and_come_back_brings_it_to_where_the_command_was_given(synth, runner) -> None:
+    result = run(synth, runner, "Find the snacks for me. Try the desk first, and the pantry if they aren't there, then come back to me with them.",
+                 {"must_hold_category": "snacks", "robot_at": "dining"})
+    assert any("where it was when you asked" in n for n in result.notes), result.notes
+
+
+def test_bring_it_from_there_restating_the_errand_is_not_a_second_one(synth, runner) -> None:
+    run(synth, runner, "Look on the table for the soda. If it's there, take it to the desk; if not, check the fridge and bring it from there.",
+        {"must_place_category_at": {"category": "soda", "location": "desk"}, "not_holding": True})

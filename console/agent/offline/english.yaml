@@ -320,7 +320,7 @@ markers:
      make that, correction, on second thought, on second thoughts, change of plan, change of plans,
      never mind that, sorry i mean, no sorry, sorry no, no no, wait actually]
   otherwise:
-    ["if no ,", if nope, if the answer is no, if it does not, if they do not, if it did not, if that is not the case,
+    ["if no ,", if nope, if they are not there, if they are not, if they are missing, if it is missing, if the answer is no, if it does not, if they do not, if it did not, if that is not the case,
      if not so, if not available, if unavailable, if it is not available, if it is unavailable,
      if that is not available, if none is available, if there is none available, otherwise, else, or else, failing that, if not, if that fails, if unsuccessful,
      if that does not work, if no luck, no luck there, no luck, if no luck there, if it is not,

@@ -140,6 +140,18 @@ verbs:
   take a trip to: go
   take a drive to: go
   make your way to: go
+  do a full turn: spin
+  do one full turn: spin
+  make a full turn: spin
+  make one full turn: spin
+  do a complete turn: spin
+  do a full rotation: spin
+  do a full circle: spin
+  make a full circle: spin
+  do a 360: spin
+  do a full spin: spin
+  do a spin: spin
+  do a full turn on the spot: spin
   make your way over to: go
   make your way back to: return
   make your way back: return

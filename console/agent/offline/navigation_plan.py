@@ -672,6 +672,19 @@ class Planner:
                 raise Refusal(f"I did not understand '{frame.text}': it says not to drive")
             if not acts:
                 return out
+        if frame.has("repeat") and "same" in frame.words and frame.destinations and not acts and frame.count is None:
+            # "do one full turn at the stairs, then do the same at the west hallway": that action there
+            last_go = max((k for k, step in enumerate(container) if isinstance(step, Go)), default=-1)
+            actions = container[last_go + 1 :] if last_go >= 0 else []
+            if actions and not any(isinstance(step, (Go, Loop)) for step in actions):
+                flags = set(frame.flags)
+                frame.flags -= {"repeat", "repeat_all", "next_one"}
+                container.extend(self._steps(frame, container))
+                frame.flags = flags
+                container.extend(copy.deepcopy(actions))
+                self.notes.append(f"read '{frame.text}' as the same {len(actions) == 1 and 'step' or 'steps'} "
+                                  "at that place")
+                return out
         if frame.has("repeat") or frame.count_over:
             if acts or frame.destinations:
                 # "stairwell then lift, twice over": this clause's own steps, then the repeat

@@ -451,7 +451,7 @@ class ClauseParser:
         self.sentence_tokens = tokens
         out: list[Clause] = []
         previous: Clause | None = None
-        tokens = _first_then_tail(_drop_idle_clauses(_interjected_corrections(_enumerator(tokens))))
+        tokens = _trailing_else(_first_then_tail(_drop_idle_clauses(_interjected_corrections(_enumerator(tokens)))))
         for chunk in self.split_clauses(_bulk_goals_as_moves(_inverted_condition(tokens))):
             if condition and not out:
                 chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
@@ -697,6 +697,9 @@ class ClauseParser:
                 clause.args[key] = [m for m in previous.args[key] if m.kind != "thing"]
             elif previous.recipient:
                 clause.recipient = True  # "bring me the soda, and if there's none, the snacks"
+        if clause.role == "detect" and clause.recipient and any(m.kind == "thing" for m in clause.direct) \
+                and not clause.negated and (sense := self._transfer_sense()) is not None:
+            clause.verb, clause.role = sense, sense.role  # "find the bread for me": get it for me
         if clause.role == "detect" and clause.recipient and not clause.direct and (sense := self._go_sense()):
             clause.verb, clause.role = sense, "navigate"  # "come find me in the closet": go to the operator
             clause.args.setdefault("to", []).append(Mention("operator", text="me"))
@@ -2137,6 +2140,21 @@ def _keep_out(tokens: list[str]) -> list[str]:
     """"..., but stay out of the kitchen", "avoid the dining room": a place ruled out."""
     lead = next((p for p in KEEP_OUT if tuple(tokens[: len(p)]) == p), None)
     return ["except", *tokens[len(lead):]] if lead is not None and len(tokens) > len(lead) else tokens
+
+
+def _trailing_else(tokens: list[str]) -> list[str]:
+    """"Check the pantry first, and the fridge if it isn't there, then come back": the condition
+    trails the place it qualifies (the list's order already says "if not, there"), so it is not the
+    lead of the clause after "then"."""
+    for i in range(1, len(tokens)):
+        hit = match_marker(tokens, i)
+        if hit is None or hit[0] != "otherwise" or tokens[i - 1] in (",", ";") or match_marker(tokens, i - 1):
+            continue
+        end = i + hit[1]
+        after = match_marker(tokens, end + 1) if end < len(tokens) and tokens[end] == "," else None
+        if after is not None and after[0] == "then":
+            return [*tokens[:i], *tokens[end:]]
+    return tokens
 
 
 def _first_then_tail(tokens: list[str]) -> list[str]:

@@ -240,6 +240,8 @@ class Planner:
         """The gripper holds whatever an unnamed pick ("any one thing") found."""
         self.origins: dict[str, str | None] = {}
         """Thing -> where it was first picked (None: one of several places searched)."""
+        self.delivered: dict[str, str] = {}
+        """Thing -> the place this plan puts it down at."""
         self.untouchable: dict[str, set[str]] = {}
         """Thing -> places it must not be taken from (ANYWHERE: not at all)."""
         self.spawn_locations = _spawn_locations(self.vocab.spawn_parents, self.vocab.locations)
@@ -513,6 +515,10 @@ class Planner:
             self._acquire(self._things(seek)[0], self._sources(dests, c))
             return
         if c.recipient or any(m.kind == "operator" for m in dests):
+            if self.operator_at is None and self.start is not None:
+                self.operator_at = self.start  # "come back to me": where the command was given
+                self.notes.append(f"you did not say where you are: the robot comes back to {self.start}, "
+                                  "where it was when you asked")
             if self.operator_at is None:
                 self.notes.append("you did not say where you are, so the robot stays where it is")
                 return
@@ -595,6 +601,12 @@ class Planner:
         if not dests and c.verb is not None and c.verb.transfer and thing_m:
             dests = self._primary_destination()  # "..., otherwise bring the snacks": to the same place
         self._exclude(c)
+        if not dests and not sources and thing_m and all(m.pronoun for m in thing_m) and self.state.holding is None \
+                and self._things(thing_m)[0] in self.delivered and (self.branch is None or self.branch_mode != "fallback"):
+            thing = self._things(thing_m)[0]  # "..., if not, check the fridge and bring it from there"
+            self.notes.append(f"read '{c.text}' as the errand already planned: the {thing} goes to "
+                              f"{self.delivered[thing]}")
+            return
         if not thing_m and self.state.holding == UNKNOWN and self._deliver_unnamed(dests):
             return  # "grab whatever is in the pantry, bring it to the table"
         if not thing_m:
@@ -888,6 +900,10 @@ class Planner:
 
     def _deliver(self, thing: str, dest: Mention, c: Clause, placing: bool) -> None:
         if dest.kind == "operator":
+            if self.operator_at is None and self.start is not None:
+                self.operator_at = self.start  # "come back to me with it": where the command was given
+                self.notes.append(f"you did not say where you are: the robot brings the {thing} to {self.start}, "
+                                  "where it was when you asked")
             if self.operator_at is None:
                 self.notes.append(f"you did not say where you are, so the robot keeps the {thing} "
                                   "where it finds it")
@@ -934,6 +950,7 @@ class Planner:
             if "place" not in self.lex.skills:
                 raise Refusal("no skill for putting objects down")
             self.target.append(Deliver("place", where))
+            self.delivered[thing] = where
             self.state.holding = None
             self.beliefs[thing] = [where]  # it is there now, if anything asks for it again
         self.state.here = where
