@@ -637,3 +637,25 @@ def test_find_it_for_me_and_come_back_brings_it_to_where_the_command_was_given(s
 def test_bring_it_from_there_restating_the_errand_is_not_a_second_one(synth, runner) -> None:
     run(synth, runner, "Look on the table for the soda. If it's there, take it to the desk; if not, check the fridge and bring it from there.",
         {"must_place_category_at": {"category": "soda", "location": "desk"}, "not_holding": True})
+
+
+@pytest.mark.parametrize("prompt, success, variant", [
+    ("Put the snacks on the kitchen table, they need to be out for the party.",
+     {"must_place_category_at": {"category": "snacks", "location": "table"}}, {}),
+    ("Sort these out: soda goes in the fridge, snacks go in the pantry.",
+     {"must_place_category_at": [{"category": "soda", "location": "fridge"}, {"category": "snacks", "location": "pantry"}]},
+     {"move": {"soda": "table_tabletop", "snacks": "table_tabletop"}}),
+    ("brign the snaks from the pnatry to the dining tabel",
+     {"must_place_category_at": {"category": "snacks", "location": "table"}}, {}),
+    ("not sure if the butter is in the fridge or on the desk. find it and bring it to the table pls",
+     {"must_place_category_at": {"category": "butter", "location": "table"}}, {"move": {"butter": "desk_desktop"}}),
+    ("stash the snacks in the trash room so my sister can't find them lol",
+     {"must_place_category_at": {"category": "snacks", "location": "dumpster"}}, {}),
+    ("There's bread on the desk going stale. Put it back where it belongs, in the pantry.",
+     {"must_place_category_at": {"category": "bread", "location": "pantry"}}, {"move": {"bread": "desk_desktop"}}),
+    ("Put the soda on the desk instead of the table this time.",
+     {"must_place_category_at": {"category": "soda", "location": "desk"}}, {}),
+    ("Nothing to carry right now, just go wait in the closet until I need you.", {"robot_at": "closet"}, {}),
+])
+def test_operators_the_way_they_talk(synth, runner, prompt: str, success: dict[str, Any], variant: dict[str, Any]) -> None:
+    run(synth, runner, prompt, success, variant=variant)

@@ -510,6 +510,10 @@ class IntentReader:
             segment = segments[i]
             before = tokens[i - 1] if i > 0 else ""
             in_condition = any(tokens[k] in conditional for k in range(len(tokens[:i])) if segments[k] == segment)
+            clause_before = [tokens[k] for k in range(i) if segments[k] == segment]
+            if set(clause_before) & {"so", "because", "since", "cause", "cuz"} and "you" not in clause_before:
+                i = start  # "... so my brother can't find them": someone else's doing, nothing to exclude
+                continue
             if cue == ("not",) and before in statement or in_condition or (cue == ("without",) and before == "or"):
                 i = start
                 continue
@@ -527,8 +531,9 @@ class IntentReader:
             scope = self._scope(tokens, start, spans, segments)
             verb = self._verb_at(tokens, start)
             words = " ".join(tokens[i : (scope[-1].end if scope else min(len(tokens), start + 3))])
-            placing = (cue in (("not",), ("rather", "than"), ("instead", "of")) and start < len(tokens)
-                       and tokens[start] in self.placement_preps and self.release_skills)
+            placing = bool(self.release_skills) and start < len(tokens) and (
+                cue in (("rather", "than"), ("instead", "of"))  # "on the desk instead of the table": not put there
+                or cue == ("not",) and tokens[start] in self.placement_preps)
             if scope and placing:  # "put it away in the kitchen, not in the fridge": do not put it there
                 for span in scope:
                     entity = self._best(tokens, span)

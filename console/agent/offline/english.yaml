@@ -11,7 +11,8 @@ synonyms:
   go:
     [walk, roll, run, hurry, rush, wander, make your way, swing by, stop by, drop by, pass by, come,
      get over, reach, arrive, enter, cruise, advance, continue, park, sit, wait at, stay at, wait by,
-     wait next to, wait near, stay by, hang out at, hang out by]
+     wait next to, wait near, stay by, hang out at, hang out by, wait in, go wait in, go wait at, go and wait in,
+     go and wait at, wait inside]
   visit:
     [tour]
   go back:
@@ -50,7 +51,7 @@ synonyms:
   deliver:
     [hand over, give, hand]
   put:
-    [throw, toss, chuck, dump, dispose, discard, stash, position, unload, plop, throw away,
+    [hide, stow, tuck, throw, toss, chuck, dump, dispose, discard, stash, position, unload, plop, throw away,
      throw out, get rid of, dispose of]
   pick:
     [touch]
@@ -310,7 +311,7 @@ markers:
   while:
     [until, till, while, whilst]
   reason:
-    [because, since, so that, so we can, so i can, as i, cause]
+    [so my, so his, so her, so their, so our, so nobody, so no one, so he, so she, so they, because, since, so that, so we can, so i can, as i, cause]
   without:
     [without, but without, and without]
   unless:

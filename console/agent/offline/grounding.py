@@ -142,13 +142,15 @@ class Grounder:
 
     # ------------------------------------------------------------------ typos
 
-    def correct(self, word: str) -> str | None:
-        """The one vocabulary word ``word`` is a single edit (or swap) away from, if unique."""
+    def correct(self, word: str, english: bool = False) -> str | None:
+        """The one vocabulary word ``word`` is a single edit (or swap) away from, if unique. An
+        English word is left alone unless ``english`` (the caller needs a name there and found none:
+        "bring the bred")."""
         if len(word) < MIN_TYPO_LEN or not word.isalpha():
             return None
         if any(form in self.protected for form in lemma_candidates(word)):
             return None  # "closed" is the verb "close", not a typo of "closet"
-        if is_common_english(word):
+        if is_common_english(word) and not english:
             return None  # "test" is a word of its own, not a typo of "rest"
         hits = {target for target in self._typo_targets
                 if abs(len(target) - len(word)) <= 1 and OSA.distance(word, target, score_cutoff=1) <= 1}

@@ -75,6 +75,12 @@ abbreviations:
 # Each is consumed as filler by the coverage accounting; longest phrases first is the reader's job.
 filler:
   - please
+  - lol
+  - haha
+  - hahaha
+  - lmao
+  - hehe
+  - xd
   - kindly
   - thanks
   - thank you
@@ -225,7 +231,10 @@ idle_phrases: [wherever it is, wherever they are, wherever it may be, wherever y
                when you get a moment, when you have a moment, when you get a minute, when you have a minute,
                whenever you have a moment, whenever you have a minute, no rush, no hurry, take your time,
                at your convenience, when you are free, if it is not too much trouble, if you do not mind,
-               if you would not mind, when you have time, whenever you have time]
+               if you would not mind, when you have time, whenever you have time, you have earned it,
+               you deserve it, you earned it, good job, well done, great job, nice work, thanks in advance,
+               you are the best, you rock, lol, haha, hahaha, lmao, hehe, xd, this time, for once,
+               until i need you, until you are needed, nothing to carry, nothing to carry right now]
 
 # Words that may stand after a thing without changing which thing it is ("the rubbish *sitting*
 # on the desk", "the one on the desk *alone*").

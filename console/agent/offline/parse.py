@@ -311,6 +311,10 @@ class ClauseParser:
         return True  # "Soda check: should the fridge have one, ...": "one" is a soda
 
     def _merged(self, heading: Sentence, body: Sentence) -> Sentence | None:
+        if heading.tokens and _lemma_in(heading.tokens[0], SWAP_VERBS) and (
+                set(body.tokens) & GOAL_VERBS or _goal_as_goes(body.tokens) != body.tokens):
+            self.notes.append(f"read '{' '.join(heading.tokens)}' as the heading of what follows it")
+            return body  # "Swap the bread and the butter: bread goes in the fridge, butter in the pantry"
         if heading.tokens[:1] in (["empty"], ["clear"], ["tidy"], ["clean"]) and not {"to", "into", "onto"} & set(heading.tokens):
             moved = _bulk_goal_as_move(body.tokens)  # "clear out the kitchen: everything in the fridge goes ..."
             if moved != body.tokens or _goal_as_goes(body.tokens) != body.tokens or set(body.tokens) & GOAL_VERBS:
@@ -451,6 +455,7 @@ class ClauseParser:
         self.sentence_tokens = tokens
         out: list[Clause] = []
         previous: Clause | None = None
+        tokens = _unsure(tokens)
         tokens = _trailing_else(_first_then_tail(_drop_idle_clauses(_interjected_corrections(_enumerator(tokens)))))
         for chunk in self.split_clauses(_bulk_goals_as_moves(_inverted_condition(tokens))):
             if condition and not out:
@@ -482,7 +487,8 @@ class ClauseParser:
             try:
                 parsed = self.parse_chunk(chunk, number, previous)
             except Refusal as refusal:
-                if "reason" in chunk.markers and not {"not", "never", "no"} & set(chunk.tokens):
+                third_party = "you" not in chunk.tokens and not self.names_in(chunk.tokens)  # "so my brother can't find them"
+                if "reason" in chunk.markers and (third_party or not {"not", "never", "no"} & set(chunk.tokens)):
                     self.notes.append(f"read '{' '.join(chunk.tokens)}' as a reason, not a step")
                     continue
                 tail = chunk.tokens[len(chunk.tokens) - chunk.tokens[::-1].index(",") :] if "," in chunk.tokens else []
@@ -615,6 +621,14 @@ class ClauseParser:
             return True
         if i >= len(tokens):
             return False
+        name = self.grounder.longest(tokens, i + (tokens[i] in DETERMINERS))
+        after = i + (tokens[i] in DETERMINERS) + (name[0] if name else 0)
+        if name is not None and after < len(tokens) and tokens[after] in GOAL_VERBS | {"should", "must", "needs", "need"} \
+                and (tokens[i] in DETERMINERS or i > 0 and tokens[i - 1] == ","):
+            return True  # "..., butter goes in the pantry": a statement of its own (not "the soda and the bread go")
+        if tokens[i] in ("it", "they") and i + 1 < len(tokens) and tokens[i + 1] in (
+                "needs", "need", "has", "have", "must", "should", "goes", "go", "belongs", "belong"):
+            return True  # "put the butter on the table, it needs to soften"
         if self.grounder.is_name_start(tokens, i):
             return False
         if self.lex.match_verb(tokens, i) is not None or _ooc_verb(tokens, i) is not None:
@@ -1164,7 +1178,8 @@ class ClauseParser:
             return False  # "to where you started": a place described by a clause, not a new order
         if self._inside_name(tokens, i):
             return False  # "a soft *drink*": part of a vocabulary phrase that began earlier
-        participle = tokens[i] in PARTICIPLES | TRAILING_PARTICIPLES and tokens[i] not in ("put", "set")
+        participle = tokens[i] in PARTICIPLES | TRAILING_PARTICIPLES | {"getting", "going", "turning"} \
+            and tokens[i] not in ("put", "set")
         if participle and (self._inside_name(tokens, i - 1) or self.grounder.is_name_start(tokens, i - 1)
                            or tokens[i - 1] == "being"):
             return False  # "I'd like the snacks *brought* to the table": what should happen to them
@@ -1491,6 +1506,10 @@ class ClauseParser:
             core = [w for w in core[1:] if w not in COPULAS]  # "whatever table is in the dining room"
         while len(core) > 1 and core[-1] in TRAILING_PARTICIPLES:
             core = core[:-1]  # "the rubbish sitting (on the desk)"
+        for k in range(1, len(core)):
+            if core[k] in ("getting", "going", "turning") or core[k] == "where" and what == "place":
+                core = core[:k]  # "my desk getting warm", "the pantry where they were"
+                break
         if core[0] in ("whichever", "whatever") and len(core) > 1 and core[1] in ("you", "one", "of", "it"):
             return self._pronoun(what, text, False)  # "bring whichever you get to me"
         if what == "place" and core[0] in ("where", "wherever") and len(core) > 1:
@@ -1529,6 +1548,12 @@ class ClauseParser:
             return self._remember(mention)
         if result.wrong_kind is not None:
             return self._wrong_kind(result.wrong_kind, text, what)
+        fixed = [self.grounder.correct(w, english=True) or w for w in core]
+        if fixed != core and self.grounder.ground(fixed, want).entity is not None:
+            for typed, read in zip(core, fixed):  # "bring the bred": an English word, but no name of this world
+                if typed != read:
+                    self.notes.append(f"read '{typed}' as '{read}'")
+            return self._ground_np(fixed, want, what)
         kind = "place" if what == "place" else "object"
         raise Refusal(f"'{' '.join(core)}' is not {'a' if kind == 'place' else 'an'} {kind} in this world "
                       f"({self._known_names(what)})")
@@ -2140,6 +2165,21 @@ def _keep_out(tokens: list[str]) -> list[str]:
     """"..., but stay out of the kitchen", "avoid the dining room": a place ruled out."""
     lead = next((p for p in KEEP_OUT if tuple(tokens[: len(p)]) == p), None)
     return ["except", *tokens[len(lead):]] if lead is not None and len(tokens) > len(lead) else tokens
+
+
+UNSURE_LEADS = [tuple(p.split()) for p in (
+    "can not remember", "do not remember", "i can not remember", "i do not remember", "i forget", "i forgot",
+    "not sure", "i am not sure", "i do not know", "do not know", "no idea", "i have no idea", "i wonder")]
+
+
+def _unsure(tokens: list[str]) -> list[str]:
+    """"Can't remember if the chips are in the fridge or the cupboard": what follows "if" is what
+    the operator believes (a place to search), not a condition."""
+    for lead in UNSURE_LEADS:
+        k = len(lead)
+        if tuple(tokens[:k]) == lead and tokens[k : k + 1] in (["if"], ["whether"]) and len(tokens) > k + 2:
+            return tokens[k + 1 :]
+    return tokens
 
 
 def _trailing_else(tokens: list[str]) -> list[str]:

@@ -633,6 +633,8 @@ class Planner:
         moved = (self._things(thing_m) or [self.state.holding or self.last_thing])[0]
         if c.back and not dests and moved is not None and moved in self.origins and self.state.holding != moved:
             dests = [Mention("origin", text="back")]  # "take the bread to the table, then put it back"
+        if any(m.kind == "origin" for m in dests) and any(m.kind == "place" for m in dests):
+            dests = [m for m in dests if m.kind == "place"]  # "put it back where it belongs, in the fridge"
         if any(m.kind == "origin" for m in dests):  # "put it back where you found it", "put it back"
             thing = (self._things(thing_m) or [self.state.holding or self.last_thing])[0]
             origin = self.origins.get(thing) if thing else None
@@ -644,7 +646,8 @@ class Planner:
                 raise Refusal(f"I do not know where the {thing or 'thing'} was before ('{c.text}'): name the place")
             dests = [Mention("place", [origin], text="where it was")]
         sources = [m for m in c.mentions("from") if m.kind != "thing"]
-        if not sources and c.mentions("to") and c.mentions("at") and thing_m:  # "put the waste in the bin into the dumpster"
+        if not sources and any(m.kind == "place" for m in c.mentions("to")) and c.mentions("at") and thing_m:
+            # "put the waste in the bin into the dumpster"
             sources = [m for m in c.mentions("at") if m.kind == "place"]
             dests = [m for m in dests if m not in sources]
         if (c.recipient or c.desire) and not dests:
@@ -939,6 +942,11 @@ class Planner:
                 raise Refusal(f"there is no place in the {where} left to put the {thing} on")
             self.notes.append(f"'somewhere in the {where}': the robot puts the {thing} on the {inside[0]}")
             where, placing = inside[0], True
+        inside = [p for p in self.spawn_locations if self._room_of(p) == where and p not in self.avoid] \
+            if where in self.vocab.rooms and where not in spots and placing else []
+        if len(inside) == 1:  # "hide the chips in the garbage room": on the one place there is there
+            self.notes.append(f"the {where} has one place to put things, {inside[0]}: the {thing} goes there")
+            where = inside[0]
         if where not in spots:
             if placing:
                 self.notes.append(f"{where} has no surface to put the {thing} on, so the robot "
