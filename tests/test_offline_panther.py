@@ -11,6 +11,7 @@ their own, on the simulated Panther through the real harness.
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -827,3 +828,25 @@ def test_do_the_same_at_another_place_is_that_action_there(nav, gate) -> None:
     tree = tree_of(nav, gate, "At the lab do one full turn on the spot, then do the same at the kitchen, then go home.")
     assert goals(tree) == ["lab_entrance", "kitchen_entrance", "nrg_entrance"]
     assert [skill for skill, _ in skills(tree)].count("Spin") == 2, skills(tree)
+
+
+@pytest.mark.parametrize("prompt", [
+    "Get to the lab within twenty seconds. If you're not there by then, go to the elevator instead.",
+    "You've got twenty seconds to reach the lab; if you're not there by then, head to the elevator.",
+])
+def test_a_deadline_on_a_drive_and_what_to_do_when_it_passes(nav, gate, prompt: str) -> None:
+    tree = tree_of(nav, gate, prompt)
+    root = tree["root"]
+    assert root.get("type") == "Fallback" or root.get("control") == "Fallback" or "Fallback" in json.dumps(root)[:40], root
+    assert "Timeout" in json.dumps(root) and "ForceSuccess" not in json.dumps(root), root
+    assert goals(tree) == ["lab_entrance", "elevator"]
+
+
+def test_a_failed_drive_after_a_delay_is_not_a_watch_for_someone(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Wait five seconds, then try the lab; if you can't get there, go home.")
+    assert "WaitForDetection" not in [skill for skill, _ in skills(tree)], skills(tree)
+
+
+def test_someone_stepping_in_front_is_seen(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Drive to the elevator. If anybody steps in front of you, stop and stay stopped.")
+    assert "CheckDetection" in [skill for skill, _ in skills(tree)], skills(tree)

@@ -163,7 +163,7 @@ class NavigationSynthesizer:
             pair = tuple(out[i : i + 2])
             after = out[i + 2] if i + 2 < len(out) else ""
             before = glued[-1] if glued else ""
-            if pair in (("the", "next"), ("once", "more"), ("once", "again")) or (pair in GLUED_CONNECTIVES and after and after not in self.subjects
+            if pair in (("the", "next"), ("once", "more"), ("once", "again"), ("by", "then")) or (pair in GLUED_CONNECTIVES and after and after not in self.subjects
                                            and after not in PUNCTUATION) or (
                     pair == ("the", "second") and before in ("on", "in", "during", "for")):  # "on the second": a lap
                 glued.append("+".join(pair))

@@ -719,6 +719,15 @@ see_verbs: [see, spot, notice, detect, meet, catch sight of, come across, run in
             identify, discover, have spotted, have seen, have found, see anyone, spotted, seen, found]
 # Predicates of a class subject that say it is (now) seen: "someone shows up".
 appear:
+  - steps in front of you
+  - walks in front of you
+  - comes in front of you
+  - moves in front of you
+  - steps into your path
+  - steps into your way
+  - steps in your way
+  - steps into the way
+  - walks into your path
   - shows up
   - show up
   - showed up
@@ -869,6 +878,17 @@ leave:
 fail:
   - can not get through
   - can not make it
+  - are not there by then
+  - are not there by+then
+  - are not there in time
+  - are not there yet
+  - do not get there in time
+  - do not make it in time
+  - run out of time
+  - time runs out
+  - the time runs out
+  - time is up
+  - the time is up
   - can not get there
   - can not reach it
   - can not reach
@@ -951,8 +971,8 @@ done:
   - that time is up
   - you have done that
 # "in that time", "by then": the time limit of the wait before.
-in_that_time: [in that time, in time, by then, within that time, in the meantime, during that time,
-               in that window, meanwhile]
+in_that_time: [in that time, in time, by then, by+then, within that time, in the meantime, during that time,
+               in that window, meanwhile, before the time is up, before time runs out]
 
 # Quantities.
 numbers: {zero: 0, one: 1, two: 2, three: 3, four: 4, five: 5, six: 6, seven: 7, eight: 8, nine: 9,
@@ -993,7 +1013,8 @@ vague:
   for a moment: {seconds: 3}
 # "up to 20 seconds", "2 tries max": an upper bound (a time limit, the most attempts).
 bound: [up to, no longer, at most, max, maximum, tops, no more than, no longer than, not more than, not longer than,
-        within, in under, under, or less, at the most, limit, a limit of, at max]
+        within, in under, under, or less, at the most, limit, a limit of, at max, you have got, you have,
+        you get, you only have, you have only got, you have only]
 # "three attempts in total" counts all of them, "two more" counts the extra ones.
 total: [in total, in all, all together, altogether, total, all told, overall]
 more: [more, again, extra, additional, another]

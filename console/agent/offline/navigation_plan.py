@@ -99,6 +99,8 @@ class Timed:
     seconds: float
     otherwise: list[Step] = field(default_factory=list)
     """What to do when the time ran out first ("look for a backpack; if you don't find one in 20 s, go home")."""
+    deadline: bool = False
+    """A drive that must be done in time ("get to the elevator within 15 s"): running out fails it."""
 
 
 @dataclass
@@ -889,6 +891,10 @@ class Planner:
         if frame.route_name:
             self.notes.append(f"read '{frame.route_name}' as the name of the stops said after it")
         legs: list[Step] = [Go(p) for p in _dedupe(places)]
+        if frame.seconds and frame.bounded and not frame.count and not frame.tour and "patrol" not in acts \
+                and frame.attempts is None:
+            seconds, frame.seconds = frame.seconds, None  # "get to the elevator within 15 seconds": a deadline
+            return [Timed(legs, seconds, deadline=True)]
         repeats = frame.count
         forever = any(v.forever for v in frame.verbs) or frame.has("forever")
         patrol = "patrol" in acts or frame.has("pan") or forever and len(legs) > 1
@@ -1217,8 +1223,15 @@ class Planner:
                 return self._fill(timed.otherwise, [f for f in frames if not (f.has("give_up") and not f.verbs)])
             branch = self._open_wait(container, cond)
             return self._fill(branch.otherwise, frames)
+        if cond.kind in ("otherwise", "failed") and container and isinstance(container[-1], Timed) \
+                and container[-1].deadline and not container[-1].otherwise:
+            return self._fill(container[-1].otherwise, frames)  # "... within 15 s; if you're not there by then, ..."
         if cond.kind == "otherwise":
             target = self._alternative()
+            if target is None and container and isinstance(container[-1], Go):
+                # "reach the elevator in 15 s; if you can't, ...": the drive just said failed (a wait before
+                # it is a delay, not a watch for someone)
+                return self._failure(Cond("failed", "otherwise", words=cond.words), frames, container)
             if target is None and self._find_timed(self.top) is not None:
                 target = self._open_wait(container, Cond("unseen", "otherwise"))
             if target is None and self._last_go(container) is not None:

@@ -122,7 +122,7 @@ class TreeBuilder:
             limited = self.deco("Timeout", body, msec=int(step.seconds * 1000))
             if step.otherwise:
                 return self.comp("Fallback", [limited, self.seq([self.node(s) for s in step.otherwise])])
-            return self.deco("ForceSuccess", limited)
+            return limited if step.deadline else self.deco("ForceSuccess", limited)
         if isinstance(step, Until):
             body = self.seq([self.node(s) for s in step.body])
             return self.comp("ReactiveFallback", [self.check(step.klass), body], name=f"until a {step.klass} is seen")
