@@ -659,3 +659,18 @@ def test_bring_it_from_there_restating_the_errand_is_not_a_second_one(synth, run
 ])
 def test_operators_the_way_they_talk(synth, runner, prompt: str, success: dict[str, Any], variant: dict[str, Any]) -> None:
     run(synth, runner, prompt, success, variant=variant)
+
+
+@pytest.mark.parametrize("prompt, success", [
+    ("Evening routine: snacks and soda on the desk, then go dock.",
+     {"must_place_category_at": [{"category": "snacks", "location": "desk"}, {"category": "soda", "location": "desk"}],
+      "robot_at": "charger"}),
+    ("Both bits of trash need to go out to the dumpster.",
+     {"must_place_category_at": {"category": "waste", "location": "dumpster", "count": 2}}),
+    ("Just got to the closet. Could you bring me the bread? Cheers.", {"must_hold_category": "bread", "robot_at": "closet"}),
+    ("In the office there's a desk. Take the snacks to it.", {"must_place_category_at": {"category": "snacks", "location": "desk"}}),
+    ("Hope your battery's full! Put the soda on the dining table when you can.",
+     {"must_place_category_at": {"category": "soda", "location": "table"}}),
+])
+def test_more_operators_the_way_they_talk(synth, runner, prompt: str, success: dict[str, Any]) -> None:
+    run(synth, runner, prompt, success)

@@ -364,6 +364,9 @@ class ClauseParser:
         named |= {m for c in clauses for m in ([self.discourse.operator_at] if c.role == "operator_at" else [])}
         for tokens, refusal, markers in self.unread:
             text = " ".join(tokens)
+            if tokens[:1] == ["hope"] or tokens[:2] == ["i", "hope"] or tokens[:2] == ["hope", "you"]:
+                self.notes.append(f"ignored '{text}': a wish, nothing for the robot to do")  # "hope you're charged"
+                continue
             if markers & CONDITION_MARKERS and self.carries_meaning(tokens):
                 raise Refusal(f"I can not check '{text}' with this robot's skills ({self._capabilities()}), "
                               "and the command depends on it")
@@ -738,6 +741,10 @@ class ClauseParser:
     def _operator_forms(self, clause: Clause, tokens: list[str]) -> list[Clause] | None:
         """Ways operators talk about themselves or the robot that read differently from an order:
         "I want the soda on the table", "... once you have them", "you will find it in the fridge"."""
+        arrived = tokens[1:] if tokens[:1] == ["just"] else tokens
+        if arrived[:2] in (["got", "to"], ["arrived", "at"], ["arrived", "in"]) and self.names_in(arrived) and not (
+                self.names_in(arrived) - set(self.grounder.vocab.rooms) - set(self.grounder.vocab.locations)):
+            return self._operator_at(clause, ["i", "am", "at", *arrived[2:]])  # "Just got to the office": I am there
         if _is_desire(tokens) and (sense := self._place_sense()) is not None:
             clause.verb, clause.role, clause.desire = sense, sense.role, True
             more = self._arguments(clause, _desire_object(tokens))
@@ -860,6 +867,15 @@ class ClauseParser:
         destination."""
         for k in range(1, len(tokens) - 1):
             hit = _match_prep(tokens, k)
+            if hit is not None and hit[0] == "at" and tokens[k] in ("on", "in", "into", "onto") and "," not in tokens:
+                head = [t for t in tokens[:k] if t not in DETERMINERS and t not in FILLER_WORDS]
+                one = self.grounder.longest(head, 0) if head else None
+                things = self._list_names(head) or (
+                    [head] if one is not None and one[0] == len(head) and not any(e.is_place for e in one[1]) else [])
+                tail = _strip_det([t for t in tokens[k + hit[1] :] if t not in FILLER_WORDS])
+                whole = self.grounder.longest(tail, 0) if tail else None
+                if things and whole is not None and whole[0] == len(tail) and all(e.is_place for e in whole[1]):
+                    return self._place_sense()  # "bread and butter on the table": put them there
             if hit is None or hit[0] != "to":
                 continue
             head = [t for t in tokens[:k] if t not in DETERMINERS and t not in FILLER_WORDS and t != ","]
@@ -938,6 +954,14 @@ class ClauseParser:
         if teller is not None and tokens[0] in ("my", "our", "your", "the", "someone", "somebody") \
                 and not self.names_in(tokens[:teller]):
             return self._belief(clause, tokens[teller + 1 :], subject=None)  # "my kid left the snacks on the desk"
+        if _match_prep(tokens, 0) is not None and "there" in tokens[1:6]:
+            k = tokens.index("there", 1)
+            if tokens[k + 1 : k + 2] in (["is"], ["are"]) and self.names_in(tokens[k + 2 :]) and all(
+                    n in self.grounder.vocab.locations or n in self.grounder.vocab.rooms for n in self.names_in(tokens)):
+                place = self._ground_np(_strip_det(tokens[k + 2 :]), PLACE, "place")  # "In the kitchen there's a pantry."
+                clause.role = "noop"
+                self.notes.append(f"read '{' '.join(tokens)}' as saying where {place.names[0] if place else 'it'} is")
+                return [clause]
         if tokens[0] == "i" or tokens[:2] == ["we", "are"]:
             return self._operator_at(clause, tokens)
         if tokens[0] == "there" and len(tokens) > 1 and tokens[1] in COPULAS:
@@ -2101,6 +2125,8 @@ def _bulk_goal_as_move(tokens: list[str]) -> list[str]:
         rest = tokens[p + len(predicate):]
         if rest[:1] in (["placed"], ["put"], ["moved"], ["taken"], ["brought"]):
             rest = rest[1:]
+        if rest[:1] in (["out"], ["back"], ["over"], ["down"]) and len(rest) > 1:
+            rest = rest[1:]  # "... need to go *out* to the dumpster"
         if not rest or rest[0] not in ("in", "on", "into", "onto", "to", "at", "inside", "over", "back"):
             return tokens
         subject = tokens[:p]
