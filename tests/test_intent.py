@@ -425,3 +425,10 @@ def test_even_if_is_a_concession_not_a_condition(base: ContractView) -> None:
     assert "condition" not in rules(prompt, base, xml('<Navigate goal="elevator"/>'), {"robot_location": "nrg_entrance"})
     assert "condition" in rules("Drive to the elevator if somebody is around.", base,
                                 xml('<Navigate goal="elevator"/>'), {"robot_location": "nrg_entrance"})
+
+
+def test_a_room_in_front_of_a_place_is_which_place_not_a_second_exclusion(arm: ContractView) -> None:
+    prompt = "Take the rubbish from my desk, but not to the office bin; use the dumpster."
+    fine = tree(seq(fetch("desk", "waste"), *deliver("dumpster")))
+    assert rules(prompt, arm, fine, world()) == []
+    assert "excluded_place" in rules(prompt, arm, tree(seq(fetch("desk", "waste"), *deliver("bin"))), world())

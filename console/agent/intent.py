@@ -392,6 +392,15 @@ class IntentReader:
             i += length
         return spans
 
+    def _room_modifier(self, tokens: list[str], span: _Span, later: list[_Span]) -> bool:
+        """A room right in front of a place that stands in it ("the office bin")."""
+        entity = self._best(tokens, span)
+        nxt = later[0] if later else None
+        if entity is None or nxt is None or nxt.start != span.end or entity[0] not in self.vocab.rooms:
+            return False
+        place = self._best(tokens, nxt)
+        return place is not None and self.vocab.location_rooms.get(self.vocab.spawn_parents.get(place[0], place[0])) == entity[0]
+
     def _in_condition(self, tokens: list[str], span: _Span, segments: list[int]) -> bool:
         """Whether the span stands in a condition's clause ("if there is no *bread*", "unless the
         *soda* is gone", "in case the *butter* is missing")."""
@@ -548,7 +557,10 @@ class IntentReader:
                 for span in scope:  # "skip the kitchen on the second lap": one lap, not the whole tour
                     excluded.add(span.start)
             elif scope:
-                for span in scope:
+                for n, span in enumerate(scope):
+                    if self._room_modifier(tokens, span, scope[n + 1 :]):
+                        excluded.add(span.start)  # "not to the office bin": the bin, which is in the office
+                        continue
                     self._exclude(tokens, span, verb, intent, words)
                     excluded.add(span.start)
             elif verb is not None and self.verb_skills.get(verb[0]):
