@@ -432,3 +432,10 @@ def test_a_room_in_front_of_a_place_is_which_place_not_a_second_exclusion(arm: C
     fine = tree(seq(fetch("desk", "waste"), *deliver("dumpster")))
     assert rules(prompt, arm, fine, world()) == []
     assert "excluded_place" in rules(prompt, arm, tree(seq(fetch("desk", "waste"), *deliver("bin"))), world())
+
+
+def test_not_a_place_right_after_a_put_is_where_not_to_put_it(arm: ContractView) -> None:
+    prompt = "Put the soda on the desk. Not the table."
+    searched_on_the_table = tree(seq(sel(fetch("fridge", "soda"), fetch("table", "soda")), *deliver("desk")))
+    assert rules(prompt, arm, searched_on_the_table, world()) == []
+    assert rules(prompt, arm, tree(seq(fetch("fridge", "soda"), *deliver("table"))), world()) != []

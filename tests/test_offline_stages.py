@@ -674,3 +674,8 @@ def test_operators_the_way_they_talk(synth, runner, prompt: str, success: dict[s
 ])
 def test_more_operators_the_way_they_talk(synth, runner, prompt: str, success: dict[str, Any]) -> None:
     run(synth, runner, prompt, success)
+
+
+def test_not_this_place_that_one_after_a_put(synth, runner) -> None:
+    run(synth, runner, "Put the snacks on the desk. Not the table, the desk in the office.",
+        {"must_place_category_at": {"category": "snacks", "location": "desk"}})

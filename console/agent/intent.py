@@ -540,9 +540,12 @@ class IntentReader:
             scope = self._scope(tokens, start, spans, segments)
             verb = self._verb_at(tokens, start)
             words = " ".join(tokens[i : (scope[-1].end if scope else min(len(tokens), start + 3))])
+            after_placing = cue == ("not",) and (i == 0 or tokens[i - 1] in (",", ".", ";", "-", "but")) and any(
+                (v := self._verb_at(tokens, k)) is not None and self.verb_skills.get(v[0], set()) & self.release_skills
+                for k in range(max(0, i - 12), i))  # "Put the soda on the desk. Not the table(, the desk).": a correction
             placing = bool(self.release_skills) and start < len(tokens) and (
                 cue in (("rather", "than"), ("instead", "of"))  # "on the desk instead of the table": not put there
-                or cue == ("not",) and tokens[start] in self.placement_preps)
+                or cue == ("not",) and (tokens[start] in self.placement_preps or after_placing))
             if scope and placing:  # "put it away in the kitchen, not in the fridge": do not put it there
                 for span in scope:
                     entity = self._best(tokens, span)

@@ -484,7 +484,8 @@ class ClauseParser:
                 continue
             if self._bare_list(chunk.tokens):
                 continue  # "I'll name three spots: the desk, the charger, the table.
-            if previous is None and (chunk.markers & {"otherwise", "if_needed"} or _do_the_same(chunk.tokens) is not None or (
+            if previous is None and (chunk.markers & {"otherwise", "if_needed"} or _do_the_same(chunk.tokens) is not None
+                                     or chunk.tokens[:1] == ["not"] and not self.has_command(chunk.tokens) or (
                     chunk.markers & {"then", "and"} and not self.has_command(chunk.tokens))):
                 previous = self.last_verbal  # "Get me a soda. If there's none, butter's fine." / "Then the bread."
             try:
@@ -683,7 +684,12 @@ class ClauseParser:
             tokens = ["except", *tokens[2:]]  # "..., not in the fridge, in the other cupboard"
         elif tokens[:1] == ["not"] and previous is not None and self.lex.match_verb(tokens, 1) is None \
                 and self.grounder.ground(_strip_det(tokens[1:]), PLACE).entity is not None:
-            tokens = ["except", *tokens[1:]]  # "take it to the office, but not the bin"
+            comma = tokens.index(",") if "," in tokens else None
+            if comma is not None and comma + 1 < len(tokens) and self.grounder.ground(
+                    _strip_det(tokens[comma + 1 :]), PLACE).entity is not None:
+                tokens = ["except", *tokens[1:comma], "on", *tokens[comma + 1 :]]  # "not the table, the desk"
+            else:
+                tokens = ["except", *tokens[1:]]  # "take it to the office, but not the bin"
         tokens = self._strip_framing(clause, tokens, negated_by_marker="without" in chunk.markers)
         if not tokens or tuple(tokens) in NOOPS:
             clause.role = "empty" if clause.empty_handed else "noop"
