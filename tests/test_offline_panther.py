@@ -850,3 +850,8 @@ def test_a_failed_drive_after_a_delay_is_not_a_watch_for_someone(nav, gate) -> N
 def test_someone_stepping_in_front_is_seen(nav, gate) -> None:
     tree = tree_of(nav, gate, "Drive to the elevator. If anybody steps in front of you, stop and stay stopped.")
     assert "CheckDetection" in [skill for skill, _ in skills(tree)], skills(tree)
+
+
+def test_both_ends_of_a_corridor(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Drive to the east and west ends of the hallway, then come home.")
+    assert goals(tree) == ["hallway_east", "hallway_west", "nrg_entrance"]

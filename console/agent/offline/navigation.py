@@ -125,7 +125,9 @@ class NavigationSynthesizer:
     # ------------------------------------------------------------------ before segmenting
 
     def _prepare(self, tokens: list[str]) -> list[str]:
-        """"than" typed for "then"; "the next visitor", "the second lap" kept in one piece."""
+        """"than" typed for "then"; "the next visitor", "the second lap" kept in one piece; "the west
+        and east ends of the hallway" said as both ends."""
+        tokens = _both_ends(tokens)
         out: list[str] = []
         confusables = self.lexicon.data.get("confusables", {})
         for i, token in enumerate(tokens):
@@ -258,3 +260,19 @@ class NavigationSynthesizer:
                 i = len(phrase)
                 break
         return self.reader._is_remark(tokens, i)
+
+
+def _both_ends(tokens: list[str]) -> list[str]:
+    """"the west and east ends of the hallway" -> "the west end of the hallway and the east end of the
+    hallway": each modifier with the noun it shares, so each names a place of its own."""
+    for i in range(len(tokens) - 5):
+        a, conj, b, noun, of = tokens[i : i + 5]
+        if conj == "and" and noun in ("ends", "sides", "parts", "halves") and of == "of":
+            j = i + 5
+            k = j + 1 if j < len(tokens) and tokens[j] == "the" else j
+            if k < len(tokens):
+                rest = tokens[k : k + 1]
+                single = noun[:-1] if noun != "halves" else "half"
+                return [*tokens[:i], a, single, "of", "the", *rest, "and", "the", b, single, "of", "the", *rest,
+                        *tokens[k + 1 :]]
+    return tokens
