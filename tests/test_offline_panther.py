@@ -855,3 +855,9 @@ def test_someone_stepping_in_front_is_seen(nav, gate) -> None:
 def test_both_ends_of_a_corridor(nav, gate) -> None:
     tree = tree_of(nav, gate, "Drive to the east and west ends of the hallway, then come home.")
     assert goals(tree) == ["hallway_east", "hallway_west", "nrg_entrance"]
+
+
+def test_why_a_visitor_comes_is_not_where_to_go(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Wait at the lab until someone comes to collect a parcel, keep your camera on them, then go home.")
+    assert goals(tree) == ["lab_entrance", "nrg_entrance"]
+    assert "HeadingController" in [skill for skill, _ in skills(tree)], skills(tree)

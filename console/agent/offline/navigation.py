@@ -124,10 +124,23 @@ class NavigationSynthesizer:
 
     # ------------------------------------------------------------------ before segmenting
 
+    def _purpose_of_visitor(self, tokens: list[str]) -> list[str]:
+        """"until someone comes to buy something": why the visitor comes is not where the robot goes."""
+        for i in range(len(tokens) - 2):
+            if tokens[i] in ("comes", "come", "arrives", "arrive", "shows", "walks", "stops", "drops") \
+                    and tokens[i + 1] == "to" and tokens[i + 2] not in ("the", "a", "an", "my", "your", "our", "you") \
+                    and self.entities.mention(tokens, i + 2) is None:
+                j = i + 2
+                while j < len(tokens) and tokens[j] not in PUNCTUATION and tokens[j] not in ("and", "then", "or"):
+                    j += 1
+                self.notes.append(f"read '{' '.join(tokens[i + 1 : j])}' as why they come, not where to go")
+                return [*tokens[: i + 1], *tokens[j:]]
+        return tokens
+
     def _prepare(self, tokens: list[str]) -> list[str]:
         """"than" typed for "then"; "the next visitor", "the second lap" kept in one piece; "the west
         and east ends of the hallway" said as both ends."""
-        tokens = _both_ends(tokens)
+        tokens = self._purpose_of_visitor(_both_ends(tokens))
         out: list[str] = []
         confusables = self.lexicon.data.get("confusables", {})
         for i, token in enumerate(tokens):

@@ -140,6 +140,10 @@ verbs:
   take a trip to: go
   take a drive to: go
   make your way to: go
+  keep your camera on: keep facing
+  keep the camera on: keep facing
+  point your camera at: keep facing
+  point the camera at: keep facing
   do a full turn: spin
   do one full turn: spin
   make a full turn: spin
@@ -1128,8 +1132,7 @@ idioms: [carry on, carry on with, call it a day, call it off, follow with the ca
          give them, give him, give her, pass by, passes by, walks past, drop by, drop in, stop by,
          drop the patrol, back and forth, keep an eye, take another shot, to say hi, to say hello,
          to say hi to them, to say hello to them, as a greeting, by way of greeting, say hi by, say hello by,
-         says they, said they, says that, said that, says he, says she, said he, said she, told me, tells me,
-         keep your camera on, camera on them]
+         says they, said they, says that, said that, says he, says she, said he, said she, told me, tells me]
 
 # Verbs in the past tense that mark a remark about the world ("someone left their bag by the lab").
 statement_verbs: [is, are, was, were, has, have, had, will, would, can, could, should, must, may, might, does,
