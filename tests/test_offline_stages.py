@@ -679,3 +679,9 @@ def test_more_operators_the_way_they_talk(synth, runner, prompt: str, success: d
 def test_not_this_place_that_one_after_a_put(synth, runner) -> None:
     run(synth, runner, "Put the snacks on the desk. Not the table, the desk in the office.",
         {"must_place_category_at": {"category": "snacks", "location": "desk"}})
+
+
+def test_the_other_thing_in_a_place_is_what_the_robot_saw_there_besides_what_was_named(synth, runner) -> None:
+    result = run(synth, runner, "I took the soda out myself earlier. Now bring the other thing in the fridge to the desk.",
+                 {"must_place_category_at": {"category": "butter", "location": "desk"}})
+    assert any("as the butter" in n for n in result.notes), result.notes

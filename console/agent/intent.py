@@ -685,7 +685,10 @@ class IntentReader:
             if span.start in absent:
                 continue
             if kind in THING_KINDS:
-                landmark = (self._preceded_by(tokens, span.start, self.landmark_preps, reach=1)
+                told = [tokens[k] for k in range(max(0, span.start - 5), span.start) if segments[k] == segments[span.start]]
+                landmark = (any(w in _TELLERS and set(told[n + 1 :]) & _DONE_ALREADY for n, w in enumerate(told))
+                            # "I already took the soda out myself": what was done, not what to do
+                            or self._preceded_by(tokens, span.start, self.landmark_preps, reach=1)
                             or self._preceded_by(tokens, span.start, self.relative, reach=1)  # "wherever the bread is"
                             or self._subject(tokens, span))  # "the bread is stale": a statement about it
                 role = "landmark" if landmark else "grasp" if self._governed_by(tokens, span, segments, "grasp") else "object"
@@ -1017,6 +1020,7 @@ _ELSE_NOUNS = frozenset({"somewhere", "anywhere", "anything", "something", "noth
                          "somebody", "anybody", "no", "one"})
 
 
+_DONE_ALREADY = frozenset({"took", "grabbed", "ate", "drank", "finished", "used", "already", "threw", "moved", "got"})
 _TELLERS = frozenset({"i", "we", "someone", "somebody", "he", "she", "they", "my", "our"})
 _PUT_PAST = frozenset({"put", "left", "placed", "stuck", "dropped", "stored", "stashed", "set", "kept", "moved"})
 """A subject and a past placing verb ("I left it on the desk") tell where a thing is, not where it goes."""

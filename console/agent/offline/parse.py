@@ -220,6 +220,10 @@ class ClauseParser:
         """Where the robot stands as the command is given, if the robot said."""
         self.robot = robot or RobotState()
         """The robot's state: where objects were last seen gives "next to the soda" a place."""
+        self.sentence_tokens: list[str] = []
+        """The sentence being read (what else it names)."""
+        self.command_tokens: list[str] = []
+        """The whole command (what "the other thing" leaves out)."""
         self.moved: dict[str, str] = {}
         """Thing -> where the command puts it (read before the robot's state for "beside the soda")."""
         self.notes: list[str] = []
@@ -233,6 +237,7 @@ class ClauseParser:
         only restates what the rest of the command already names is read as context, and anything
         else that carries meaning refuses the whole command with the words quoted."""
         sentences = self._merge_headings(tokenize(text))
+        self.command_tokens = [t for sentence in sentences for t in sentence.tokens]
         if not sentences:
             raise Refusal("the command is empty: say what the robot should do")
         clauses: list[Clause] = []
@@ -659,7 +664,8 @@ class ClauseParser:
         special = self._operator_forms(clause, tokens)
         if special is not None:
             return special
-        tokens = _keep_out(self._route_note(_state_goal(_bulk_goal_as_move(_empty_as_move(self._something_to(tokens))))))
+        tokens = _keep_out(self._route_note(_state_goal(_bulk_goal_as_move(_empty_as_move(
+            self._other_at_place(self._something_to(tokens)))))))
         if "without" in chunk.markers and tokens and tokens[0] in GOING:
             tokens = ["go", *tokens[1:]]  # "... without going through the kitchen": not going there
         same = _do_the_same(tokens)
@@ -747,6 +753,15 @@ class ClauseParser:
     def _operator_forms(self, clause: Clause, tokens: list[str]) -> list[Clause] | None:
         """Ways operators talk about themselves or the robot that read differently from an order:
         "I want the soda on the table", "... once you have them", "you will find it in the fridge"."""
+        have = next((p for p in (["i", "have", "got"], ["i", "already", "have"], ["i", "have", "already", "got"],
+                                 ["i", "have"], ["we", "have", "got"], ["we", "have"]) if tokens[: len(p)] == p), None)
+        if have is not None and len(tokens) > len(have):
+            owned = self.grounder.ground(_strip_det([t for t in tokens[len(have):] if t not in ("already", "now")]), THING)
+            if owned.entity is not None and not owned.entity.is_place:  # "I've got the soda already": not to fetch
+                self._remember(Mention("thing", [owned.entity.name], [owned.entity.kind], text=" ".join(tokens)))
+                self.notes.append(f"read '{' '.join(tokens)}' as what you have already")
+                clause.role = "noop"
+                return [clause]
         arrived = tokens[1:] if tokens[:1] == ["just"] else tokens
         if arrived[:2] in (["got", "to"], ["arrived", "at"], ["arrived", "in"]) and self.names_in(arrived) and not (
                 self.names_in(arrived) - set(self.grounder.vocab.rooms) - set(self.grounder.vocab.locations)):
@@ -1340,6 +1355,35 @@ class ClauseParser:
             raise Refusal(f"{last} is in the {where}, not in the {room.name}: say which place you mean")
         self.notes.append(f"read '{' '.join(tokens)}' as describing {last}")
         return True
+
+    def _other_at_place(self, tokens: list[str]) -> list[str]:
+        """"the other thing that's in the fridge": what the robot last saw there, less what the command
+        has named (when that leaves exactly one)."""
+        for k in range(len(tokens) - 3):
+            if tokens[k] != "other" or tokens[k + 1] not in ("thing", "one", "item", "object"):
+                continue
+            j = k + 2
+            if tokens[j : j + 2] in (["that", "is"], ["which", "is"]):
+                j += 2
+            hit = _match_prep(tokens, j) if j < len(tokens) else None
+            if hit is None or hit[0] != "at":
+                continue
+            end = j + hit[1]
+            while end < len(tokens) and tokens[end] in DETERMINERS:
+                end += 1
+            place = self.grounder.longest(tokens, end)
+            if place is None or not any(e.is_place for e in place[1]):
+                continue
+            name = next(e.name for e in place[1] if e.is_place)
+            named = set(self.discourse.things) | set(self.moved) | self.names_in(self.command_tokens)
+            there = [c for c in dict.fromkeys(self.robot.things_at([name], self.grounder.vocab.spawn_parents))
+                     if c not in named]
+            if len(there) == 1:
+                start = k - 1 if k > 0 and tokens[k - 1] == "the" else k
+                self.notes.append(f"read '{' '.join(tokens[start : end + place[0]])}' as the {there[0]} "
+                                  f"(what the robot last saw at {name}, besides what you named)")
+                return [*tokens[:start], "the", there[0], "from", *tokens[end : end + place[0]], *tokens[end + place[0] :]]
+        return tokens
 
     def _something_to(self, tokens: list[str]) -> list[str]:
         """"something to drink" is a drink when the world has one by that name; "something to eat"
