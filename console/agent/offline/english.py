@@ -89,6 +89,25 @@ COPULA_FILLERS = _words("copula_fillers")
 ABSENCE = _words("absence")
 
 
+def _in_order(key: str) -> list[tuple[str, ...]]:
+    """A phrase list as token tuples, in the file's order (the first that fits is taken)."""
+    return [tuple(p.split()) for p in _TABLE[key]]
+
+
+GIVE_UP = _in_order("give_up")
+INTERJECTIONS = _words("interjections")
+SELF_CORRECTING = _words("self_correcting")
+ENUMERATORS = _words("enumerators")
+GOAL_PREDICATES = _in_order("goal_predicates")
+BULK_LEADS = _words("bulk_leads")
+OBLIGATIONS = _in_order("obligations")
+HEDGES = _words("hedges")
+GOING = _words("going")
+STATE_GOALS = _in_order("state_goals")
+KEEP_OUT = _in_order("keep_out")
+UNSURE_LEADS = _in_order("unsure_leads")
+
+
 def lemma_candidates(word: str) -> list[str]:
     """The word and the base forms it may be inflected from (picked -> pick, placing -> place).
 

@@ -477,3 +477,35 @@ in_hand:
 aux_pairs:
   [can you, could you, do you, must you, should you, will you, would you, you can, you have to,
    you must, you need to, you should, you will]
+
+
+# Phrases the manipulator frames read as one construction (parse.py), in the order they are tried.
+# "give up and go home": the trying ends there.
+give_up: [give up, stop trying, quit trying, call it off, call it a day, abandon it, abort, quit]
+# Interjections set off by commas ("wait, no, ..."); those of them that take back what was just said
+# ("actually" alone adds as often as it corrects: "actually, grab the soda too").
+interjections: ["no", wait, actually, sorry, oops, hmm, erm, um, uh, nope, oh]
+self_correcting: ["no", wait, sorry, oops, nope]
+# "Second, grab the bread ...": the steps of a numbered list.
+enumerators: [second, secondly, third, thirdly, fourth, fourthly, fifth, next]
+# Where a bulk of things should end up ("everything on the desk goes in the bin").
+goal_predicates: [needs to go, need to go, has to go, have to go, should go, must go, ought to go, needs to be,
+                  need to be, has to be, have to be, should be, must be, should end up, i would like, i want,
+                  i need, i would love, goes, go, belongs, belong, ends up]
+bulk_leads: [whatever, everything, all, every, each, both, anything]
+# Where one thing should end up ("the butter needs to be in the fridge"; not "should be", which may
+# be a belief).
+obligations: [needs to be, need to be, has to be, have to be, must be, ought to be, needs to go, need to go,
+              has to go, have to go, must go, ought to go, needs to end up, has to end up, must end up]
+# In front of a second belief ("..., or maybe I put it in the fridge").
+hedges: [maybe, perhaps, probably, possibly]
+# Gerunds of a trip after "without" ("without going through the kitchen").
+going: [going, passing, driving, entering, visiting, stopping, heading, walking, cutting]
+# A state to bring about ("make sure the fridge is closed").
+state_goals: [make sure, make sure that, ensure, ensure that, see that, see to it that, check that, be sure]
+# A place ruled out ("stay out of the kitchen").
+keep_out: [stay out of, keep out of, stay away from, keep away from, steer clear of, keep clear of,
+           stay clear of, avoid]
+# Uncertainty in front of "if"/"whether" ("can't remember if the chips are in the fridge or the pantry").
+unsure_leads: [can not remember, do not remember, i can not remember, i do not remember, i forget, i forgot,
+               not sure, i am not sure, i do not know, do not know, no idea, i have no idea, i wonder]

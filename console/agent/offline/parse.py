@@ -22,6 +22,18 @@ from rapidfuzz.distance import OSA
 
 from console.agent.offline.grounding import DETERMINERS, GENERIC_HEADS as GENERIC_WORDS, Entity, Grounder
 from console.agent.offline.english import (
+    BULK_LEADS,
+    ENUMERATORS,
+    GIVE_UP,
+    GOAL_PREDICATES,
+    GOING,
+    HEDGES,
+    INTERJECTIONS,
+    KEEP_OUT,
+    OBLIGATIONS,
+    SELF_CORRECTING,
+    STATE_GOALS,
+    UNSURE_LEADS,
     ABSENCE,
     ANY_WORDS,
     AUX_PAIRS,
@@ -1908,8 +1920,6 @@ FILLER_WORDS = FILLERS | frozenset(w for w in LANGUAGE["filler"] if " " not in w
 SCRATCH_VERBS = [tuple(p.split()) for p in ("scratch", "forget", "forget about", "cancel", "never mind",
                                           "leave out", "cross out", "cross off", "strike", "scrap")]
 SWAP_VERBS = {"swap", "switch", "exchange", "trade", "interchange"}
-GIVE_UP = [tuple(p.split()) for p in ("give up", "stop trying", "quit trying", "call it off", "call it a day",
-                                      "abandon it", "abort", "quit")]
 CONDITION_MARKERS = frozenset({"if", "unless", "if_so", "while", "if_needed"})
 """Connective tags of a clause the rest of the command depends on: never set aside as a remark."""
 SUBJECTS = frozenset({"i", "we", "someone", "somebody", "they", "he", "she", "you", "my", "our", "your"})
@@ -1924,12 +1934,8 @@ LIST_WORDS = frozenset({"one", "ones", "of", "them", "those", "these", "two", "t
                         "places", "things", "items", "mentioned", "named", "listed", "i", "said"})
 
 
-INTERJECTIONS = frozenset({"no", "wait", "actually", "sorry", "oops", "hmm", "erm", "um", "uh", "nope", "oh"})
-SELF_CORRECTING = frozenset({"no", "wait", "sorry", "oops", "nope"})
-"""("actually" alone adds as often as it corrects: "actually, grab the soda too")"""
 
 
-ENUMERATORS = frozenset({"second", "secondly", "third", "thirdly", "fourth", "fourthly", "fifth", "next"})
 
 
 def _enumerator(tokens: list[str]) -> list[str]:
@@ -2153,11 +2159,6 @@ def _empty_as_move(tokens: list[str]) -> list[str]:
     return ["move", "everything", "from", *rest[:cut], *rest[cut:]]
 
 
-GOAL_PREDICATES = [tuple(p.split()) for p in (
-    "needs to go", "need to go", "has to go", "have to go", "should go", "must go", "ought to go",
-    "needs to be", "need to be", "has to be", "have to be", "should be", "must be", "should end up",
-    "i would like", "i want", "i need", "i would love", "goes", "go", "belongs", "belong", "ends up")]
-BULK_LEADS = frozenset({"whatever", "everything", "all", "every", "each", "both", "anything"})
 
 
 def _bulk_goal_as_move(tokens: list[str]) -> list[str]:
@@ -2212,9 +2213,6 @@ def _inverted_condition(tokens: list[str]) -> list[str]:
     return [*tokens[:k], "if", *tokens[k + 1 : comma], *tokens[comma:]]
 
 
-OBLIGATIONS = [tuple(p.split()) for p in ("needs to be", "need to be", "has to be", "have to be", "must be",
-                                          "ought to be", "needs to go", "need to go", "has to go", "have to go",
-                                          "must go", "ought to go", "needs to end up", "has to end up", "must end up")]
 
 
 def _goal_as_goes(tokens: list[str]) -> list[str]:
@@ -2227,14 +2225,8 @@ def _goal_as_goes(tokens: list[str]) -> list[str]:
     return tokens
 
 
-HEDGES = frozenset({"maybe", "perhaps", "probably", "possibly"})
-GOING = frozenset({"going", "passing", "driving", "entering", "visiting", "stopping", "heading", "walking", "cutting"})
-STATE_GOALS = [tuple(p.split()) for p in ("make sure", "make sure that", "ensure", "ensure that", "see that",
-                                          "see to it that", "check that", "be sure")]
 
 
-KEEP_OUT = [tuple(p.split()) for p in ("stay out of", "keep out of", "stay away from", "keep away from",
-                                      "steer clear of", "keep clear of", "stay clear of", "avoid")]
 
 
 def _keep_out(tokens: list[str]) -> list[str]:
@@ -2243,9 +2235,6 @@ def _keep_out(tokens: list[str]) -> list[str]:
     return ["except", *tokens[len(lead):]] if lead is not None and len(tokens) > len(lead) else tokens
 
 
-UNSURE_LEADS = [tuple(p.split()) for p in (
-    "can not remember", "do not remember", "i can not remember", "i do not remember", "i forget", "i forgot",
-    "not sure", "i am not sure", "i do not know", "do not know", "no idea", "i have no idea", "i wonder")]
 
 
 def _unsure(tokens: list[str]) -> list[str]:
