@@ -19,7 +19,7 @@ from robot.backends.pyrobosim import PyRoboSimBackend
 from robot.contract import Contract
 from robot.gate import Gate
 from robot.world import WorldVariant, WorldVocabulary
-from tests.test_offline_synth import TaskRunner, make_view
+from tests.test_offline_synth import TaskRunner, make_view, walk
 
 
 @pytest.fixture(scope="module")
@@ -144,7 +144,7 @@ def test_swap_without_places_is_refused_with_the_reason(synth) -> None:
 def test_retry_wraps_the_step_the_operator_named(synth, runner) -> None:
     result = run(synth, runner, "Bring the bread to the desk; if the pick fails, have another go (up to 4 tries).",
                  {"must_place_category_at": {"category": "bread", "location": "desk"}}, variant={"fail": {"pick": 2}})
-    retries = [n for n in _walk(result.tree["root"]) if n.get("decorator") == "retry"]
+    retries = [n for n in walk(result.tree["root"]) if n.get("decorator") == "retry"]
     assert retries and all(n["num_failures"] == 4 and n["child"]["action"] == "pick" for n in retries)
 
 
@@ -163,7 +163,7 @@ def test_closed_furniture_from_the_robot_state_is_opened_before_the_pick(synth, 
     result = run(synth, runner, "Move the soda from the table into the pantry.",
                  {"must_place_category_at": {"category": "soda", "location": "pantry"}},
                  variant={"close": ["pantry"], "move": {"soda": "table_tabletop"}})
-    actions = [n["action"] for n in _walk(result.tree["root"]) if n.get("type") == "action"]
+    actions = [n["action"] for n in walk(result.tree["root"]) if n.get("type") == "action"]
     assert actions.index("open") < actions.index("pick")
 
 
@@ -181,19 +181,11 @@ def test_what_the_tree_could_only_guess_is_refused(synth, prompt: str, quoting: 
     refused(synth, prompt, quoting=quoting)
 
 
-def _walk(node: dict[str, Any]):
-    yield node
-    for child in node.get("children", []):
-        yield from _walk(child)
-    if "child" in node:
-        yield from _walk(node["child"])
-
-
 def test_put_it_back_where_it_was_is_the_first_place_it_was_taken_from(synth, runner) -> None:
     result = run(synth, runner, "Fetch the bread from the pantry and put it on the desk for a moment. "
                                 "Then put it back where it was.",
                  {"must_place_category_at": {"category": "bread", "location": "pantry"}})
-    places = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    places = [n["params"].get("target_location") for n in walk(result.tree["root"]) if n.get("action") == "navigate"]
     assert places[-1] == "pantry" and "desk" in places
 
 
@@ -213,7 +205,7 @@ def test_a_heading_and_its_body_read_as_one(synth, runner) -> None:
 def test_unnamed_objects_are_tried_category_by_category(synth, runner) -> None:
     result = run(synth, runner, "Grab any one thing from the fridge, not the soda, and leave it on the desk.",
                  {"must_place_category_at": {"category": "butter", "location": "desk"}})
-    detects = {n["params"].get("object") for n in _walk(result.tree["root"]) if n.get("action") == "detect"}
+    detects = {n["params"].get("object") for n in walk(result.tree["root"]) if n.get("action") == "detect"}
     assert "soda" not in detects and "butter" in detects
     run(synth, runner, "Carry everything in the fridge over to the desk.",
         {"must_place_category_at": [{"category": "butter", "location": "desk"}, {"category": "soda", "location": "desk"}]})
@@ -248,7 +240,7 @@ def test_references_to_what_was_said(synth, runner, prompt: str, success: dict[s
 def test_a_door_someone_shut_is_opened(synth, runner) -> None:
     result = run(synth, runner, "Someone locked the fridge. Get the butter out and onto the desk.",
                  {"must_place_category_at": {"category": "butter", "location": "desk"}}, variant={"close": ["fridge"]})
-    assert any(n.get("action") == "open" for n in _walk(result.tree["root"]))
+    assert any(n.get("action") == "open" for n in walk(result.tree["root"]))
 
 
 def test_forget_it_in_a_fallback_gives_up_and_drops_nothing(synth) -> None:
@@ -269,7 +261,7 @@ def test_an_alternative_belief_adds_a_place_to_search(synth, runner) -> None:
 def test_first_moves_its_whole_group_and_charging_is_going_to_the_dock(synth, runner) -> None:
     result = run(synth, runner, "Go charge, but first stop by the pantry and grab the bread to take along.",
                  {"must_hold_category": "bread", "robot_at": "charger"})
-    places = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    places = [n["params"].get("target_location") for n in walk(result.tree["root"]) if n.get("action") == "navigate"]
     assert places[-1] == "charger"
 
 
@@ -326,7 +318,7 @@ def test_a_place_in_the_wrong_room_is_the_one_of_its_kind_there(synth, runner) -
 ])
 def test_a_condition_on_a_missing_thing_gates_what_follows(synth, runner, variant, success) -> None:
     result = run(synth, runner, "If the snacks are missing, bring the bread to the desk.", success, variant=variant)
-    picks = [n["params"].get("object") for n in _walk(result.tree["root"]) if n.get("action") == "detect"]
+    picks = [n["params"].get("object") for n in walk(result.tree["root"]) if n.get("action") == "detect"]
     assert "snacks" in picks, result.tree
 
 
@@ -406,7 +398,7 @@ def test_two_things_for_the_operator_at_a_surface_are_put_down_there_one_by_one(
 def test_a_room_ruled_out_takes_its_furniture_out_of_every_search(synth, runner) -> None:
     result = run(synth, runner, "Bring the butter to the desk without going through the kitchen.",
                  {"must_place_category_at": {"category": "butter", "location": "desk"}}, variant={"move": {"butter": "table_tabletop"}})
-    searched = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    searched = [n["params"].get("target_location") for n in walk(result.tree["root"]) if n.get("action") == "navigate"]
     assert not {"fridge", "pantry", "kitchen"} & set(searched), searched
     refused(synth, "Get the bread from the pantry to the table, but stay away from the pantry.", quoting="pantry")
 
@@ -414,14 +406,14 @@ def test_a_room_ruled_out_takes_its_furniture_out_of_every_search(synth, runner)
 def test_not_from_one_place_then_another_narrows_the_search(synth, runner) -> None:
     result = run(synth, runner, "Fetch the soda, but not from the fridge; try the desk.",
                  {"must_hold_category": "soda"}, variant={"move": {"soda": "desk_desktop"}})
-    searched = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    searched = [n["params"].get("target_location") for n in walk(result.tree["root"]) if n.get("action") == "navigate"]
     assert "fridge" not in searched, searched
 
 
 def test_a_state_to_make_sure_of_is_the_order_that_makes_it(synth, runner) -> None:
     result = run(synth, runner, "Take the snacks to the table and make sure the pantry is shut at the end.",
                  {"must_place_category_at": {"category": "snacks", "location": "table"}})
-    assert [n for n in _walk(result.tree["root"]) if n.get("action") == "close"], result.tree
+    assert [n for n in walk(result.tree["root"]) if n.get("action") == "close"], result.tree
 
 
 @pytest.mark.parametrize("prompt", [
@@ -441,7 +433,7 @@ def test_a_hedged_second_belief_is_one_more_place_to_look(synth, runner) -> None
 
 def test_a_place_ruled_out_for_putting_down_is_not_visited_at_all(synth) -> None:
     result = synth.synthesize("Leave the bread somewhere in the office, anywhere but the bin.")
-    places = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    places = [n["params"].get("target_location") for n in walk(result.tree["root"]) if n.get("action") == "navigate"]
     assert "bin" not in places and "desk" in places, places
 
 
@@ -456,7 +448,7 @@ def test_a_purpose_after_a_trip_is_the_next_step(synth, runner) -> None:
 ])
 def test_keeping_out_of_a_place_rules_it_out(synth, runner, prompt: str) -> None:
     result = run(synth, runner, prompt, {"must_place_category_at": {"category": "soda", "location": "desk"}})
-    searched = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    searched = [n["params"].get("target_location") for n in walk(result.tree["root"]) if n.get("action") == "navigate"]
     assert "table" not in searched and "dining" not in searched, searched
 
 
@@ -473,13 +465,13 @@ def test_a_route_note_and_texting_shorthand(synth, runner) -> None:
 def test_an_interjected_no_takes_back_what_was_just_said(synth, runner, prompt: str, place: str) -> None:
     result = run(synth, runner, prompt, {"must_place_category_at": {"category": "snacks", "location": place}})
     assert not any("will not go" in n for n in result.notes), result.notes
-    assert "bread" not in [n["params"].get("object") for n in _walk(result.tree["root"]) if n.get("action") == "pick"]
+    assert "bread" not in [n["params"].get("object") for n in walk(result.tree["root"]) if n.get("action") == "pick"]
 
 
 def test_the_order_to_take_things_in(synth, runner) -> None:
     result = run(synth, runner, "Put the bread and the butter on the desk, the butter first.",
                  {"must_place_category_at": [{"category": "bread", "location": "desk"}, {"category": "butter", "location": "desk"}]})
-    picks = [n["params"].get("object") for n in _walk(result.tree["root"]) if n.get("action") == "pick"]
+    picks = [n["params"].get("object") for n in walk(result.tree["root"]) if n.get("action") == "pick"]
     assert list(dict.fromkeys(picks)) == ["butter", "bread"], picks
 
 
@@ -535,10 +527,10 @@ def test_nothing_from_a_place_means_searching_elsewhere(synth, runner) -> None:
 
 def test_every_room_and_every_spot_in_a_room(synth, runner) -> None:
     result = run(synth, runner, "Go through all the rooms, then park at the charger.", {"robot_at": "charger"})
-    places = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    places = [n["params"].get("target_location") for n in walk(result.tree["root"]) if n.get("action") == "navigate"]
     assert set(places) >= {"closet", "dining", "kitchen", "office", "trash"}, places
     result = run(synth, runner, "Look at every spot in the kitchen.", {"robot_at": "pantry"})
-    places = [n["params"].get("target_location") for n in _walk(result.tree["root"]) if n.get("action") == "navigate"]
+    places = [n["params"].get("target_location") for n in walk(result.tree["root"]) if n.get("action") == "navigate"]
     assert places == ["fridge", "pantry"], places
 
 

@@ -646,7 +646,7 @@ class ClauseParser:
         after = i + (tokens[i] in DETERMINERS) + (name[0] if name else 0)
         if name is not None and after < len(tokens) and tokens[after] in GOAL_VERBS | {"should", "must", "needs", "need"} \
                 and (tokens[i] in DETERMINERS or i > 0 and tokens[i - 1] == ","):
-            return True  # "..., butter goes in the pantry": a statement of its own (not "the soda and the bread go")
+            return True  # "... and the bread goes into the fridge", "..., butter goes in the pantry" (not "the soda and the bread go")
         if tokens[i] in ("it", "they") and i + 1 < len(tokens) and tokens[i + 1] in (
                 "needs", "need", "has", "have", "must", "should", "goes", "go", "belongs", "belong"):
             return True  # "put the butter on the table, it needs to soften"
@@ -656,10 +656,6 @@ class ClauseParser:
             return True
         if self._typo_head(tokens[i]) is not None and not self.grounder.correct(tokens[i]):
             return True
-        name = self.grounder.longest(tokens, i + (tokens[i] in DETERMINERS)) if i < len(tokens) else None
-        after = i + (tokens[i] in DETERMINERS) + (name[0] if name else 0)
-        if name is not None and after < len(tokens) and tokens[after] in GOAL_VERBS | {"should", "must", "needs", "need"}:
-            return True  # "... and the bread goes into the fridge": a statement of its own
         if tokens[i] == "i" or tokens[i : i + 2] in (["there", "is"], ["there", "are"],
                                                       ["it", "is"], ["they", "are"]):
             return True
@@ -902,12 +898,9 @@ class ClauseParser:
             hit = _match_prep(tokens, k)
             if hit is not None and hit[0] == "at" and tokens[k] in ("on", "in", "into", "onto") and "," not in tokens:
                 head = [t for t in tokens[:k] if t not in DETERMINERS and t not in FILLER_WORDS]
-                one = self.grounder.longest(head, 0) if head else None
-                things = self._list_names(head) or (
-                    [head] if one is not None and one[0] == len(head) and not any(e.is_place for e in one[1]) else [])
+                things = self._list_names(head) or ([head] if self._whole(head, place=False) else [])
                 tail = _strip_det([t for t in tokens[k + hit[1] :] if t not in FILLER_WORDS])
-                whole = self.grounder.longest(tail, 0) if tail else None
-                if things and whole is not None and whole[0] == len(tail) and all(e.is_place for e in whole[1]):
+                if things and self._whole(tail, place=True):
                     return self._place_sense()  # "bread and butter on the table": put them there
             if hit is None or hit[0] != "to":
                 continue
@@ -1143,9 +1136,7 @@ class ClauseParser:
         if another verb starts mid-way."""
         tokens = _drop_relative(tokens)
         if clause.role == "place" and tokens and _match_prep(tokens, 0) is None and not clause.direct:
-            core = _strip_det([t for t in tokens if t not in FILLER_WORDS])
-            whole = self.grounder.longest(core, 0) if core else None
-            if whole is not None and whole[0] == len(core) and all(e.is_place for e in whole[1]):
+            if self._whole(_strip_det([t for t in tokens if t not in FILLER_WORDS]), place=True):
                 tokens = ["it", "on", *tokens]  # "get bread. put desk.": put it on the desk
         segments: list[tuple[str, list[str]]] = []
         prep, current = "", []
@@ -1235,8 +1226,7 @@ class ClauseParser:
             return False  # "to where you started": a place described by a clause, not a new order
         if self._inside_name(tokens, i):
             return False  # "a soft *drink*": part of a vocabulary phrase that began earlier
-        participle = tokens[i] in PARTICIPLES | TRAILING_PARTICIPLES | {"getting", "going", "turning"} \
-            and tokens[i] not in ("put", "set")
+        participle = tokens[i] in AFTER_A_NOUN
         if participle and (self._inside_name(tokens, i - 1) or self.grounder.is_name_start(tokens, i - 1)
                            or tokens[i - 1] == "being"):
             return False  # "I'd like the snacks *brought* to the table": what should happen to them
@@ -1266,8 +1256,7 @@ class ClauseParser:
             if not words:
                 continue
             if prep == "for" and clause.verb is not None and clause.verb.transfer:
-                place = self.grounder.longest(_strip_det(words), 0) if _strip_det(words) else None
-                if place is not None and place[0] == len(_strip_det(words)) and all(e.is_place for e in place[1]):
+                if self._whole(_strip_det(words), place=True):
                     prep = "to"  # "get the bread for the table": to the table
             if prep == "with" and words in (["you"], ["yourself"], ["you", "back"]):
                 clause.with_you = True
@@ -1351,7 +1340,7 @@ class ClauseParser:
     def _describes_place(self, tokens: list[str], clauses: list[Clause]) -> bool:
         """"(the one in the office)" after a place: which one is meant; said back when it fits the
         place named just before, refused when it does not."""
-        if tokens[:2] not in (["the", "one"], ["that", "one"], ["which", "is"], ["the", "one", "that"][:2]) or len(tokens) < 4:
+        if tokens[:2] not in (["the", "one"], ["that", "one"], ["which", "is"]) or len(tokens) < 4:
             return False
         hit = _match_prep(tokens, 2)
         if hit is None or not clauses:
@@ -1417,22 +1406,21 @@ class ClauseParser:
             if hit is not None and hit[0].transfer:
                 body = tokens[hit[1] : k]
                 for cut in range(1, len(body)):
-                    thing = self.grounder.longest(_strip_det(body[:cut]), 0) if _strip_det(body[:cut]) else None
-                    place = self.grounder.longest(_strip_det(body[cut:]), 0) if _strip_det(body[cut:]) else None
-                    if thing and place and thing[0] == len(_strip_det(body[:cut])) and place[0] == len(_strip_det(body[cut:])) \
-                            and all(not e.is_place for e in thing[1]) and all(e.is_place for e in place[1]):
+                    if self._whole(_strip_det(body[:cut]), place=False) and self._whole(_strip_det(body[cut:]), place=True):
                         return [*tokens[: hit[1]], *body[:cut], "from", *body[cut:], *tokens[k:]]
         if len(tokens) < 5 or tokens.count("to") != 2 or "," in tokens:
             return tokens
         first, second = tokens.index("to"), len(tokens) - 1 - tokens[::-1].index("to")
-
-        def only(words: list[str], place: bool) -> bool:
-            hit = self.grounder.longest(_strip_det(words), 0) if _strip_det(words) else None
-            return hit is not None and hit[0] == len(_strip_det(words)) and all(e.is_place == place for e in hit[1])
-
-        if only(tokens[:first], True) and only(tokens[first + 1 : second], False) and only(tokens[second + 1 :], True):
+        if self._whole(_strip_det(tokens[:first]), place=True) and self._whole(
+                _strip_det(tokens[first + 1 : second]), place=False) and self._whole(_strip_det(tokens[second + 1 :]), place=True):
             return ["move", *tokens[first + 1 : second], "from", *tokens[:first], "to", *tokens[second + 1 :]]
         return tokens
+
+    def _whole(self, words: list[str], place: bool) -> bool:
+        """Whether ``words`` are exactly one vocabulary phrase whose every reading is a place (or,
+        with ``place`` False, none of them is)."""
+        hit = self.grounder.longest(words, 0) if words else None
+        return hit is not None and hit[0] == len(words) and all(e.is_place == place for e in hit[1])
 
     def _reorder(self, clause: Clause, order: list[list[str]]) -> None:
         """"..., the bread first": the things the clause names, in the order the operator gave."""
@@ -1929,6 +1917,9 @@ CLOSED_PAST = frozenset({"shut", "closed", "locked"})
 AUXILIARIES = frozenset({"is", "are", "was", "were", "been", "has", "have", "had", "be", "being", "got", "get"})
 IDLE_PHRASES = sorted((tuple(p.split()) for p in LANGUAGE["idle_phrases"]), key=len, reverse=True)
 TRAILING_PARTICIPLES = frozenset(LANGUAGE["trailing_participles"])
+AFTER_A_NOUN = (PARTICIPLES | TRAILING_PARTICIPLES | {"getting", "going", "turning"}) - {"put", "set"}
+"""Participles that, right after a thing's name, say what happens or happened to it ("the snacks
+*brought* to the table", "a soda *getting* warm"), not a new order ("put" and "set" are both)."""
 ORDINALS: dict[str, int] = LANGUAGE["ordinals"]
 LIST_WORDS = frozenset({"one", "ones", "of", "them", "those", "these", "two", "three", "four", "spots",
                         "places", "things", "items", "mentioned", "named", "listed", "i", "said"})

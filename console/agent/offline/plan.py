@@ -515,10 +515,7 @@ class Planner:
             self._acquire(self._things(seek)[0], self._sources(dests, c))
             return
         if c.recipient or any(m.kind == "operator" for m in dests):
-            if self.operator_at is None and self.start is not None:
-                self.operator_at = self.start  # "come back to me": where the command was given
-                self.notes.append(f"you did not say where you are: the robot comes back to {self.start}, "
-                                  "where it was when you asked")
+            self._operator_where_asked("comes back to")  # "come back to me"
             if self.operator_at is None:
                 self.notes.append("you did not say where you are, so the robot stays where it is")
                 return
@@ -527,7 +524,7 @@ class Planner:
         places = self._places(dests, c)
         rooms = [n for m in dests if m.kind == "place" for n in m.names if n in self.vocab.rooms]
         if any(m.kind == "everywhere" for m in dests) and rooms:  # "go to all the places in the kitchen"
-            places = [p for p in self.spawn_locations if self._room_of(p) in rooms]
+            places = self._spots_in(set(rooms))
         if not places:
             if c.mentions("with") or via:
                 return
@@ -903,10 +900,7 @@ class Planner:
 
     def _deliver(self, thing: str, dest: Mention, c: Clause, placing: bool) -> None:
         if dest.kind == "operator":
-            if self.operator_at is None and self.start is not None:
-                self.operator_at = self.start  # "come back to me with it": where the command was given
-                self.notes.append(f"you did not say where you are: the robot brings the {thing} to {self.start}, "
-                                  "where it was when you asked")
+            self._operator_where_asked(f"brings the {thing} to")  # "come back to me with it"
             if self.operator_at is None:
                 self.notes.append(f"you did not say where you are, so the robot keeps the {thing} "
                                   "where it finds it")
@@ -942,7 +936,7 @@ class Planner:
                 raise Refusal(f"there is no place in the {where} left to put the {thing} on")
             self.notes.append(f"'somewhere in the {where}': the robot puts the {thing} on the {inside[0]}")
             where, placing = inside[0], True
-        inside = [p for p in self.spawn_locations if self._room_of(p) == where and p not in self.avoid] \
+        inside = [p for p in self._spots_in({where}) if p not in self.avoid] \
             if where in self.vocab.rooms and where not in spots and placing else []
         if len(inside) == 1:  # "hide the chips in the garbage room": on the one place there is there
             self.notes.append(f"the {where} has one place to put things, {inside[0]}: the {thing} goes there")
@@ -1214,7 +1208,7 @@ class Planner:
             return [p for p in out if p not in rooms]
         if not rooms:
             return out
-        inside = [p for p in self.spawn_locations if self._room_of(p) in rooms]
+        inside = self._spots_in(set(rooms))
         where = ", ".join(rooms)
         if inside:
             self.notes.append(f"in {where} the robot searches {', '.join(inside)}")
@@ -1229,6 +1223,17 @@ class Planner:
         out |= {loc for loc, room in self.vocab.location_rooms.items() if room in places}
         out |= {spawn for spawn, loc in self.vocab.spawn_parents.items() if loc in out}
         return out
+
+    def _spots_in(self, rooms: set[str]) -> list[str]:
+        """The places that can hold objects in these rooms, in vocabulary order."""
+        return [p for p in self.spawn_locations if self._room_of(p) in rooms]
+
+    def _operator_where_asked(self, doing: str) -> None:
+        """With no place said for the operator, "me" is where the command was given (said back)."""
+        if self.operator_at is None and self.start is not None:
+            self.operator_at = self.start
+            self.notes.append(f"you did not say where you are: the robot {doing} {self.start}, "
+                              "where it was when you asked")
 
     def _room_of(self, place: str) -> str | None:
         """The room a location or spawn stands in, if the vocabulary says."""
@@ -1253,7 +1258,7 @@ class Planner:
         if self._here_searchable():
             return [self.state.here]  # type: ignore[list-item]
         if self.state.here in self.vocab.rooms:  # "swing by the kitchen and grab a snack": what stands there
-            inside = [p for p in self.spawn_locations if self._room_of(p) == self.state.here]
+            inside = self._spots_in({self.state.here})
             if inside:
                 return inside
         return self._all_places(thing=thing)
@@ -1355,5 +1360,6 @@ def _drop_candidates(items: list[Item], avoid: set[str]) -> None:
                 raise Refusal(f"the command rules out {', '.join(sorted(set(item.candidates) & avoid))}, "
                               f"but the {item.thing or 'search'} can only be looked for there")
             item.candidates[:] = kept
-        elif isinstance(item, (Goto, Deliver)) and (where := getattr(item, "place", None) or getattr(item, "dest", None)) in avoid:
+        elif isinstance(item, Goto) and item.place in avoid or isinstance(item, Deliver) and item.dest in avoid:
+            where = item.place if isinstance(item, Goto) else item.dest
             raise Refusal(f"the command both sends the robot to {where} and rules it out")
