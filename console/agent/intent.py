@@ -520,7 +520,7 @@ class IntentReader:
             before = tokens[i - 1] if i > 0 else ""
             in_condition = any(tokens[k] in conditional for k in range(len(tokens[:i])) if segments[k] == segment)
             clause_before = [tokens[k] for k in range(i) if segments[k] == segment]
-            if set(clause_before) & {"so", "because", "since", "cause", "cuz"} and "you" not in clause_before:
+            if set(clause_before) & _REASONS and "you" not in clause_before:
                 i = start  # "... so my brother can't find them": someone else's doing, nothing to exclude
                 continue
             if cue == ("not",) and before in statement or in_condition or (cue == ("without",) and before == "or"):
@@ -1020,16 +1020,13 @@ _ELSE_NOUNS = frozenset({"somewhere", "anywhere", "anything", "something", "noth
                          "somebody", "anybody", "no", "one"})
 
 
-_DONE_ALREADY = frozenset({"took", "grabbed", "ate", "drank", "finished", "used", "already", "threw", "moved", "got"})
-_TELLERS = frozenset({"i", "we", "someone", "somebody", "he", "she", "they", "my", "our"})
-_PUT_PAST = frozenset({"put", "left", "placed", "stuck", "dropped", "stored", "stashed", "set", "kept", "moved"})
+_DONE_ALREADY = frozenset(english()["done_already"])
+_TELLERS = frozenset(english()["tellers"])
+_PUT_PAST = frozenset(english()["put_past"])
 """A subject and a past placing verb ("I left it on the desk") tell where a thing is, not where it goes."""
-
-
-_TAKE_BACK = [tuple(p.split()) for p in ("no wait", "wait no", "actually no", "no actually", "i mean", "or rather",
-                                         "make that", "scratch that", "on second thought", "on second thoughts",
-                                         "change of plan", "sorry i mean", "no sorry")]
-_INTERJECTED = frozenset({"no", "wait", "sorry", "oops", "nope"})
+_TAKE_BACK = _phrases(english()["take_back"])
+_INTERJECTED = frozenset(english()["take_back_interjections"])
+_REASONS = frozenset(english()["reason_words"])
 
 
 def _taken_back_at(tokens: list[str]) -> int | None:
@@ -1044,8 +1041,8 @@ def _taken_back_at(tokens: list[str]) -> int | None:
     return None
 
 
-_LAP_ORDINALS = frozenset({"first", "second", "third", "fourth", "fifth", "last", "final", "next", "other"})
-_LAP_NOUNS = frozenset({"time", "lap", "round", "loop", "pass", "trip", "run", "go", "circuit", "tour"})
+_LAP_ORDINALS = frozenset(english()["lap_ordinals"])
+_LAP_NOUNS = frozenset(english()["lap_nouns"])
 
 
 def _lap_scoped(tokens: list[str], end: int, segments: list[int]) -> bool:

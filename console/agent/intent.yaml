@@ -175,3 +175,20 @@ release_verbs_extra: [throw, toss, chuck, dump, stash, stick, put, place, set, l
 grasp_verbs: [pick, pick up, grab, grasp]
 release_verbs: [place, put, put down, drop, set down, release]
 open_verbs: [open]
+
+# Said of what the operator (or someone) did: the things and places there are where things are, not
+# what to do. A subject ("I left it on the desk", "I already took the soda"), then a verb of placing
+# or of having done it already.
+tellers: [i, we, someone, somebody, he, she, they, my, our]
+put_past: [put, left, placed, stuck, dropped, stored, stashed, set, kept, moved]
+done_already: [took, grabbed, ate, drank, finished, used, already, threw, moved, got]
+# A reason about someone else ("... so my brother can't find them"): nothing in it to exclude.
+reason_words: [so, because, since, cause, cuz]
+# Taking back what was just said ("put it in the pantry... no, in the fridge"): what came before
+# no longer counts. The interjections count when set off by commas.
+take_back: [no wait, wait no, actually no, no actually, i mean, or rather, make that, scratch that,
+            on second thought, on second thoughts, change of plan, sorry i mean, no sorry]
+take_back_interjections: ["no", wait, sorry, oops, nope]
+# An exclusion limited to one lap ("skip the kitchen the second time", "on the last round").
+lap_ordinals: [first, second, third, fourth, fifth, last, final, next, other]
+lap_nouns: [time, lap, round, loop, pass, trip, run, go, circuit, tour]
