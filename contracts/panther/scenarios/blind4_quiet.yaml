@@ -1,0 +1,2 @@
+description: Nobody around; every waypoint reachable (the lab chair stands where it always does).
+horizon_s: 300

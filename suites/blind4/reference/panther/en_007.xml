@@ -1,0 +1,5 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+<Sequence><ReactiveFallback><CheckDetection class="person"/><Spin direction="left" speed="0.3"/></ReactiveFallback><HeadingController class="person"/></Sequence>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,5 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+<Sequence><WaitForDetection class="person"/><ForceSuccess><Timeout msec="2500"><HeadingController class="person"/></Timeout></ForceSuccess><MoveForward distance="1.0"/></Sequence>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,5 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+<Fallback><Sequence><WaitForDetection class="person"/><HeadingController class="person"/></Sequence><Navigate goal="lab_entrance"/></Fallback>
+  </BehaviorTree>
+</root>

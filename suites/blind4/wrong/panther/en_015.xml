@@ -1,0 +1,5 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+<Sequence><Repeat num_cycles="-1"><Sequence><Navigate goal="kitchen_entrance"/><Navigate goal="hallway_east"/></Sequence></Repeat><Navigate goal="nrg_entrance"/></Sequence>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,5 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+<Repeat num_cycles="2"><SequenceWithMemory><Navigate goal="lab_entrance"/><Navigate goal="vending_machine"/><Navigate goal="hallway_east"/></SequenceWithMemory></Repeat>
+  </BehaviorTree>
+</root>
