@@ -861,3 +861,20 @@ def test_why_a_visitor_comes_is_not_where_to_go(nav, gate) -> None:
     tree = tree_of(nav, gate, "Wait at the lab until someone comes to collect a parcel, keep your camera on them, then go home.")
     assert goals(tree) == ["lab_entrance", "nrg_entrance"]
     assert "HeadingController" in [skill for skill, _ in skills(tree)], skills(tree)
+
+
+def test_a_drive_after_the_gated_steps_happens_either_way(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Drive to the staircase. If someone is there, face them for a bit, then head to the elevator.")
+    top = [c for c in tree["root"].get("children", [])]
+    assert top and top[-1].get("action") == "Navigate" and top[-1]["params"]["goal"] == "elevator", tree["root"]
+
+
+@pytest.mark.parametrize("prompt", ["Go to the lab; if your path is obstructed, go to the kitchen instead.",
+                                    "Head to the lab and if you end up stuck, try the kitchen."])
+def test_a_blocked_way_is_a_failed_drive(nav, gate, prompt: str) -> None:
+    tree = tree_of(nav, gate, prompt)
+    assert goals(tree) == ["lab_entrance", "kitchen_entrance"] and "Fallback" in json.dumps(tree["root"]), tree["root"]
+
+
+def test_base_is_home(nav, gate) -> None:
+    assert goals(tree_of(nav, gate, "Visit the vending machine and then return to base.")) == ["vending_machine", "nrg_entrance"]

@@ -677,3 +677,61 @@ def test_the_other_thing_in_a_place_is_what_the_robot_saw_there_besides_what_was
     result = run(synth, runner, "I took the soda out myself earlier. Now bring the other thing in the fridge to the desk.",
                  {"must_place_category_at": {"category": "butter", "location": "desk"}})
     assert any("as the butter" in n for n in result.notes), result.notes
+
+
+# ---------------------------------------------------------------------------- 5. idioms by shape
+
+
+def test_a_phrase_pattern_stands_for_every_variant() -> None:
+    from console.agent.offline.phrases import expand, expand_tables
+
+    assert sorted(expand("(when|if) you (have|get) (a|) sec")) == sorted([
+        "when you have a sec", "when you have sec", "when you get a sec", "when you get sec",
+        "if you have a sec", "if you have sec", "if you get a sec", "if you get sec"])
+    assert expand("plain words") == ["plain words"]
+    assert expand_tables({"k": ["x (a|b)", "y"], "n": 3}) == {"k": ["x a", "x b", "y"], "n": 3}
+
+
+@pytest.mark.parametrize("prompt", [
+    "When you've got a minute, the snacks should go on the desk.",
+    "if you find a spare moment could you put the snacks on the desk",
+])
+def test_having_a_moment_is_politeness_not_a_time_limit(synth, runner, prompt: str) -> None:
+    result = run(synth, runner, prompt, {"must_place_category_at": {"category": "snacks", "location": "desk"}})
+    assert not any(n.get("decorator") == "timeout" for n in walk(result.tree["root"])), result.tree
+
+
+def test_a_purpose_after_the_destination_is_a_reason_not_a_place(synth, runner) -> None:
+    result = run(synth, runner, "Stick the butter in the fridge so it keeps longer.",
+                 {"must_place_category_at": {"category": "butter", "location": "fridge"}})
+    assert any("reason" in n or "ignored" in n for n in result.notes), result.notes
+
+
+def test_words_after_a_place_that_say_nothing_are_said_back_as_ignored(synth, runner) -> None:
+    for prompt, ignored in (("Leave the snacks on the desk real neat.", "real neat"),
+                            ("Plonk the snacks on the desk nice and neat.", "nice and neat")):
+        result = run(synth, runner, prompt, {"must_place_category_at": {"category": "snacks", "location": "desk"}})
+        assert any(n.startswith(f"ignored '{ignored}'") for n in result.notes), result.notes
+
+
+def test_words_after_a_place_that_count_keep_the_phrase_unread(synth) -> None:
+    refused(synth, "Carry the waste to the bin three times over.", quoting="bin three")
+
+
+def test_asking_whether_it_is_possible_is_a_request(synth, runner) -> None:
+    run(synth, runner, "Would it be possible for you to carry the waste to the dumpster?",
+        {"must_place_category_at": {"category": "waste", "location": "dumpster"}})
+
+
+def test_checking_whether_is_a_step_in_its_place(synth) -> None:
+    result = synth.synthesize("Head to the office and check whether the waste is on the desk.")
+    gone = [n["params"]["target_location"] for n in walk(result.tree["root"]) if n.get("action") == "navigate"]
+    assert gone[:2] == ["office", "desk"], result.tree
+    assert any(n.get("action") == "detect" and n["params"].get("object") == "waste" for n in walk(result.tree["root"]))
+
+
+def test_moving_a_thing_back_returns_it_to_where_it_was(synth, runner) -> None:
+    result = run(synth, runner, "Relocate the snacks to the table and afterwards move them back.",
+                 {"must_place_category_at": {"category": "snacks", "location": "pantry"}})
+    placed_at = [n["params"]["target_location"] for n in walk(result.tree["root"]) if n.get("action") == "navigate"]
+    assert "table" in placed_at and placed_at[-1] == "pantry", placed_at

@@ -43,9 +43,9 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
 from pydantic import BaseModel, Field, PrivateAttr
 
+from console.agent.offline.phrases import PhraseSet, load_table
 from console.contract_view import ContractView, VocabularyView
 from robot.formats import btcpp_xml, json_spec
 from robot.ir import Action, Composite, Condition, Decorator, Node, Param, Tree
@@ -61,7 +61,7 @@ TWO_PI = 2 * math.pi
 @lru_cache(maxsize=1)
 def english() -> dict[str, Any]:
     """The tables of ``intent.yaml`` (read once per process)."""
-    return yaml.safe_load(INTENT_FILE.read_text(encoding="utf-8"))
+    return load_table(INTENT_FILE)
 
 
 # --- what the prompt grounds to ----------------------------------------------------------------
@@ -175,15 +175,14 @@ class IntentReport(BaseModel):
 # --- reading the prompt ----------------------------------------------------------------------------
 
 
-def _phrases(items: Iterable[str]) -> list[tuple[str, ...]]:
-    return sorted({tuple(p.split()) for p in items}, key=len, reverse=True)
+def _phrases(items: Iterable[str]) -> PhraseSet:
+    return PhraseSet(tuple(p.split()) for p in items)
 
 
-def _match(tokens: list[str], i: int, phrases: list[tuple[str, ...]]) -> tuple[str, ...] | None:
-    for phrase in phrases:
-        if tuple(tokens[i : i + len(phrase)]) == phrase:
-            return phrase
-    return None
+def _match(tokens: list[str], i: int, phrases: PhraseSet | list[tuple[str, ...]]) -> tuple[str, ...] | None:
+    if isinstance(phrases, PhraseSet):
+        return phrases.match(tokens, i)
+    return next((p for p in sorted(phrases, key=len, reverse=True) if tuple(tokens[i : i + len(p)]) == p), None)
 
 
 def _lemmas(word: str) -> list[str]:

@@ -25,6 +25,8 @@ limits:
 # only the vocabulary names themselves).
 aliases:
   home: nrg_entrance
+  base: nrg_entrance
+  home base: nrg_entrance
   the entrance: nrg_entrance
   nrg entrance: nrg_entrance
   NRG entrance: nrg_entrance
@@ -38,6 +40,7 @@ aliases:
   kitchen entrance: kitchen_entrance
   vending machine: vending_machine
   vending machines: vending_machine
+  vending: vending_machine
   snack machine: vending_machine
   the elevator: elevator
   lift: elevator

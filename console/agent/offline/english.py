@@ -14,10 +14,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import yaml
+
+from console.agent.offline.phrases import load_table
 
 ENGLISH_FILE = Path(__file__).with_name("english.yaml")
-_TABLE: dict[str, Any] = yaml.safe_load(ENGLISH_FILE.read_text(encoding="utf-8"))
+_TABLE: dict[str, Any] = load_table(ENGLISH_FILE)
 
 
 def _words(key: str) -> frozenset[str]:

@@ -51,7 +51,8 @@ synonyms:
   deliver:
     [hand over, give, hand]
   put:
-    [hide, stow, tuck, throw, toss, chuck, dump, dispose, discard, stash, position, unload, plop, throw away,
+    [hide, stow, tuck, throw, toss, chuck, dump, dispose, discard, stash, position, unload, plop, stick, shove, plonk,
+     lay, slip, throw away,
      throw out, get rid of, dispose of]
   pick:
     [touch]
@@ -235,10 +236,12 @@ lead_ins:
    can you possibly, could you, could you go ahead and, could you please, could you possibly,
    do me a favor and, do me a favour and, do not forget to, do you mind, erm, feel free to, finally,
    first, go ahead and, good afternoon, good evening, good morning, hello, hey, hey robot, hey there,
-   hi, i need, i need you to, i want, i want you to, i was wondering if you could,
-   i will need you to, i wonder if you could, i would appreciate it if you, i would like,
-   i would like you to, i would love for you to, i would love it if you,
-   is there any chance you could, it would be great if you could, it would be nice if you could,
+   hi, i need, i need you to, i want, i want you to,
+   "(i was wondering|i am wondering|i wonder|wondering) if you (could|would|can|might)",
+   i will need you to, "i would (appreciate|love) it if you (could|would|can|)", i would like,
+   i would like you to, i would love for you to,
+   is there any chance you could, "it would be (great|nice|lovely|helpful|good|wonderful) if you (could|would|can|)",
+   "(is it|would it be|will it be|could it be) (possible|ok|okay|alright|all right|fine) (for you|) to",
    just, kindly, lastly, let us, make sure that you, make sure to, make sure you, mind, mission,
    next, now, oh, ok, ok so, okay, okay so, once done, please, please go ahead and, proceed to,
    remember to, right so, robot, so, start by, task, the last step is to, the next step is to,
@@ -311,7 +314,8 @@ markers:
   while:
     [until, till, while, whilst]
   reason:
-    [so my, so his, so her, so their, so our, so nobody, so no one, so he, so she, so they, because, since, so that, so we can, so i can, as i, cause]
+    ["so (my|his|her|their|our|your|nobody|no one|he|she|they|it|we|i|you|that|people|everyone|someone|nothing)",
+     because, since, as i, cause]
   without:
     [without, but without, and without]
   unless:

@@ -880,70 +880,24 @@ leave:
   - moves aside
 # A drive that failed: "if you can't get through", "after three failed tries".
 fail:
-  - can not get through
-  - can not make it
-  - are not there by then
-  - are not there by+then
-  - are not there in time
-  - are not there yet
-  - do not get there in time
-  - do not make it in time
+  - "(can not|could not|do not|did not|will not|fail to|failed to|are unable to|were unable to|can not even) (get through|make it|get there|reach it|reach|get to it|get past|get in|get by|get to the end)"
+  - "(are not|were not) there (by then|by+then|in time|yet)"
+  - "(do not|did not) (get there|make it|get through) in time"
   - run out of time
-  - time runs out
-  - the time runs out
-  - time is up
-  - the time is up
-  - can not get there
-  - can not reach it
-  - can not reach
-  - can not get to it
-  - could not get through
-  - could not make it
-  - do not make it
-  - do not get through
-  - fail
-  - fails
-  - failed
-  - fail to get there
-  - fail to reach it
-  - does not work
-  - did not work
-  - do not work
-  - will not work
-  - still will not work
-  - still does not work
-  - still fails
-  - keeps failing
-  - keeps on failing
-  - continues to fail
-  - goes on failing
-  - fails again
-  - is blocked
-  - is still blocked
-  - is not reachable
-  - is unreachable
-  - is not accessible
-  - is inaccessible
-  - can not be reached
-  - can not be accessed
-  - does not go through
-  - does not succeed
-  - does not pan out
-  - is no good
-  - is still no good
-  - all fail
-  - they all fail
-  - all of them fail
-  - get stuck
-  - gets stuck
-  - are stuck
+  - "(the|) time (runs|ran|is) (out|up)"
+  - "(fail|fails|failed|fails again|still fails|keeps failing|keeps on failing|continues to fail|goes on failing)"
+  - "(does not|did not|do not|will not|still will not|still does not|still did not) (work|go through|succeed|pan out)"
+  - "(is|are|get|gets|got|become|becomes|is still|are still|get|end up) (blocked|stuck|obstructed|jammed|in trouble)"
+  - "(is|is still) (not reachable|unreachable|not accessible|inaccessible|no good|closed off)"
+  - "can not be (reached|accessed)"
+  - "(all fail|they all fail|all of them fail)"
   - get through
   - make it
   - get there
   - reach it
 # Subjects a failure is said of.
 fail_subjects: [it, that, this, the trip, the drive, the attempt, the attempts, they, they all, all of them,
-                those, navigation, the navigation, you]
+                those, navigation, the navigation, you, "(the|your) (way|path|route|passage|corridor|hallway)"]
 # "until you succeed": the drive before is tried until it works.
 succeed: [you succeed, you make it, you get there, it works, you reach it, you have made it, you are there,
           it succeeds, you manage, you manage it]

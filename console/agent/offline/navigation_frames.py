@@ -906,6 +906,10 @@ class ClauseReader:
             if mention is not None and isinstance(mention.entity, Thing) and mention.entity.kind == "pronoun":
                 mention = None
             if mention is None or not self._free(mention.start, mention.end):
+                if i + 1 < len(tokens) and tokens[i] in ("this", "that") and tokens[i + 1] in self.lap_nouns:
+                    self._claim(i, i + 2)  # "leave out the lab *this time*": which run, not a place
+                    i += 2
+                    continue
                 if i < len(tokens) and tokens[i] in ("it", "that", "this", "them"):
                     frame.excluded.append(Place("there", said=tokens[i]))
                     self._claim(i, i + 1)

@@ -16,9 +16,9 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-import yaml
 
 from console.agent.offline.normalize import language
+from console.agent.offline.phrases import load_table
 from console.contract_view import ContractView, SkillView
 
 NAVIGATION_FILE = Path(__file__).with_name("navigation.yaml")
@@ -57,7 +57,7 @@ IRREGULAR = {"go": ("went", "gone", "goes", "going"), "come": ("came", "comes", 
 @lru_cache(maxsize=1)
 def table() -> dict[str, Any]:
     """``navigation.yaml``, read once per process."""
-    return yaml.safe_load(NAVIGATION_FILE.read_text(encoding="utf-8"))
+    return load_table(NAVIGATION_FILE)
 
 
 def forms(word: str) -> set[str]:

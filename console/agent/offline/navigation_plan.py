@@ -438,13 +438,24 @@ class Planner:
             self._action(frame, container)
 
     def _group_end(self, frames: list[Frame], i: int) -> int:
+        """Where the steps a condition gates end: at the next condition, or at a "then" that drives
+        somewhere new after the gated steps ("if you see someone there, wait until they leave, *then
+        go to the lab*": the lab is visited either way)."""
+        first = i
         while i < len(frames):
             cond = frames[i].cond
             if cond is not None and cond.kind in ("seen", "unseen", "failed", "otherwise", "pro") \
                     and cond.lead not in ("until", "while"):
                 break
+            if i > first and "then" in frames[i].span.tags and self._drives_on(frames[i]):
+                break
             i += 1
         return i
+
+    def _drives_on(self, frame: Frame) -> bool:
+        """A clause that only drives on to a named waypoint ("then go to the lab entrance")."""
+        return frame.cond is None and frame.relative is None and bool(frame.destinations) and bool(frame.verbs) \
+            and all(v.sense.role == "navigate" for v in frame.verbs) and not frame.flags
 
     # ------------------------------------------------------------------ references
 

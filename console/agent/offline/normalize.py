@@ -22,8 +22,9 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-import yaml
 from rapidfuzz.distance import OSA
+
+from console.agent.offline.phrases import load_table
 
 LANGUAGE_FILE = Path(__file__).with_name("language.yaml")
 
@@ -59,7 +60,7 @@ _PRONOUN_S = frozenset({"it", "there", "that", "what", "where", "here", "who", "
 @lru_cache(maxsize=1)
 def language() -> dict[str, Any]:
     """The English tables of ``language.yaml`` (read once per process)."""
-    return yaml.safe_load(LANGUAGE_FILE.read_text(encoding="utf-8"))
+    return load_table(LANGUAGE_FILE)
 
 
 @lru_cache(maxsize=1)

@@ -68,6 +68,7 @@ from console.agent.offline.english import (
 )
 from console.agent.offline.lexicon import Lexicon, VerbSense
 from console.agent.offline.normalize import is_common_english, language
+from console.agent.offline.phrases import PhraseSet
 from console.agent.offline.robot_state import RobotState
 
 LANGUAGE = language()
@@ -282,6 +283,7 @@ class ClauseParser:
         _corrected(clauses, self.notes)
         _scratched(clauses, self.notes)
         _put_away(clauses, self.notes)
+        _check_whether(clauses)
         _announcements(clauses)
         _carried_along(clauses)
         if not any(c.role not in (None, "noop") for c in clauses):
@@ -561,7 +563,8 @@ class ClauseParser:
                 current.tokens.append(token)
                 i += 1
                 continue
-            if hit and hit[0] in STRONG and tokens[i : i + 2] != ["next", "to"]:
+            opening_so = token == "so" and _skip_lead_ins(current.tokens, 0) >= len(current.tokens)  # "ok so I'm ..."
+            if hit and hit[0] in STRONG and tokens[i : i + 2] != ["next", "to"] and not (hit[0] == "reason" and opening_so):
                 j, tags = self._skip_markers(tokens, i)
                 if current.tokens or current.markers:
                     chunks.append(current)
@@ -1512,10 +1515,19 @@ class ClauseParser:
         if len(parts) > 1 and parts[0][0] in ("both", "either", "neither"):
             parts[0] = parts[0][1:]  # "both the bread and the snacks" names two things, not instances
         out: list[Mention] = []
-        for part in parts:
+        said = len(self.notes)
+        for k, part in enumerate(parts):
             if not part:
                 continue
-            mention = self._ground_np(part, want, what)
+            try:
+                mention = self._ground_np(part, want, what)
+            except Refusal:
+                head = self._grounded_head(_strip_det(words), want) if k > 0 else None
+                if head is None:
+                    raise
+                del self.notes[said:-1]  # what was said of the first part no longer holds
+                return [self._ground_np(head, want, what)]  # "on the desk nice and neat": one place
+
             if mention is not None:
                 mention.alternatives = alternatives
                 out.append(mention)
@@ -1580,10 +1592,6 @@ class ClauseParser:
             core = [w for w in core[1:] if w not in COPULAS]  # "whatever table is in the dining room"
         while len(core) > 1 and core[-1] in TRAILING_PARTICIPLES:
             core = core[:-1]  # "the rubbish sitting (on the desk)"
-        for k in range(1, len(core)):
-            if core[k] in ("getting", "going", "turning") or core[k] == "where" and what == "place":
-                core = core[:k]  # "my desk getting warm", "the pantry where they were"
-                break
         if core[0] in ("whichever", "whatever") and len(core) > 1 and core[1] in ("you", "one", "of", "it"):
             return self._pronoun(what, text, False)  # "bring whichever you get to me"
         if what == "place" and core[0] in ("where", "wherever") and len(core) > 1:
@@ -1628,9 +1636,40 @@ class ClauseParser:
                 if typed != read:
                     self.notes.append(f"read '{typed}' as '{read}'")
             return self._ground_np(fixed, want, what)
+        head = self._grounded_head(core, want)
+        if head is not None:
+            return self._ground_np(head, want, what)
         kind = "place" if what == "place" else "object"
         raise Refusal(f"'{' '.join(core)}' is not {'a' if kind == 'place' else 'an'} {kind} in this world "
                       f"({self._known_names(what)})")
+
+    def _grounded_head(self, core: list[str], want: tuple[str, ...]) -> list[str] | None:
+        """The longest front of a noun phrase that names something of the world, when the words after
+        it say nothing the robot must honour ("the fridge *so it stays cold*", "my desk *getting
+        warm*", "the pantry *where they were*"). Those words are said back as ignored; words that do
+        matter (a name, a number, a negation, a condition, an order) keep the phrase unread."""
+        for k in range(len(core) - 1, 0, -1):
+            head, rest = core[:k], core[k:]
+            if self._leftover_matters(rest):
+                continue
+            if self.grounder.ground(head, want).entity is not None:
+                self.notes.append(f"ignored '{' '.join(rest)}' after '{' '.join(head)}'")
+                return head
+        return None
+
+    def _leftover_matters(self, words: list[str]) -> bool:
+        """Whether words left after a name carry meaning the tree would have to show: a name of the
+        world, a number, a duration, a negation, a condition word, or a verb in command position."""
+        if self.names_in(words) or any(_number(w) is not None or w in TIME_UNITS for w in words):
+            return True
+        if set(words) & {"not", "never", "no", "except", "without", "unless", "if", "until", "while", "nor"}:
+            return True
+        joins = ("and", "or", "then", "but", ",", ";", "plus")
+        if words[0] in joins or any(w in joins and k + 2 < len(words) and words[k + 2] in DETERMINERS
+                                    for k, w in enumerate(words)):
+            return True  # "... and polish the mirror": another order, maybe one nobody wrote a rule for
+        first = words[0]
+        return self.lex.match_verb(words, 0) is not None and not first.endswith(("ing", "ed"))
 
     def _wrong_kind(self, entity: Entity, text: str, what: str) -> Mention:
         if what == "thing" and entity.is_place:
@@ -1915,7 +1954,7 @@ PUT_PAST = frozenset({"left", "put", "dropped", "placed", "stored", "kept", "for
 MODALS = frozenset({"might", "may", "must", "could", "probably", "have", "has", "had", "maybe", "think", "i", "already"})
 CLOSED_PAST = frozenset({"shut", "closed", "locked"})
 AUXILIARIES = frozenset({"is", "are", "was", "were", "been", "has", "have", "had", "be", "being", "got", "get"})
-IDLE_PHRASES = sorted((tuple(p.split()) for p in LANGUAGE["idle_phrases"]), key=len, reverse=True)
+IDLE_PHRASES = PhraseSet(tuple(p.split()) for p in LANGUAGE["idle_phrases"])
 TRAILING_PARTICIPLES = frozenset(LANGUAGE["trailing_participles"])
 AFTER_A_NOUN = (PARTICIPLES | TRAILING_PARTICIPLES | {"getting", "going", "turning"}) - {"put", "set"}
 """Participles that, right after a thing's name, say what happens or happened to it ("the snacks
@@ -1962,11 +2001,13 @@ def _drop_idle_clauses(tokens: list[str]) -> list[str]:
     out: list[str] = []
     i = 0
     while i < len(tokens):
-        hit = next((p for p in IDLE_PHRASES if match_marker(list(p), 0) is not None and len(p) > 1
-                    and tuple(tokens[i : i + len(p)]) == p), None)
+        hit = IDLE_PHRASES.match(tokens, i)
+        if hit is not None and (len(hit) < 2 or match_marker(list(hit), 0) is None):
+            hit = None
         after = tokens[i + len(hit)] if hit is not None and i + len(hit) < len(tokens) else None
         if hit is not None and (after is None or after in (",", ".", ";", "!", "?")
-                                or match_marker(tokens, i + len(hit)) is not None):  # not "if you can *not* ..."
+                                or match_marker(tokens, i + len(hit)) is not None
+                                or _skip_lead_ins(tokens, i + len(hit)) > i + len(hit)):  # not "if you can *not* ..."
             i += len(hit)
             continue
         out.append(tokens[i])
@@ -1982,7 +2023,7 @@ def _drop_idle(tokens: list[str]) -> list[str]:
     out: list[str] = []
     i = 0
     while i < len(tokens):
-        hit = next((p for p in IDLE_PHRASES if tuple(tokens[i : i + len(p)]) == p), None)
+        hit = IDLE_PHRASES.match(tokens, i)
         if hit is not None:
             i += len(hit)
             continue
@@ -2378,6 +2419,22 @@ def _scratched(clauses: list[Clause], notes: list[str]) -> None:
             if places:
                 earlier.args.setdefault("except", []).extend(places)
         notes.append(f"left out {', '.join(sorted(things) + [n for m in places for n in m.names])}, as you said")
+
+
+def _check_whether(clauses: list[Clause]) -> None:
+    """"Check if the butter is in the fridge", "see whether there is soda in the fridge": the clause
+    after the perception verb is what to check, a step in its place, not a condition on the steps
+    before it. The verb's clause takes the belief's thing and place (a later "if so" still reads
+    the check)."""
+    k = 0
+    while k + 1 < len(clauses):
+        check, what = clauses[k], clauses[k + 1]
+        if check.role == "detect" and not check.direct and not check.args and not check.negated \
+                and "if" in what.markers and what.role == "belief" and what.direct:
+            check.direct, check.args = list(what.direct), {key: list(v) for key, v in what.args.items()}
+            check.text = f"{check.text} {what.text}"
+            del clauses[k + 1]
+        k += 1
 
 
 def _announcements(clauses: list[Clause]) -> None:

@@ -498,6 +498,8 @@ class Planner:
         if c.negated:  # "don't go into the dining room", "without going through the kitchen"
             self._forbid_places(self._places(dests + [m for m in c.mentions("via") if m.kind == "place"], c))
             return
+        if things and verb.transfer and c.back and not dests and not c.recipient and things[0] in self.origins:
+            dests = self._back_where_it_was(c, [m for m in c.direct if m.kind == "thing"], dests)
         if things and verb.transfer and (dests or c.recipient):
             sources = [m for m in c.mentions("from") if m.kind != "thing"]
             if not sources and c.mentions("to") and c.mentions("at"):  # "move the waste on the desk to the bin"
@@ -595,6 +597,8 @@ class Planner:
         dests += [m for m in c.direct if m.kind in ("here", "operator")]  # "bring it here"
         if c.recipient:
             dests.append(Mention("operator"))
+        if c.back and not dests and thing_m and not sources and c.verb is not None and c.verb.transfer:
+            dests = self._back_where_it_was(c, thing_m, dests)  # "move the butter to the desk, then move it back"
         if not dests and c.verb is not None and c.verb.transfer and thing_m:
             dests = self._primary_destination()  # "..., otherwise bring the snacks": to the same place
         self._exclude(c)
@@ -616,6 +620,26 @@ class Planner:
         if self.state.holding != thing:
             self._acquire(thing, self._sources(sources, c))
 
+    def _back_where_it_was(self, c: Clause, thing_m: list[Mention], dests: list[Mention]) -> list[Mention]:
+        """Destinations with "back" and "where it was" read: a thing this command already moved goes
+        back to where it was before ("take the bread to the table, then put/move/take it back")."""
+        moved = (self._things(thing_m) or [self.state.holding or self.last_thing])[0]
+        if c.back and not dests and moved is not None and moved in self.origins and self.state.holding != moved:
+            dests = [Mention("origin", text="back")]
+        if any(m.kind == "origin" for m in dests) and any(m.kind == "place" for m in dests):
+            dests = [m for m in dests if m.kind == "place"]  # "put it back where it belongs, in the fridge"
+        if not any(m.kind == "origin" for m in dests):
+            return dests
+        thing = moved  # "put it back where you found it", "put it back"
+        origin = self.origins.get(thing) if thing else None
+        seen = self.robot.places_of(thing, self.vocab.spawn_parents) if thing and origin is None else []
+        if origin is None and len(seen) == 1:
+            origin = seen[0]  # searched for in several places: where the robot saw it before the command
+            self.notes.append(f"'{c.text}': back to {origin}, where the robot last saw the {thing}")
+        if origin is None:
+            raise Refusal(f"I do not know where the {thing or 'thing'} was before ('{c.text}'): name the place")
+        return [Mention("place", [origin], text="where it was")]
+
     def _role_place(self, c: Clause) -> None:
         if c.negated:
             where = self._places([m for m in c.mentions("to", "at") if m.kind == "place" and not m.pronoun], c)
@@ -627,21 +651,7 @@ class Planner:
         thing_m = [m for m in c.direct if m.kind == "thing"]
         dests = [m for m in c.mentions("to", "at") if m.kind != "thing"]
         dests += [m for m in c.direct if m.kind in ("here", "operator")]
-        moved = (self._things(thing_m) or [self.state.holding or self.last_thing])[0]
-        if c.back and not dests and moved is not None and moved in self.origins and self.state.holding != moved:
-            dests = [Mention("origin", text="back")]  # "take the bread to the table, then put it back"
-        if any(m.kind == "origin" for m in dests) and any(m.kind == "place" for m in dests):
-            dests = [m for m in dests if m.kind == "place"]  # "put it back where it belongs, in the fridge"
-        if any(m.kind == "origin" for m in dests):  # "put it back where you found it", "put it back"
-            thing = (self._things(thing_m) or [self.state.holding or self.last_thing])[0]
-            origin = self.origins.get(thing) if thing else None
-            seen = self.robot.places_of(thing, self.vocab.spawn_parents) if thing and origin is None else []
-            if origin is None and len(seen) == 1:
-                origin = seen[0]  # searched for in several places: where the robot saw it before the command
-                self.notes.append(f"'{c.text}': back to {origin}, where the robot last saw the {thing}")
-            if origin is None:
-                raise Refusal(f"I do not know where the {thing or 'thing'} was before ('{c.text}'): name the place")
-            dests = [Mention("place", [origin], text="where it was")]
+        dests = self._back_where_it_was(c, thing_m, dests)
         sources = [m for m in c.mentions("from") if m.kind != "thing"]
         if not sources and any(m.kind == "place" for m in c.mentions("to")) and c.mentions("at") and thing_m:
             # "put the waste in the bin into the dumpster"
