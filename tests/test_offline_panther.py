@@ -878,3 +878,35 @@ def test_a_blocked_way_is_a_failed_drive(nav, gate, prompt: str) -> None:
 
 def test_base_is_home(nav, gate) -> None:
     assert goals(tree_of(nav, gate, "Visit the vending machine and then return to base.")) == ["vending_machine", "nrg_entrance"]
+
+
+@pytest.mark.parametrize("prompt, expected", [
+    ("Before heading to the elevator, swing by the staircase.", ["staircase", "elevator"]),
+    ("Before you visit the lab, drop by the vending machine and then the kitchen.",
+     ["vending_machine", "kitchen_entrance", "lab_entrance"]),
+])
+def test_a_sentence_that_opens_with_before_does_that_last(nav, gate, prompt: str, expected: list[str]) -> None:
+    assert goals(tree_of(nav, gate, prompt)) == expected
+
+
+def test_a_wait_each_time_is_part_of_every_round(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Swing past the vending machine twice, pausing 4 seconds each time.")
+    body = json.dumps(tree["root"])
+    assert "RetryUntilSuccessful" not in body and "ForceFailure" not in body, tree["root"]
+    assert ("Wait", {"seconds": 4.0}) in [(s, {k: v for k, v in p.items() if k == "seconds"}) for s, p in skills(tree)]
+
+
+def test_a_failure_in_the_next_sentence_is_of_the_fallback_drive(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Head for the lab. If you can't reach it, try the kitchen. If that doesn't work either, come home.")
+    assert goals(tree) == ["lab_entrance", "kitchen_entrance", "nrg_entrance"]
+
+
+@pytest.mark.parametrize("prompt, timeout", [
+    ("Drive to the vending machine and remain there until a person turns up.", None),
+    ("Go to the staircase and stay there until someone shows up, but no longer than 45 seconds.", 45.0),
+])
+def test_staying_until_someone_comes_waits_there(nav, gate, prompt: str, timeout: float | None) -> None:
+    tree = tree_of(nav, gate, prompt)
+    waits = [p for s, p in skills(tree) if s == "WaitForDetection"]
+    assert len(waits) == 1 and waits[0].get("timeout") == timeout, skills(tree)
+    assert "ReactiveFallback" not in json.dumps(tree["root"]), tree["root"]

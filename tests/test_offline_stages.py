@@ -735,3 +735,38 @@ def test_moving_a_thing_back_returns_it_to_where_it_was(synth, runner) -> None:
                  {"must_place_category_at": {"category": "snacks", "location": "pantry"}})
     placed_at = [n["params"]["target_location"] for n in walk(result.tree["root"]) if n.get("action") == "navigate"]
     assert "table" in placed_at and placed_at[-1] == "pantry", placed_at
+
+
+def test_the_same_place_is_where_the_errand_before_went_not_this_clauses_source(synth, runner) -> None:
+    result = run(synth, runner, "Carry the snacks from the pantry to the desk, and then the soda from the fridge to the same place.",
+                 {"must_place_category_at": [{"category": "snacks", "location": "desk"},
+                                             {"category": "soda", "location": "desk"}]})
+    gone = [n["params"]["target_location"] for n in walk(result.tree["root"]) if n.get("action") == "navigate"]
+    assert gone[-1] == "desk", gone
+
+
+def test_the_other_one_of_a_kind_is_the_instance_not_yet_taken(synth, runner) -> None:
+    result = run(synth, runner, "Bring the waste from the bin over to the dumpster, then haul the other waste there as well.",
+                 {"must_place_category_at": {"category": "waste", "location": "dumpster", "count": 2}})
+    assert any("the other waste" in n for n in result.notes), result.notes
+
+
+def test_the_other_one_with_nothing_to_tell_them_apart_is_refused(synth) -> None:
+    refused(synth, "Throw the waste in the dumpster, then the other waste too.", quoting="other waste")
+
+
+def test_bring_with_no_destination_is_to_the_one_who_asked(synth, runner) -> None:
+    result = run(synth, runner, "Could you bring the butter?", {"must_hold_category": "butter", "robot_at": "dining"})
+    assert any("where it was when you asked" in n for n in result.notes), result.notes
+    run(synth, runner, "Bring the snacks over from the pantry, then set them on the desk.",
+        {"must_place_category_at": {"category": "snacks", "location": "desk"}})
+
+
+@pytest.mark.parametrize("prompt", ["Chuck out the waste.", "The bread is on the table. Put it back, please."])
+def test_putting_a_thing_down_where_it_was_just_picked_is_refused(synth, prompt: str) -> None:
+    refused(synth, prompt, quoting="where it picks it up")
+
+
+def test_an_order_passed_on_from_someone_else_is_the_order(synth, runner) -> None:
+    run(synth, runner, "My boss says take the waste to the dumpster.",
+        {"must_place_category_at": {"category": "waste", "location": "dumpster"}})

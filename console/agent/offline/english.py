@@ -44,6 +44,8 @@ SYNONYMS: dict[str, str] = _by_phrase("synonyms")
 TRANSFER_VERBS = _words("transfer_verbs")
 """Verbs that, with a thing and a destination ("move the bread to the table"), mean fetch-and-deliver
 whatever role their contract verb has."""
+TOWARD_SPEAKER = _words("toward_speaker")
+"""Transfer verbs whose destination, when none is said, is the one who asked ("bring the snacks")."""
 BACK_VERBS = _words("back_verbs")
 """Navigation verbs that mean coming back: the robot goes there even if the errand before failed."""
 SEARCH_PLACE_FIRST = _words("search_place_first")

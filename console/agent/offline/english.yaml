@@ -74,6 +74,11 @@ transfer_verbs:
   [bring, carry, deliver, fetch, get, give, hand, hand over, move, relocate, return, take, transfer,
    transport]
 
+# Transfer verbs that, with no destination said, bring the thing to the one who asked ("bring the
+# snacks"); "get"/"grab"/"take" only fetch.
+toward_speaker:
+  [bring, bring back, fetch, go fetch]
+
 # Navigation verbs that mean coming back: the robot goes there even if the errand before failed.
 back_verbs:
   [circle back, come back, get back, go back, head back, make it back, return]
@@ -234,6 +239,8 @@ lead_ins:
    robot could you, robot please, after that, afterwards, alright so, also, and, any chance you could, attempt to, be a dear and,
    be kind enough to, be so kind as to, be sure to, begin by, can you, can you please,
    can you possibly, could you, could you go ahead and, could you please, could you possibly,
+   "(could|can|would|will) you (maybe|perhaps|possibly|kindly|just) (please|)",
+   "(my|your|our|the) (mom|mum|dad|boss|manager|wife|husband|partner|friend|sister|brother|colleague|roommate|flatmate|kid|son|daughter|nurse|doctor|teacher) (says|said|wants you to|asked you to|would like you to|needs you to|told me to tell you to)",
    do me a favor and, do me a favour and, do not forget to, do you mind, erm, feel free to, finally,
    first, go ahead and, good afternoon, good evening, good morning, hello, hey, hey robot, hey there,
    hi, i need, i need you to, i want, i want you to,

@@ -171,6 +171,9 @@ verbs:
   stop by: visit
   stop off at: visit
   swing by: visit
+  swing past: visit
+  pop by: visit
+  pop over to: go
   call at: visit
   call in at: visit
   check on: visit
@@ -233,6 +236,10 @@ verbs:
   come: go
   come over to: go
   hang around: wait
+  remain: wait
+  linger: wait
+  stick around: wait
+  hang about: wait
   hang out: wait
   sit tight: wait
   stand still: wait

@@ -214,10 +214,24 @@ class Planner:
             else:
                 sentences.append([frame])
         for number, sentence in enumerate(sentences):
-            self._sentence(sentence, number)
+            self._sentence(self._before_comes_last(sentence), number)
         self._finish()
         self._honoured(frames)
         return self.top
+
+    @staticmethod
+    def _before_comes_last(frames: list[Frame]) -> list[Frame]:
+        """"Before you go to the elevator, stop by the vending machine": a sentence that opens with
+        what comes later does it after the rest of the sentence (up to a condition of its own)."""
+        first = frames[0] if frames else None
+        leads_later = first is not None and ("before" in first.span.tags or (
+            first.cond is not None and first.cond.kind == "later"))
+        if not leads_later or len(frames) < 2 or any("before" in f.span.tags for f in frames[1:]):
+            return frames
+        end = next((k for k in range(1, len(frames)) if frames[k].cond is not None), len(frames))
+        if end == 1:
+            return frames
+        return [*frames[1:end], first, *frames[end:]]
 
     def _honoured(self, frames: list[Frame]) -> None:
         """Every number the operator said is in the plan (a count, a duration, a distance, an angle) —
@@ -278,6 +292,16 @@ class Planner:
                     container[self.last_frame[1]:self.last_frame[1]] = steps
                 else:
                     container.extend(steps)
+                i += 1
+                continue
+            if frame.has("stop") and not frame.verbs and not frame.destinations and frame.seconds is None \
+                    and nxt is not None and nxt.cond is not None and nxt.cond.lead == "until" and nxt.cond.kind == "seen":
+                container.append(Stay())  # "stay there until someone comes": wait there, not stop driving
+                i += 1
+                continue
+            if self._only_quantity(frame) and frame.bounded and frame.seconds and container \
+                    and isinstance(container[-1], WaitFor) and container[-1].timeout is None:
+                container[-1].timeout = frame.seconds  # "stay until someone comes, but no longer than a minute"
                 i += 1
                 continue
             if self._only_quantity(frame):
@@ -440,14 +464,15 @@ class Planner:
     def _group_end(self, frames: list[Frame], i: int) -> int:
         """Where the steps a condition gates end: at the next condition, or at a "then" that drives
         somewhere new after the gated steps ("if you see someone there, wait until they leave, *then
-        go to the lab*": the lab is visited either way)."""
+        go to the lab*", "... wait until they leave *before going to the lab*": the lab is visited
+        either way)."""
         first = i
         while i < len(frames):
             cond = frames[i].cond
             if cond is not None and cond.kind in ("seen", "unseen", "failed", "otherwise", "pro") \
                     and cond.lead not in ("until", "while"):
                 break
-            if i > first and "then" in frames[i].span.tags and self._drives_on(frames[i]):
+            if i > first and {"then", "before"} & frames[i].span.tags and self._drives_on(frames[i]):
                 break
             i += 1
         return i
@@ -755,6 +780,13 @@ class Planner:
             return out
         if frame.has("allow"):
             return self._allow(frame, container)
+        if frame.has("each_time") and all(v.sense.role in ("backup", "wait") for v in frame.verbs) \
+                and container and isinstance(container[-1], Loop) and container[-1].count > 1 \
+                and not any(isinstance(s, Retry) for s in _all_steps(container[-1])):
+            # "visit the lab three times, waiting 5 seconds each time": part of every round
+            container[-1].body.extend(self._straight("backup", frame) if v.sense.role == "backup"
+                                      else self._wait(frame.seconds or self.d["recovery_wait_s"]) for v in frame.verbs)
+            return out
         if frame.has("each_time") and all(v.sense.role in ("backup", "wait") for v in frame.verbs):
             # "backing up a bit between attempts": the recovery after each failed try
             go = self._last_go(container)
@@ -1258,6 +1290,10 @@ class Planner:
         if cond.kind == "failed":
             if not frames and any(isinstance(a, Retry) for a in self.alternatives):
                 return container  # "retry twice if it fails": said already
+            latest = self.alternatives[-1] if self.alternatives else None
+            if container is self.top and not cond.place and isinstance(latest, Retry) and latest.give_up \
+                    and isinstance(latest.give_up[-1], Go):
+                container = latest.give_up  # "If you can't get there, try the stairs. If that fails too, go home."
             return self._failure(cond, frames, container)
         if cond.kind == "pro" and self.last_until is not None:
             return self._fill(container, frames)

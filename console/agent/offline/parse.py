@@ -162,6 +162,8 @@ class Mention:
     """Things an unnamed quantity leaves out ("anything but the bread")."""
     not_at: list[str] = field(default_factory=list)
     """Places a quantity of things is not taken from ("all the waste, but not the one in the bin")."""
+    other: bool = False
+    """"the other waste": an instance of the category other than the one this command already took."""
 
 
 @dataclass
@@ -670,6 +672,7 @@ class ClauseParser:
         """One chunk -> one clause, or more when a second verb starts mid-way
         ("if there is soda in the pantry bring it")."""
         tokens = _trim_commas(chunk.tokens)
+        self.places_before_clause = list(self.discourse.places)
         clause = Clause(text=" ".join(chunk.tokens), sentence=sentence, markers=set(chunk.markers))
         clause.first = "first" in tokens or "earlier" in chunk.markers
         special = self._operator_forms(clause, tokens)
@@ -1624,6 +1627,7 @@ class ClauseParser:
                               [result.entity.kind], quantifier=quantifier, text=text)
             if mention.kind == "thing":
                 mention.scope = self._modifier_places(core)
+                mention.other = bool({"other", "another"} & set(words)) and result.entity.kind == "category"
                 number = next((n for n in (_number(w) for w in words[:2]) if n), None)
                 if number is not None and result.entity.kind == "category":  # "two pieces of trash"
                     mention.count, mention.quantifier = number, True
@@ -1890,7 +1894,12 @@ class ClauseParser:
             return Mention("here", text=text)
         if not self.discourse.places:
             raise Refusal("I do not know which place 'there' means")
-        return Mention("place", list(self.discourse.places[-1:]), pronoun=True, text=text)
+        before = getattr(self, "places_before_clause", None)
+        # "bring the butter from the fridge to the same place": a place of an earlier clause, not the
+        # one this clause just named
+        names = list((before or self.discourse.places)[-1:])
+        kinds = ["room" if n in self.grounder.vocab.rooms else "location" for n in names]
+        return Mention("place", names, kinds, pronoun=True, text=text)
 
 
 # ---------------------------------------------------------------------------- helpers

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from console.agent.offline.english import TOWARD_SPEAKER
 from console.agent.offline.grounding import Grounder
 from console.agent.offline.lexicon import Lexicon
 from console.agent.offline.parse import Clause, Mention, Refusal
@@ -239,6 +240,8 @@ class Planner:
         self.pending_unnamed: Unnamed | None = None
         """The gripper holds whatever an unnamed pick ("any one thing") found."""
         self.origins: dict[str, str | None] = {}
+        self.taken_from: dict[str, set[str]] = {}
+        """Category -> the places the command named to take it from ("the waste from the desk")."""
         """Thing -> where it was first picked (None: one of several places searched)."""
         self.delivered: dict[str, str] = {}
         """Thing -> the place this plan puts it down at."""
@@ -249,6 +252,7 @@ class Planner:
     # ------------------------------------------------------------------ driver
 
     def plan(self, clauses: list[Clause]) -> list[Item]:
+        self.clauses = clauses
         for clause in clauses:  # where the operator is holds for the whole command
             if clause.role == "operator_at":
                 self._role_operator_at(clause)
@@ -275,6 +279,7 @@ class Planner:
             self._close_branch()
 
     def _clause(self, c: Clause) -> None:
+        self.search_before_clause = self.last_search
         self._operator_in(c)
         vague = [m for m in c.direct if m.kind == "any"]
         if vague and c.role == "belief" and c.markers & {"if", "unless", "while"}:
@@ -608,6 +613,9 @@ class Planner:
             self.notes.append(f"read '{c.text}' as the errand already planned: the {thing} goes to "
                               f"{self.delivered[thing]}")
             return
+        if not dests and thing_m and c.verb is not None and c.verb.text in TOWARD_SPEAKER and not self._put_later(c) \
+                and not any(t in self.delivered for t in self._things(thing_m)):
+            dests = [Mention("operator")]  # "bring the snacks": to the one who asked
         if not thing_m and self.state.holding == UNKNOWN and self._deliver_unnamed(dests):
             return  # "grab whatever is in the pantry, bring it to the table"
         if not thing_m:
@@ -619,6 +627,12 @@ class Planner:
         thing = self._things(thing_m)[0]
         if self.state.holding != thing:
             self._acquire(thing, self._sources(sources, c))
+
+    def _put_later(self, c: Clause) -> bool:
+        """Whether a later clause of the command says where things go ("bring the soda from the fridge,
+        then put it on the desk")."""
+        later = self.clauses[self.clauses.index(c) + 1 :] if c in self.clauses else []
+        return any(k.role == "place" or k.mentions("to") or k.recipient or k.desire for k in later)
 
     def _back_where_it_was(self, c: Clause, thing_m: list[Mention], dests: list[Mention]) -> list[Mention]:
         """Destinations with "back" and "where it was" read: a thing this command already moved goes
@@ -678,6 +692,10 @@ class Planner:
             return
         if thing is None or thing == UNKNOWN:
             raise Refusal(f"I do not know what to put down in '{c.text}': name the object")
+        if self.state.holding != thing and thing in self.delivered and dests \
+                and self.delivered[thing] in self._places(dests[:1], c):
+            self.notes.append(f"'{c.text}': the {thing} is at {self.delivered[thing]} already")
+            return  # "carry the loaf over to the charger and set it down there"
         if self.state.holding != thing:
             self._acquire(thing, self._sources(sources, c), dest=dests[0] if dests else None)
         if dests:
@@ -831,6 +849,8 @@ class Planner:
             holding = "something" if self.state.holding == UNKNOWN else self.state.holding
             raise Refusal(f"the robot holds one object at a time and would still hold {holding} "
                           f"when picking {thing}: say where to put the {holding} first")
+        if sources:
+            self.taken_from.setdefault(thing, set()).update(sources)
         s = self.last_search
         if (s is not None and self.target and self.target[-1] is s and not s.pick
                 and s.thing in (None, thing) and (not sources or set(sources) <= set(s.candidates))):
@@ -951,6 +971,9 @@ class Planner:
         if len(inside) == 1:  # "hide the chips in the garbage room": on the one place there is there
             self.notes.append(f"the {where} has one place to put things, {inside[0]}: the {thing} goes there")
             where = inside[0]
+        if self._just_picked_at(thing, [where]):
+            raise Refusal(f"the robot would put the {thing} down at {where}, right where it picks it up "
+                          f"('{c.text}'): say where it should go")
         if where not in spots:
             if placing:
                 self.notes.append(f"{where} has no surface to put the {thing} on, so the robot "
@@ -992,7 +1015,18 @@ class Planner:
         self.state, self.holding_unnamed, self.pending_unnamed = _State(None, dests[0].names[0]), False, None
         return True
 
+    def _just_picked_at(self, thing: str, places: list[str] | None) -> bool:
+        """Whether the put itself made the robot pick ``thing`` (at ``places``, or wherever it was
+        found) and nothing has moved since: putting it down now would leave it where it was. A pick
+        the operator ordered on its own ("pick up the snacks, then put them back") is what was asked."""
+        last = self.target[-1] if self.target else None
+        return isinstance(last, Search) and last.pick and last.thing == thing and last is not self.search_before_clause and (
+            places is None or list(last.candidates) == places)
+
     def _place_here(self, thing: str) -> None:
+        if self._just_picked_at(thing, None):
+            raise Refusal(f"the robot would put the {thing} down right where it picks it up: say where it "
+                          "should go")
         here = self.state.here
         spots = set(self.vocab.spawns) | set(self.spawn_locations)
         if here is not None and here not in spots:
@@ -1189,8 +1223,22 @@ class Planner:
         out: list[str] = []
         for m in mentions:
             if m.kind == "thing":
-                out.extend(m.names)
+                out.extend(self._other_instance(n, m) if m.other else n for n in m.names)
         return out
+
+    def _other_instance(self, category: str, m: Mention) -> str:
+        """"Then take the other waste there too": the one instance the robot last saw somewhere else
+        than where this command took that category from; refused when that is not one object."""
+        instances = self.g.instances(category)
+        taken = self._inside(self.taken_from.get(category, set()))
+        if len(instances) < 2 or not taken:
+            raise Refusal(f"I do not know which {category} '{m.text}' means: say where it is")
+        others = [i for i in instances if not set(self.robot.places_of(i, self.vocab.spawn_parents)) & taken]
+        if len(others) != 1:
+            raise Refusal(f"I do not know which {category} '{m.text}' means: say where it is")
+        seen = self.robot.places_of(others[0], self.vocab.spawn_parents)
+        self.notes.append(f"read '{m.text}' as the {category} the robot last saw at {', '.join(seen)}")
+        return others[0]
 
     def _places(self, mentions: list[Mention], c: Clause) -> list[str]:
         """Place names of mentions; "everywhere" is every place that can hold objects."""
