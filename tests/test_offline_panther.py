@@ -910,3 +910,44 @@ def test_staying_until_someone_comes_waits_there(nav, gate, prompt: str, timeout
     waits = [p for s, p in skills(tree) if s == "WaitForDetection"]
     assert len(waits) == 1 and waits[0].get("timeout") == timeout, skills(tree)
     assert "ReactiveFallback" not in json.dumps(tree["root"]), tree["root"]
+
+
+@pytest.mark.parametrize("prompt, expected", [
+    ("Drive to the staircase, the lab and the elevator, in the opposite order.", ["elevator", "lab_entrance", "staircase"]),
+    ("Tour the vending machine and then the kitchen, the other way round.", ["kitchen_entrance", "vending_machine"]),
+])
+def test_the_stops_in_reverse_order(nav, gate, prompt: str, expected: list[str]) -> None:
+    tree = tree_of(nav, gate, prompt)
+    assert goals(tree) == expected and "BackUp" not in [s for s, _ in skills(tree)], skills(tree)
+
+
+def test_a_sighting_at_a_place_is_checked_there(nav, gate) -> None:
+    tree = tree_of(nav, gate, "If there's a backpack at the vending machine, come home; otherwise wait there.")
+    names = [s for s, _ in skills(tree)]
+    assert goals(tree)[0] == "vending_machine" and names.index("Navigate") < names.index("CheckDetection"), skills(tree)
+
+
+def test_after_you_get_somewhere_goes_there_first(nav, gate) -> None:
+    assert goals(tree_of(nav, gate, "After you reach the elevator, spin once and come back.")) == ["elevator", "nrg_entrance"]
+
+
+def test_a_condition_after_a_step_gates_that_step(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Turn half a circle if there's a chair in front of you, otherwise head to the lab.")
+    root = tree["root"]
+    assert root.get("type") == "Fallback" or "Fallback" in json.dumps(root)[:60], root
+    first = json.dumps(root).index("CheckDetection")
+    assert first < json.dumps(root).index("Spin") < json.dumps(root).index("lab_entrance"), root
+
+
+def test_a_blocked_place_with_no_drive_before_is_tried_first(nav, gate) -> None:
+    tree = tree_of(nav, gate, "If the lab is unreachable, go to the kitchen instead.")
+    assert goals(tree) == ["lab_entrance", "kitchen_entrance"] and "Fallback" in json.dumps(tree["root"])
+
+
+def test_until_a_duration_passes_is_a_time_limit(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Keep circling between the elevator and the stairs until three minutes have passed.")
+    assert "Timeout" in json.dumps(tree["root"]) and "180000" in json.dumps(tree["root"]), tree["root"]
+
+
+def test_a_stop_on_the_way_comes_before_the_destination(nav, gate) -> None:
+    assert goals(tree_of(nav, gate, "Head over to the lab, stopping at the staircase along the way.")) == ["staircase", "lab_entrance"]

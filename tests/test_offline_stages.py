@@ -770,3 +770,30 @@ def test_putting_a_thing_down_where_it_was_just_picked_is_refused(synth, prompt:
 def test_an_order_passed_on_from_someone_else_is_the_order(synth, runner) -> None:
     run(synth, runner, "My boss says take the waste to the dumpster.",
         {"must_place_category_at": {"category": "waste", "location": "dumpster"}})
+
+
+def test_only_in_front_of_the_verb_keeps_the_order(synth, runner) -> None:
+    run(synth, runner, "Only take the snacks to the desk if they're in the pantry.",
+        {"must_place_category_at": {"category": "snacks", "location": "desk"}})
+
+
+def test_a_put_ruled_out_at_one_place_keeps_its_thing_for_the_next(synth, runner) -> None:
+    run(synth, runner, "Don't leave the bread on the desk, leave it on the table.",
+        {"must_place_category_at": {"category": "bread", "location": "table"}})
+
+
+def test_the_door_is_the_door_of_the_place_just_named(synth, runner) -> None:
+    result = run(synth, runner, "Stow the butter in the fridge and shut the door.",
+                 {"must_place_category_at": {"category": "butter", "location": "fridge"}})
+    assert any(n.get("action") == "close" for n in walk(result.tree["root"])), result.tree
+
+
+def test_a_wish_for_two_things_in_two_places_is_two_errands(synth, runner) -> None:
+    run(synth, runner, "I'd love the butter on the desk and the bread on the table.",
+        {"must_place_category_at": [{"category": "butter", "location": "desk"}, {"category": "bread", "location": "table"}]})
+
+
+def test_emptying_the_place_just_described(synth, runner) -> None:
+    result = run(synth, runner, "The bin in the office is overflowing, empty it into the dumpster.",
+                 {"must_place_category_at": {"category": "waste", "location": "dumpster"}})
+    assert any("remark" in n for n in result.notes), result.notes

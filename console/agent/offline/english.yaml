@@ -249,7 +249,7 @@ lead_ins:
    i would like you to, i would love for you to,
    is there any chance you could, "it would be (great|nice|lovely|helpful|good|wonderful) if you (could|would|can|)",
    "(is it|would it be|will it be|could it be) (possible|ok|okay|alright|all right|fine) (for you|) to",
-   just, kindly, lastly, let us, make sure that you, make sure to, make sure you, mind, mission,
+   just, only, kindly, lastly, let us, make sure that you, make sure to, make sure you, mind, mission,
    next, now, oh, ok, ok so, okay, okay so, once done, please, please go ahead and, proceed to,
    remember to, right so, robot, so, start by, task, the last step is to, the next step is to,
    the task is to, then, time to, to begin, to start, try and, try to, uh, um, we need to,

@@ -140,7 +140,7 @@ class NavigationSynthesizer:
     def _prepare(self, tokens: list[str]) -> list[str]:
         """"than" typed for "then"; "the next visitor", "the second lap" kept in one piece; "the west
         and east ends of the hallway" said as both ends."""
-        tokens = self._purpose_of_visitor(_both_ends(tokens))
+        tokens = self._duration_passes(self._purpose_of_visitor(_both_ends(tokens)))
         out: list[str] = []
         confusables = self.lexicon.data.get("confusables", {})
         for i, token in enumerate(tokens):
@@ -192,6 +192,25 @@ class NavigationSynthesizer:
             glued.append(out[i])
             i += 1
         return glued
+
+    def _duration_passes(self, tokens: list[str]) -> list[str]:
+        """"until two minutes pass", "till 30 seconds are up": for that long (a time limit, not a
+        condition on something seen)."""
+        units = {w for words in self.lexicon.data["units"].values() for w in words}
+        passing = {("pass",), ("passes",), ("have", "passed"), ("has", "passed"), ("are", "up"), ("is", "up"),
+                   ("go", "by"), ("goes", "by"), ("elapse",), ("elapses",), ("are", "over"), ("is", "over"),
+                   ("have", "gone", "by"), ("run", "out")}
+        out = list(tokens)
+        for i in range(len(out)):
+            if out[i] not in ("until", "till"):
+                continue
+            unit = next((k for k in range(i + 2, min(i + 6, len(out))) if out[k] in units), None)
+            if unit is None:
+                continue
+            tail = next((p for p in passing if tuple(out[unit + 1 : unit + 1 + len(p)]) == p), None)
+            if tail is not None:
+                return [*out[:i], "for", *out[i + 1 : unit + 1], *out[unit + 1 + len(tail) :]]
+        return out
 
     # ------------------------------------------------------------------ segmenting
 

@@ -122,10 +122,6 @@ filler:
   - at any point
   - at any time
   - at some point
-  - along the way
-  - on the way
-  - on your way
-  - on the way there
   - as you go
 
 # Leave to do what the clause next to it says ("turn if you need to"): not a condition, not a command.
@@ -709,6 +705,11 @@ ordinals: {first: 1, second: 2, third: 3, fourth: 4, fifth: 5, sixth: 6, seventh
 # Staying where it is: "don't drive anywhere", "just turn in place".
 # "... the kitchen entrance and then the lab, doing a full turn at each": the action after every stop of
 # the tour just said, not once at the end.
+# A stop made during the drive just said ("..., stopping at the vending machine on the way").
+on_the_way: [on the way, on your way, along the way, on the way there, en route]
+# The stops said in the opposite order ("visit A, B and C, in reverse order").
+reverse_order: ["(in|) (reverse|the reverse|opposite|the opposite|backwards|backward|inverse|the inverse) order",
+                "(in|) (reverse|the reverse|the opposite order)", "the other way round", "the other way around"]
 at_each: [at each, at each one, at each stop, at every stop, at each of them, at both, at both of them,
           at each place, at each waypoint, at each of those, at every one, at every place, at each of the stops,
           everywhere you stop, wherever you stop, at each point]
@@ -839,6 +840,11 @@ in_the_way: [in the way, in your way, in front of you, in your path, on your pat
 # Predicates that say the seen one has left: "until they leave".
 leave:
   - leave
+  - pass
+  - pass by
+  - go past
+  - walk past
+  - go by
   - leaves
   - left
   - have left

@@ -186,7 +186,8 @@ class ClauseReader:
                 ("exclude", "exclude"), ("in_place", "in_place"), ("periodic", "periodic"), ("pan", "pan"),
                 ("each_time", "each_time"), ("in_that_time", "in_that_time"), ("in_way", "in_the_way"),
                 ("forever", "forever"), ("attempt", "attempt"), ("allow", "allow"), ("bound", "bound"),
-                ("at_each", "at_each"))]
+                ("at_each", "at_each"), ("reverse_order", "reverse_order"),
+                ("on_the_way", "on_the_way"))]
         self.phrase_kinds = [(kind, {p: " ".join(p) for p in _inflected([" ".join(k) for k in table])}
                               if kind in ("stop", "resume", "give_up") else table) for kind, table in self.phrase_kinds]
         self.sorted_kinds = [(kind, sorted(table, key=len, reverse=True)) for kind, table in self.phrase_kinds]
@@ -386,6 +387,10 @@ class ClauseReader:
                 and self._quantity(tokens, i)[0] == "seconds":
             return Cond("delay", words[-1]), i  # "after 20 seconds, go to the kitchen"
         verb = self.lx.verb_at(tokens, i) if i < len(tokens) else None
+        if verb is None and words and words[-1] in ("after", "before") and tokens[i : i + 1] == ["you"] \
+                and self.lx.verb_at(tokens, i + 1) is not None:
+            # "after you get to the staircase, ...": that is done first
+            return Cond("earlier" if words[-1] == "after" else "later", words[-1]), i + 1
         if words and words[-1] in ("after", "before") and verb is not None and verb[2]:
             # "return home after visiting the kitchen": that is done first
             return Cond("earlier" if words[-1] == "after" else "later", words[-1]), i

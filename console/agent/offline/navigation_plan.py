@@ -219,6 +219,20 @@ class Planner:
         self._honoured(frames)
         return self.top
 
+    def _reverse_last(self, container: list[Step], frame: Frame) -> None:
+        """The stops just said, in the opposite order: the drives of the clause before (or the body of
+        its round)."""
+        last = container[-1]
+        if isinstance(last, Loop) and all(isinstance(s, Go) for s in last.body):
+            last.body.reverse()
+            return
+        k = len(container)
+        while k > self.sentence_begin and isinstance(container[k - 1], Go):
+            k -= 1
+        if len(container) - k < 2:
+            raise Refusal(f"I did not understand which stops '{frame.text}' turns round: list them before it")
+        container[k:] = container[k:][::-1]
+
     @staticmethod
     def _before_comes_last(frames: list[Frame]) -> list[Frame]:
         """"Before you go to the elevator, stop by the vending machine": a sentence that opens with
@@ -294,6 +308,16 @@ class Planner:
                     container.extend(steps)
                 i += 1
                 continue
+            if frame.has("on_the_way") and frame.cond is None and frame.destinations and container \
+                    and isinstance(container[-1], Go) and all(v.sense.role == "navigate" for v in frame.verbs):
+                # "go to the elevator, stopping at the vending machine on the way": before the elevator
+                container[-1:-1] = [Go(p) for p in self._places(frame)]
+                i += 1
+                continue
+            if frame.flags == {"reverse_order"} and not frame.verbs and not frame.places and container:
+                self._reverse_last(container, frame)  # "visit A, B and C, in reverse order"
+                i += 1
+                continue
             if frame.has("stop") and not frame.verbs and not frame.destinations and frame.seconds is None \
                     and nxt is not None and nxt.cond is not None and nxt.cond.lead == "until" and nxt.cond.kind == "seen":
                 container.append(Stay())  # "stay there until someone comes": wait there, not stop driving
@@ -329,6 +353,14 @@ class Planner:
                 end = self._group_end(frames, i + 2)
                 container = self._reaction(nxt, [frame, *frames[i + 2 : end]], container)
                 i = end
+                continue
+            if frame.cond is None and frame.relative is None and frame.verbs and not self._is_reaction(frame) \
+                    and nxt is not None and nxt.cond is not None and nxt.cond.kind in ("seen", "unseen") \
+                    and nxt.cond.lead == "if" and not self._has_action(nxt) and (
+                        i + 2 >= len(frames) or (frames[i + 2].cond is not None and frames[i + 2].cond.kind == "otherwise")):
+                # "back up a metre if someone is in front of you, otherwise go to the elevator": the
+                # condition gates the step said before it
+                frames = [*frames[:i], nxt, frame, *frames[i + 2 :]]
                 continue
             if frame.relative is not None:
                 end = self._group_end(frames, i + 1)
@@ -549,6 +581,8 @@ class Planner:
                 out[-1:-1] = names  # "go to the vending machine via the kitchen": the kitchen on the way
             else:
                 out.extend(names)
+        if frame.has("reverse_order"):
+            out.reverse()  # "visit A, B and C, in reverse order"
         return out
 
     def _resolve(self, place: Place, frame: Frame, n: int) -> list[str]:
@@ -1254,6 +1288,14 @@ class Planner:
         """A condition and what to do then (the rest of its sentence)."""
         cond = cond_frame.cond
         assert cond is not None
+        where = [p for _, prep, p in cond_frame.places if prep in ("at", "in") and p.kind == "waypoint"]
+        if cond.kind in ("seen", "unseen") and cond.lead == "if" and not cond_frame.verbs and len(where) == 1 \
+                and len(cond_frame.places) == 1:
+            # "if you see a chair at the lab, ...": look there, so go there first
+            go = self._last_go(container)
+            if go is None or go.place != where[0].name or container[-1] is not go:
+                container.append(Go(where[0].name))
+            cond_frame.places = []
         frames = ([cond_frame] if self._has_action(cond_frame) else []) + rest
         if cond.kind == "unseen":
             search = container[-1] if container else None
@@ -1378,6 +1420,10 @@ class Planner:
         go = self._last_go(container)
         if cond.place:
             go = next((g for g in reversed(_gos(self.top)) if g.place == cond.place), None)
+            if go is None and not _gos(self.top) and container is self.top:
+                go = Go(cond.place)  # "if the elevator is blocked, take the stairs": try the elevator first
+                container.append(go)
+                self.notes.append(f"'{cond.words}': the robot tries {cond.place} first")
             if go is None:
                 raise Refusal(f"'{cond.words}': there is no drive to {cond.place} before it")
             if retry is not None and retry.goal is not go:

@@ -417,7 +417,7 @@ class ClauseParser:
         return bool(verdict) and bool(places) and all(n in self.grounder.vocab.rooms or n in self.grounder.vocab.locations
                                                       for n in places) \
             and not self.names_in(verdict) and not any(_match_prep(verdict, i) for i in range(len(verdict))) \
-            and not set(verdict) & {"not", "no", "never", "closed", "open", "shut", "empty", "full", "locked"} \
+            and not set(verdict) & {"not", "no", "never", "closed", "open", "shut", "empty", "locked"} \
             and not any(_number(t) for t in verdict)
 
     def _statement_like(self, tokens: list[str]) -> bool:
@@ -599,7 +599,8 @@ class ClauseParser:
         second clause. Recognised when the first clause has a verb and a prepositional phrase, and
         what follows is a thing with its own prepositional phrase (or just a prepositional phrase)."""
         start = _skip_lead_ins(current, 0)
-        statement = any(t in GOAL_VERBS or t == "goes" for t in current[start:])  # "the bread goes in the fridge"
+        statement = any(t in GOAL_VERBS or t == "goes" for t in current[start:]) \
+            or _is_desire(current)  # "the bread goes in the fridge", "I want the soda on the table"
         if start >= len(current) or (self.lex.match_verb(current, start) is None and not statement):
             return False
         if not any(_match_prep(current, k) for k in range(start + 1, len(current))):
@@ -729,8 +730,10 @@ class ClauseParser:
         more = self._arguments(clause, rest)
         if order:
             self._reorder(clause, order)
-        if clause.negated:  # "grab any one thing, not the soda, and leave *it* on the desk"
+        where_not = clause.role == "place" and bool(clause.args.get("at") or clause.args.get("to"))
+        if clause.negated and not where_not:  # "grab any one thing, not the soda, and leave *it* on the desk"
             self.discourse.things, self.discourse.thing_kinds, self.discourse.unnamed = antecedent
+        # (a put ruled out at one place keeps its thing: "don't put the soda on the table, put *it* on the desk")
         substitute = "instead" in tokens and "otherwise" in clause.markers | set(chunk.markers)
         if (clause.inherited or substitute) and previous is not None and not clause.args.get("to") \
                 and not clause.args.get("at") and any(m.kind == "thing" and not m.pronoun for m in clause.direct):
@@ -1609,6 +1612,12 @@ class ClauseParser:
             return Mention("place", [self.start], text=text)
         if core[0] in PLACE_PRONOUNS and len(core) == 1:
             return self._place_pronoun(core[0], text)
+        if what == "place" and core[-1] in ("door", "doors", "lid") and len(core) > 1:
+            core = core[:-1]  # "the fridge door": the fridge
+        elif what == "place" and core in (["door"], ["doors"], ["lid"]) and self.discourse.places:
+            place = self.discourse.places[-1]  # "put the soda in the fridge and close the door"
+            self.notes.append(f"read '{text}' as the {place}'s")
+            return Mention("place", [place], pronoun=True, text=text)
         while len(core) > 1 and core[-1] in TRAILING:
             core = core[:-1]  # "there either", "it too"
         if len(core) > 1 and core[-1] in PLACE_PRONOUNS:
@@ -2194,9 +2203,13 @@ def _empty_as_move(tokens: list[str]) -> list[str]:
     rest = tokens[1:]
     if rest[:1] == ["out"]:
         rest = rest[1:]
-    if not rest or rest[0] not in DETERMINERS and rest[0] in ("it", "them"):
+    if not rest:
         return tokens
     cut = next((k for k in range(len(rest)) if rest[k] in ("onto", "into", "to", "on", "in") and k > 0), len(rest))
+    if rest[0] in ("it", "them") and cut == 1:
+        return ["move", "everything", "from", "there", *rest[cut:]]  # "the bin is full, empty it into the dumpster"
+    if rest[0] in ("it", "them"):
+        return tokens
     return ["move", "everything", "from", *rest[:cut], *rest[cut:]]
 
 

@@ -971,7 +971,7 @@ class Planner:
         if len(inside) == 1:  # "hide the chips in the garbage room": on the one place there is there
             self.notes.append(f"the {where} has one place to put things, {inside[0]}: the {thing} goes there")
             where = inside[0]
-        if self._just_picked_at(thing, [where]):
+        if self._just_picked_at(thing, [where]) and self.beliefs.get(thing) == [where]:
             raise Refusal(f"the robot would put the {thing} down at {where}, right where it picks it up "
                           f"('{c.text}'): say where it should go")
         if where not in spots:
