@@ -951,3 +951,14 @@ def test_until_a_duration_passes_is_a_time_limit(nav, gate) -> None:
 
 def test_a_stop_on_the_way_comes_before_the_destination(nav, gate) -> None:
     assert goals(tree_of(nav, gate, "Head over to the lab, stopping at the staircase along the way.")) == ["staircase", "lab_entrance"]
+
+
+def test_a_wait_at_every_stop_visits_each(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Linger at each of the entrances for 4 seconds.")
+    assert goals(tree) == ["kitchen_entrance", "lab_entrance", "nrg_entrance"]
+    assert [s for s, _ in skills(tree)].count("Wait") == 3, skills(tree)
+
+
+def test_in_a_loop_repeats(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Drive between the elevator and the staircase in a loop until you spot a chair.")
+    assert "Repeat" in json.dumps(tree["root"]) or "KeepRunningUntilFailure" in json.dumps(tree["root"]), tree["root"]

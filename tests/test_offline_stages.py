@@ -797,3 +797,19 @@ def test_emptying_the_place_just_described(synth, runner) -> None:
     result = run(synth, runner, "The bin in the office is overflowing, empty it into the dumpster.",
                  {"must_place_category_at": {"category": "waste", "location": "dumpster"}})
     assert any("remark" in n for n in result.notes), result.notes
+
+
+def test_a_bare_thing_with_too_in_the_next_sentence_repeats_the_order(synth, runner) -> None:
+    run(synth, runner, "Leave the butter on the desk. The bread as well, and the snacks too.",
+        {"must_place_category_at": [{"category": "butter", "location": "desk"}, {"category": "snacks", "location": "desk"}]})
+
+
+def test_them_after_statements_about_two_things_gathers_both(synth, runner) -> None:
+    run(synth, runner, "The bread is in the pantry. The butter is in the fridge too. Put them both on the desk.",
+        {"must_place_category_at": [{"category": "bread", "location": "desk"}, {"category": "butter", "location": "desk"}]})
+
+
+@pytest.mark.parametrize("prompt", ["Leave the snacks on the table on your way to the closet.",
+                                    "On the way to the closet, leave the snacks on the table."])
+def test_an_errand_on_the_way_comes_before_the_trip(synth, runner, prompt: str) -> None:
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "snacks", "location": "table"}, "robot_at": "closet"})

@@ -571,7 +571,8 @@ next_one:
 
 # Forever: "keep patrolling", "patrol forever".
 forever: [forever, continuously, indefinitely, nonstop, non-stop, endlessly, all day,
-          all the time, constantly, until further notice, until i say stop, until i tell you to stop,
+          all the time, constantly, "(in|on) (a|) (loop|loops)", round and round, over and over, on repeat,
+          until further notice, until i say stop, until i tell you to stop,
           until i say so, until told otherwise, until told to stop, until i call you back, until stopped]
 # Part of a way: no skill drives part of the way to a waypoint (refused, quoted).
 partial: [halfway, half-way, partway, part-way, midway]

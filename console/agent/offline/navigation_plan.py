@@ -710,6 +710,9 @@ class Planner:
                 frame.destinations or "return" in acts):
             frame.count_over = True  # "go to the lab and come back twice": the whole trip
         self._exclusions(frame)
+        each = self._wait_at_each(frame)
+        if each is not None:
+            return each
         if frame.first_place is not None:
             self._first(frame, container)
         if frame.has("stop") and frame.seconds and not frame.seconds_vague and not frame.destinations and (
@@ -1032,8 +1035,25 @@ class Planner:
                 if place.kind == "there":
                     return None  # "watch another 15 seconds there": where it already is
                 resolved = self._resolve(place, frame, 1)
+                if len(resolved) > 1:
+                    raise Refusal(f"I did not understand which one of {', '.join(resolved)} '{place.said}' means "
+                                  f"in '{frame.text}'")
                 return resolved[0]
         return None
+
+    def _wait_at_each(self, frame: Frame) -> list[Step] | None:
+        """"Pause at every waypoint for 3 seconds": a visit to each, with the wait there."""
+        roles = {v.sense.role for v in frame.verbs}
+        if not frame.seconds or not (roles == {"wait"} or not frame.verbs and frame.has("stop")):
+            return None
+        at = [p for _, prep, p in frame.places if prep in ("at", "by", "in") or prep in ("of", "") and frame.has("at_each")]
+        if len(at) != 1 or len(frame.places) != 1 or at[0].kind not in ("all", "group"):
+            return None
+        names = self._resolve(at[0], frame, 1)
+        if len(names) < 2:
+            return None
+        frame.flags.discard("at_each")  # "wait at each of the entrances": said by the visits themselves
+        return [step for name in names for step in (Go(name), self._wait(frame.seconds))]
 
     def _straight(self, role: str, frame: Frame) -> Motion:
         if not self.lx.has(role):

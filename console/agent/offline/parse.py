@@ -221,6 +221,9 @@ class Discourse:
     """The last thing mentioned was an unnamed one ("any one thing"): "it" is what the robot holds."""
     listed: list[str] = field(default_factory=list)
     """The names of the last list the command gave ("the desk, the charger, the table")."""
+    stated: list[str] = field(default_factory=list)
+    """Things named by the statements since the last order ("The soda is on the desk. The snacks are
+    there too."): what a plural "them" gathers."""
 
 
 class ClauseParser:
@@ -480,7 +483,8 @@ class ClauseParser:
         out: list[Clause] = []
         previous: Clause | None = None
         tokens = _unsure(tokens)
-        tokens = _trailing_else(_first_then_tail(_drop_idle_clauses(_interjected_corrections(_enumerator(tokens)))))
+        tokens = _on_the_way(_trailing_else(_first_then_tail(_drop_idle_clauses(_interjected_corrections(
+            _enumerator(tokens))))))
         for chunk in self.split_clauses(_bulk_goals_as_moves(_inverted_condition(tokens))):
             if condition and not out:
                 chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
@@ -507,7 +511,8 @@ class ClauseParser:
                 continue  # "I'll name three spots: the desk, the charger, the table.
             if previous is None and (chunk.markers & {"otherwise", "if_needed"} or _do_the_same(chunk.tokens) is not None
                                      or chunk.tokens[:1] == ["not"] and not self.has_command(chunk.tokens) or (
-                    chunk.markers & {"then", "and"} and not self.has_command(chunk.tokens))):
+                    chunk.markers & {"then", "and"} and not self.has_command(chunk.tokens)) or (
+                    {"too", "also"} & set(chunk.tokens) and not self.has_command(chunk.tokens))):  # "Snacks too."
                 previous = self.last_verbal  # "Get me a soda. If there's none, butter's fine." / "Then the bread."
             try:
                 parsed = self.parse_chunk(chunk, number, previous)
@@ -524,6 +529,11 @@ class ClauseParser:
             for clause in parsed:
                 out.append(clause)
                 self._note_moves(clause)
+                if clause.role == "belief":
+                    self.discourse.stated += [n for m in clause.direct if m.kind == "thing" for n in m.names
+                                              if n not in self.discourse.stated]
+                elif clause.verb is not None:
+                    self.discourse.stated = []
                 if clause.verb is not None:
                     previous = self.last_verbal = clause
         return out
@@ -1893,6 +1903,11 @@ class ClauseParser:
             return Mention("held", pronoun=True, text=text)  # whatever "any one thing" turned out to be
         if not self.discourse.things:
             raise Refusal(f"I do not know what '{text}' refers to: name the object")
+        stated = self.discourse.stated
+        if set(text.split()) & {"them", "both", "they", "those"} and len(self.discourse.things) == 1 \
+                and len(stated) > 1 and self.discourse.things[0] in stated:
+            return Mention("thing", list(stated), [self.grounder.kinds_of.get(n, ["category"])[0] for n in stated],
+                           pronoun=True, quantifier=quantifier, text=text)  # "... The snacks are there too. Bring them"
         return Mention("thing", list(self.discourse.things), list(self.discourse.thing_kinds),
                        pronoun=True, quantifier=quantifier, text=text)
 
@@ -2011,6 +2026,21 @@ def _interjected_corrections(tokens: list[str]) -> list[str]:
         out.append(tokens[i])
         i += 1
     return out
+
+
+def _on_the_way(tokens: list[str]) -> list[str]:
+    """"Drop the soda off at the desk on your way to the charger": the errand, then the trip."""
+    for i in range(len(tokens) - 3):
+        if tokens[i] in ("on", "along") and tokens[i + 1] in ("your", "the") and tokens[i + 2] == "way":
+            k = i + 3 + (tokens[i + 3] == "back")
+            if k < len(tokens) and tokens[k] in ("to", "into"):
+                rest = tokens[k:]
+                cut = next((j for j, t in enumerate(rest) if t in (",", ".", ";", "!", "?", "and", "then")), len(rest))
+                trip, after = rest[:cut], _trim_commas(rest[cut:])
+                if not _trim_commas(tokens[:i]):  # "on your way to the office, put the bread on the table"
+                    return [*after, ",", "then", "go", *trip]
+                return [*_trim_commas(tokens[:i]), *([",", *after] if after else []), ",", "then", "go", *trip]
+    return tokens
 
 
 def _drop_idle_clauses(tokens: list[str]) -> list[str]:

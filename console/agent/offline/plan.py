@@ -673,9 +673,9 @@ class Planner:
             dests = [m for m in dests if m not in sources]
         if (c.recipient or c.desire) and not dests:
             dests.append(Mention("operator"))  # "give me the soda", "I'd like a soda"
-        if len(thing_m) > 1 or any(m.quantifier for m in thing_m) or (
+        if len(thing_m) > 1 or sum(len(m.names) for m in thing_m) > 1 or any(m.quantifier for m in thing_m) or (
                 self.pending and any(m.pronoun for m in thing_m)):
-            self._transfer(c, thing_m, dests, sources)
+            self._transfer(c, thing_m, dests, sources)  # (one mention may name two: "put them both on the desk")
             return
         thing = self._things(thing_m)[0] if thing_m else self.state.holding or self.last_thing
         if c.verb is not None and c.verb.text == "leave" and thing not in (self.state.holding, None) and (
