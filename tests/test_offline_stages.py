@@ -813,3 +813,21 @@ def test_them_after_statements_about_two_things_gathers_both(synth, runner) -> N
                                     "On the way to the closet, leave the snacks on the table."])
 def test_an_errand_on_the_way_comes_before_the_trip(synth, runner, prompt: str) -> None:
     run(synth, runner, prompt, {"must_place_category_at": {"category": "snacks", "location": "table"}, "robot_at": "closet"})
+
+
+def test_a_thing_from_two_places_joined_by_and_is_the_one_at_each(synth, runner) -> None:
+    run(synth, runner, "Gather the waste from the desk and the bin, and dump it all in the dumpster.",
+        {"must_place_category_at": {"category": "waste", "location": "dumpster", "count": 2}})
+
+
+def test_what_the_operator_did_to_a_thing_says_where_it_is_not_where_they_are(synth, runner) -> None:
+    result = run(synth, runner, "I knocked the soda onto the table, could you put it back in the fridge?",
+                 {"must_place_category_at": {"category": "soda", "location": "fridge"}}, variant={"move": {"soda": "table_tabletop"}})
+    assert not any("where you are" in n for n in result.notes), result.notes
+
+
+@pytest.mark.parametrize("prompt", ["Need snacks at the desk asap", "Would you be an angel and take the bread to the table?"])
+def test_short_and_sweet_requests(synth, runner, prompt: str) -> None:
+    location = "desk" if "desk" in prompt else "table"
+    category = "snacks" if "snacks" in prompt else "bread"
+    run(synth, runner, prompt, {"must_place_category_at": {"category": category, "location": location}})

@@ -55,7 +55,7 @@ synonyms:
      lay, slip, throw away,
      throw out, get rid of, dispose of]
   pick:
-    [touch]
+    [touch, gather, round up]
   move:
     [move, relocate, transfer]
   carry:
@@ -240,6 +240,7 @@ lead_ins:
    be kind enough to, be so kind as to, be sure to, begin by, can you, can you please,
    can you possibly, could you, could you go ahead and, could you please, could you possibly,
    "(could|can|would|will) you (maybe|perhaps|possibly|kindly|just) (please|)",
+   "(would you|could you|can you|please|) be (a star|a dear|an angel|a love|a gem|a champ) (and|)",
    "(my|your|our|the) (mom|mum|dad|boss|manager|wife|husband|partner|friend|sister|brother|colleague|roommate|flatmate|kid|son|daughter|nurse|doctor|teacher) (says|said|wants you to|asked you to|would like you to|needs you to|told me to tell you to)",
    do me a favor and, do me a favour and, do not forget to, do you mind, erm, feel free to, finally,
    first, go ahead and, good afternoon, good evening, good morning, hello, hey, hey robot, hey there,

@@ -409,6 +409,16 @@ class ClauseParser:
                 raise refusal
             raise Refusal(f"I did not understand '{text}' ({refusal})")
 
+    def _salient_thing(self, tokens: list[str]) -> None:
+        """A fragment the grammar could not read that names one object still makes it what a later
+        "it"/"them" means ("I spilled my snacks on the desk, could you put them back in the pantry?");
+        the fragment itself is judged at the end like any other."""
+        things = [n for n in self.names_in(tokens) if n in self.grounder.vocab.categories or n in self.grounder.vocab.objects]
+        if len(things) == 1 and not self.has_command(tokens):
+            self.discourse.things = things
+            self.discourse.thing_kinds = self.grounder.kinds_of.get(things[0], ["category"])[:1]
+            self.discourse.unnamed = False
+
     def _opinion(self, tokens: list[str]) -> bool:
         """"The kitchen is a disaster", "the table is a mess": a verdict on a place, with nothing
         after the copula that names, places, counts or negates."""
@@ -525,6 +535,7 @@ class ClauseParser:
                 if tail and not self.has_command(chunk.tokens) and self._bare_list(tail):
                     continue  # "the kitchen has two cupboards, the fridge and the pantry"
                 self.unread.append((chunk.tokens, refusal, set(chunk.markers)))
+                self._salient_thing(chunk.tokens)
                 continue
             for clause in parsed:
                 out.append(clause)
@@ -1007,6 +1018,8 @@ class ClauseParser:
                 clause.role = "noop"
                 self.notes.append(f"read '{' '.join(tokens)}' as saying where {place.names[0] if place else 'it'} is")
                 return [clause]
+        if tokens[0] in ("i", "we") and (start := self._thing_said_of(tokens)) is not None:
+            return self._belief(clause, tokens[start:], subject=None)  # "I spilled my snacks on the desk"
         if tokens[0] == "i" or tokens[:2] == ["we", "are"]:
             return self._operator_at(clause, tokens)
         if tokens[0] == "there" and len(tokens) > 1 and tokens[1] in COPULAS:
@@ -1033,6 +1046,20 @@ class ClauseParser:
             return True  # "the bread, the snacks and the butter go on the table"
         return bool(words) and self.grounder.ground(words, THING + PLACE).entity is not None
 
+    def _thing_said_of(self, tokens: list[str]) -> int | None:
+        """Where an object named before the first place of an "I ..." statement begins ("I spilled *my
+        snacks* on the desk"): the statement says where that object is, not where the operator is."""
+        prep = next((k for k in range(1, len(tokens)) if (hit := _match_prep(tokens, k)) and hit[0] in ("at", "to")), None)
+        if prep is None or tokens[1:2] in (["am"], ["will"], ["was"], ["have"], ["would"]):
+            return None
+        for k in range(1, prep):
+            hit = self.grounder.longest(tokens, k) if tokens[k] not in GENERIC_WORDS else None
+            if hit is not None and any(e.kind in THING for e in hit[1]):
+                while k > 1 and tokens[k - 1] in DETERMINERS:
+                    k -= 1
+                return k
+        return None
+
     def _operator_at(self, clause: Clause, tokens: list[str]) -> list[Clause]:
         clause.role = "operator_at"
         rest = tokens[1:]
@@ -1040,7 +1067,7 @@ class ClauseParser:
             hit = _match_prep(rest, i)
             if hit and hit[0] == "at":
                 np, more = self._np_until_verb(rest[i + hit[1] :])
-                cut = next((k for k in range(1, len(np)) if np[k] in ("and", ",", "but", "so")), None)
+                cut = next((k for k in range(1, len(np)) if np[k] in ("and", ",", "but", "so", "with")), None)
                 if cut is not None and self.grounder.ground(_strip_det(np[:cut]), PLACE).entity is not None:
                     np = np[:cut]  # "I'm stuck in the office and starving"
                 inner = next((k for k in range(1, len(np)) if np[k] in ("in", "on", "at")), None)
@@ -2504,15 +2531,17 @@ def _announcements(clauses: list[Clause]) -> None:
 
 def _desire_object(tokens: list[str]) -> list[str]:
     """What "I want ...", "I'd like ...", "I'd love to have ..." asks for."""
-    rest = tokens[3:] if tokens[1] == "would" else tokens[2:]
+    rest = tokens[1:] if tokens[0] in ("need", "want") else tokens[3:] if tokens[1] == "would" else tokens[2:]
     rest = [t for t in rest if t != "being"]  # "I'd appreciate the soda being moved to the desk"
     return rest[2:] if rest[:2] == ["to", "have"] else rest
 
 
 def _is_desire(tokens: list[str]) -> bool:
-    """"I want the soda on the table" (but not "I want you to ...")."""
+    """"I want the soda on the table", "need soda at desk" (but not "I want you to ...")."""
     if tokens[:2] in (["i", "want"], ["i", "need"], ["we", "want"], ["we", "need"]):
         rest = tokens[2:]
+    elif tokens[:1] in (["need"], ["want"]):
+        rest = tokens[1:]
     elif tokens[:3] in (["i", "would", "like"], ["we", "would", "like"], ["i", "would", "love"], ["we", "would", "love"],
                         ["i", "would", "appreciate"], ["we", "would", "appreciate"], ["i", "would", "prefer"]):
         rest = [t for t in tokens[3:] if t != "being"]

@@ -621,12 +621,26 @@ class Planner:
         if not thing_m:
             thing = self._implicit_thing(c)
             thing_m = [Mention("thing", [thing])]
+        self._each_place(thing_m, sources)
         if dests or len(thing_m) > 1 or any(m.quantifier or m.plural for m in thing_m):
             self._transfer(c, thing_m, dests, sources)
             return
         thing = self._things(thing_m)[0]
         if self.state.holding != thing:
             self._acquire(thing, self._sources(sources, c))
+
+    def _each_place(self, thing_m: list[Mention], sources: list[Mention]) -> None:
+        """"Collect the waste from the desk and the bin": a kind of thing taken from two places joined by
+        "and" (not "or") is the one at each of them."""
+        places = [m for m in sources if m.kind == "place"]
+        if len(places) < 2 or any(m.alternatives for m in places):
+            return
+        for m in thing_m:
+            if m.kind == "thing" and not m.pronoun and not m.quantifier and len(m.names) == 1 \
+                    and len(self.g.instances(m.names[0])) > 1:
+                m.quantifier = True
+                self.notes.append(f"'{m.text}' from {' and '.join(n for p in places for n in p.names)}: "
+                                  f"the {m.names[0]} at each")
 
     def _put_later(self, c: Clause) -> bool:
         """Whether a later clause of the command says where things go ("bring the soda from the fridge,
