@@ -962,3 +962,22 @@ def test_a_wait_at_every_stop_visits_each(nav, gate) -> None:
 def test_in_a_loop_repeats(nav, gate) -> None:
     tree = tree_of(nav, gate, "Drive between the elevator and the staircase in a loop until you spot a chair.")
     assert "Repeat" in json.dumps(tree["root"]) or "KeepRunningUntilFailure" in json.dumps(tree["root"]), tree["root"]
+
+
+def test_a_title_before_a_colon_is_the_topic(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Morning check please: the vending machine, then the lab, and come back.")
+    assert goals(tree) == ["vending_machine", "lab_entrance", "nrg_entrance"]
+    assert any("topic" in n for n in nav.notes), nav.notes
+    looping = tree_of(nav, gate, "Patrol: the elevator and the stairs until you see a chair.")
+    assert "Repeat" in json.dumps(looping["root"]), looping["root"]
+
+
+@pytest.mark.parametrize("prompt", ["When someone turns up at the lab, track them for 8 seconds.",
+                                    "Once a person arrives, follow them with the camera for 8 seconds."])
+def test_tracking_someone_for_a_while_faces_them(nav, gate, prompt: str) -> None:
+    assert "HeadingController" in [s for s, _ in skills(tree_of(nav, gate, prompt))]
+
+
+def test_having_a_quick_look_around_is_a_search(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Pop over to the staircase and have a quick look around for a backpack.")
+    assert goals(tree) == ["staircase"] and "CheckDetection" in [s for s, _ in skills(tree)]

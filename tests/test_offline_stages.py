@@ -690,6 +690,7 @@ def test_a_phrase_pattern_stands_for_every_variant() -> None:
         "if you have a sec", "if you have sec", "if you get a sec", "if you get sec"])
     assert expand("plain words") == ["plain words"]
     assert expand_tables({"k": ["x (a|b)", "y"], "n": 3}) == {"k": ["x a", "x b", "y"], "n": 3}
+    assert expand_tables({"(take|have) a look": "look"}) == {"take a look": "look", "have a look": "look"}
 
 
 @pytest.mark.parametrize("prompt", [
@@ -831,3 +832,14 @@ def test_short_and_sweet_requests(synth, runner, prompt: str) -> None:
     location = "desk" if "desk" in prompt else "table"
     category = "snacks" if "snacks" in prompt else "bread"
     run(synth, runner, prompt, {"must_place_category_at": {"category": category, "location": location}})
+
+
+def test_everything_in_one_place_into_another(synth, runner) -> None:
+    run(synth, runner, "Put whatever's on the desk into the bin.",
+        {"must_place_category_at": {"category": "waste", "location": "bin", "count": 2}})
+
+
+@pytest.mark.parametrize("prompt", ["Leave the butter on the table for lunch later, thanks.",
+                                    "Take the butter and the snacks to the table, one after the other."])
+def test_what_a_thing_is_for_and_how_to_pace_it_are_not_steps(synth, runner, prompt: str) -> None:
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "butter", "location": "table"}})

@@ -140,7 +140,7 @@ class NavigationSynthesizer:
     def _prepare(self, tokens: list[str]) -> list[str]:
         """"than" typed for "then"; "the next visitor", "the second lap" kept in one piece; "the west
         and east ends of the hallway" said as both ends."""
-        tokens = self._duration_passes(self._purpose_of_visitor(_both_ends(tokens)))
+        tokens = self._duration_passes(self._purpose_of_visitor(_both_ends(self._heading(tokens))))
         out: list[str] = []
         confusables = self.lexicon.data.get("confusables", {})
         for i, token in enumerate(tokens):
@@ -192,6 +192,21 @@ class NavigationSynthesizer:
             glued.append(out[i])
             i += 1
         return glued
+
+    def _heading(self, tokens: list[str]) -> list[str]:
+        """"Security sweep please: every waypoint once, ...": a few words before a colon that name no
+        place, number or thing are the topic of what follows, said back in a note."""
+        if ":" not in tokens:
+            return tokens
+        k = tokens.index(":")
+        head, body = tokens[:k], tokens[k + 1 :]
+        if not head or len(head) > 4 or not body or any(ch.isdigit() for t in head for ch in t) or any(
+                self.entities.mention(tokens, i) is not None for i in range(k)) or not any(
+                self.lexicon.verb_at(body, i) is not None for i in range(len(body))) \
+                or self.lexicon.verb_at(head, 0) is not None:
+            return tokens  # (a heading that is the order itself stays: "Patrol: the lab and the kitchen")
+        self.notes.append(f"read '{' '.join(head)}' as the topic of what follows")
+        return body
 
     def _duration_passes(self, tokens: list[str]) -> list[str]:
         """"until two minutes pass", "till 30 seconds are up": for that long (a time limit, not a

@@ -138,6 +138,10 @@ verbs:
   make your way to: go
   keep your camera on: keep facing
   keep the camera on: keep facing
+  "follow (them|him|her|the person|that person) with (the|your) camera": keep facing
+  "(track|keep track of) (them|him|her)": keep facing
+  "(have|take) a (quick|short|brief|good|little|) look around": look around
+  "(have|take) a (quick|short|brief|good|little) look": look around
   point your camera at: keep facing
   point the camera at: keep facing
   do a full turn: spin

@@ -855,7 +855,9 @@ class Planner:
             watch = self.lx.verbs[("watch", "for")]
             other = [Verb(watch, v.pos, v.end) if v.sense.role == "face" else v for v in other]
             frame.verbs = [*nav, *other]
-        if not frame.things and any(v.sense.role == "face" for v in other) and (
+        faced = any(w in ("them", "him", "her", "person") for v in other if v.sense.role == "face"
+                    for w in frame.words[v.pos : v.end])  # "track them for 10 seconds": someone to face
+        if not frame.things and not faced and any(v.sense.role == "face" for v in other) and (
                 frame.seconds is not None or any(p.kind == "there" for p in frame.destinations)):
             # "watch another 15 seconds there": keep watch (there is no one to face yet)
             watch = self.lx.verbs.get(("watch", "for"))

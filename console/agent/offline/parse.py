@@ -1328,7 +1328,13 @@ class ClauseParser:
             if prep == "at" and clause.role == "belief":
                 want, what = SOURCE, "place"
             saved = (list(self.discourse.things), list(self.discourse.thing_kinds), self.discourse.unnamed)
-            mentions = self._coordinated(words, want, what)
+            try:
+                mentions = self._coordinated(words, want, what)
+            except Refusal:
+                if prep != "for" or self._leftover_matters(words):
+                    raise
+                self.notes.append(f"ignored 'for {' '.join(words)}': nothing the robot does")  # "for breakfast"
+                continue
             if prep == "except":  # "everything except the butter, and put *it* on the desk": not the butter
                 self.discourse.things, self.discourse.thing_kinds, self.discourse.unnamed = saved
             if prep == "" and clause.verb is not None and clause.verb.transfer and clause.role == "navigate" \
@@ -2077,8 +2083,8 @@ def _drop_idle_clauses(tokens: list[str]) -> list[str]:
     i = 0
     while i < len(tokens):
         hit = IDLE_PHRASES.match(tokens, i)
-        if hit is not None and (len(hit) < 2 or match_marker(list(hit), 0) is None):
-            hit = None
+        if hit is not None and (len(hit) < 2 or not any(match_marker(list(hit), k) for k in range(len(hit)))):
+            hit = None  # (only phrases the cut at a connective would break: "if you get a chance", "one after the other")
         after = tokens[i + len(hit)] if hit is not None and i + len(hit) < len(tokens) else None
         if hit is not None and (after is None or after in (",", ".", ";", "!", "?")
                                 or match_marker(tokens, i + len(hit)) is not None

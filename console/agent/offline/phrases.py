@@ -32,9 +32,11 @@ def expand_all(phrases: list[str]) -> list[str]:
 
 
 def expand_tables(data: Any) -> Any:
-    """A table with every pattern in its lists written out (dictionary keys are left as they are)."""
+    """A table with every pattern written out: in its lists, and in the keys of its mappings (a
+    pattern key gives each of its phrases the same value)."""
     if isinstance(data, dict):
-        return {key: expand_tables(value) for key, value in data.items()}
+        return {phrase: expand_tables(value) for key, value in data.items()
+                for phrase in (expand(key) if isinstance(key, str) and "(" in key else [key])}
     if isinstance(data, list):
         return [out for item in data for out in (expand(item) if isinstance(item, str) and "(" in item
                                                  else [expand_tables(item)])]

@@ -1118,9 +1118,12 @@ class Planner:
     def _unnamed(self, c: Clause, m: Mention) -> None:
         """An errand for objects the command did not name: from the places it names, to its
         destination; refused when either is missing (the robot would have to guess)."""
-        sources = self._sources([x for x in c.mentions("from", "at") if x.kind == "place"], c) if c.role != "place" \
-            else self._sources([x for x in c.mentions("from") if x.kind == "place"], c)
-        dest_m = [x for x in c.mentions("to", *(("at",) if c.role == "place" else ())) if x.kind in ("place", "operator")]
+        at_is_source = c.role == "place" and not c.mentions("from") and any(x.kind == "place" for x in c.mentions("to"))
+        sources = self._sources([x for x in c.mentions("from", "at") if x.kind == "place"], c) \
+            if c.role != "place" or at_is_source else self._sources([x for x in c.mentions("from") if x.kind == "place"], c)
+        # ("put everything in the bin into the dumpster": the bin is where they are, the dumpster where they go)
+        dest_m = [x for x in c.mentions("to", *(("at",) if c.role == "place" and not at_is_source else ()))
+                  if x.kind in ("place", "operator")]
         if c.recipient and not dest_m:
             dest_m = [Mention("operator")]
         if not sources:
