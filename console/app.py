@@ -374,7 +374,9 @@ class GraftApp(App[None]):
         assert self.session is not None and self.session.contract is not None
         from console.agent.backends import make_agent  # the synthesizers (offline, claude, ollama, ...)
 
-        return _as_agent(make_agent(self.synth_name, self.session.contract))
+        options = {} if self.synth_name == "offline" else {"model": self.settings.synth.model,
+                                                             "limits": self.settings.model}
+        return _as_agent(make_agent(self.synth_name, self.session.contract, **options))
 
     @work(exclusive=True, group="synthesis")
     async def synthesize(self, prompt: str) -> None:

@@ -33,6 +33,12 @@ if TYPE_CHECKING:
     from console.session import RobotSession, RobotTarget
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_REFUSED, EXIT_NEVER_VALID, EXIT_DECLINED = 0, 1, 2, 3, 4, 5
+EXIT_UNFINISHED, EXIT_MODEL = 6, 7
+"""The model ended without a tree or a refusal (chat_only, truncated, turn_limit) / its service
+failed or ran out of time (model_error, timeout)."""
+EXIT_BY_OUTCOME = {"refused": EXIT_REFUSED, "never_valid": EXIT_NEVER_VALID, "chat_only": EXIT_UNFINISHED,
+                   "truncated": EXIT_UNFINISHED, "turn_limit": EXIT_UNFINISHED, "model_error": EXIT_MODEL,
+                   "timeout": EXIT_MODEL, "error": EXIT_USAGE}
 EXIT_INTERRUPTED = 130
 """Ctrl-C, as shells report SIGINT: the robot was told to stop first."""
 SYNTHS = ("offline", "claude", "ollama", "claude-code")
@@ -49,6 +55,8 @@ exit codes:
   3    refused: by the agent, or by the intent check (the reason says what the tree misses)
   4    no valid tree within the retries
   5    declined (or no terminal and no --yes): nothing moved
+  6    the model ended without a tree or a refusal: chat_only, truncated, turn_limit
+  7    the model service failed (model_error) or ran out of time (timeout, --model-timeout)
   130  interrupted (Ctrl-C): the robot was stopped first
 
 The spawned robot's simulator runs as fast as it can unless --realtime is given; an execution
@@ -79,6 +87,27 @@ def add_robot_options(parser: argparse.ArgumentParser, robots: Sequence[str] | N
                         help="bearer token file for --url (or set GRAFT_TOKEN)")
 
 
+def add_model_options(parser: argparse.ArgumentParser) -> None:
+    """Which model a synthesizer asks, and how long one call may take (claude, ollama)."""
+    parser.add_argument("--model", default=None, metavar="NAME",
+                        help="the model the synthesizer asks (claude: claude-sonnet-4-6; ollama: gemma4:31b)")
+    parser.add_argument("--model-timeout", type=float, default=None, metavar="S",
+                        help="wall-clock limit of one model call, retries included (default: the settings', 180)")
+
+
+def model_options(args: argparse.Namespace, synth: str) -> dict[str, Any]:
+    """make_agent options from --model and --model-timeout, on top of the settings' [model]."""
+    if synth == "offline":
+        return {}
+    from console.settings import load_settings
+
+    settings = load_settings()
+    limits = settings.model
+    if getattr(args, "model_timeout", None) is not None:
+        limits = limits.model_copy(update={"timeout_s": args.model_timeout})
+    return {"model": getattr(args, "model", None) or settings.synth.model, "limits": limits}
+
+
 def add_commands(commands: argparse._SubParsersAction, robots: Sequence[str] | None = None) -> None:
     """``tui``, ``run``, ``eval`` and ``replay`` on the ``graft`` argument tree. ``robots``: the
     known robots (the ``graft`` command knows them; the console itself reaches robots only over MCP)."""
@@ -88,6 +117,7 @@ def add_commands(commands: argparse._SubParsersAction, robots: Sequence[str] | N
                               epilog=TUI_EPILOG, formatter_class=formatter)
     tui.add_argument("--synth", default=None, choices=SYNTHS,
                      help="synthesizer (default: the config file's, else offline unless a Claude key or Ollama host is set)")
+    add_model_options(tui)
     add_robot_options(tui, robots)
     tui.set_defaults(handler=tui_command)
 
@@ -108,6 +138,7 @@ def add_commands(commands: argparse._SubParsersAction, robots: Sequence[str] | N
                      help="run the spawned robot's simulator in real time (demos); default: as fast as it can")
     run.add_argument("--no-intent-check", action="store_true",
                      help="do not cross-check the tree with the command (a mismatch is otherwise a refusal)")
+    add_model_options(run)
     add_robot_options(run, robots)
     run.set_defaults(handler=run_handler)
 
@@ -137,6 +168,7 @@ def add_commands(commands: argparse._SubParsersAction, robots: Sequence[str] | N
                           help="the Panther scenario of every task that names none in its world variant")
     evaluate.add_argument("--intent-check", choices=("on", "off"), default=None,
                           help="refuse trees that do not do what the prompt asked (default: on, off for --bts)")
+    add_model_options(evaluate)
     evaluate.set_defaults(handler=eval_handler)
 
     replay = commands.add_parser("replay", help="re-play a logged session (--headless prints it as text)",
@@ -177,6 +209,10 @@ def tui_command(args: argparse.Namespace) -> int:
             setattr(settings.robot, field, value)
     if args.no_rootstocks:
         settings.robot.rootstocks = False
+    if args.model:
+        settings.synth.model = args.model
+    if args.model_timeout is not None:
+        settings.model.timeout_s = args.model_timeout
     try:
         target = target_from_settings(settings)
     except OSError as exc:
@@ -255,7 +291,7 @@ def eval_command(args: argparse.Namespace) -> int:
                             retries=args.retries, workers=max(1, args.workers), robot=args.robot, world=args.world,
                             scenario=args.scenario, scenario_robots=list(getattr(args, "scenario_robots", None) or []),
                             bts=str(args.bts) if args.bts else None, timeout_s=args.timeout, ray_address=args.ray,
-                            intent_check=intent)
+                            intent_check=intent, model=args.model, model_timeout_s=args.model_timeout)
         try:
             by_robot(suites, config)
         except ValueError as exc:
@@ -302,7 +338,8 @@ async def run_command(args: argparse.Namespace) -> int:
     err = Console(stderr=True, highlight=False, soft_wrap=True)
     quiet = args.json
     record: dict[str, Any] = {"prompt": args.prompt, "synth": None, "outcome": None, "reason": None, "attempts": 0,
-                              "tree": None, "intent": None, "result": None, "world_after": None}
+                              "tree": None, "intent": None, "result": None, "world_after": None, "usage": {},
+                              "model_error": None}
     log = None if args.no_log else SessionLog(args.log)
     errlog = _server_errlog(log)
     show = _event_printer(out, quiet)
@@ -310,6 +347,10 @@ async def run_command(args: argparse.Namespace) -> int:
     def emit(kind: str, data: dict[str, Any]) -> None:
         if log is not None:
             log.append(kind, data)
+        if kind == "model_reply":  # kept as it comes, so an error or Ctrl-C still reports what was spent
+            record["usage"] = dict(data.get("total") or {})
+        elif kind == "attempt_submitted":
+            record["attempts"] = max(record["attempts"], int(data.get("n") or 0))
         show(kind, data)
 
     try:
@@ -322,10 +363,12 @@ async def run_command(args: argparse.Namespace) -> int:
             await session.start_scenario()
             record["synth"] = synth = args.synth or default_synth()
             emit("command", {"prompt": args.prompt, "synth": synth})
-            agent = make_agent(synth, session.contract)
+            agent = make_agent(synth, session.contract, **model_options(args, synth))
             outcome = await run_agent(session, agent, args.prompt, max_retries=args.retries, on_event=emit,
                                       intent_check="off" if args.no_intent_check else "refuse")
-            record.update(outcome=outcome.kind, reason=outcome.reason, attempts=outcome.attempts, tree=outcome.tree)
+            record.update(outcome=outcome.kind, reason=outcome.reason, attempts=outcome.attempts, tree=outcome.tree,
+                          usage=outcome.usage,
+                          model_error=outcome.model_error.model_dump() if outcome.model_error else None)
             if outcome.intent is not None:
                 record["intent"] = {"cross_checked": outcome.intent.cross_checked,
                                     "mismatches": [m.message for m in outcome.intent.mismatches],
@@ -376,8 +419,9 @@ async def _horizon(session: RobotSession) -> float | None:
 
 
 def _finish_without_tree(err: Console, args: argparse.Namespace, record: dict[str, Any], outcome: AgentOutcome) -> int:
-    if outcome.kind == "refused":
-        return _emit(args, record, EXIT_REFUSED, err, f"refused: {outcome.reason}")
+    if outcome.kind != "never_valid":
+        return _emit(args, record, EXIT_BY_OUTCOME.get(outcome.kind, EXIT_USAGE), err,
+                     f"{outcome.kind}: {outcome.reason}")
     record["errors"] = outcome.errors
     lines = "; ".join(f"{e.get('code')} {e.get('node')}: {e.get('message')}" for e in outcome.errors[:5])
     return _emit(args, record, EXIT_NEVER_VALID, err, f"no valid tree after {outcome.attempts} attempts: {lines}")
@@ -474,7 +518,7 @@ def _emit(args: argparse.Namespace, record: dict[str, Any], code: int, out: Cons
 
 #: The events ``graft run`` prints as they happen, and their colour (the session log holds them all).
 _SHOWN = {"attempt_errors": "red", "attempt_valid": "green", "disconnected": "yellow", "reconnected": "green",
-          "tick": "", "result": ""}
+          "tick": "", "result": "", "model_call": "dim", "model_retry": "yellow", "model_truncated": "yellow"}
 
 
 def _event_printer(out: Console, quiet: bool):

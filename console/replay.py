@@ -94,6 +94,15 @@ def describe_event(kind: str, data: dict[str, Any]) -> str | None:
                 f"{error_text(errors[0] if errors else {})}{more}")
     if kind == "attempt_valid":
         return f"attempt {d.get('n')}: valid, tree_id {str(d.get('tree_id'))[:12]}"
+    if kind == "model_call":
+        room = f", up to {d['max_tokens']} tokens" if d.get("max_tokens") else ""
+        return f"asking {d.get('model')} (turn {d.get('turn')}{room})…"
+    if kind == "model_retry":
+        return str(d.get("line") or f"{d.get('service')}: {d.get('message')}; retrying in {d.get('wait_s')} s")
+    if kind == "model_truncated":
+        if d.get("retry"):
+            return f"the model's reply was cut off at {d.get('limit')} tokens: asking again with {d.get('room')}"
+        return f"the model's reply was cut off again at {d.get('limit')} tokens"
     if kind == "synthesis_finished":
         if d.get("kind") == "not_started":
             return None  # nothing was tried: the notice before it said why

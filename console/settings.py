@@ -59,9 +59,40 @@ class SynthSettings(_Section):
     Claude key or an Ollama host is configured)."""
     max_retries: int = Field(default=5, ge=0, le=20)
     """Repairs allowed after a rejected tree."""
+    model: str | None = None
+    """The model the synthesizer asks (claude: e.g. claude-sonnet-4-6; ollama: e.g. gemma4:31b);
+    None: the backend's default (or GRAFT_CLAUDE_MODEL / GRAFT_OLLAMA_MODEL)."""
     intent_check: bool = True
     """Cross-check every tree with the command (console/agent/intent.py) and show what does not
     match as a warning on the confirmation; False skips the check."""
+
+
+class ModelSettings(_Section):
+    """How long a model service may take, and how its trouble is retried (Claude and Ollama alike).
+
+    The limits are wall-clock limits enforced around the SDK call, not per read, so a server that
+    never answers or trickles one byte a second ends the call in time.
+    """
+
+    timeout_s: float = Field(default=180.0, gt=0)
+    """Wall-clock limit of one model call, retries and their waits included (``--model-timeout``)."""
+    synthesis_timeout_s: float = Field(default=900.0, gt=0)
+    """Wall-clock limit of one whole synthesis (every model call and tool call of one command)."""
+    retries: int = Field(default=4, ge=0, le=20)
+    """Retries of a model call that failed in a way worth retrying (429, 5xx, 529, Ollama's 503,
+    a reset connection)."""
+    backoff_s: float = Field(default=1.0, ge=0)
+    """The first wait before a retry; it doubles with each retry, with random jitter."""
+    backoff_max_s: float = Field(default=20.0, ge=0)
+    """The longest wait between two tries that the backoff itself chooses."""
+    retry_after_cap_s: float = Field(default=30.0, ge=0)
+    """The longest ``retry-after`` obeyed: a service asking for more is retried after this."""
+    max_tool_calls: int = Field(default=8, ge=1)
+    """Tool calls run per model turn; the rest are answered with an error that says so."""
+    text_cap: int = Field(default=2000, ge=80)
+    """Characters of model text (a reason, a reply) kept on screen, in ``--json`` and in the log."""
+    max_request_bytes: int = Field(default=8_000_000, ge=10_000)
+    """A conversation that grows past this many bytes of JSON is not sent again."""
 
 
 class ExecutionSettings(_Section):
@@ -77,6 +108,7 @@ class Settings(_Section):
     appearance: AppearanceSettings = Field(default_factory=AppearanceSettings)
     robot: RobotSettings = Field(default_factory=RobotSettings)
     synth: SynthSettings = Field(default_factory=SynthSettings)
+    model: ModelSettings = Field(default_factory=ModelSettings)
     execution: ExecutionSettings = Field(default_factory=ExecutionSettings)
     keymap: dict[str, str] = Field(default_factory=dict)
     """Binding id -> keys, e.g. {"graft.cancel" = "ctrl+k"}; see the footer for the ids."""

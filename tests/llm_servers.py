@@ -7,8 +7,10 @@ responses it was given, in order, and *records* every request, so a test can ass
 sent (the tools offered, the tool results fed back). Requests that the real service would reject
 (a tool_use without its tool_result, a missing model) are rejected the same way.
 
-A script entry is a response body (dict), a ``(status, body)`` pair, or a callable that receives
-the request JSON and returns either.
+A script entry is a response body (dict), a ``(status, body)`` pair, a :class:`Raw` reply (any
+bytes, any headers: an HTML page, invalid UTF-8, a ``retry-after``), a misbehaving connection
+(:class:`Hang`, :class:`Trickle`, :class:`Reset`), or a callable that receives the request JSON and
+returns any of these. ``repeat`` keeps answering with the last entry once the script is spent.
 """
 
 from __future__ import annotations
@@ -18,12 +20,50 @@ import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+import socket
+import struct
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from itertools import count
 from typing import Any
 
 Body = dict[str, Any]
-Reply = Body | tuple[int, Body]
+
+
+@dataclass(frozen=True)
+class Raw:
+    """A reply sent byte for byte: ``body`` as it is, with ``headers`` (e.g. ``retry-after``)."""
+
+    status: int = 200
+    body: bytes = b""
+    content_type: str = "application/json"
+    headers: dict[str, str] = field(default_factory=dict)
+
+    @classmethod
+    def json(cls, status: int, body: Any, **headers: str) -> Raw:
+        return cls(status, json.dumps(body).encode(), headers={k.replace("_", "-"): v for k, v in headers.items()})
+
+
+@dataclass(frozen=True)
+class Hang:
+    """Read the request, then say nothing for ``seconds`` (a server that never answers)."""
+
+    seconds: float = 60.0
+
+
+@dataclass(frozen=True)
+class Trickle:
+    """Send ``reply`` one byte every ``interval`` seconds (every read succeeds; the whole never ends)."""
+
+    reply: Raw
+    interval: float = 1.0
+
+
+@dataclass(frozen=True)
+class Reset:
+    """Close the connection with a TCP reset instead of answering (a proxy or a server that died)."""
+
+
+Reply = Body | tuple[int, Body] | Raw | Hang | Trickle | Reset
 ScriptEntry = Reply | Callable[[Body], Reply]
 
 
@@ -43,9 +83,11 @@ class ScriptedServer:
 
     script: list[ScriptEntry] = field(default_factory=list)
     requests: list[Recorded] = field(default_factory=list)
+    repeat: bool = False
 
     def __post_init__(self) -> None:
         self._lock = threading.Lock()
+        self.stopping = threading.Event()
         self._httpd: ThreadingHTTPServer | None = None
         self._thread: threading.Thread | None = None
 
@@ -71,15 +113,37 @@ class ScriptedServer:
                                     {k.lower(): v for k, v in self.headers.items()}, body)
                 with server._lock:
                     server.requests.append(recorded)
-                status, reply = server.route(recorded)
-                data = json.dumps(reply).encode()
-                self.send_response(status)
-                self.send_header("Content-Type", "application/json")
-                self.send_header("Content-Length", str(len(data)))
-                for key, value in server.extra_headers().items():
+                self._answer(server.route(recorded))
+
+            def _answer(self, reply: Any) -> None:
+                if isinstance(reply, Hang):
+                    server.stopping.wait(reply.seconds)
+                    self.close_connection = True
+                    return
+                if isinstance(reply, Reset):
+                    self.connection.setsockopt(socket.SOL_SOCKET, socket.SO_LINGER, struct.pack("ii", 1, 0))
+                    self.close_connection = True
+                    return
+                trickle = reply.interval if isinstance(reply, Trickle) else None
+                raw = reply.reply if isinstance(reply, Trickle) else reply
+                if not isinstance(raw, Raw):
+                    status, body = raw
+                    raw = Raw(status, json.dumps(body).encode())
+                self.send_response(raw.status)
+                self.send_header("Content-Type", raw.content_type)
+                self.send_header("Content-Length", str(len(raw.body)))
+                for key, value in {**server.extra_headers(), **raw.headers}.items():
                     self.send_header(key, value)
                 self.end_headers()
-                self.wfile.write(data)
+                if trickle is None:
+                    self.wfile.write(raw.body)
+                    return
+                for i in range(len(raw.body)):
+                    if server.stopping.wait(trickle):
+                        self.close_connection = True
+                        return
+                    self.wfile.write(raw.body[i:i + 1])
+                    self.wfile.flush()
 
             do_GET = do_POST = do_DELETE = do_HEAD = _handle
 
@@ -90,6 +154,7 @@ class ScriptedServer:
         return self
 
     def __exit__(self, *exc: object) -> None:
+        self.stopping.set()  # a hanging or trickling answer gives up, so shutdown does not wait for it
         if self._httpd is not None:
             self._httpd.shutdown()
             self._httpd.server_close()
@@ -104,19 +169,19 @@ class ScriptedServer:
 
     # --- scripting ----------------------------------------------------------------------
 
-    def route(self, request: Recorded) -> tuple[int, Body]:
+    def route(self, request: Recorded) -> Any:
         raise NotImplementedError
 
     def extra_headers(self) -> dict[str, str]:
         return {}
 
-    def next_reply(self, request: Body) -> tuple[int, Body] | None:
+    def next_reply(self, request: Body) -> Any:
         with self._lock:
             if not self.script:
                 return None
-            entry = self.script.pop(0)
+            entry = self.script[0] if self.repeat and len(self.script) == 1 else self.script.pop(0)
         reply = entry(request) if callable(entry) else entry
-        return reply if isinstance(reply, tuple) else (200, reply)
+        return (200, reply) if isinstance(reply, dict) else reply
 
     def bodies(self, path: str) -> list[Body]:
         """The JSON bodies of the requests to ``path``, in order."""
@@ -158,14 +223,14 @@ class AnthropicServer(ScriptedServer):
     ``api_key``: the key the server accepts, as x-api-key or a bearer token (401 otherwise).
     """
 
-    def __init__(self, script: list[ScriptEntry], api_key: str = "sk-ant-test") -> None:
-        super().__init__(script=list(script))
+    def __init__(self, script: list[ScriptEntry], api_key: str = "sk-ant-test", repeat: bool = False) -> None:
+        super().__init__(script=list(script), repeat=repeat)
         self.api_key = api_key
 
     def extra_headers(self) -> dict[str, str]:
         return {"request-id": f"req_{next(_ids):024d}", "anthropic-organization-id": "test"}
 
-    def route(self, request: Recorded) -> tuple[int, Body]:
+    def route(self, request: Recorded) -> Any:
         if request.method != "POST" or request.path != "/v1/messages":
             return api_error(404, "not_found_error", f"{request.method} {request.path} not found")
         if self.key_of(request) != self.api_key:
@@ -223,6 +288,9 @@ def check_messages_request(body: Any) -> str | None:
                 return f"messages.{i}: unexpected tool_use_id in tool_result blocks: {', '.join(sorted(answered - pending))}"
             pending = set()
         else:
+            for j, block in enumerate(blocks):
+                if block.get("type") == "tool_use" and not isinstance(block.get("input"), dict):
+                    return f"messages.{i}.content.{j}.tool_use.input: Input should be a valid dictionary"
             pending = {b["id"] for b in blocks if b.get("type") == "tool_use"}
     return None
 
@@ -245,11 +313,12 @@ def chat(content: str = "", *calls: tuple[str, Body], model: str = "gemma4:31b",
 class OllamaServer(ScriptedServer):
     """``POST /api/chat`` and ``GET /api/tags`` for the models it has (404 for any other model)."""
 
-    def __init__(self, script: list[ScriptEntry], models: tuple[str, ...] = ("gemma4:31b",)) -> None:
-        super().__init__(script=list(script))
+    def __init__(self, script: list[ScriptEntry], models: tuple[str, ...] = ("gemma4:31b",),
+                 repeat: bool = False) -> None:
+        super().__init__(script=list(script), repeat=repeat)
         self.models = models
 
-    def route(self, request: Recorded) -> tuple[int, Body]:
+    def route(self, request: Recorded) -> Any:
         if request.method == "GET" and request.path == "/api/tags":
             return 200, {"models": [{"name": m, "model": m, "modified_at": "2026-01-01T00:00:00Z", "size": 1,
                                      "digest": "0" * 64, "details": {"format": "gguf", "family": "gemma"}}

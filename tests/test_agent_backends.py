@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import socket
 import sys
 from pathlib import Path
@@ -89,7 +90,10 @@ async def test_claude_reads_the_contract_repairs_from_the_gate_and_stops_when_va
     assert (outcome.synth, outcome.attempts, outcome.valid_at_1) == ("claude", 2, False)
     assert outcome.tree == GOOD and outcome.tree_id
     assert outcome.history[0].errors[0]["code"] == "unknown_vocabulary"
-    assert outcome.usage == {"input_tokens": 100 + 900 + 100, "output_tokens": 60}
+    assert outcome.usage == {"input_tokens": 100 + 900 + 100, "output_tokens": 60, "cache_read_input_tokens": 0,
+                             "cache_creation_input_tokens": 0}
+    assert [a.usage["input_tokens"] for a in outcome.history] == [100 + 900, 100], "tokens per attempt"
+    assert [t["turn"] for t in outcome.turns] == [1, 2, 3], "tokens per model turn"
     assert len(server.calls) == 3, "the agent stops as soon as the gate accepts a tree"
 
     first = server.calls[0]
@@ -147,7 +151,7 @@ async def test_claude_tools_outside_the_synthesis_set_are_refused_as_tool_errors
     (result,) = tool_results(server.calls[1])
     assert result["is_error"] is True
     assert "execute_bt is not available while synthesizing" in result["content"]
-    assert outcome.kind == "refused" and outcome.attempts == 0
+    assert outcome.kind == "chat_only" and outcome.attempts == 0, "words without a tree are not a refusal"
     state = await fresh.call("get_world_state")
     assert state["held_category"] is None
 
@@ -170,7 +174,7 @@ async def test_claude_stops_after_max_turns(fresh: RobotSession) -> None:
     with AnthropicServer(script, api_key=KEY) as server:
         outcome = await run_agent(fresh, claude(server, max_turns=2), PROMPT)
     assert len(server.calls) == 2
-    assert outcome.kind == "refused" and outcome.notes == ["max_turns 2 reached"]
+    assert outcome.kind == "turn_limit" and outcome.notes == ["max_turns 2 reached"]
 
 
 async def test_claude_without_an_api_key_is_a_clear_error(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -183,8 +187,10 @@ async def test_claude_without_an_api_key_is_a_clear_error(monkeypatch: pytest.Mo
 async def test_claude_with_a_wrong_key_is_a_clear_error(fresh: RobotSession) -> None:
     with AnthropicServer([], api_key=KEY) as server:
         agent = ClaudeAgent(api_key="sk-ant-wrong", base_url=server.url, max_retries=0)
-        with pytest.raises(AgentError, match="refused the key in ANTHROPIC_API_KEY"):
-            await run_agent(fresh, agent, PROMPT)
+        outcome = await run_agent(fresh, agent, PROMPT)
+    assert outcome.kind == "model_error" and "refused the key in ANTHROPIC_API_KEY" in (outcome.reason or "")
+    assert outcome.model_error is not None
+    assert (outcome.model_error.status, outcome.model_error.error_type) == (401, "authentication_error")
 
 
 async def test_claude_reads_key_model_and_base_url_from_the_environment(monkeypatch: pytest.MonkeyPatch,
@@ -212,6 +218,8 @@ async def test_ollama_reads_the_contract_repairs_and_sends_without_executing(fre
     assert (outcome.synth, outcome.attempts, outcome.valid_at_1) == ("ollama", 2, False)
     assert outcome.tree == GOOD and outcome.tree_id
     assert outcome.usage == {"input_tokens": 600, "output_tokens": 90}
+    assert [a.usage for a in outcome.history] == [{"input_tokens": 400, "output_tokens": 60},
+                                                  {"input_tokens": 200, "output_tokens": 30}]
     assert len(server.calls) == 3
 
     first = server.calls[0]
@@ -245,9 +253,9 @@ async def test_ollama_reads_the_contract_repairs_and_sends_without_executing(fre
 async def test_ollama_missing_model_says_how_to_pull_it(fresh: RobotSession) -> None:
     with OllamaServer([], models=("gemma3:4b", "qwen3:8b")) as server:
         agent = make_agent("ollama", host=server.url, model="gemma4:31b")
-        with pytest.raises(AgentError) as info:
-            await run_agent(fresh, agent, PROMPT)
-    message_ = str(info.value)
+        outcome = await run_agent(fresh, agent, PROMPT)
+    assert outcome.kind == "model_error" and outcome.model_error and outcome.model_error.status == 404
+    message_ = outcome.reason or ""
     assert "ollama pull gemma4:31b" in message_
     assert "gemma3:4b, qwen3:8b" in message_ and server.url in message_
 
@@ -257,8 +265,9 @@ async def test_ollama_unreachable_server_is_a_clear_error(fresh: RobotSession) -
         probe.bind(("127.0.0.1", 0))
         port = probe.getsockname()[1]
     agent = OllamaAgent(host=f"http://127.0.0.1:{port}")
-    with pytest.raises(AgentError, match="cannot reach the Ollama server at http://127.0.0.1:.*ollama serve.*OLLAMA_HOST"):
-        await run_agent(fresh, agent, PROMPT)
+    outcome = await run_agent(fresh, agent, PROMPT)
+    assert outcome.kind == "model_error"
+    assert re.search("cannot reach the Ollama server at http://127.0.0.1:.*ollama serve.*OLLAMA_HOST", outcome.reason or "")
 
 
 async def test_ollama_refusal_and_host_from_the_environment(monkeypatch: pytest.MonkeyPatch,
@@ -315,7 +324,8 @@ async def test_refusal_parsing() -> None:
 
     tools: Any = NoAttempts()
     assert final_reply("REFUSE: no speech skill", tools).model_dump() == \
-        {"text": "no speech skill", "refused": True, "notes": []}
+        {"text": "no speech skill", "ending": "refused", "notes": [], "error": None}
+    assert final_reply("I would rather chat about it.", tools).ending == "chat_only"
     assert final_reply("Thinking...\n**REFUSE:** no arm\nsorry", tools).text == "no arm sorry"
     assert final_reply("", tools).text == "the agent submitted no tree"
 
@@ -410,8 +420,8 @@ async def test_claude_code_refusal(fake_claude: Any, fresh: RobotSession) -> Non
 
 async def test_claude_code_that_hangs_is_stopped(fake_claude: Any, fresh: RobotSession) -> None:
     fake_claude([], sleep=30)
-    with pytest.raises(AgentError, match="did not finish within 1 s"):
-        await run_agent(fresh, make_agent("claude-code", timeout_s=1), PROMPT)
+    outcome = await run_agent(fresh, make_agent("claude-code", timeout_s=1), PROMPT)
+    assert outcome.kind == "timeout" and "did not finish within 1 s" in (outcome.reason or "")
 
 
 async def test_claude_code_endpoint_requires_its_token(fresh: RobotSession) -> None:

@@ -37,11 +37,17 @@ def make_agent(name: str, contract: ContractView | None = None, **options: Any) 
 
     ``contract`` is needed by ``offline`` only (tool-using models read the contract through the
     robot's tools themselves). ``options`` go to the backend's constructor, e.g. ``model=``,
-    ``max_turns=``, ``base_url=`` (claude), ``host=`` (ollama). Raises :class:`AgentError` when
+    ``max_turns=``, ``base_url=`` (claude), ``host=`` (ollama), ``limits=`` (a
+    :class:`console.settings.ModelSettings`; default: the console settings' ``[model]``). Raises :class:`AgentError` when
     a backend cannot run here (no API key, no CLI) and ``ValueError`` for an unknown name.
     """
     options = {key: value for key, value in options.items() if value is not None}
+    if name in ("claude", "ollama", "claude-code") and "limits" not in options:
+        from console.settings import load_settings
+
+        options["limits"] = load_settings().model  # the config file's [model] section, GRAFT_MODEL__* on top
     if name == "offline":
+        options.pop("model", None)  # the offline synthesizer has no model to choose
         if contract is None:
             raise ValueError("the offline synthesizer needs the robot's contract (session.contract)")
         from console.agent.offline import OfflineSynthesizer

@@ -28,8 +28,11 @@ from pathlib import Path
 from typing import Any
 
 from console.agent.loop import AgentReply, RobotTools
-from console.agent.tooluse import AgentError, ToolSpec, agent_tools, final_reply, system_prompt, task_prompt
+from console.agent.tooluse import (AgentError, ToolSpec, agent_tools, final_reply, system_prompt, task_prompt,
+                                   turn_limit)
+from console.agent.modelcall import ModelError, ModelFailure
 from console.session import RobotError
+from console.settings import ModelSettings
 
 #: Name of the MCP server in the generated config; Claude Code calls its tools mcp__robot__<tool>.
 SERVER_NAME = "robot"
@@ -45,16 +48,20 @@ class ClaudeCodeAgent:
     """``claude -p`` in print mode, with the robot's synthesis tools as its only MCP server."""
 
     name = "claude-code"
+    service = "Claude Code"
 
     def __init__(self, model: str | None = None, cli: str | None = None, max_turns: int = 30,
-                 timeout_s: float = 600.0, extra_args: list[str] | None = None) -> None:
+                 timeout_s: float | None = None, extra_args: list[str] | None = None,
+                 limits: ModelSettings | None = None) -> None:
         self.cli = cli or os.environ.get("GRAFT_CLAUDE_CODE_CLI") or "claude"
         self.executable = shutil.which(self.cli)
         if self.executable is None:
             raise AgentError(NOT_INSTALLED.format(cli=self.cli))
         self.model = model or os.environ.get("GRAFT_CLAUDE_CODE_MODEL") or None
         self.max_turns = max_turns
-        self.timeout_s = timeout_s
+        self.limits = limits if limits is not None else ModelSettings()
+        # one process runs the whole synthesis: the synthesis' limit is its limit
+        self.timeout_s = timeout_s if timeout_s is not None else self.limits.synthesis_timeout_s
         self.extra_args = list(extra_args or [])
 
     def command(self, prompt: str, tools: RobotTools, specs: list[ToolSpec], config: Path) -> list[str]:
@@ -97,7 +104,9 @@ class ClaudeCodeAgent:
             out, err = await asyncio.wait_for(process.communicate(), timeout=self.timeout_s)
         except asyncio.TimeoutError:
             await _kill(process)
-            return "", f"Claude Code did not finish within {self.timeout_s:g} s and was stopped", -1
+            raise ModelFailure("timeout", ModelError(
+                service=self.service, error_type="timeout",
+                message=f"Claude Code did not finish within {self.timeout_s:g} s and was stopped")) from None
         except asyncio.CancelledError:
             await _kill(process)
             raise
@@ -119,10 +128,11 @@ class ClaudeCodeAgent:
         text = str(result.get("result") or "")
         if result.get("is_error") and not tools.attempts and not text.strip():
             raise AgentError(f"Claude Code failed: {result.get('subtype') or 'error'}")
-        if result.get("subtype") == "error_max_turns":
-            notes.append(f"max_turns {self.max_turns} reached")
         if tools.valid is not None:
             return AgentReply(text=text.strip() or f"valid tree accepted (tree_id {tools.valid.tree_id})", notes=notes)
+        if result.get("subtype") == "error_max_turns":
+            reply = turn_limit(text, self.max_turns, tools)
+            return reply.model_copy(update={"notes": notes + reply.notes})
         return final_reply(text, tools, notes=notes)
 
 

@@ -2,8 +2,12 @@
 
 Every tree an agent submits to the robot's gate (validate_bt, or send_to_robot) is an *attempt*;
 Valid@1 means the very first one passed. The loop allows ``1 + max_retries`` attempts, then the
-robot tools refuse more. The outcome is one of: a valid tree (with its tree_id), a refusal (the
-agent submitted nothing and said why), or never-valid (with the last errors).
+robot tools refuse more. The outcome says what happened, in one vocabulary for ``graft run``,
+``graft eval``, the log and the console (:data:`OUTCOMES`): a valid tree (with its tree_id), an
+explicit refusal (the model's REFUSE: line, the API's refusal stop reason, or the intent check),
+never-valid (with the last errors), or what kept the model from finishing: it only chatted, its
+reply was cut off, it ran out of turns, its service failed, or it ran out of time. Only
+``refused`` is a refusal: an answer in words is not one.
 
 Two kinds of agents fit this loop:
 
@@ -24,6 +28,7 @@ outcome for the confirmation to show (the console), ``"off"`` skips the check.
 
 from __future__ import annotations
 
+import asyncio
 import time
 from collections.abc import Callable
 from typing import Any, Literal, Protocol
@@ -31,11 +36,32 @@ from typing import Any, Literal, Protocol
 from pydantic import BaseModel, Field
 
 from console.agent.intent import IntentReport, cross_check
+from console.agent.modelcall import ModelError, ModelFailure, cap_text, unexpected
 from console.contract_view import ContractView
 from console.session import RobotError, RobotSession
 
 EventSink = Callable[[str, dict[str, Any]], None]
 IntentMode = Literal["refuse", "warn", "off"]
+Ending = Literal["done", "refused", "chat_only", "truncated", "turn_limit", "model_error", "timeout", "error"]
+"""How an agent stopped: ``done`` (a tree was accepted, or it gave up after trying), or why not
+(``error``: the robot failed under it)."""
+OutcomeKind = Literal["valid", "refused", "never_valid", "chat_only", "truncated", "turn_limit", "model_error",
+                      "timeout", "error"]
+OUTCOMES: dict[str, str] = {
+    "valid": "a tree passed the gate (and the intent check, where it refuses)",
+    "refused": "an explicit refusal: the model's REFUSE: line, the API's refusal stop reason, the intent check",
+    "never_valid": "trees were submitted, none passed the gate within the attempts",
+    "chat_only": "the model answered in words: no tree and no refusal",
+    "truncated": "the model's reply was cut off (max_tokens / length), even with more room",
+    "turn_limit": "the model used all its turns without finishing",
+    "model_error": "the model service failed, or answered something that is not a reply",
+    "timeout": "the model call or the synthesis took longer than its wall-clock limit",
+    "error": "the robot failed during synthesis",
+}
+"""Every outcome kind and what it means (the README's table says the same)."""
+#: Outcomes in which the model did not finish its job: failures of their own, never refusals.
+MODEL_FAILURES = ("chat_only", "truncated", "turn_limit", "model_error", "timeout")
+USAGE_KEYS = ("input_tokens", "output_tokens", "cache_read_input_tokens", "cache_creation_input_tokens")
 
 #: Tools an agent may call while synthesizing. Execution, cancel and reset are the operator's.
 AGENT_TOOLS = ("get_skill_library", "get_bt_operators", "get_rootstocks", "get_world_vocabulary",
@@ -55,14 +81,21 @@ class Attempt(BaseModel):
     warnings: list[dict[str, Any]] = Field(default_factory=list)
     normalized: dict[str, Any] | None = None
     ms: float = 0.0
+    usage: dict[str, int] = Field(default_factory=dict)
+    """The tokens the model spent on the turns that led to this attempt (since the previous one)."""
 
 
 class AgentReply(BaseModel):
-    """What an agent says when it stops: free text, and whether it declines the task."""
+    """What an agent says when it stops: free text, and how it stopped."""
 
     text: str = ""
-    refused: bool = False
+    ending: Ending = "done"
     notes: list[str] = Field(default_factory=list)
+    error: ModelError | None = None
+
+    @property
+    def refused(self) -> bool:
+        return self.ending == "refused"
 
 
 class AgentOutcome(BaseModel):
@@ -70,7 +103,7 @@ class AgentOutcome(BaseModel):
 
     prompt: str
     synth: str
-    kind: Literal["valid", "refused", "never_valid"]
+    kind: OutcomeKind
     tree: Any = None
     normalized: dict[str, Any] | None = None
     tree_id: str | None = None
@@ -82,9 +115,14 @@ class AgentOutcome(BaseModel):
     notes: list[str] = Field(default_factory=list)
     synthesis_ms: float = 0.0
     usage: dict[str, int] = Field(default_factory=dict)
+    """Tokens over the whole synthesis: input, output, cache read and cache write."""
+    turns: list[dict[str, Any]] = Field(default_factory=list)
+    """One entry per model turn: ``{turn, stop_reason, usage}``."""
     history: list[Attempt] = Field(default_factory=list)
     intent: IntentReport | None = None
     """The intent check's verdict on the valid tree (None when it did not run)."""
+    model_error: ModelError | None = None
+    """What the model service did (model_error, timeout): the service, its HTTP status, its error type."""
 
 
 class RobotTools:
@@ -96,6 +134,8 @@ class RobotTools:
         self.on_event = on_event
         self.attempts: list[Attempt] = []
         self.usage: dict[str, int] = {}
+        self.turns: list[dict[str, Any]] = []
+        self._unattributed: dict[str, int] = {}
 
     @property
     def contract(self) -> ContractView:
@@ -112,8 +152,23 @@ class RobotTools:
         return self.max_attempts - len(self.attempts)
 
     def record_usage(self, **tokens: int) -> None:
+        """Add tokens to the synthesis' totals and to the next attempt's share."""
         for key, value in tokens.items():
-            self.usage[key] = self.usage.get(key, 0) + int(value or 0)
+            amount = _tokens(value)
+            self.usage[key] = self.usage.get(key, 0) + amount
+            self._unattributed[key] = self._unattributed.get(key, 0) + amount
+
+    def model_turn(self, turn: int, usage: dict[str, Any] | None, stop_reason: str | None = None,
+                   **extra: Any) -> None:
+        """One model reply: its tokens are counted (a reply without usage counts nothing and says
+        so) and logged as a ``model_reply`` event, so the accounting survives an error or Ctrl-C."""
+        tokens = {key: _tokens((usage or {}).get(key)) for key in USAGE_KEYS if (usage or {}).get(key) is not None}
+        self.record_usage(**tokens)
+        entry = {"turn": turn, "stop_reason": stop_reason, "usage": tokens, **extra}
+        if usage is None:
+            entry["note"] = "the reply carried no usage"
+        self.turns.append(entry)
+        self.on_event("model_reply", {**entry, "total": dict(self.usage)})
 
     async def submit(self, tree: Any, format: str = "json") -> Attempt:
         """Submit a tree to the gate (validate_bt: a dry run, nothing moves)."""
@@ -154,7 +209,8 @@ class RobotTools:
         attempt = Attempt(n=n, tree=tree, format=fmt, valid=bool(verdict.get("valid")),
                           tree_id=verdict.get("tree_id"), errors=list(verdict.get("errors", [])),
                           warnings=list(verdict.get("warnings", [])), normalized=verdict.get("tree"),
-                          ms=round((time.perf_counter() - started) * 1000, 2))
+                          ms=round((time.perf_counter() - started) * 1000, 2), usage=dict(self._unattributed))
+        self._unattributed = {}
         self.attempts.append(attempt)
         if attempt.valid:
             self.on_event("attempt_valid", {"n": n, "tree_id": attempt.tree_id, "warnings": attempt.warnings,
@@ -196,7 +252,7 @@ class TreeSynthesizerAgent:
             synthesis = self.synthesizer.synthesize(prompt, feedback, world=world)
             notes = list(getattr(synthesis, "notes", []) or [])
             if synthesis.tree is None:
-                return AgentReply(text=synthesis.refusal or "no tree", refused=True, notes=notes)
+                return AgentReply(text=synthesis.refusal or "no tree", ending="refused", notes=notes)
             fmt = getattr(synthesis, "format", None) or tools.contract.format
             attempt = await tools.submit(synthesis.tree, fmt)
             if attempt.valid:
@@ -208,27 +264,66 @@ class TreeSynthesizerAgent:
 
 
 async def run_agent(session: RobotSession, agent: Agent, prompt: str, max_retries: int = 5,
-                    on_event: EventSink | None = None, intent_check: IntentMode = "refuse") -> AgentOutcome:
+                    on_event: EventSink | None = None, intent_check: IntentMode = "refuse",
+                    synthesis_timeout_s: float | None = None) -> AgentOutcome:
     """One command through the loop, then the intent check on its tree. Never raises for a
-    robot-side refusal or a bad tree."""
+    robot-side refusal, a bad tree, or anything the model or its service does: a failure inside a
+    backend is an outcome (``model_error``, ``timeout``), never a traceback. ``synthesis_timeout_s``
+    (default: the agent's ``limits.synthesis_timeout_s``, when it has limits) bounds the whole
+    synthesis. Ctrl-C (a cancellation) still ends it, after ``synthesis_finished`` is logged with
+    the tokens and attempts spent so far."""
     sink = on_event or (lambda kind, data: None)
     if session.contract is None:
         session.contract = await session.fetch_contract()
     tools = RobotTools(session, max_attempts=1 + max_retries, on_event=sink)
     sink("synthesis_started", {"prompt": prompt, "synth": agent.name, "max_attempts": tools.max_attempts})
+    limits = getattr(agent, "limits", None)
+    deadline = synthesis_timeout_s if synthesis_timeout_s is not None else getattr(limits, "synthesis_timeout_s", None)
+    text_cap = int(getattr(limits, "text_cap", 2000) or 2000)
     started = time.perf_counter()
     try:
-        reply = await agent.run(prompt, tools)
-    except RobotError as exc:
-        reply = AgentReply(text=str(exc))
+        reply = await _run_bounded(agent, prompt, tools, deadline)
+    except asyncio.CancelledError:
+        elapsed = round((time.perf_counter() - started) * 1000, 2)
+        sink("synthesis_finished", {"kind": "interrupted", "attempts": len(tools.attempts), "tree_id": None,
+                                    "valid_at_1": bool(tools.attempts and tools.attempts[0].valid),
+                                    "reason": "interrupted by the operator", "ms": elapsed,
+                                    "usage": dict(tools.usage), "notes": []})
+        raise
     elapsed = round((time.perf_counter() - started) * 1000, 2)
-    outcome = _outcome(prompt, agent.name, tools, reply, elapsed)
+    outcome = _outcome(prompt, agent.name, tools, reply, elapsed, text_cap)
     if outcome.kind == "valid" and intent_check != "off":
         outcome = await check_outcome(outcome, tools, intent_check, sink)
     sink("synthesis_finished", {"kind": outcome.kind, "attempts": outcome.attempts, "tree_id": outcome.tree_id,
                                 "valid_at_1": outcome.valid_at_1, "reason": outcome.reason, "ms": elapsed,
-                                "usage": outcome.usage, "notes": outcome.notes})
+                                "usage": outcome.usage, "notes": outcome.notes,
+                                "model_error": outcome.model_error.model_dump() if outcome.model_error else None})
     return outcome
+
+
+async def _run_bounded(agent: Agent, prompt: str, tools: RobotTools, deadline_s: float | None) -> AgentReply:
+    """``agent.run`` within the synthesis deadline; every way it can fail becomes a reply."""
+    service = getattr(agent, "service", None) or agent.name
+    try:
+        async with asyncio.timeout(deadline_s):
+            return await agent.run(prompt, tools)
+    except TimeoutError:
+        if deadline_s is None:
+            error = unexpected(service, TimeoutError("a timeout inside the backend"))
+            return AgentReply(text=error.message, ending="model_error", error=error)
+        error = ModelError(service=service, error_type="timeout",
+                           message=f"the synthesis took longer than {deadline_s:g} s (its wall-clock limit)")
+        return AgentReply(text=error.message, ending="timeout", error=error)
+    except ModelFailure as exc:
+        return AgentReply(text=exc.error.message, ending=exc.kind, error=exc.error)
+    except RobotError as exc:
+        return AgentReply(text=str(exc), ending="error")
+    except Exception as exc:  # noqa: BLE001 - an AgentError mid-run, or a bug in a backend: an outcome
+        if type(exc).__name__ == "AgentError":
+            error = ModelError(service=service, error_type="AgentError", message=str(exc))
+        else:
+            error = unexpected(service, exc)
+        return AgentReply(text=error.message, ending="model_error", error=error)
 
 
 async def check_outcome(outcome: AgentOutcome, tools: RobotTools, mode: IntentMode, sink: EventSink) -> AgentOutcome:
@@ -245,16 +340,33 @@ async def check_outcome(outcome: AgentOutcome, tools: RobotTools, mode: IntentMo
     return outcome.model_copy(update=update)
 
 
-def _outcome(prompt: str, synth: str, tools: RobotTools, reply: AgentReply, elapsed_ms: float) -> AgentOutcome:
+def _outcome(prompt: str, synth: str, tools: RobotTools, reply: AgentReply, elapsed_ms: float,
+             text_cap: int = 2000) -> AgentOutcome:
     common = dict(prompt=prompt, synth=synth, attempts=len(tools.attempts), synthesis_ms=elapsed_ms,
-                  usage=dict(tools.usage), history=list(tools.attempts), notes=reply.notes,
+                  usage=dict(tools.usage), turns=list(tools.turns), history=list(tools.attempts),
+                  notes=[cap_text(note, text_cap) or "" for note in reply.notes], model_error=reply.error,
                   valid_at_1=bool(tools.attempts and tools.attempts[0].valid))
+    reason = cap_text(reply.text, text_cap)
     valid = tools.valid
     if valid is not None:
         return AgentOutcome(kind="valid", tree=valid.tree, normalized=valid.normalized, tree_id=valid.tree_id,
                             format=valid.format, **common)
-    if not tools.attempts:
-        return AgentOutcome(kind="refused", reason=reply.text or "the agent submitted no tree", **common)
-    last = tools.attempts[-1]
-    return AgentOutcome(kind="never_valid", tree=last.tree, errors=last.errors, format=last.format,
-                        reason=reply.text or None, **common)
+    last = tools.attempts[-1] if tools.attempts else None
+    tried = dict(tree=last.tree, errors=last.errors, format=last.format) if last is not None else {}
+    if reply.ending == "refused":
+        return AgentOutcome(kind="refused", reason=reason or "the agent refused without a reason", **common)
+    if reply.ending in MODEL_FAILURES and not (reply.ending == "chat_only" and last is not None):
+        return AgentOutcome(kind=reply.ending, reason=reason or reply.ending, **tried, **common)
+    if reply.ending == "error":
+        return AgentOutcome(kind="error", reason=reason, **tried, **common)
+    if last is None:
+        return AgentOutcome(kind="chat_only", reason=reason or "the agent submitted no tree", **common)
+    return AgentOutcome(kind="never_valid", reason=reason or None, **tried, **common)
+
+
+def _tokens(value: Any) -> int:
+    """A token count from a reply, whatever it holds (None, a string, a float): never raises."""
+    try:
+        return max(0, int(value or 0))
+    except (TypeError, ValueError):
+        return 0

@@ -4,16 +4,24 @@ The same loop as the Claude agent over Ollama's wire format: the robot's tools a
 ``{"type": "function", "function": {name, description, parameters}}``, the model answers with
 ``message.tool_calls``, and each result goes back as a ``{"role": "tool", "tool_name": ...}``
 message. The paper ran Gemma4:31b this way.
+
+Calls go through :func:`console.agent.modelcall.call_model` (a wall-clock deadline, the one retry
+policy: Ollama's 503 "server busy" and reset connections are retried). A reply cut off by the
+context (``done_reason: length``) is retried once with twice the context, and the model told.
 """
 
 from __future__ import annotations
 
+import json
 import os
 from typing import Any
 
 from console.agent.loop import AgentReply, RobotTools
-from console.agent.tooluse import (AgentError, agent_tools, call_tool, final_reply, should_stop, system_prompt,
-                                   task_prompt)
+from console.agent.modelcall import (ModelError, ModelFailure, ServiceTrouble, call_model, check_request_size,
+                                     unexpected, with_overrides)
+from console.agent.tooluse import (agent_tools, call_tool, final_reply, over_the_cap, should_stop, system_prompt,
+                                   task_prompt, truncation_note, turn_limit)
+from console.settings import ModelSettings
 
 DEFAULT_MODEL = "gemma4:31b"
 DEFAULT_HOST = "http://127.0.0.1:11434"
@@ -29,7 +37,8 @@ class OllamaAgent:
     def __init__(self, model: str | None = None, host: str | None = None, max_turns: int = 30,
                  num_ctx: int | None = DEFAULT_NUM_CTX, temperature: float | None = None,
                  think: bool | str | None = None, keep_alive: str | float | None = None,
-                 timeout_s: float = 600.0) -> None:
+                 timeout_s: float | None = None, max_retries: int | None = None,
+                 limits: ModelSettings | None = None) -> None:
         self.model = model or os.environ.get("GRAFT_OLLAMA_MODEL") or DEFAULT_MODEL
         self.host = host or os.environ.get("OLLAMA_HOST") or DEFAULT_HOST
         self.max_turns = max_turns
@@ -37,17 +46,21 @@ class OllamaAgent:
         self.temperature = temperature
         self.think = think
         self.keep_alive = keep_alive
-        self.timeout_s = timeout_s
+        self.limits = with_overrides(limits, timeout_s=timeout_s, retries=max_retries)
+
+    @property
+    def service(self) -> str:
+        return f"Ollama server at {self.host}"
 
     def _client(self) -> Any:
         import ollama
 
-        return ollama.AsyncClient(host=self.host, timeout=self.timeout_s)
+        return ollama.AsyncClient(host=self.host, timeout=self.limits.timeout_s)
 
-    def _options(self) -> dict[str, Any] | None:
+    def _options(self, num_ctx: int | None) -> dict[str, Any] | None:
         options: dict[str, Any] = {}
-        if self.num_ctx:
-            options["num_ctx"] = self.num_ctx
+        if num_ctx:
+            options["num_ctx"] = num_ctx
         if self.temperature is not None:
             options["temperature"] = self.temperature
         return options or None
@@ -60,60 +73,144 @@ class OllamaAgent:
                                           {"role": "user", "content": task_prompt(prompt)}]
         client = self._client()
         text = ""
+        num_ctx, widened = self.num_ctx, False
         try:
             for turn in range(1, self.max_turns + 1):
+                check_request_size(messages, self.limits, self.service)
                 tools.on_event("model_call", {"synth": self.name, "model": self.model, "turn": turn})
-                response = await self._chat(client, messages, offered)
-                tools.record_usage(input_tokens=response.prompt_eval_count or 0,
-                                   output_tokens=response.eval_count or 0)
-                message = response.message
-                said = (message.content or "").strip()
+                reply = await self._chat(client, messages, offered, num_ctx, tools)
+                message = reply.get("message") if isinstance(reply.get("message"), dict) else None
+                done_reason = reply.get("done_reason")
+                tools.model_turn(turn, _usage(reply), done_reason)
+                if message is None:
+                    raise ModelFailure("model_error", ModelError(
+                        service=self.service, status=200, error_type="no_message",
+                        message=f"the {self.service} reply has no message (message: {reply.get('message')!r})"))
+                content = message.get("content") if isinstance(message.get("content"), str) else ""
+                said = content.strip()
+                if done_reason == "length":
+                    if not widened:  # once, with twice the context; the model is told
+                        room = (num_ctx or DEFAULT_NUM_CTX) * 2
+                        tools.on_event("model_truncated", {"turn": turn, "limit": num_ctx, "room": room, "retry": True})
+                        messages.append({"role": "user", "content": truncation_note(num_ctx or DEFAULT_NUM_CTX, room)})
+                        num_ctx, widened = room, True
+                        continue
+                    tools.on_event("model_truncated", {"turn": turn, "limit": num_ctx, "retry": False})
+                    return AgentReply(text=f"the reply was cut off (done_reason length, num_ctx {num_ctx})"
+                                      + (f": {said}" if said else ""), ending="truncated")
                 text = said or text
-                calls = list(message.tool_calls or [])
-                assistant: dict[str, Any] = {"role": "assistant", "content": message.content or ""}
-                if message.thinking:
-                    assistant["thinking"] = message.thinking
+                calls = [c for c in (message.get("tool_calls") or []) if isinstance(c, dict)]
+                assistant: dict[str, Any] = {"role": "assistant", "content": content}
+                if isinstance(message.get("thinking"), str) and message["thinking"]:
+                    assistant["thinking"] = message["thinking"]
                 if calls:
-                    assistant["tool_calls"] = [{"function": {"name": c.function.name,
-                                                             "arguments": dict(c.function.arguments or {})}}
-                                               for c in calls]
+                    assistant["tool_calls"] = [{"function": {"name": _call_name(c),
+                                                             "arguments": _arguments(c)[0]}} for c in calls]
                 messages.append(assistant)
                 if not calls:
                     return final_reply(text, tools)
-                for c in calls:
-                    content, _ = await call_tool(tools, c.function.name, dict(c.function.arguments or {}))
-                    messages.append({"role": "tool", "content": content, "tool_name": c.function.name})
+                for n, c in enumerate(calls, start=1):
+                    name = _call_name(c)
+                    if n > self.limits.max_tool_calls:
+                        result = over_the_cap(n, self.limits.max_tool_calls)
+                    else:
+                        arguments, raw = _arguments(c)
+                        result, _ = await call_tool(tools, name, arguments if raw is None else raw)
+                    messages.append({"role": "tool", "content": result, "tool_name": name or "unknown"})
                 stop = should_stop(tools)
                 if stop is not None:
                     return AgentReply(text=(said + "\n" + stop).strip() if said else stop)
-            return final_reply(text or f"stopped after {self.max_turns} model turns", tools,
-                               notes=[f"max_turns {self.max_turns} reached"])
+            return turn_limit(text, self.max_turns, tools)
         finally:
             await _close(client)
 
-    async def _chat(self, client: Any, messages: list[dict[str, Any]], offered: list[dict[str, Any]]) -> Any:
+    async def _chat(self, client: Any, messages: list[dict[str, Any]], offered: list[dict[str, Any]],
+                    num_ctx: int | None, tools: RobotTools) -> dict[str, Any]:
+        """One /api/chat call through the SDK's request building and error handling, read leniently:
+        the SDK would validate the reply into its models and fail the whole reply on one tool call
+        whose arguments are not an object, so the JSON is read here and such a call kept, to be
+        answered with a tool error the model can repair from."""
+        from ollama._types import ChatRequest
+
+        request = ChatRequest(model=self.model, messages=messages, tools=offered, stream=False,
+                                     options=self._options(num_ctx), think=self.think,
+                                     keep_alive=self.keep_alive).model_dump(exclude_none=True)
+
+        async def post() -> dict[str, Any]:
+            response = await client._request_raw("POST", "/api/chat", json=request)
+            data = json.loads(response.content.decode("utf-8"))
+            if not isinstance(data, dict):
+                raise ValueError(f"the reply is JSON but not an object ({type(data).__name__})")
+            return data
+
+        try:
+            return await call_model(post, service=self.service, policy=self.limits, classify=self._classify,
+                                    on_event=tools.on_event)
+        except ModelFailure as failure:
+            if failure.error.status == 404 and "not found" in failure.error.message.lower():
+                failure.error.message = (f"the {self.service} has no model {self.model!r}: run `ollama pull "
+                                         f"{self.model}`{await _available(client)}")
+            raise
+
+    def _classify(self, exc: BaseException) -> ServiceTrouble:
         import httpx
         import ollama
 
+        if isinstance(exc, ollama.ResponseError):
+            status, error = exc.status_code, " ".join(str(exc.error).split())[:300]
+            if status == 400 and "does not support tools" in error.lower():
+                return ServiceTrouble(f"model {self.model!r} on {self.host} cannot call tools: choose a model with "
+                                      f"tool support (e.g. {DEFAULT_MODEL})", status=status, error_type="no_tools")
+            if status == 404 and "not found" in error.lower():
+                return ServiceTrouble(f"model not found: {error}", status=status, error_type="model_not_found")
+            return ServiceTrouble(f"the {self.service} answered {status}: {error}",
+                                  retryable=status in (408, 429) or status >= 500, status=status,
+                                  error_type="server_busy" if status == 503 else None)
+        if isinstance(exc, ConnectionError):
+            return ServiceTrouble(f"cannot reach the {self.service}: start it with `ollama serve`, "
+                                  "or set OLLAMA_HOST to where it runs", error_type="connection_refused")
+        if isinstance(exc, httpx.TimeoutException):
+            return ServiceTrouble(f"the {self.service} did not answer within {self.limits.timeout_s:g} s "
+                                  f"(is {self.model!r} still loading?)", timeout=True, error_type="timeout")
+        if isinstance(exc, httpx.TransportError):
+            detail = " ".join(str(exc).split()) or type(exc).__name__
+            return ServiceTrouble(f"the connection to the {self.service} failed: {detail}", retryable=True,
+                                  error_type=type(exc).__name__)
+        if isinstance(exc, (UnicodeDecodeError, json.JSONDecodeError)):
+            return ServiceTrouble(f"the {self.service} answered with a body that is not "
+                                  f"{'valid UTF-8' if isinstance(exc, UnicodeDecodeError) else 'JSON'}"
+                                  " (is OLLAMA_HOST an Ollama server?)", status=200, error_type=type(exc).__name__)
+        error = unexpected(self.service, exc)
+        return ServiceTrouble(error.message, error_type=error.error_type)
+
+
+def _usage(reply: dict[str, Any]) -> dict[str, Any] | None:
+    """The tokens of one reply (prompt_eval_count, eval_count); None when it reports neither."""
+    if reply.get("prompt_eval_count") is None and reply.get("eval_count") is None:
+        return None
+    return {"input_tokens": reply.get("prompt_eval_count"), "output_tokens": reply.get("eval_count")}
+
+
+def _call_name(call: dict[str, Any]) -> str:
+    function = call.get("function") if isinstance(call.get("function"), dict) else {}
+    return str(function.get("name") or "")
+
+
+def _arguments(call: dict[str, Any]) -> tuple[dict[str, Any], Any]:
+    """A tool call's arguments as an object, and the raw value when they were not one (a string
+    that holds a JSON object is read as that object). The raw value is never sent back."""
+    function = call.get("function") if isinstance(call.get("function"), dict) else {}
+    raw = function.get("arguments")
+    if raw is None:
+        return {}, None
+    if isinstance(raw, str):
         try:
-            return await client.chat(model=self.model, messages=messages, tools=offered, stream=False,
-                                     options=self._options(), think=self.think, keep_alive=self.keep_alive)
-        except ollama.ResponseError as exc:
-            if exc.status_code == 404 and "not found" in str(exc.error).lower():
-                raise AgentError(f"the Ollama server at {self.host} has no model {self.model!r}: "
-                                 f"run `ollama pull {self.model}`{await _available(client)}") from exc
-            if exc.status_code == 400 and "does not support tools" in str(exc.error).lower():
-                raise AgentError(f"model {self.model!r} on {self.host} cannot call tools: "
-                                 f"choose a model with tool support (e.g. {DEFAULT_MODEL})") from exc
-            raise AgentError(f"the Ollama server at {self.host} answered {exc.status_code}: {exc.error}") from exc
-        except ConnectionError as exc:
-            raise AgentError(f"cannot reach the Ollama server at {self.host}: start it with `ollama serve`, "
-                             "or set OLLAMA_HOST to where it runs") from exc
-        except httpx.TimeoutException as exc:
-            raise AgentError(f"the Ollama server at {self.host} did not answer within {self.timeout_s:g} s "
-                             f"(is {self.model!r} still loading?)") from exc
-        except httpx.HTTPError as exc:
-            raise AgentError(f"talking to the Ollama server at {self.host} failed: {exc}") from exc
+            parsed = json.loads(raw)
+        except json.JSONDecodeError:
+            parsed = None
+        if isinstance(parsed, dict):
+            return parsed, None
+    return (raw, None) if isinstance(raw, dict) else ({}, raw)
 
 
 def ollama_parameters(schema: dict[str, Any]) -> dict[str, Any]:

@@ -38,3 +38,14 @@ instructions: |
 
 # Marks a refusal at the start of the model's final reply.
 refuse_prefix: "REFUSE:"
+
+# The answer to a tool call beyond the per-turn cap ({n}: its place in the turn, {limit}: the cap).
+tool_call_cap: >-
+  not run: at most {limit} tool calls are run per turn and this was call {n}; call the tools you
+  still need in your next turn.
+
+# Told to the model when its reply was cut off by the output limit and thrown away unread.
+truncated: >-
+  Your previous reply was cut off at the output limit ({limit} tokens) and was discarded, so no
+  tool call of it was run. You now have {room} tokens: send it again, as compact as you can (a
+  shorter tree, fewer words).

@@ -89,12 +89,18 @@ def agent_tools(tools: RobotTools) -> list[ToolSpec]:
 async def call_tool(tools: RobotTools, name: str, arguments: Any) -> tuple[str, bool]:
     """One tool call from the model: (the result as JSON text, is_error). Never raises a RobotError."""
     if not isinstance(arguments, dict):
-        return f"the arguments of {name} must be a JSON object, got {type(arguments).__name__}", True
+        return (f"the call was not run: the arguments of {name} must be a JSON object, "
+                f"got {_json_type(arguments)}"), True
     try:
         result = await tools.call(name, arguments)
     except RobotError as exc:
         return str(exc), True
     return json.dumps(result, ensure_ascii=False, default=str), False
+
+
+def _json_type(value: Any) -> str:
+    return {str: "a string", list: "an array", int: "a number", float: "a number", bool: "a boolean",
+            type(None): "null"}.get(type(value), type(value).__name__)
 
 
 def should_stop(tools: RobotTools) -> str | None:
@@ -108,15 +114,35 @@ def should_stop(tools: RobotTools) -> str | None:
 
 
 def final_reply(text: str, tools: RobotTools, notes: list[str] | None = None) -> AgentReply:
-    """The agent's last words. A reply starting with REFUSE: (or no submission at all) is a refusal."""
+    """The agent's last words. Only a reply with a REFUSE: line is a refusal; a reply in words
+    without any submission is ``chat_only`` (the paper's chat responses), not a refusal."""
     text = (text or "").strip()
     prefix = prompts()["refuse_prefix"]
     refusal = _refusal(text, prefix)
     if refusal is not None:
-        return AgentReply(text=refusal or "the agent refused without a reason", refused=True, notes=notes or [])
+        return AgentReply(text=refusal or "the agent refused without a reason", ending="refused", notes=notes or [])
     if not tools.attempts:
-        return AgentReply(text=text or "the agent submitted no tree", refused=True, notes=notes or [])
+        return AgentReply(text=text or "the agent submitted no tree", ending="chat_only", notes=notes or [])
     return AgentReply(text=text, notes=notes or [])
+
+
+def turn_limit(text: str, max_turns: int, tools: RobotTools) -> AgentReply:
+    """The conversation used every turn without finishing (a REFUSE: in the last words still counts)."""
+    reply = final_reply(text, tools, notes=[f"max_turns {max_turns} reached"])
+    if reply.ending == "refused":
+        return reply
+    return AgentReply(text=f"stopped after {max_turns} model turns" + (f": {text.strip()}" if text.strip() else ""),
+                      ending="turn_limit", notes=reply.notes)
+
+
+def over_the_cap(n: int, limit: int) -> str:
+    """The error a tool call past the per-turn cap gets instead of running."""
+    return _fill(prompts()["tool_call_cap"], limit=limit, n=n)
+
+
+def truncation_note(limit: int, room: int) -> str:
+    """Told to the model when its reply was cut off and discarded (it gets ``room`` next)."""
+    return _fill(prompts()["truncated"], limit=limit, room=room)
 
 
 def _refusal(text: str, prefix: str) -> str | None:

@@ -27,12 +27,16 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, Field
 
-from console.agent.loop import AgentOutcome, Attempt, RobotTools, check_outcome, run_agent
+from console.agent.loop import MODEL_FAILURES, AgentOutcome, Attempt, RobotTools, check_outcome, run_agent
 from console.evaluation.checks import structure_checks, unmet_conditions
 from console.evaluation.suite import Suite, Task
 from console.session import RobotError, RobotSession, RobotTarget
 
-Failure = Literal["never_valid", "runtime_failure", "goal_mismatch", "wrongly_refused", "not_refused"]
+Failure = Literal["never_valid", "runtime_failure", "goal_mismatch", "wrongly_refused", "not_refused",
+                  "chat_only", "truncated", "turn_limit", "model_error", "timeout"]
+"""The paper's five classes, then what kept the model from finishing (never a refusal)."""
+FAILURE_CLASSES: tuple[str, ...] = ("never_valid", "runtime_failure", "goal_mismatch", "wrongly_refused",
+                                     "not_refused", *MODEL_FAILURES)
 Method = Literal["m-core", "b1"]
 ROBOTS_BY_DEFAULT = "pyrobosim"
 """The environment of a suite that does not say."""
@@ -57,6 +61,9 @@ class EvalConfig(BaseModel):
     ray_address: str | None = Field(default=None, description="run on Ray: 'local' starts one here, else a cluster address")
     intent_check: bool | None = Field(default=None, description="refuse trees the intent check finds do not do "
                                                                 "what was asked; None: on for synthesizers, off for --bts")
+    model: str | None = Field(default=None, description="the model the synthesizer asks (None: its default)")
+    model_timeout_s: float | None = Field(default=None, description="wall-clock limit of one model call "
+                                                                     "(None: the settings')")
 
     def target(self) -> RobotTarget:
         return RobotTarget(robot=self.robot or ROBOTS_BY_DEFAULT, world=self.world, rootstocks=self.method == "m-core",
@@ -96,6 +103,10 @@ class TaskResult(BaseModel):
     """The intent check's mismatches (the reason of its refusal, or of nothing when it is off)."""
     cross_checked: bool | None = None
     """Whether the intent check could read the prompt (None: it did not run)."""
+    usage: dict[str, int] = Field(default_factory=dict)
+    """The tokens the model spent on this task (input, output, cache read, cache write)."""
+    model_error: dict[str, Any] | None = None
+    """What the model service did (model_error, timeout): service, status, error_type, message."""
 
 
 class Scored(BaseModel):
@@ -110,11 +121,13 @@ class Scored(BaseModel):
 
 def classify(task: Task, outcome_kind: str, exec_status: str | None, unmet: list[str]) -> tuple[bool, Failure | None]:
     """Success and the failure category, as the paper defines them."""
+    if outcome_kind in MODEL_FAILURES:  # the model did not finish: neither a refusal nor a tree
+        return False, outcome_kind  # type: ignore[return-value]
     if task.expect == "refusal":
         return (True, None) if outcome_kind == "refused" else (False, "not_refused")
     if outcome_kind == "refused":
         return False, "wrongly_refused"
-    if outcome_kind == "never_valid":
+    if outcome_kind != "valid":  # never_valid, or the robot failed under the synthesis
         return False, "never_valid"
     if not unmet:
         return True, None
@@ -167,6 +180,8 @@ class TaskRunner:
         result.refused, result.synthesis_ms = outcome.kind == "refused", outcome.synthesis_ms
         result.gate_ms = sum(a.ms for a in outcome.history)
         result.reason = outcome.reason
+        result.usage = dict(outcome.usage)
+        result.model_error = outcome.model_error.model_dump() if outcome.model_error else None
         if outcome.intent is not None:
             result.cross_checked = outcome.intent.cross_checked
             result.intent = [m.message for m in outcome.intent.mismatches]
@@ -194,9 +209,19 @@ class TaskRunner:
         from console.agent.backends import make_agent
 
         assert self.session.contract is not None
-        agent = make_agent(self.config.synth, self.session.contract)
+        agent = make_agent(self.config.synth, self.session.contract, model=self.config.model,
+                           **self._limits())
         return await run_agent(self.session, agent, item.task.task_prompt, max_retries=self.config.retries,
                                intent_check="refuse" if self.config.checks_intent else "off")
+
+    def _limits(self) -> dict[str, Any]:
+        """``limits=`` for make_agent: the settings' model limits with this evaluation's timeout."""
+        if self.config.model_timeout_s is None or self.config.synth == "offline":
+            return {}
+        from console.settings import load_settings
+
+        limits = load_settings().model
+        return {"limits": limits.model_copy(update={"timeout_s": self.config.model_timeout_s})}
 
     async def _submit_file(self, item: Scored) -> AgentOutcome:
         """Score a tree written by anyone: one submission, no repair (its Valid@1 is its validity)."""
@@ -410,5 +435,16 @@ def dump_json(results: list[TaskResult], suites: list[Suite], config: EvalConfig
         "valid_at_1": round(sum(r.valid_at_1 for r in expecting_bt) / len(expecting_bt), 4) if expecting_bt else None,
         "success": round(sum(r.success for r in results) / len(results), 4) if results else None,
         "refused": sum(r.refused for r in results),
+        "failures": {failure: sum(r.failure == failure for r in results) for failure in FAILURE_CLASSES},
+        "usage": total_usage(results),
         "tasks": [json.loads(r.model_dump_json()) for r in results],
     }
+
+
+def total_usage(results: Iterable[TaskResult]) -> dict[str, int]:
+    """The tokens of every task together, per kind (input, output, cache read, cache write)."""
+    total: dict[str, int] = {}
+    for result in results:
+        for key, value in result.usage.items():
+            total[key] = total.get(key, 0) + int(value)
+    return total

@@ -16,10 +16,11 @@ from xml.sax.saxutils import escape as xml_escape
 from rich.console import Console
 from rich.table import Table
 
-from console.evaluation.harness import TaskResult
+from console.evaluation.harness import FAILURE_CLASSES, TaskResult, total_usage
 
-FAILURES = ("never_valid", "runtime_failure", "goal_mismatch", "wrongly_refused", "not_refused")
-"""The paper's failure classes (TaskResult.failure)."""
+FAILURES = FAILURE_CLASSES
+"""The paper's failure classes, then the model's own (chat_only, truncated, turn_limit, model_error,
+timeout: TaskResult.failure)."""
 COLUMNS = ("silent_wrong", *FAILURES)
 """The failure summary's columns: silent wrongs first (TaskResult.silent_wrong, across the classes)."""
 Runs = dict[str, list[TaskResult]]  # method -> results
@@ -70,6 +71,21 @@ def failure_rows(runs: Runs) -> list[list[str]]:
     return rows
 
 
+USAGE_COLUMNS = ("method", "suite", "input", "output", "cache read", "cache write")
+
+
+def usage_rows(runs: Runs) -> list[list[str]]:
+    """The tokens each method spent per suite (no rows when no model was asked)."""
+    rows = []
+    for method, results in runs.items():
+        for suite, items in _groups(results, lambda r: r.suite).items():
+            total = total_usage(items)
+            if total:
+                rows.append([method, suite] + [f"{total.get(key, 0):,}" for key in (
+                    "input_tokens", "output_tokens", "cache_read_input_tokens", "cache_creation_input_tokens")])
+    return rows
+
+
 def silent_rows(runs: Runs) -> list[list[str]]:
     """One row per silent wrong: what ran, and which check it failed."""
     return [[m, r.suite, r.id, r.failure or "", r.exec_status or "", "; ".join(r.unmet) or (r.reason or "")]
@@ -112,6 +128,14 @@ def print_report(runs: Runs, console: Console | None = None) -> None:
     for row in failure_rows(runs):
         failures.add_row(*row)
     console.print(failures)
+    usage = usage_rows(runs)
+    if usage:
+        tokens = Table(title="Tokens")
+        for column in USAGE_COLUMNS:
+            tokens.add_column(column)
+        for row in usage:
+            tokens.add_row(*row)
+        console.print(tokens)
 
 
 def _markdown_table(header: list[str], rows: list[list[str]]) -> str:
@@ -163,6 +187,8 @@ def write_markdown(runs: Runs, path: Path, title: str = "Graft evaluation") -> N
         if rows:
             sections += [f"## {heading}", "", _markdown_table([heading.split()[-1], *methods], rows), ""]
     sections += ["## Failure summary", "", _markdown_table(["method", "suite", *COLUMNS], failure_rows(runs)), ""]
+    if usage_rows(runs):
+        sections += ["## Tokens", "", _markdown_table(list(USAGE_COLUMNS), usage_rows(runs)), ""]
     failed = [(m, r) for m, results in runs.items() for r in results if not r.success]
     failed.sort(key=lambda pair: not pair[1].silent_wrong)  # silent wrongs first
     if failed:
