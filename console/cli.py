@@ -64,8 +64,10 @@ stops after --timeout wall-clock seconds (default 120)."""
 
 EVAL_EPILOG = """\
 exit codes:
-  0  the suites were run (the scores are in the tables and the record)
-  2  usage error, a suite that cannot be loaded, or the robot cannot be reached
+  0  the suites were run (the scores are in the tables and the record; a model error is a task's
+     failure, model_error, and the evaluation goes on)
+  2  usage error, a suite that cannot be loaded, or the robot cannot be reached (the tasks finished
+     before are still scored and written, the record marked "incomplete")
   130 interrupted (Ctrl-C): the queued tasks are dropped and no record is written"""
 
 TUI_EPILOG = """\
@@ -285,6 +287,7 @@ def eval_command(args: argparse.Namespace) -> int:
     methods = [SCORED_TREES] if args.bts else ["m-core", "b1"] if args.method == "both" else [args.method or "m-core"]
     runs: dict[str, list] = {}
     records = []
+    failed: str | None = None
     intent = None if args.intent_check is None else args.intent_check == "on"
     for method in methods:
         config = EvalConfig(method="m-core" if method == SCORED_TREES else method, synth=args.synth,
@@ -300,10 +303,12 @@ def eval_command(args: argparse.Namespace) -> int:
         total = len(plan(suites, config))
         columns = (TextColumn(f"[bold]{method}[/]"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                    TextColumn("{task.description}"))
+        finished: list = []
         with Progress(*columns, console=out, transient=False) as progress:
             bar = progress.add_task("", total=total)
 
-            def advance(result, bar=bar, progress=progress) -> None:
+            def advance(result, bar=bar, progress=progress, finished=finished) -> None:
+                finished.append(result)
                 mark = "[green]✓[/]" if result.success else (
                     f"[bold red]✗ silent_wrong ({result.failure})[/]" if result.silent_wrong else f"[red]✗ {result.failure}[/]")
                 progress.update(bar, advance=1, description=f"{result.id} {mark}")
@@ -312,8 +317,12 @@ def eval_command(args: argparse.Namespace) -> int:
                 runs[method] = evaluate(suites, config, on_result=advance)
             except (RobotError, AgentError, OSError, ValueError) as exc:
                 err.print(f"[red]evaluation failed:[/] {escape(str(exc))}")
-                return EXIT_USAGE
-        records.append(dump_json(runs[method], suites, config))
+                if not finished:
+                    return EXIT_USAGE
+                failed, runs[method] = str(exc), finished  # the finished tasks are kept and written
+        records.append(dump_json(runs[method], suites, config) | ({"incomplete": failed} if failed else {}))
+        if failed:
+            break
     print_report(runs, out)
     if args.json_out:
         payload = records[0] if len(records) == 1 else {"runs": records}
@@ -322,7 +331,7 @@ def eval_command(args: argparse.Namespace) -> int:
     if args.report:
         write_markdown(runs, args.report)
         out.print(f"report: {args.report} (chart {args.report.with_suffix('.svg')})")
-    return EXIT_OK
+    return EXIT_USAGE if failed else EXIT_OK
 
 
 #: Seconds to wait for the robot to confirm a stop after Ctrl-C.

@@ -92,6 +92,8 @@ def describe_event(kind: str, data: dict[str, Any]) -> str | None:
         more = f" (+{len(errors) - 1} more)" if len(errors) > 1 else ""
         return (f"attempt {d.get('n')}: rejected, {len(errors)} error{'s' if len(errors) != 1 else ''}: "
                 f"{error_text(errors[0] if errors else {})}{more}")
+    if kind == "attempt_not_gated":
+        return f"attempt {d.get('n')}: not examined by the gate (not counted): {d.get('message')}"
     if kind == "attempt_valid":
         return f"attempt {d.get('n')}: valid, tree_id {str(d.get('tree_id'))[:12]}"
     if kind == "model_call":

@@ -142,8 +142,12 @@ class ScriptedServer:
                     if server.stopping.wait(trickle):
                         self.close_connection = True
                         return
-                    self.wfile.write(raw.body[i:i + 1])
-                    self.wfile.flush()
+                    try:
+                        self.wfile.write(raw.body[i:i + 1])
+                        self.wfile.flush()
+                    except OSError:  # the client gave up waiting, as it should
+                        self.close_connection = True
+                        return
 
             do_GET = do_POST = do_DELETE = do_HEAD = _handle
 

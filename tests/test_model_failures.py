@@ -420,3 +420,15 @@ async def test_an_unexpected_exception_in_a_backend_is_a_model_error(fresh: Robo
     outcome = await run(fresh, Broken(api_key=KEY, limits=FAST))
     assert outcome.kind == "model_error" and outcome.model_error is not None
     assert outcome.model_error.error_type == "KeyError" and "unexpected KeyError" in (outcome.reason or "")
+
+
+async def test_a_submission_refused_before_the_gate_is_said_and_not_counted(fresh: RobotSession) -> None:
+    events: list[tuple[str, dict[str, Any]]] = []
+    script = [message(tool_use("validate_bt", {"format": "json"})), message(tool_use("validate_bt", {"bt": GOOD}))]
+    async with bounded(20):
+        with AnthropicServer(script) as server:
+            outcome = await run(fresh, claude(server), events)
+    assert outcome.kind == "valid" and outcome.attempts == 1
+    kinds = [(kind, data.get("n")) for kind, data in events if kind.startswith("attempt_")]
+    assert kinds == [("attempt_submitted", 1), ("attempt_not_gated", 1), ("attempt_submitted", 1),
+                     ("attempt_valid", 1)]

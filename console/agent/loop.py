@@ -204,7 +204,11 @@ class RobotTools:
         tree, fmt = arguments.get("bt"), str(arguments.get("format", self.contract.format))
         self.on_event("attempt_submitted", {"n": n, "tool": name, "tree": tree, "format": fmt})
         started = time.perf_counter()
-        result = await self.session.call(name, {**arguments, "format": fmt})
+        try:
+            result = await self.session.call(name, {**arguments, "format": fmt})
+        except RobotError as exc:  # refused before the gate (no bt, a bad format): not an attempt, n is reused
+            self.on_event("attempt_not_gated", {"n": n, "message": str(exc)})
+            raise
         verdict = result.get("validation", result)
         attempt = Attempt(n=n, tree=tree, format=fmt, valid=bool(verdict.get("valid")),
                           tree_id=verdict.get("tree_id"), errors=list(verdict.get("errors", [])),

@@ -127,7 +127,8 @@ async def call_model(attempt: Callable[[], Awaitable[T]], *, service: str, polic
             if time.monotonic() < deadline - 0.01:
                 trouble = classify(exc)  # a TimeoutError of the SDK's own, before our deadline
             else:
-                message = str(wording()["deadline"]).format(service=service, seconds=f"{limit:g}", tries=n)
+                message = str(wording()["deadline"]).format(service=service, seconds=f"{limit:g}",
+                                                            tries="" if n == 1 else f"; {n} tries")
                 if last is not None:
                     message += str(wording()["after"]).format(trouble=last.message)
                 raise ModelFailure("timeout", ModelError(service=service, status=last.status if last else None,

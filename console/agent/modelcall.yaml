@@ -27,6 +27,7 @@ gave_up: " (gave up after {tries} tries)"
 no_time: " (no time left for another try within the {seconds} s limit of a model call; {tries} tries)"
 
 # The whole call took longer than its limit.
-deadline: "{service} did not answer within {seconds} s (the limit of one model call, --model-timeout; {tries} tries)"
+# {tries} is empty after one try, else "; N tries".
+deadline: "{service} did not answer within {seconds} s (the limit of one model call, --model-timeout{tries})"
 # Appended to that when an earlier try failed: what the service said last.
 after: "; before that: {trouble}"
