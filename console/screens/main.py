@@ -41,7 +41,9 @@ VIEWS = ("tree", "world", "events")
 
 #: What the tree's border says when a command ends without a plan (synthesis_finished kinds).
 ENDED_WITHOUT_A_PLAN = {"refused": "refused", "never_valid": "no valid tree", "not_started": "not started",
-                        "error": "error"}
+                        "error": "error", "chat_only": "no tree: the model only chatted",
+                        "truncated": "no tree: the reply was cut off", "turn_limit": "no tree: out of turns",
+                        "model_error": "model error", "timeout": "model timed out", "interrupted": "interrupted"}
 
 
 class MainScreen(Screen[None]):
@@ -284,6 +286,12 @@ class MainScreen(Screen[None]):
         self.attempts.accepted(n, d.get("tree_id"), list(d.get("warnings") or []))
         self.bt.mark_errors([])
         self.bt.border_subtitle = f"attempt {n}: valid"
+
+    def _on_model_call(self, d: dict[str, Any]) -> None:
+        self.status.activity = f"waiting for {d.get('model')} (turn {d.get('turn')})…"
+
+    def _on_model_retry(self, d: dict[str, Any]) -> None:
+        self.status.activity = str(d.get("line") or "retrying the model call…")
 
     def _on_synthesis_finished(self, d: dict[str, Any]) -> None:
         self.synthesizing = False
