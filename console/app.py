@@ -610,11 +610,20 @@ class GraftApp(App[None]):
                         severity="warning", timeout=10)
             self.emit("notice", {"level": "warning", "message": f"synth {name} not available: {missing}"})
             return
+        changed = name != self.synth_name
         self.synth_name = name
         self._agent = None
         self.settings.synth.name = name
         self._remember("synth", "name", name)
         self.emit("synth_changed", {"synth": name})
+        if changed and self.settings.synth.model is not None:  # a model is one synthesizer's: back to the default
+            self.set_model(None)
+
+    def set_model(self, model: str | None) -> None:
+        """The model the synthesizer asks from the next command (None: its default); remembered."""
+        self.settings.synth.model = model
+        self._remember("synth", "model", model)
+        self.emit("model_changed", {"synth": self.synth_name, "model": model})
 
     def set_theme(self, name: str) -> None:
         self.theme = name

@@ -1,6 +1,6 @@
 """Command-palette providers (ctrl+p), with namespaced command names.
 
-``theme: graft-light``, ``robot: reset world``, ``robot: rootstocks off (B1)``, ``synth: offline``,
+``theme: graft-light``, ``robot: reset world``, ``robot: rootstocks off (B1)``, ``synth: offline``, ``model: NAME``,
 ``scenario: person_in_hallway``, ``replay: session-….jsonl``, ``export: JSON``, ``view: contract``. Each
 provider lists its commands once (``discover`` shows them all when the palette opens) and
 fuzzy-matches them.
@@ -115,6 +115,36 @@ class SynthCommands(_Commands):
         return items
 
 
+class ModelCommands(_Commands):
+    """model: NAME — which model the synthesizer asks (claude, ollama; remembered). The names are
+    the service's own list, asked for when the palette opens (none: only the default is offered)."""
+
+    models: list[str] = []
+
+    async def startup(self) -> None:
+        from console.agent.backends import MODEL_SYNTHS, available_models
+
+        name = self.graft.synth_name
+        self.models = await available_models(name) if name in MODEL_SYNTHS else []
+
+    def items(self) -> list[tuple[str, Callable[[], object], str]]:
+        from console.agent.backends import MODEL_SYNTHS, default_model
+
+        app = self.graft
+        if app.synth_name not in MODEL_SYNTHS:
+            return []
+        current = app.settings.synth.model
+        default = default_model(app.synth_name)
+        items: list[tuple[str, Callable[[], object], str]] = [
+            (f"model: default ({default})", partial(app.set_model, None),
+             "the model in use" if current is None else f"ask {app.synth_name}'s default model")]
+        for model in dict.fromkeys([*([current] if current else []), *self.models]):
+            items.append((f"model: {model}", partial(app.set_model, model),
+                          "the model in use" if model == current else f"ask {model} from the next command"
+                          + (" (remembered)" if app.remember else "")))
+        return items
+
+
 class ExportCommands(_Commands):
     """export: FORMAT — the current tree, one command per registered exporter."""
 
@@ -154,4 +184,5 @@ class ScenarioCommands(_Commands):
         return items
 
 
-PROVIDERS = (ThemeCommands, RobotCommands, SynthCommands, ScenarioCommands, ExportCommands, ReplayCommands)
+PROVIDERS = (ThemeCommands, RobotCommands, SynthCommands, ModelCommands, ScenarioCommands, ExportCommands,
+             ReplayCommands)

@@ -130,6 +130,8 @@ def describe_event(kind: str, data: dict[str, Any]) -> str | None:
         return "world reset"
     if kind == "synth_changed":
         return f"synthesizer: {d.get('synth')}"
+    if kind == "model_changed":
+        return f"model: {d.get('model') or 'the default'} ({d.get('synth')})"
     if kind == "rootstocks_changed":
         kept = ", remembered for the next sessions" if d.get("remembered") else ""
         return f"rootstocks {'on (M-Core)' if d.get('rootstocks') else 'off (B1)'}{kept}: restarting the robot session"

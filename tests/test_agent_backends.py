@@ -125,6 +125,10 @@ async def test_claude_reads_the_contract_repairs_from_the_gate_and_stops_when_va
     kinds = [kind for kind, _ in events]
     assert kinds[0] == "synthesis_started" and kinds[-1] == "synthesis_finished"
     assert kinds.count("attempt_submitted") == 2 and "attempt_errors" in kinds and "attempt_valid" in kinds
+    logged = {kind: data for kind, data in events if kind in ("attempt_errors", "attempt_valid")}
+    assert logged["attempt_errors"]["usage"]["input_tokens"] == 1000, "each attempt's tokens are in the log"
+    turns = [data for kind, data in events if kind == "model_reply"]
+    assert [t["total"]["input_tokens"] for t in turns] == [100, 1000, 1100], "a running total per model turn"
 
     report = await fresh.call("execute_bt", {"tree_id": outcome.tree_id})
     assert report["status"] == "SUCCESS", report

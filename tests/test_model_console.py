@@ -37,3 +37,26 @@ async def test_the_console_shows_the_model_waits_and_says_chat_only_is_no_tree()
             assert any(e.startswith("Anthropic API overloaded, retrying in") for e in app.main.event_log.entries)
             assert app.main.bt.border_subtitle == "no tree: the model only chatted"
             assert any("synthesis done: chat_only" in e for e in app.main.event_log.entries)
+
+
+async def test_the_palette_chooses_the_model_from_the_service_s_own_list(monkeypatch: Any) -> None:
+    from tests.llm_servers import OllamaServer, chat
+
+    with OllamaServer([chat("REFUSE: no singing")], models=("gemma4:31b", "qwen3:8b")) as server:
+        monkeypatch.setenv("OLLAMA_HOST", server.url)
+        app = make_app(settings=console_settings(), synth="ollama", remember=False)
+        async with app.run_test(size=SIZE) as pilot:
+            await ready(pilot)
+            await pilot.press("ctrl+p")
+            await pilot.pause(0.3)
+            await pilot.press(*"model: qwen3")
+            await pilot.pause(0.8)
+            await pilot.press("enter")
+            await wait_until(pilot, lambda: app.settings.synth.model == "qwen3:8b")
+            assert "model: qwen3:8b (ollama)" in app.main.event_log.entries
+            app.main.command.value = "Sing a song."
+            await pilot.press("enter")
+            await wait_until(pilot, lambda: server.calls and not app.main.synthesizing, timeout=20)
+            assert server.calls[0]["model"] == "qwen3:8b"
+            app.set_synth("offline")
+            assert app.settings.synth.model is None, "a model belongs to its synthesizer"

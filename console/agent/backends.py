@@ -68,4 +68,54 @@ def make_agent(name: str, contract: ContractView | None = None, **options: Any) 
     raise ValueError(f"unknown synthesizer {name!r}; choose one of: {', '.join(SYNTHS)}")
 
 
-__all__ = ["SYNTHS", "AgentError", "default_synth", "make_agent"]
+#: The synthesizers that ask a model one can choose (``--model``, ``[synth] model``, the palette).
+MODEL_SYNTHS = ("claude", "ollama")
+
+
+def default_model(name: str) -> str | None:
+    """The model a synthesizer asks when none is chosen (its environment variable, or its default)."""
+    if name == "claude":
+        from console.agent.claude import DEFAULT_MODEL
+
+        return os.environ.get("GRAFT_CLAUDE_MODEL") or DEFAULT_MODEL
+    if name == "ollama":
+        from console.agent.ollama import DEFAULT_MODEL as OLLAMA_MODEL
+
+        return os.environ.get("GRAFT_OLLAMA_MODEL") or OLLAMA_MODEL
+    return None
+
+
+async def available_models(name: str, timeout_s: float = 3.0) -> list[str]:
+    """The models the synthesizer's service offers (Anthropic ``GET /v1/models``, Ollama
+    ``/api/tags``), for the palette; an empty list when it cannot say within ``timeout_s``."""
+    import asyncio
+
+    try:
+        async with asyncio.timeout(timeout_s):
+            if name == "claude":
+                import anthropic
+
+                key = os.environ.get("ANTHROPIC_API_KEY")
+                if not key:
+                    return []
+                client = anthropic.AsyncAnthropic(api_key=key, base_url=os.environ.get("ANTHROPIC_BASE_URL") or None,
+                                                  max_retries=0, timeout=timeout_s)
+                try:
+                    page = await client.models.list(limit=50)
+                    return [m.id for m in page.data if getattr(m, "id", None)]
+                finally:
+                    await client.close()
+            if name == "ollama":
+                import ollama
+
+                from console.agent.ollama import DEFAULT_HOST
+
+                listed = await ollama.AsyncClient(host=os.environ.get("OLLAMA_HOST") or DEFAULT_HOST,
+                                                  timeout=timeout_s).list()
+                return [m.model for m in getattr(listed, "models", []) if getattr(m, "model", None)]
+    except Exception:  # noqa: BLE001 - only a list to choose from: the palette offers the default instead
+        return []
+    return []
+
+
+__all__ = ["MODEL_SYNTHS", "SYNTHS", "AgentError", "available_models", "default_model", "default_synth", "make_agent"]

@@ -218,9 +218,10 @@ class RobotTools:
         self.attempts.append(attempt)
         if attempt.valid:
             self.on_event("attempt_valid", {"n": n, "tree_id": attempt.tree_id, "warnings": attempt.warnings,
-                                            "ms": attempt.ms})
+                                            "ms": attempt.ms, "usage": attempt.usage})
         else:
-            self.on_event("attempt_errors", {"n": n, "errors": attempt.errors, "ms": attempt.ms})
+            self.on_event("attempt_errors", {"n": n, "errors": attempt.errors, "ms": attempt.ms,
+                                             "usage": attempt.usage})
         return result
 
 
