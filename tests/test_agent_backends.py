@@ -388,7 +388,9 @@ async def test_claude_code_uses_the_robot_tools_through_the_loop(fake_claude: An
     assert outcome.kind == "valid", outcome
     assert (outcome.synth, outcome.attempts, outcome.valid_at_1) == ("claude-code", 2, False)
     assert outcome.tree == GOOD
-    assert outcome.usage == {"input_tokens": 1540, "output_tokens": 300}
+    assert outcome.usage == {"input_tokens": 40, "cache_read_input_tokens": 1000, "cache_creation_input_tokens": 500,
+                             "output_tokens": 300}, "cache tokens kept apart, as for the Claude API backend"
+    assert outcome.turns[0]["cost_usd"] == 0.0123 and outcome.turns[0]["num_turns"] == 6
     assert "num_turns 6" in outcome.notes
 
     log = read_log()

@@ -432,3 +432,12 @@ async def test_a_submission_refused_before_the_gate_is_said_and_not_counted(fres
     kinds = [(kind, data.get("n")) for kind, data in events if kind.startswith("attempt_")]
     assert kinds == [("attempt_submitted", 1), ("attempt_not_gated", 1), ("attempt_submitted", 1),
                      ("attempt_valid", 1)]
+
+
+async def test_the_api_s_x_should_retry_false_is_obeyed(fresh: RobotSession) -> None:
+    no = Raw.json(529, {"type": "error", "error": {"type": "overloaded_error", "message": "Overloaded"}},
+                  x_should_retry="false")
+    async with bounded(20):
+        with AnthropicServer([no], repeat=True) as server:
+            outcome = await run(fresh, claude(server))
+    assert outcome.kind == "model_error" and len(server.calls) == 1

@@ -157,6 +157,8 @@ class ClaudeAgent:
             else:
                 message = f"the {self.service} answered {status} ({kind or 'error'}): {_api_message(exc)}"
             retryable = status in (408, 409, 429) or status >= 500
+            should = (getattr(getattr(exc, "response", None), "headers", None) or {}).get("x-should-retry")
+            retryable = {"true": True, "false": False}.get(str(should).lower(), retryable)  # the API's own say
             return ServiceTrouble(message, retryable=retryable, status=status, error_type=kind,
                                   retry_after_s=_retry_after(getattr(exc, "response", None)))
         if isinstance(exc, (UnicodeDecodeError, json.JSONDecodeError)):

@@ -119,11 +119,10 @@ class ClaudeCodeAgent:
             if tools.attempts:  # it got far enough to submit: the outcome stands, note the failure
                 return AgentReply(text=f"Claude Code exited with {code}", notes=[detail] if detail else [])
             raise AgentError(f"Claude Code exited with {code} without a result: {detail or 'no output'}")
-        usage = result.get("usage") or {}
-        tools.record_usage(input_tokens=int(usage.get("input_tokens") or 0)
-                           + int(usage.get("cache_read_input_tokens") or 0)
-                           + int(usage.get("cache_creation_input_tokens") or 0),
-                           output_tokens=int(usage.get("output_tokens") or 0))
+        usage = result.get("usage") if isinstance(result.get("usage"), dict) else None
+        # the whole CLI run is one entry: its tokens kept apart as the Messages API counts them
+        tools.model_turn(1, usage, str(result.get("subtype") or "") or None, num_turns=result.get("num_turns"),
+                         cost_usd=result.get("total_cost_usd"))
         notes = [f"{key} {result[key]}" for key in ("num_turns", "total_cost_usd", "session_id") if key in result]
         text = str(result.get("result") or "")
         if result.get("is_error") and not tools.attempts and not text.strip():
