@@ -343,10 +343,10 @@ async def test_claude_truncated_tool_call_is_retried_with_more_room_and_never_ga
 async def test_claude_truncated_twice_is_truncated(fresh: RobotSession) -> None:
     cut = message(text("Let me think about this at great length"), stop_reason="max_tokens")
     async with bounded(20):
-        with AnthropicServer([cut, cut, cut], ) as server:
-            outcome = await run(fresh, claude(server, max_tokens=40000))
+        with AnthropicServer([cut, cut, cut]) as server:
+            outcome = await run(fresh, claude(server, max_tokens=1000))
     assert outcome.kind == "truncated" and outcome.attempts == 0
-    assert len(server.calls) == 2
+    assert [c["max_tokens"] for c in server.calls] == [1000, 2000], "one retry with more room, not a series"
 
 
 async def test_ollama_length_is_retried_with_more_context_then_truncated(fresh: RobotSession) -> None:

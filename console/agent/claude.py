@@ -64,7 +64,7 @@ class ClaudeAgent:
         messages: list[dict[str, Any]] = [{"role": "user", "content": task_prompt(prompt)}]
         client = self._client()
         text = ""
-        room = self.max_tokens
+        room, widened = self.max_tokens, False
         try:
             for turn in range(1, self.max_turns + 1):
                 extra: dict[str, Any] = {} if self.temperature is None else {"temperature": self.temperature}
@@ -81,14 +81,15 @@ class ClaudeAgent:
                 stop_reason = getattr(response, "stop_reason", None)
                 tools.model_turn(turn, _usage(getattr(response, "usage", None)), stop_reason)
                 content = self._content(response)
-                blocks = [b for b in (_block_param(block) for block in content) if b is not None]
+                raw_inputs: dict[str, Any] = {}
+                blocks = [b for b in (_block_param(block, raw_inputs) for block in content) if b is not None]
                 said = "\n".join(str(b.get("text") or "") for b in blocks if b.get("type") == "text").strip()
                 if stop_reason == "max_tokens" or stop_reason == "model_context_window_exceeded":
-                    if stop_reason == "max_tokens" and room < MAX_OUTPUT_TOKENS:
+                    if stop_reason == "max_tokens" and not widened and room < MAX_OUTPUT_TOKENS:
                         bigger = min(room * 2, MAX_OUTPUT_TOKENS)  # once, with more room; the model is told
                         tools.on_event("model_truncated", {"turn": turn, "limit": room, "room": bigger, "retry": True})
                         _tell(messages, truncation_note(room, bigger))
-                        room = bigger
+                        room, widened = bigger, True
                         continue
                     tools.on_event("model_truncated", {"turn": turn, "limit": room, "retry": False,
                                                        "stop_reason": stop_reason})
@@ -103,17 +104,7 @@ class ClaudeAgent:
                     continue  # a long turn paused server-side: send it back as is to let it continue
                 if not uses:
                     return final_reply(text, tools)
-                results = []
-                for n, use in enumerate(uses, start=1):
-                    if n > self.limits.max_tool_calls:
-                        content_, is_error = over_the_cap(n, self.limits.max_tool_calls), True
-                    else:
-                        content_, is_error = await call_tool(tools, use["name"], use.pop("_raw_input", use["input"]))
-                    results.append({"type": "tool_result", "tool_use_id": use["id"], "content": content_,
-                                    **({"is_error": True} if is_error else {})})
-                for use in uses:
-                    use.pop("_raw_input", None)
-                messages.append({"role": "user", "content": results})
+                messages.append({"role": "user", "content": await self._answer(uses, raw_inputs, tools)})
                 stop = should_stop(tools)
                 if stop is not None:
                     return AgentReply(text=(said + "\n" + stop).strip() if said else stop)
@@ -121,6 +112,20 @@ class ClaudeAgent:
         finally:
             with contextlib.suppress(Exception):
                 await client.close()
+
+    async def _answer(self, uses: list[dict[str, Any]], raw_inputs: dict[str, Any],
+                      tools: RobotTools) -> list[dict[str, Any]]:
+        """A tool_result for every tool_use (the API requires one each): the first
+        ``max_tool_calls`` are run, the rest answered with an error that says so."""
+        results = []
+        for n, use in enumerate(uses, start=1):
+            if n > self.limits.max_tool_calls:
+                content, is_error = over_the_cap(n, self.limits.max_tool_calls), True
+            else:
+                content, is_error = await call_tool(tools, use["name"], raw_inputs.get(use["id"], use["input"]))
+            results.append({"type": "tool_result", "tool_use_id": use["id"], "content": content,
+                            **({"is_error": True} if is_error else {})})
+        return results
 
     def _content(self, response: Any) -> list[Any]:
         """The reply's content blocks; a reply that is not a Messages API message is a model error."""
@@ -216,10 +221,10 @@ def _one_line(exc: BaseException) -> str:
     return " ".join(str(exc).split())[:300] or type(exc).__name__
 
 
-def _block_param(block: Any) -> dict[str, Any] | None:
+def _block_param(block: Any, raw_inputs: dict[str, Any]) -> dict[str, Any] | None:
     """A response content block as a request block (to send the assistant turn back). A tool_use
     whose input is not a JSON object is sent back with an empty one (the API would refuse the
-    turn otherwise) and its raw input kept aside for the error the model gets."""
+    turn otherwise) and its raw input kept aside in ``raw_inputs`` for the error the model gets."""
     kind = getattr(block, "type", None)
     if kind == "text":
         return {"type": "text", "text": str(getattr(block, "text", None) or "")}
@@ -227,7 +232,9 @@ def _block_param(block: Any) -> dict[str, Any] | None:
         raw = getattr(block, "input", None)
         use = {"type": "tool_use", "id": str(getattr(block, "id", "")), "name": str(getattr(block, "name", "")),
                "input": raw if isinstance(raw, dict) else {}}
-        return use if isinstance(raw, dict) else {**use, "_raw_input": raw}
+        if not isinstance(raw, dict):
+            raw_inputs[use["id"]] = raw
+        return use
     dump = getattr(block, "model_dump", None)
     return dump(mode="json", exclude_none=True) if dump else None  # thinking, ...: back verbatim
 

@@ -125,7 +125,7 @@ async def call_model(attempt: Callable[[], Awaitable[T]], *, service: str, polic
                 return await attempt()
         except TimeoutError as exc:
             if time.monotonic() < deadline - 0.01:
-                trouble = classify(exc)  # a TimeoutError of the SDK's own, before our deadline
+                trouble = _read(classify, exc, service)  # a TimeoutError of the SDK's own, before our deadline
             else:
                 message = str(wording()["deadline"]).format(service=service, seconds=f"{limit:g}",
                                                             tries="" if n == 1 else f"; {n} tries")
@@ -134,7 +134,7 @@ async def call_model(attempt: Callable[[], Awaitable[T]], *, service: str, polic
                 raise ModelFailure("timeout", ModelError(service=service, status=last.status if last else None,
                                                          error_type="timeout", message=message)) from None
         except Exception as exc:  # noqa: BLE001 - every failure is read by the backend's classify
-            trouble = classify(exc)
+            trouble = _read(classify, exc, service)
         last = trouble
         error = ModelError(service=service, status=trouble.status, error_type=trouble.error_type,
                            message=trouble.message)
@@ -155,6 +155,15 @@ async def call_model(attempt: Callable[[], Awaitable[T]], *, service: str, polic
                                                     wait, n + 1, tries)})
         await asyncio.sleep(wait)
     raise AssertionError("unreachable: the last try returns or raises")
+
+
+def _read(classify: Callable[[BaseException], ServiceTrouble], exc: BaseException, service: str) -> ServiceTrouble:
+    """The backend's reading of ``exc``; if reading it fails too, the exception as it is."""
+    try:
+        return classify(exc)
+    except Exception:  # noqa: BLE001 - a failure report must not fail
+        error = unexpected(service, exc)
+        return ServiceTrouble(error.message, error_type=error.error_type)
 
 
 def unexpected(service: str, exc: BaseException) -> ModelError:
