@@ -429,8 +429,11 @@ async def _horizon(session: RobotSession) -> float | None:
 
 def _finish_without_tree(err: Console, args: argparse.Namespace, record: dict[str, Any], outcome: AgentOutcome) -> int:
     if outcome.kind != "never_valid":
+        from console.agent.loop import OUTCOMES
+
+        said = "" if outcome.kind == "refused" else f" ({OUTCOMES.get(outcome.kind, outcome.kind)})"
         return _emit(args, record, EXIT_BY_OUTCOME.get(outcome.kind, EXIT_USAGE), err,
-                     f"{outcome.kind}: {outcome.reason}")
+                     f"{outcome.kind}{said}: {outcome.reason}")
     record["errors"] = outcome.errors
     lines = "; ".join(f"{e.get('code')} {e.get('node')}: {e.get('message')}" for e in outcome.errors[:5])
     return _emit(args, record, EXIT_NEVER_VALID, err, f"no valid tree after {outcome.attempts} attempts: {lines}")

@@ -308,13 +308,16 @@ async def run_agent(session: RobotSession, agent: Agent, prompt: str, max_retrie
 
 async def _run_bounded(agent: Agent, prompt: str, tools: RobotTools, deadline_s: float | None) -> AgentReply:
     """``agent.run`` within the synthesis deadline; every way it can fail becomes a reply."""
+    from console.agent.tooluse import AgentError  # tooluse builds on this module
+
     service = getattr(agent, "service", None) or agent.name
+    scope = asyncio.timeout(deadline_s)
     try:
-        async with asyncio.timeout(deadline_s):
+        async with scope:
             return await agent.run(prompt, tools)
-    except TimeoutError:
-        if deadline_s is None:
-            error = unexpected(service, TimeoutError("a timeout inside the backend"))
+    except TimeoutError as exc:
+        if not scope.expired():  # a timeout of the backend's own, not the synthesis deadline
+            error = unexpected(service, exc)
             return AgentReply(text=error.message, ending="model_error", error=error)
         error = ModelError(service=service, error_type="timeout",
                            message=f"the synthesis took longer than {deadline_s:g} s (its wall-clock limit)")
@@ -323,11 +326,11 @@ async def _run_bounded(agent: Agent, prompt: str, tools: RobotTools, deadline_s:
         return AgentReply(text=exc.error.message, ending=exc.kind, error=exc.error)
     except RobotError as exc:
         return AgentReply(text=str(exc), ending="error")
-    except Exception as exc:  # noqa: BLE001 - an AgentError mid-run, or a bug in a backend: an outcome
-        if type(exc).__name__ == "AgentError":
-            error = ModelError(service=service, error_type="AgentError", message=str(exc))
-        else:
-            error = unexpected(service, exc)
+    except AgentError as exc:  # the backend cannot go on (Claude Code without a result, ...)
+        error = ModelError(service=service, error_type="AgentError", message=str(exc))
+        return AgentReply(text=error.message, ending="model_error", error=error)
+    except Exception as exc:  # noqa: BLE001 - a bug in a backend is an outcome, never a traceback
+        error = unexpected(service, exc)
         return AgentReply(text=error.message, ending="model_error", error=error)
 
 

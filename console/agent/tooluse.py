@@ -23,10 +23,11 @@ PROMPTS_FILE = Path(__file__).with_name("prompts.yaml")
 
 
 class AgentError(RuntimeError):
-    """A model backend cannot run: no API key, service unreachable, model missing, bad reply.
+    """A model backend cannot run: no API key, a base URL that cannot work, no CLI.
 
-    Not a RobotError on purpose: the agent loop turns robot-side errors into outcomes, but a
-    backend that cannot reach its model has not refused anything, so this propagates to the caller.
+    Raised when a backend is built, it propagates to the caller (nothing was tried). Raised while
+    it runs, the loop makes it a ``model_error`` outcome. Not a RobotError on purpose: a backend
+    that cannot reach its model has not refused anything, and the robot did not fail.
     """
 
 
