@@ -417,7 +417,8 @@ async def test_an_unexpected_exception_in_a_backend_is_a_model_error(fresh: Robo
         def _client(self) -> Any:
             raise KeyError("surprise")
 
-    outcome = await run(fresh, Broken(api_key=KEY, limits=FAST))
+    async with bounded(20):
+        outcome = await run(fresh, Broken(api_key=KEY, limits=FAST))
     assert outcome.kind == "model_error" and outcome.model_error is not None
     assert outcome.model_error.error_type == "KeyError" and "unexpected KeyError" in (outcome.reason or "")
 
