@@ -348,7 +348,7 @@ async def run_command(args: argparse.Namespace) -> int:
     quiet = args.json
     record: dict[str, Any] = {"prompt": args.prompt, "synth": None, "outcome": None, "reason": None, "attempts": 0,
                               "tree": None, "intent": None, "result": None, "world_after": None, "usage": {},
-                              "model_error": None}
+                              "cost_usd": None, "model_error": None}
     log = None if args.no_log else SessionLog(args.log)
     errlog = _server_errlog(log)
     show = _event_printer(out, quiet)
@@ -376,7 +376,7 @@ async def run_command(args: argparse.Namespace) -> int:
             outcome = await run_agent(session, agent, args.prompt, max_retries=args.retries, on_event=emit,
                                       intent_check="off" if args.no_intent_check else "refuse")
             record.update(outcome=outcome.kind, reason=outcome.reason, attempts=outcome.attempts, tree=outcome.tree,
-                          usage=outcome.usage,
+                          usage=outcome.usage, cost_usd=outcome.cost_usd,
                           model_error=outcome.model_error.model_dump() if outcome.model_error else None)
             if outcome.intent is not None:
                 record["intent"] = {"cross_checked": outcome.intent.cross_checked,

@@ -93,6 +93,7 @@ async def test_claude_reads_the_contract_repairs_from_the_gate_and_stops_when_va
     assert outcome.usage == {"input_tokens": 100 + 900 + 100, "output_tokens": 60, "cache_read_input_tokens": 0,
                              "cache_creation_input_tokens": 0}
     assert [a.usage["input_tokens"] for a in outcome.history] == [100 + 900, 100], "tokens per attempt"
+    assert outcome.cost_usd == round((1100 * 3.0 + 60 * 15.0) / 1e6, 6), "priced from console/agent/prices.yaml"
     assert [t["turn"] for t in outcome.turns] == [1, 2, 3], "tokens per model turn"
     assert len(server.calls) == 3, "the agent stops as soon as the gate accepts a tree"
 
@@ -222,6 +223,7 @@ async def test_ollama_reads_the_contract_repairs_and_sends_without_executing(fre
     assert (outcome.synth, outcome.attempts, outcome.valid_at_1) == ("ollama", 2, False)
     assert outcome.tree == GOOD and outcome.tree_id
     assert outcome.usage == {"input_tokens": 600, "output_tokens": 90}
+    assert outcome.cost_usd is None, "a local model has no known price"
     assert [a.usage for a in outcome.history] == [{"input_tokens": 400, "output_tokens": 60},
                                                   {"input_tokens": 200, "output_tokens": 30}]
     assert len(server.calls) == 3
@@ -391,6 +393,7 @@ async def test_claude_code_uses_the_robot_tools_through_the_loop(fake_claude: An
     assert outcome.usage == {"input_tokens": 40, "cache_read_input_tokens": 1000, "cache_creation_input_tokens": 500,
                              "output_tokens": 300}, "cache tokens kept apart, as for the Claude API backend"
     assert outcome.turns[0]["cost_usd"] == 0.0123 and outcome.turns[0]["num_turns"] == 6
+    assert outcome.cost_usd == 0.0123, "Claude Code's own figure"
     assert "num_turns 6" in outcome.notes
 
     log = read_log()

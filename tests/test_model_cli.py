@@ -149,7 +149,8 @@ def test_eval_of_the_ooc_suite_against_a_chat_only_model_scores_no_refusals(tmp_
     first = record["tasks"][0]["model_error"]
     assert (first["status"], first["error_type"]) == (500, "api_error")
     assert record["usage"]["input_tokens"] == 100 * (len(failures) - 1)
-    assert "chat_only" in report.read_text() and "## Tokens" in report.read_text()
+    assert record["cost_usd"] == round(len(failures[1:]) * (100 * 3.0 + 20 * 15.0) / 1e6, 6)
+    assert "chat_only" in report.read_text() and "## Tokens" in report.read_text() and "cost (USD)" in report.read_text()
 
 
 def test_the_readme_outcome_table_is_the_code_s() -> None:

@@ -36,7 +36,7 @@ from typing import Any, Literal, Protocol
 from pydantic import BaseModel, Field
 
 from console.agent.intent import IntentReport, cross_check
-from console.agent.modelcall import ModelError, ModelFailure, cap_text, unexpected
+from console.agent.modelcall import ModelError, ModelFailure, cap_text, cost_of, unexpected
 from console.contract_view import ContractView
 from console.session import RobotError, RobotSession
 
@@ -116,6 +116,8 @@ class AgentOutcome(BaseModel):
     synthesis_ms: float = 0.0
     usage: dict[str, int] = Field(default_factory=dict)
     """Tokens over the whole synthesis: input, output, cache read and cache write."""
+    cost_usd: float | None = None
+    """What those tokens cost (console/agent/prices.yaml; Claude Code's own figure), None: not known."""
     turns: list[dict[str, Any]] = Field(default_factory=list)
     """One entry per model turn: ``{turn, stop_reason, usage}``."""
     history: list[Attempt] = Field(default_factory=list)
@@ -296,12 +298,12 @@ async def run_agent(session: RobotSession, agent: Agent, prompt: str, max_retrie
                                     "usage": dict(tools.usage), "notes": []})
         raise
     elapsed = round((time.perf_counter() - started) * 1000, 2)
-    outcome = _outcome(prompt, agent.name, tools, reply, elapsed, text_cap)
+    outcome = _outcome(prompt, agent.name, tools, reply, elapsed, text_cap, getattr(agent, "model", None))
     if outcome.kind == "valid" and intent_check != "off":
         outcome = await check_outcome(outcome, tools, intent_check, sink)
     sink("synthesis_finished", {"kind": outcome.kind, "attempts": outcome.attempts, "tree_id": outcome.tree_id,
                                 "valid_at_1": outcome.valid_at_1, "reason": outcome.reason, "ms": elapsed,
-                                "usage": outcome.usage, "notes": outcome.notes,
+                                "usage": outcome.usage, "cost_usd": outcome.cost_usd, "notes": outcome.notes,
                                 "model_error": outcome.model_error.model_dump() if outcome.model_error else None})
     return outcome
 
@@ -349,9 +351,10 @@ async def check_outcome(outcome: AgentOutcome, tools: RobotTools, mode: IntentMo
 
 
 def _outcome(prompt: str, synth: str, tools: RobotTools, reply: AgentReply, elapsed_ms: float,
-             text_cap: int = 2000) -> AgentOutcome:
+             text_cap: int = 2000, model: str | None = None) -> AgentOutcome:
     common = dict(prompt=prompt, synth=synth, attempts=len(tools.attempts), synthesis_ms=elapsed_ms,
-                  usage=dict(tools.usage), turns=list(tools.turns), history=list(tools.attempts),
+                  usage=dict(tools.usage), cost_usd=_cost(model, tools), turns=list(tools.turns),
+                  history=list(tools.attempts),
                   notes=[cap_text(note, text_cap) or "" for note in reply.notes], model_error=reply.error,
                   valid_at_1=bool(tools.attempts and tools.attempts[0].valid))
     reason = cap_text(reply.text, text_cap)
@@ -370,6 +373,12 @@ def _outcome(prompt: str, synth: str, tools: RobotTools, reply: AgentReply, elap
     if last is None:
         return AgentOutcome(kind="chat_only", reason=reason or "the agent submitted no tree", **common)
     return AgentOutcome(kind="never_valid", reason=reason or None, **tried, **common)
+
+
+def _cost(model: str | None, tools: RobotTools) -> float | None:
+    """The synthesis' cost: the service's own figure when it gives one (Claude Code), else priced."""
+    reported = [turn["cost_usd"] for turn in tools.turns if isinstance(turn.get("cost_usd"), (int, float))]
+    return round(sum(reported), 6) if reported else cost_of(model, tools.usage)
 
 
 def _tokens(value: Any) -> int:

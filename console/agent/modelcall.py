@@ -199,3 +199,26 @@ def check_request_size(messages: Any, policy: ModelSettings, service: str) -> in
             message=f"the conversation has grown to {size / 1e6:.1f} MB, past the {policy.max_request_bytes / 1e6:.1f} MB "
                     f"a request may hold; not sent"))
     return size
+
+
+PRICES_FILE = Path(__file__).with_name("prices.yaml")
+_PRICE_KEYS = {"input_tokens": "input", "output_tokens": "output", "cache_read_input_tokens": "cache_read",
+               "cache_creation_input_tokens": "cache_write"}
+
+
+@lru_cache(maxsize=1)
+def prices() -> dict[str, dict[str, float]]:
+    with PRICES_FILE.open(encoding="utf-8") as fh:
+        return {str(k): {str(kk): float(vv) for kk, vv in v.items()} for k, v in (yaml.safe_load(fh) or {}).items()}
+
+
+def cost_of(model: str | None, usage: dict[str, int]) -> float | None:
+    """What ``usage`` cost on ``model`` in USD (prices.yaml), or None when its price is not known."""
+    if not model or not usage:
+        return None
+    matches = [key for key in prices() if model.startswith(key)]
+    if not matches:
+        return None
+    price = prices()[max(matches, key=len)]
+    total = sum(usage.get(key, 0) * price.get(name, 0.0) for key, name in _PRICE_KEYS.items()) / 1e6
+    return round(total, 6)

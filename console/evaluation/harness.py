@@ -105,6 +105,8 @@ class TaskResult(BaseModel):
     """Whether the intent check could read the prompt (None: it did not run)."""
     usage: dict[str, int] = Field(default_factory=dict)
     """The tokens the model spent on this task (input, output, cache read, cache write)."""
+    cost_usd: float | None = None
+    """What they cost (None: no price known for the model)."""
     model_error: dict[str, Any] | None = None
     """What the model service did (model_error, timeout): service, status, error_type, message."""
 
@@ -180,7 +182,7 @@ class TaskRunner:
         result.refused, result.synthesis_ms = outcome.kind == "refused", outcome.synthesis_ms
         result.gate_ms = sum(a.ms for a in outcome.history)
         result.reason = outcome.reason
-        result.usage = dict(outcome.usage)
+        result.usage, result.cost_usd = dict(outcome.usage), outcome.cost_usd
         result.model_error = outcome.model_error.model_dump() if outcome.model_error else None
         if outcome.intent is not None:
             result.cross_checked = outcome.intent.cross_checked
@@ -437,6 +439,7 @@ def dump_json(results: list[TaskResult], suites: list[Suite], config: EvalConfig
         "refused": sum(r.refused for r in results),
         "failures": {failure: sum(r.failure == failure for r in results) for failure in FAILURE_CLASSES},
         "usage": total_usage(results),
+        "cost_usd": total_cost(results),
         "tasks": [json.loads(r.model_dump_json()) for r in results],
     }
 
@@ -448,3 +451,9 @@ def total_usage(results: Iterable[TaskResult]) -> dict[str, int]:
         for key, value in result.usage.items():
             total[key] = total.get(key, 0) + int(value)
     return total
+
+
+def total_cost(results: Iterable[TaskResult]) -> float | None:
+    """The cost of every task together, in USD (None when no task's cost is known)."""
+    known = [r.cost_usd for r in results if r.cost_usd is not None]
+    return round(sum(known), 6) if known else None

@@ -16,7 +16,7 @@ from xml.sax.saxutils import escape as xml_escape
 from rich.console import Console
 from rich.table import Table
 
-from console.evaluation.harness import FAILURE_CLASSES, TaskResult, total_usage
+from console.evaluation.harness import FAILURE_CLASSES, TaskResult, total_cost, total_usage
 
 FAILURES = FAILURE_CLASSES
 """The paper's failure classes, then the model's own (chat_only, truncated, turn_limit, model_error,
@@ -71,7 +71,7 @@ def failure_rows(runs: Runs) -> list[list[str]]:
     return rows
 
 
-USAGE_COLUMNS = ("method", "suite", "input", "output", "cache read", "cache write")
+USAGE_COLUMNS = ("method", "suite", "input", "output", "cache read", "cache write", "cost (USD)")
 
 
 def usage_rows(runs: Runs) -> list[list[str]]:
@@ -81,8 +81,10 @@ def usage_rows(runs: Runs) -> list[list[str]]:
         for suite, items in _groups(results, lambda r: r.suite).items():
             total = total_usage(items)
             if total:
+                cost = total_cost(items)
                 rows.append([method, suite] + [f"{total.get(key, 0):,}" for key in (
-                    "input_tokens", "output_tokens", "cache_read_input_tokens", "cache_creation_input_tokens")])
+                    "input_tokens", "output_tokens", "cache_read_input_tokens", "cache_creation_input_tokens")]
+                    + ["–" if cost is None else f"{cost:.4f}"])
     return rows
 
 
