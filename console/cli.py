@@ -68,7 +68,8 @@ exit codes:
      failure, model_error, and the evaluation goes on)
   2  usage error, a suite that cannot be loaded, or the robot cannot be reached (the tasks finished
      before are still scored and written, the record marked "incomplete")
-  130 interrupted (Ctrl-C): the queued tasks are dropped and no record is written"""
+  130 interrupted (Ctrl-C): the queued tasks are dropped; the finished ones are scored and written
+      (the record marked "incomplete"), none when nothing had finished"""
 
 TUI_EPILOG = """\
 The spawned robot's simulator runs in real time, so a run can be watched and cancelled
@@ -288,6 +289,7 @@ def eval_command(args: argparse.Namespace) -> int:
     runs: dict[str, list] = {}
     records = []
     failed: str | None = None
+    interrupted = False
     intent = None if args.intent_check is None else args.intent_check == "on"
     for method in methods:
         config = EvalConfig(method="m-core" if method == SCORED_TREES else method, synth=args.synth,
@@ -320,6 +322,10 @@ def eval_command(args: argparse.Namespace) -> int:
                 if not finished:
                     return EXIT_USAGE
                 failed, runs[method] = str(exc), finished  # the finished tasks are kept and written
+            except KeyboardInterrupt:  # the queued tasks are dropped; the finished ones (and their tokens) kept
+                if not finished:
+                    raise
+                interrupted, failed, runs[method] = True, "interrupted by the operator (Ctrl-C)", finished
         records.append(dump_json(runs[method], suites, config) | ({"incomplete": failed} if failed else {}))
         if failed:
             break
@@ -331,6 +337,9 @@ def eval_command(args: argparse.Namespace) -> int:
     if args.report:
         write_markdown(runs, args.report)
         out.print(f"report: {args.report} (chart {args.report.with_suffix('.svg')})")
+    if interrupted:
+        err.print("[yellow]interrupted: the evaluation stopped; the finished tasks are in the record[/]")
+        return EXIT_INTERRUPTED
     return EXIT_USAGE if failed else EXIT_OK
 
 

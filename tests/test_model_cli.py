@@ -165,3 +165,24 @@ def test_the_readme_outcome_table_is_the_code_s() -> None:
             continue
         assert kind in rows, kind
         assert rows[kind] == str(EXIT_BY_OUTCOME[kind]), (kind, rows[kind])
+
+
+@pytest.mark.skipif(not Path("/proc").exists(), reason="signals a real process")
+def test_ctrl_c_in_eval_writes_the_finished_tasks_and_their_tokens(tmp_path: Path) -> None:
+    out = tmp_path / "ooc.json"
+    script: list[Any] = [message(text("Nice weather today.")) for _ in range(3)] + [Hang(120)]
+    with AnthropicServer(script) as server:
+        run = subprocess.Popen([sys.executable, "-m", "graft", "eval", str(SUITES / "ooc.yaml"), "--synth", "claude",
+                                "--json", str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               stdin=subprocess.DEVNULL, text=True, env=claude_env(tmp_path, server))
+        try:
+            wait_for(lambda: len(server.calls) >= 4, timeout=90, what="the fourth task's model call")
+            run.send_signal(signal.SIGINT)
+            _, err = run.communicate(timeout=60)
+        finally:
+            run.kill()
+    assert run.returncode == 130 and "Traceback" not in err, err
+    record = json.loads(out.read_text())
+    assert record["incomplete"].startswith("interrupted") and record["count"] == 3
+    assert [t["failure"] for t in record["tasks"]] == ["chat_only"] * 3
+    assert record["usage"]["input_tokens"] == 300
