@@ -375,11 +375,14 @@ async def run_command(args: argparse.Namespace) -> int:
         target = target_from(args)
         emit("session_started", {"target": target.describe(), "robot": target.robot, "rootstocks": target.rootstocks,
                                  "scenario": target.scenario, "mode": "run"})
-        async with RobotSession(target, on_event=emit, errlog=errlog) as session:
-            from console.agent.backends import default_synth, make_agent
+        from console.agent.backends import default_synth, make_agent, preload_sdk
 
+        synth = args.synth or default_synth()
+        preload = asyncio.ensure_future(asyncio.to_thread(preload_sdk, synth))  # while the robot starts
+        async with RobotSession(target, on_event=emit, errlog=errlog) as session:
             await session.start_scenario()
-            record["synth"] = synth = args.synth or default_synth()
+            await preload
+            record["synth"] = synth
             emit("command", {"prompt": args.prompt, "synth": synth})
             agent = make_agent(synth, session.contract, **model_options(args, synth))
             outcome = await run_agent(session, agent, args.prompt, max_retries=args.retries, on_event=emit,

@@ -68,6 +68,24 @@ def make_agent(name: str, contract: ContractView | None = None, **options: Any) 
     raise ValueError(f"unknown synthesizer {name!r}; choose one of: {', '.join(SYNTHS)}")
 
 
+#: The SDK each model backend imports (the anthropic SDK alone takes about 2 s to import).
+SDKS = {"claude": "anthropic", "ollama": "ollama"}
+
+
+def preload_sdk(name: str) -> None:
+    """Import the backend's SDK now (in a thread while the robot starts, say), so the import is
+    not paid inside the first model call's wall-clock limit. Never raises: a missing SDK is said
+    when the backend is built."""
+    import importlib
+
+    module = SDKS.get(name)
+    if module:
+        try:
+            importlib.import_module(module)
+        except Exception:  # noqa: BLE001 - make_agent reports what is missing
+            pass
+
+
 #: The synthesizers that ask a model one can choose (``--model``, ``[synth] model``, the palette).
 MODEL_SYNTHS = ("claude", "ollama")
 
@@ -118,4 +136,5 @@ async def available_models(name: str, timeout_s: float = 3.0) -> list[str]:
     return []
 
 
-__all__ = ["MODEL_SYNTHS", "SYNTHS", "AgentError", "available_models", "default_model", "default_synth", "make_agent"]
+__all__ = ["MODEL_SYNTHS", "SYNTHS", "AgentError", "available_models", "default_model", "default_synth", "make_agent",
+           "preload_sdk"]
