@@ -150,7 +150,9 @@ def test_eval_of_the_ooc_suite_against_a_chat_only_model_scores_no_refusals(tmp_
     assert (first["status"], first["error_type"]) == (500, "api_error")
     assert record["usage"]["input_tokens"] == 100 * (len(failures) - 1)
     assert record["cost_usd"] == round(len(failures[1:]) * (100 * 3.0 + 20 * 15.0) / 1e6, 6)
-    assert "chat_only" in report.read_text() and "## Tokens" in report.read_text() and "cost (USD)" in report.read_text()
+    markdown = report.read_text()
+    assert "## The model did not finish (not refusals)" in markdown and "chat_only" in markdown
+    assert "## Tokens" in markdown and "cost (USD)" in markdown
 
 
 def test_the_readme_outcome_table_is_the_code_s() -> None:

@@ -16,11 +16,14 @@ from xml.sax.saxutils import escape as xml_escape
 from rich.console import Console
 from rich.table import Table
 
-from console.evaluation.harness import FAILURE_CLASSES, TaskResult, total_cost, total_usage
+from console.agent.loop import MODEL_FAILURES
+from console.evaluation.harness import TaskResult, total_cost, total_usage
 
-FAILURES = FAILURE_CLASSES
-"""The paper's failure classes, then the model's own (chat_only, truncated, turn_limit, model_error,
-timeout: TaskResult.failure)."""
+FAILURES = ("never_valid", "runtime_failure", "goal_mismatch", "wrongly_refused", "not_refused")
+"""The paper's failure classes (TaskResult.failure), in a table of their own so it stays comparable."""
+MODEL_COLUMNS = MODEL_FAILURES
+"""Where the model did not finish (chat_only, truncated, turn_limit, model_error, timeout): never a
+refusal, a table of its own, shown when any task ended so."""
 COLUMNS = ("silent_wrong", *FAILURES)
 """The failure summary's columns: silent wrongs first (TaskResult.silent_wrong, across the classes)."""
 Runs = dict[str, list[TaskResult]]  # method -> results
@@ -60,6 +63,14 @@ def breakdown_rows(runs: Runs, key: Callable[[TaskResult], str | None]) -> tuple
             row.append(_rate(sum(r.success for r in items), len(items)))
         rows.append(row)
     return methods, rows
+
+
+def model_failure_rows(runs: Runs) -> list[list[str]]:
+    """Per method and suite, how many tasks ended without the model finishing; none when no task did."""
+    if not any(r.failure in MODEL_COLUMNS for results in runs.values() for r in results):
+        return []
+    return [[method, suite] + [f"{sum(r.failure == f for r in items)}/{len(items)}" for f in MODEL_COLUMNS]
+            for method, results in runs.items() for suite, items in _groups(results, lambda r: r.suite).items()]
 
 
 def failure_rows(runs: Runs) -> list[list[str]]:
@@ -130,6 +141,14 @@ def print_report(runs: Runs, console: Console | None = None) -> None:
     for row in failure_rows(runs):
         failures.add_row(*row)
     console.print(failures)
+    unfinished = model_failure_rows(runs)
+    if unfinished:
+        model = Table(title="The model did not finish (not refusals)")
+        for column in ("method", "suite", *MODEL_COLUMNS):
+            model.add_column(column)
+        for row in unfinished:
+            model.add_row(*row)
+        console.print(model)
     usage = usage_rows(runs)
     if usage:
         tokens = Table(title="Tokens")
@@ -189,6 +208,9 @@ def write_markdown(runs: Runs, path: Path, title: str = "Graft evaluation") -> N
         if rows:
             sections += [f"## {heading}", "", _markdown_table([heading.split()[-1], *methods], rows), ""]
     sections += ["## Failure summary", "", _markdown_table(["method", "suite", *COLUMNS], failure_rows(runs)), ""]
+    if model_failure_rows(runs):
+        sections += ["## The model did not finish (not refusals)", "",
+                     _markdown_table(["method", "suite", *MODEL_COLUMNS], model_failure_rows(runs)), ""]
     if usage_rows(runs):
         sections += ["## Tokens", "", _markdown_table(list(USAGE_COLUMNS), usage_rows(runs)), ""]
     failed = [(m, r) for m, results in runs.items() for r in results if not r.success]
