@@ -95,7 +95,8 @@ def add_model_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--model", default=None, metavar="NAME",
                         help="the model the synthesizer asks (claude: claude-sonnet-4-6; ollama: gemma4:31b)")
     parser.add_argument("--model-timeout", type=float, default=None, metavar="S",
-                        help="wall-clock limit of one model call, retries included (default: the settings', 180)")
+                        help="wall-clock limit of one model call, retries included "
+                             "(default: the settings'; else 180 for claude, 600 for ollama)")
 
 
 def model_options(args: argparse.Namespace, synth: str) -> dict[str, Any]:

@@ -74,8 +74,9 @@ class ModelSettings(_Section):
     never answers or trickles one byte a second ends the call in time.
     """
 
-    timeout_s: float = Field(default=180.0, gt=0)
-    """Wall-clock limit of one model call, retries and their waits included (``--model-timeout``)."""
+    timeout_s: float | None = Field(default=None, gt=0)
+    """Wall-clock limit of one model call, retries and their waits included (``--model-timeout``);
+    None: the backend's own (Claude 180 s; Ollama 600 s, since a large local model is slow)."""
     synthesis_timeout_s: float = Field(default=900.0, gt=0)
     """Wall-clock limit of one whole synthesis (every model call and tool call of one command)."""
     retries: int = Field(default=4, ge=0, le=20)

@@ -442,3 +442,10 @@ async def test_the_api_s_x_should_retry_false_is_obeyed(fresh: RobotSession) -> 
         with AnthropicServer([no], repeat=True) as server:
             outcome = await run(fresh, claude(server))
     assert outcome.kind == "model_error" and len(server.calls) == 1
+
+
+async def test_each_backend_has_its_own_call_limit_unless_the_settings_set_one() -> None:
+    assert ClaudeAgent(api_key=KEY).limits.timeout_s == 180
+    assert OllamaAgent().limits.timeout_s == 600, "a large local model is slow"
+    both = ModelSettings(timeout_s=42)
+    assert ClaudeAgent(api_key=KEY, limits=both).limits.timeout_s == OllamaAgent(limits=both).limits.timeout_s == 42

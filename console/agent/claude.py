@@ -23,6 +23,8 @@ from console.settings import ModelSettings
 
 #: The paper ran Sonnet 4.6; override with ``model=`` or GRAFT_CLAUDE_MODEL.
 DEFAULT_MODEL = "claude-sonnet-4-6"
+#: The wall-clock limit of one model call when the settings set none.
+CALL_TIMEOUT_S = 180.0
 #: The most output room a truncated reply is retried with.
 MAX_OUTPUT_TOKENS = 64000
 NO_KEY = ("Claude needs an Anthropic API key: set ANTHROPIC_API_KEY (export ANTHROPIC_API_KEY=sk-ant-...; "
@@ -48,7 +50,7 @@ class ClaudeAgent:
         self.max_turns = max_turns
         self.max_tokens = max_tokens
         self.temperature = temperature
-        self.limits = with_overrides(limits, timeout_s=timeout_s, retries=max_retries)
+        self.limits = with_overrides(limits, CALL_TIMEOUT_S, timeout_s=timeout_s, retries=max_retries)
 
     def _client(self) -> Any:
         import anthropic

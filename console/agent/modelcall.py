@@ -114,7 +114,7 @@ async def call_model(attempt: Callable[[], Awaitable[T]], *, service: str, polic
     """``attempt()`` until it answers, within ``timeout_s`` (default: the policy's) wall-clock
     seconds for all the tries and waits together. Raises :class:`ModelFailure` otherwise; a
     cancellation (Ctrl-C) passes through untouched."""
-    limit = timeout_s if timeout_s is not None else policy.timeout_s
+    limit = float(timeout_s if timeout_s is not None else policy.timeout_s or 180.0)
     deadline = time.monotonic() + limit
     tries = policy.retries + 1
     last: ServiceTrouble | None = None
@@ -180,10 +180,13 @@ def cap_text(text: str | None, limit: int) -> str | None:
     return text[:limit].rstrip() + f" … (+{len(text) - limit} characters)"
 
 
-def with_overrides(limits: ModelSettings | None, **fields: Any) -> ModelSettings:
-    """The limits (default: the settings' defaults) with the fields given here set (None: kept)."""
+def with_overrides(limits: ModelSettings | None, call_timeout_s: float, **fields: Any) -> ModelSettings:
+    """The limits (default: the settings' defaults) with the fields given here set (None: kept),
+    and ``call_timeout_s`` (the backend's own) where they set no limit for one call."""
     base = limits if limits is not None else ModelSettings()
     changes = {key: value for key, value in fields.items() if value is not None}
+    if changes.get("timeout_s", base.timeout_s) is None:
+        changes["timeout_s"] = call_timeout_s
     return base.model_copy(update=changes) if changes else base
 
 

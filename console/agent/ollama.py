@@ -27,6 +27,9 @@ DEFAULT_MODEL = "gemma4:31b"
 DEFAULT_HOST = "http://127.0.0.1:11434"
 #: Ollama's own default context (a few thousand tokens) cannot hold a contract; ask for more.
 DEFAULT_NUM_CTX = 32768
+#: The wall-clock limit of one model call when the settings set none: a large model on a local
+#: machine can take minutes for one reply (the limit the Ollama backend always had).
+CALL_TIMEOUT_S = 600.0
 
 
 class OllamaAgent:
@@ -46,7 +49,7 @@ class OllamaAgent:
         self.temperature = temperature
         self.think = think
         self.keep_alive = keep_alive
-        self.limits = with_overrides(limits, timeout_s=timeout_s, retries=max_retries)
+        self.limits = with_overrides(limits, CALL_TIMEOUT_S, timeout_s=timeout_s, retries=max_retries)
 
     @property
     def service(self) -> str:
@@ -170,7 +173,7 @@ class OllamaAgent:
             return ServiceTrouble(f"cannot reach the {self.service}: start it with `ollama serve`, "
                                   "or set OLLAMA_HOST to where it runs", error_type="connection_refused")
         if isinstance(exc, httpx.TimeoutException):
-            return ServiceTrouble(f"the {self.service} did not answer within {self.limits.timeout_s:g} s "
+            return ServiceTrouble(f"the {self.service} did not answer within {self.limits.timeout_s or 0:g} s "
                                   f"(is {self.model!r} still loading?)", timeout=True, error_type="timeout")
         if isinstance(exc, httpx.TransportError):
             detail = " ".join(str(exc).split()) or type(exc).__name__
