@@ -136,8 +136,8 @@ class OllamaAgent:
         from ollama._types import ChatRequest
 
         request = ChatRequest(model=self.model, messages=messages, tools=offered, stream=False,
-                                     options=self._options(num_ctx), think=self.think,
-                                     keep_alive=self.keep_alive).model_dump(exclude_none=True)
+                              options=self._options(num_ctx), think=self.think,
+                              keep_alive=self.keep_alive).model_dump(exclude_none=True)
 
         async def post() -> dict[str, Any]:
             response = await client._request_raw("POST", "/api/chat", json=request)
