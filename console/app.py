@@ -374,7 +374,9 @@ class GraftApp(App[None]):
         assert self.session is not None and self.session.contract is not None
         from console.agent.backends import make_agent  # the synthesizers (offline, claude, ollama, ...)
 
-        return _as_agent(make_agent(self.synth_name, self.session.contract))
+        options = {} if self.synth_name == "offline" else {"model": self.settings.synth.model,
+                                                             "limits": self.settings.model}
+        return _as_agent(make_agent(self.synth_name, self.session.contract, **options))
 
     @work(exclusive=True, group="synthesis")
     async def synthesize(self, prompt: str) -> None:
@@ -608,11 +610,20 @@ class GraftApp(App[None]):
                         severity="warning", timeout=10)
             self.emit("notice", {"level": "warning", "message": f"synth {name} not available: {missing}"})
             return
+        changed = name != self.synth_name
         self.synth_name = name
         self._agent = None
         self.settings.synth.name = name
         self._remember("synth", "name", name)
         self.emit("synth_changed", {"synth": name})
+        if changed and self.settings.synth.model is not None:  # a model is one synthesizer's: back to the default
+            self.set_model(None)
+
+    def set_model(self, model: str | None) -> None:
+        """The model the synthesizer asks from the next command (None: its default); remembered."""
+        self.settings.synth.model = model
+        self._remember("synth", "model", model)
+        self.emit("model_changed", {"synth": self.synth_name, "model": model})
 
     def set_theme(self, name: str) -> None:
         self.theme = name

@@ -92,8 +92,19 @@ def describe_event(kind: str, data: dict[str, Any]) -> str | None:
         more = f" (+{len(errors) - 1} more)" if len(errors) > 1 else ""
         return (f"attempt {d.get('n')}: rejected, {len(errors)} error{'s' if len(errors) != 1 else ''}: "
                 f"{error_text(errors[0] if errors else {})}{more}")
+    if kind == "attempt_not_gated":
+        return f"attempt {d.get('n')}: not examined by the gate (not counted): {d.get('message')}"
     if kind == "attempt_valid":
         return f"attempt {d.get('n')}: valid, tree_id {str(d.get('tree_id'))[:12]}"
+    if kind == "model_call":
+        room = f", up to {d['max_tokens']} tokens" if d.get("max_tokens") else ""
+        return f"asking {d.get('model')} (turn {d.get('turn')}{room})…"
+    if kind == "model_retry":
+        return str(d.get("line") or f"{d.get('service')}: {d.get('message')}; retrying in {d.get('wait_s')} s")
+    if kind == "model_truncated":
+        if d.get("retry"):
+            return f"the model's reply was cut off at {d.get('limit')} tokens: asking again with {d.get('room')}"
+        return f"the model's reply was cut off again at {d.get('limit')} tokens"
     if kind == "synthesis_finished":
         if d.get("kind") == "not_started":
             return None  # nothing was tried: the notice before it said why
@@ -119,6 +130,8 @@ def describe_event(kind: str, data: dict[str, Any]) -> str | None:
         return "world reset"
     if kind == "synth_changed":
         return f"synthesizer: {d.get('synth')}"
+    if kind == "model_changed":
+        return f"model: {d.get('model') or 'the default'} ({d.get('synth')})"
     if kind == "rootstocks_changed":
         kept = ", remembered for the next sessions" if d.get("remembered") else ""
         return f"rootstocks {'on (M-Core)' if d.get('rootstocks') else 'off (B1)'}{kept}: restarting the robot session"

@@ -16,10 +16,14 @@ from xml.sax.saxutils import escape as xml_escape
 from rich.console import Console
 from rich.table import Table
 
-from console.evaluation.harness import TaskResult
+from console.agent.loop import MODEL_FAILURES
+from console.evaluation.harness import TaskResult, total_cost, total_usage
 
 FAILURES = ("never_valid", "runtime_failure", "goal_mismatch", "wrongly_refused", "not_refused")
-"""The paper's failure classes (TaskResult.failure)."""
+"""The paper's failure classes (TaskResult.failure), in a table of their own so it stays comparable."""
+MODEL_COLUMNS = MODEL_FAILURES
+"""Where the model did not finish (chat_only, truncated, turn_limit, model_error, timeout): never a
+refusal, a table of its own, shown when any task ended so."""
 COLUMNS = ("silent_wrong", *FAILURES)
 """The failure summary's columns: silent wrongs first (TaskResult.silent_wrong, across the classes)."""
 Runs = dict[str, list[TaskResult]]  # method -> results
@@ -61,12 +65,37 @@ def breakdown_rows(runs: Runs, key: Callable[[TaskResult], str | None]) -> tuple
     return methods, rows
 
 
+def model_failure_rows(runs: Runs) -> list[list[str]]:
+    """Per method and suite, how many tasks ended without the model finishing; none when no task did."""
+    if not any(r.failure in MODEL_COLUMNS for results in runs.values() for r in results):
+        return []
+    return [[method, suite] + [f"{sum(r.failure == f for r in items)}/{len(items)}" for f in MODEL_COLUMNS]
+            for method, results in runs.items() for suite, items in _groups(results, lambda r: r.suite).items()]
+
+
 def failure_rows(runs: Runs) -> list[list[str]]:
     rows = []
     for method, results in runs.items():
         for suite, items in _groups(results, lambda r: r.suite).items():
             rows.append([method, suite, f"{sum(r.silent_wrong for r in items)}/{len(items)}"]
                         + [f"{sum(r.failure == f for r in items)}/{len(items)}" for f in FAILURES])
+    return rows
+
+
+USAGE_COLUMNS = ("method", "suite", "input", "output", "cache read", "cache write", "cost (USD)")
+
+
+def usage_rows(runs: Runs) -> list[list[str]]:
+    """The tokens each method spent per suite (no rows when no model was asked)."""
+    rows = []
+    for method, results in runs.items():
+        for suite, items in _groups(results, lambda r: r.suite).items():
+            total = total_usage(items)
+            if total:
+                cost = total_cost(items)
+                rows.append([method, suite] + [f"{total.get(key, 0):,}" for key in (
+                    "input_tokens", "output_tokens", "cache_read_input_tokens", "cache_creation_input_tokens")]
+                    + ["–" if cost is None else f"{cost:.4f}"])
     return rows
 
 
@@ -112,6 +141,22 @@ def print_report(runs: Runs, console: Console | None = None) -> None:
     for row in failure_rows(runs):
         failures.add_row(*row)
     console.print(failures)
+    unfinished = model_failure_rows(runs)
+    if unfinished:
+        model = Table(title="The model did not finish (not refusals)")
+        for column in ("method", "suite", *MODEL_COLUMNS):
+            model.add_column(column)
+        for row in unfinished:
+            model.add_row(*row)
+        console.print(model)
+    usage = usage_rows(runs)
+    if usage:
+        tokens = Table(title="Tokens")
+        for column in USAGE_COLUMNS:
+            tokens.add_column(column)
+        for row in usage:
+            tokens.add_row(*row)
+        console.print(tokens)
 
 
 def _markdown_table(header: list[str], rows: list[list[str]]) -> str:
@@ -163,6 +208,11 @@ def write_markdown(runs: Runs, path: Path, title: str = "Graft evaluation") -> N
         if rows:
             sections += [f"## {heading}", "", _markdown_table([heading.split()[-1], *methods], rows), ""]
     sections += ["## Failure summary", "", _markdown_table(["method", "suite", *COLUMNS], failure_rows(runs)), ""]
+    if model_failure_rows(runs):
+        sections += ["## The model did not finish (not refusals)", "",
+                     _markdown_table(["method", "suite", *MODEL_COLUMNS], model_failure_rows(runs)), ""]
+    if usage_rows(runs):
+        sections += ["## Tokens", "", _markdown_table(list(USAGE_COLUMNS), usage_rows(runs)), ""]
     failed = [(m, r) for m, results in runs.items() for r in results if not r.success]
     failed.sort(key=lambda pair: not pair[1].silent_wrong)  # silent wrongs first
     if failed:
