@@ -843,3 +843,21 @@ def test_everything_in_one_place_into_another(synth, runner) -> None:
                                     "Take the butter and the snacks to the table, one after the other."])
 def test_what_a_thing_is_for_and_how_to_pace_it_are_not_steps(synth, runner, prompt: str) -> None:
     run(synth, runner, prompt, {"must_place_category_at": {"category": "butter", "location": "table"}})
+
+
+def test_what_the_robot_holds_when_asked(synth, runner) -> None:
+    world = world_of(runner.backend, {})
+    holding = {**world, "held_category": "snacks"}
+    put = synth.synthesize("Put down whatever you're carrying on the table.", world=holding)
+    actions = [n["action"] for n in walk(put.tree["root"]) if n.get("type") == "action"]
+    assert actions == ["navigate", "place"], put.tree  # no search: it is in the gripper already
+    assert "one object at a time" in (synth.synthesize("Fetch the bread for me.", world=holding).refusal or "")
+    free = run(synth, runner, "Drop what you have first, then put the soda on the desk.",
+               {"must_place_category_at": {"category": "soda", "location": "desk"}})
+    assert any("holds nothing" in n for n in free.notes), free.notes
+
+
+@pytest.mark.parametrize("prompt", ["Carry the soda to the desk and be quick about it.",
+                                    "Take the soda straight to the desk, and make it snappy."])
+def test_manner_words_are_not_places(synth, runner, prompt: str) -> None:
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "soda", "location": "desk"}})

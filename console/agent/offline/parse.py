@@ -409,6 +409,24 @@ class ClauseParser:
                 raise refusal
             raise Refusal(f"I did not understand '{text}' ({refusal})")
 
+    def _empty_handed_already(self, tokens: list[str]) -> list[str]:
+        """"Put down whatever you're holding, then ...", said to a robot that holds nothing: that
+        step is done already (said back); the rest of the sentence is the command."""
+        if self.robot.holding is not None:
+            return tokens
+        for i in range(len(tokens)):
+            for n in (5, 4, 3):
+                if " ".join(tokens[i : i + n]) in HELD:
+                    k = i + n
+                    while k < len(tokens) and tokens[k] not in (",", ".", ";", "and", "then"):
+                        k += 1
+                    while k < len(tokens) and tokens[k] in (",", "and", "then"):
+                        k += 1
+                    start = max((j + 1 for j in range(i) if tokens[j] in (",", ".", ";")), default=0)
+                    self.notes.append(f"the robot holds nothing, so '{' '.join(tokens[start : i + n])}' is done already")
+                    return tokens[:start] + tokens[k:]
+        return tokens
+
     def _salient_thing(self, tokens: list[str]) -> None:
         """A fragment the grammar could not read that names one object still makes it what a later
         "it"/"them" means ("I spilled my snacks on the desk, could you put them back in the pantry?");
@@ -494,7 +512,7 @@ class ClauseParser:
         previous: Clause | None = None
         tokens = _unsure(tokens)
         tokens = _on_the_way(_trailing_else(_first_then_tail(_drop_idle_clauses(_interjected_corrections(
-            _enumerator(tokens))))))
+            _enumerator(self._empty_handed_already(tokens)))))))
         for chunk in self.split_clauses(_bulk_goals_as_moves(_inverted_condition(tokens))):
             if condition and not out:
                 chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
@@ -1627,6 +1645,10 @@ class ClauseParser:
         if tuple(core) in EVERYWHERE or tuple(words) in EVERYWHERE:
             return Mention("everywhere", text=text)
 
+        if what == "thing" and _names_held(core) and self.robot.holding is not None:
+            held = self.robot.holding  # "put down whatever you're holding"
+            self.notes.append(f"read '{text}' as the {held} the robot holds")
+            return self._remember(Mention("thing", [held], self.grounder.kinds_of.get(held, ["category"])[:1], text=text))
         if core[0] in OPERATOR_WORDS or core in (["where", "i", "am"], ["my", "location"]):
             return Mention("operator", text=text)
         ordinal = _ordinal(core)
@@ -2178,6 +2200,18 @@ def _absence_condition(chunk: Chunk) -> Chunk:
 
 
 START_WORDS = frozenset({"start", "started", "starting", "began", "begin", "beginning", "origin", "original"})
+
+
+HELD = frozenset(" ".join(p) for p in (
+    ("whatever", "you", "are", "holding"), ("what", "you", "are", "holding"), ("whatever", "you", "are", "carrying"),
+    ("what", "you", "are", "carrying"), ("whatever", "you", "have"), ("what", "you", "have"),
+    ("whatever", "is", "in", "your", "gripper"), ("what", "is", "in", "your", "gripper"),
+    ("whatever", "is", "in", "your", "hand"), ("what", "is", "in", "your", "hand")))
+
+
+def _names_held(core: list[str]) -> bool:
+    """"whatever you're holding", "what's in your gripper": the object the robot holds now."""
+    return " ".join(core) in HELD
 
 
 def _names_origin(core: list[str]) -> bool:

@@ -216,7 +216,7 @@ class Planner:
         self.notes = notes
         self.items: list[Item] = []
         self.target: list[Item] = self.items
-        self.state = _State()
+        self.state = _State(self.robot.holding)  # what the robot holds when the command is given
         self.beliefs: dict[str, list[str]] = {}
         self.operator_at: str | None = None
         self.forbidden: set[str] = set()
