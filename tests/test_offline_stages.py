@@ -861,3 +861,13 @@ def test_what_the_robot_holds_when_asked(synth, runner) -> None:
                                     "Take the soda straight to the desk, and make it snappy."])
 def test_manner_words_are_not_places(synth, runner, prompt: str) -> None:
     run(synth, runner, prompt, {"must_place_category_at": {"category": "soda", "location": "desk"}})
+
+
+def test_clearing_a_place_and_putting_everything_elsewhere_is_one_move(synth, runner) -> None:
+    run(synth, runner, "Clear off the desk and put everything in the bin.",
+        {"must_place_category_at": {"category": "waste", "location": "bin", "count": 2}})
+
+
+def test_a_swap_of_two_things_in_one_place_is_refused(synth, runner) -> None:
+    result = synth.synthesize("Swap the soda with the butter.", world=world_of(runner.backend, {}))
+    assert result.tree is None and "would change nothing" in (result.refusal or ""), result

@@ -2121,8 +2121,9 @@ def _drop_idle_clauses(tokens: list[str]) -> list[str]:
 def _drop_idle(tokens: list[str]) -> list[str]:
     """Remove idle phrases ("all day", "heads up", "not sure which") wherever they stand, and a
     self-correction's interjection at the end ("put it in the kitchen, no, ...")."""
-    while len(tokens) > 2 and tokens[-2] == "," and tokens[-1] in ("no", "sorry", "wait", "actually", "oops", "hmm"):
-        tokens = tokens[:-2]
+    while len(tokens) > 2 and tokens[-2] == "," and tokens[-1] in ("no", "sorry", "wait", "actually", "oops", "hmm",
+                                                                     "thanks", "thx", "cheers", "ty", "please", "pls"):
+        tokens = tokens[:-2]  # "..., no, ..." and "go charge, thanks"
     out: list[str] = []
     i = 0
     while i < len(tokens):

@@ -746,6 +746,9 @@ class Planner:
             self.swaps.append((things, c.text))
             return
         a, b = things
+        if self._inside({where[a]}) & self._inside({where[b]}):
+            raise Refusal(f"the {a} and the {b} are both at {where[a]}: swapping them would change nothing "
+                          f"('{c.text}'); say where each should go")
         for thing, home, there in ((a, where[a], where[b]), (b, where[b], where[a])):
             self._acquire(thing, [home])
             self._deliver(thing, Mention("place", [there]), c, placing=True)
@@ -1126,10 +1129,13 @@ class Planner:
                   if x.kind in ("place", "operator")]
         if c.recipient and not dest_m:
             dest_m = [Mention("operator")]
+        if not sources and dest_m and self._deliver_unnamed(dest_m):
+            return  # "clear the table and put everything in the pantry": what the clause before took
         if not sources:
             raise Refusal(f"I can not tell which objects '{m.text}' means without a place to take them from: "
                           "name the objects or the place")
-        if not dest_m and c.role == "pick":  # "grab any one thing ..., and leave it on X"; "take everything out ..."
+        if not dest_m and (c.role == "pick" or c.verb is not None and c.verb.transfer and self._put_later(c)):
+            # "grab any one thing ..., and leave it on X"; "take everything out ..."; "clear the table and put ..."
             self.pending_unnamed = Unnamed(m.count, sources, None, self._unnamed_exclusions(c), m.text)
             self.target.append(self.pending_unnamed)
             self.state, self.holding_unnamed = _State(UNKNOWN, None), True
