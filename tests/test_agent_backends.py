@@ -17,16 +17,16 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-import pytest_asyncio
 
 from console.agent.backends import SYNTHS, default_synth, make_agent
 from console.agent.claude import ClaudeAgent
 from console.agent.loop import AGENT_TOOLS, run_agent
 from console.agent.ollama import OllamaAgent, ollama_parameters
 from console.agent.tooluse import AgentError, final_reply, task_prompt
-from console.session import RobotSession, RobotTarget
+from console.session import RobotSession
 from tests.llm_servers import AnthropicServer, OllamaServer, chat, message, text, tool_use
 from tests.trees import act, pick_from, seq
+from tests.robot_sessions import fresh, robot  # noqa: F401 (fixtures)
 
 pytestmark = pytest.mark.asyncio(loop_scope="module")
 
@@ -34,22 +34,6 @@ KEY = "sk-ant-test"
 PROMPT = "Bring me the bread from the pantry."
 BAD = {"root": seq(act("navigate", target_location="pantri"), act("detect", object="bread"), act("pick", object="bread"))}
 GOOD = {"root": pick_from("pantry", "bread")}
-
-
-@pytest_asyncio.fixture(scope="module", loop_scope="module")
-async def robot() -> Any:
-    session = RobotSession(RobotTarget())
-    await session.start()
-    try:
-        yield session
-    finally:
-        await session.close()
-
-
-@pytest_asyncio.fixture(loop_scope="module")
-async def fresh(robot: RobotSession) -> RobotSession:
-    await robot.call("reset_world")
-    return robot
 
 
 def claude(server: AnthropicServer, **options: Any) -> ClaudeAgent:

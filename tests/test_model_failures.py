@@ -18,17 +18,17 @@ from contextlib import asynccontextmanager
 from typing import Any
 
 import pytest
-import pytest_asyncio
 
 from console.agent.claude import ClaudeAgent
 from console.agent.loop import AgentOutcome, run_agent
 from console.agent.ollama import OllamaAgent
 from console.agent.tooluse import AgentError
-from console.session import RobotSession, RobotTarget
+from console.session import RobotSession
 from console.settings import ModelSettings
 from tests.llm_servers import (AnthropicServer, Hang, OllamaServer, Raw, Reset, Trickle, api_error, chat, message,
                                text, tool_use)
 from tests.trees import pick_from
+from tests.robot_sessions import fresh, robot  # noqa: F401 (fixtures)
 
 pytestmark = pytest.mark.asyncio(loop_scope="module")
 
@@ -40,22 +40,6 @@ FAST = ModelSettings(timeout_s=10, retries=3, backoff_s=0.05, backoff_max_s=0.2,
                      max_tool_calls=4, text_cap=500)
 HTML = Raw(200, b"<html><body><h1>Welcome to nginx!</h1></body></html>", "text/html")
 NOT_UTF8 = b'{"id": "msg_1", "type": "message", "content": [{"type": "text", "text": "caf\xe9"}]}'
-
-
-@pytest_asyncio.fixture(scope="module", loop_scope="module")
-async def robot() -> Any:
-    session = RobotSession(RobotTarget())
-    await session.start()
-    try:
-        yield session
-    finally:
-        await session.close()
-
-
-@pytest_asyncio.fixture(loop_scope="module")
-async def fresh(robot: RobotSession) -> RobotSession:
-    await robot.call("reset_world")
-    return robot
 
 
 @asynccontextmanager
