@@ -29,6 +29,7 @@ from robot.contract import Contract, FieldSpec, ParamSpec, SkillSpec
 from robot.formats import FORMATS
 from robot.ir import Action, Composite, Condition, Decorator, Node, Param, Tree
 from robot.problems import Problem
+from robot.text import hostile_values
 
 #: World-vocabulary classes and the attribute of a vocabulary object that lists them.
 VOCABULARY_CLASSES = {"room": "rooms", "location": "locations", "spawn": "spawns", "object": "objects",
@@ -173,6 +174,7 @@ class Gate:
         written: set[str] = set(tree.blackboard)
         reads: list[tuple[Node, str]] = []
         word = "port" if tree.format == "xml" else "parameter"
+        problems.extend(_hostile_text(tree))
         for node in tree.walk():
             if isinstance(node, Action):
                 self._check_action(node, problems, word)
@@ -405,6 +407,49 @@ def _listed(problems: list[Problem]) -> list[Problem]:
 
 
 # --- value checks ------------------------------------------------------------------------
+
+
+def _shown_values(node: Node) -> dict[str, Any]:
+    """Everything of a node that is text or a value, keyed as in the JSON spec: what a reviewer
+    reads on the confirmation and what the runtime is given."""
+    out: dict[str, Any] = {"name": node.name, "type": node.operator}
+    if isinstance(node, Action):
+        out["action"] = node.skill
+        out["params"] = {name: {"key": p.key, "default": p.default} if p.source == "blackboard" else p.value
+                         for name, p in node.params.items()}
+        out["outputs"] = dict(node.outputs)
+    elif isinstance(node, Condition):
+        out.update(key=node.key, operator=node.comparison, value=node.value)
+    elif isinstance(node, Composite | Decorator):
+        out.update(node.fields)
+    return out
+
+
+def _hostile_text(tree: Tree) -> list[Problem]:
+    """Control and format characters in any name, key or string, and numbers that are not finite.
+
+    A model writes the names the operator's confirmation shows; an escape sequence or a newline
+    there could make the screen say something the tree does not do. A NaN compares false with
+    everything and serializes as a bare token strict JSON readers refuse (or as null, which then
+    hashes to another tree). Both are refused in every format, before anything else is believed.
+    """
+    problems: list[Problem] = []
+    found = [(node, where, kind, message) for node in tree.walk()
+             for where, kind, message in hostile_values(_shown_values(node), "")]
+    found += [(None, where, kind, message)
+              for where, kind, message in hostile_values(tree.blackboard, "/blackboard/initial")]
+    for node, where, kind, message in found:
+        pointer = _at(node, where) if node is not None else where
+        if kind == "character":
+            problems.append(Problem(code="bad_character", node=node.id if node else "", pointer=pointer,
+                                    message=f"{where.lstrip('/') or 'a value'} {message}",
+                                    hint="Names, keys and strings are plain printable text: no control, "
+                                         "format or line-break characters."))
+        else:
+            problems.append(Problem(code="bad_value", node=node.id if node else "", pointer=pointer,
+                                    message=f"{where.lstrip('/') or 'a value'} {message}",
+                                    hint="Numbers must be finite (no NaN or Infinity)."))
+    return problems
 
 
 def _at(node: Node, suffix: str) -> str:

@@ -26,6 +26,7 @@ CODES: dict[str, str] = {
     "unknown_param": "A parameter the skill does not take.",
     "conflicting_params": "More than one of a set of mutually exclusive parameters.",
     "bad_type": "A value of the wrong type.",
+    "bad_character": "A name, key or string holds a control or format character (newline, tab, ESC, bidi override).",
     "bad_source": "A parameter read from the blackboard that must be a literal.",
     "unknown_vocabulary": "A name that is not in the live world vocabulary for that parameter.",
     "unknown_output": "An output mapping names an output the skill does not write.",

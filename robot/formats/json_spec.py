@@ -22,6 +22,7 @@ problem, including absurd sizes and depths, comes back as a :class:`~robot.probl
 from __future__ import annotations
 
 import json
+import math
 import re
 from typing import Any
 
@@ -95,7 +96,7 @@ def loads(bt: str | bytes | dict[str, Any], limits: Limits) -> tuple[Any, list[P
         except UnicodeEncodeError as exc:
             return None, [_not_unicode(f"character {exc.start}")]
     try:
-        doc = json.loads(bt)
+        doc = json.loads(bt, object_pairs_hook=_object, parse_constant=_constant, parse_float=_float)
         if isinstance(doc, dict | list) and _nests_deeper(doc, _max_nesting(limits)):
             return None, [_nests_too_deep(limits)]
         if _SURROGATE_ESCAPE.search(bt):
@@ -105,6 +106,8 @@ def loads(bt: str | bytes | dict[str, Any], limits: Limits) -> tuple[Any, list[P
         return doc, []
     except RecursionError:
         return None, [_too_deep(limits)]
+    except _Ambiguous as exc:
+        return None, [Problem(code="syntax", message=f"not strict JSON: {exc}", hint=exc.hint)]
     except json.JSONDecodeError as exc:
         return None, [Problem(code="syntax", pointer=f"line {exc.lineno} column {exc.colno}",
                               message=f"not valid JSON: {exc.msg} (line {exc.lineno}, column {exc.colno})",
@@ -112,6 +115,37 @@ def loads(bt: str | bytes | dict[str, Any], limits: Limits) -> tuple[Any, list[P
     except ValueError as exc:  # e.g. integer strings longer than Python's digit limit
         return None, [Problem(code="limit_exceeded", message=f"JSON value too large: {exc}",
                               hint="Numbers and strings must be of ordinary size.")]
+
+
+class _Ambiguous(Exception):
+    """JSON text that parsers read differently: a key twice in one object (Python keeps the last
+    value, other readers the first, so a reviewer's tool and the robot would see two trees), or a
+    NaN / Infinity (not JSON at all; Python accepts it, strict readers refuse it)."""
+
+    def __init__(self, message: str, hint: str) -> None:
+        super().__init__(message)
+        self.hint = hint
+
+
+def _object(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for key, value in pairs:
+        if key in out:
+            raise _Ambiguous(f"the key {key[:40]!r} appears twice in one object",
+                             "Write each key once per object; readers disagree on which value counts.")
+        out[key] = value
+    return out
+
+
+def _constant(token: str) -> Any:
+    raise _Ambiguous(f"{token} is not a number JSON allows", "Numbers must be finite (no NaN or Infinity).")
+
+
+def _float(text: str) -> float:
+    number = float(text)
+    if not math.isfinite(number):  # 1e999 overflows to infinity
+        raise _Ambiguous(f"{text[:40]} is too large to be a finite number", "Numbers must be finite and of ordinary size.")
+    return number
 
 
 def _max_nesting(limits: Limits) -> int:

@@ -54,6 +54,25 @@ HALT_WAIT_S = 10.0
 """How long a cancelled request waits for the robot to stop before giving up on it."""
 
 
+def strict_json(value: Any) -> str:
+    """JSON text every reader accepts: a NaN or infinity a skill wrote to the blackboard becomes
+    null instead of the bare ``NaN`` token Python would write (strict parsers refuse it)."""
+    try:
+        return json.dumps(value, default=str, ensure_ascii=False, allow_nan=False)
+    except ValueError:
+        return json.dumps(_finite(value), default=str, ensure_ascii=False, allow_nan=False)
+
+
+def _finite(value: Any) -> Any:
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {key: _finite(item) for key, item in value.items()}
+    if isinstance(value, list | tuple):
+        return [_finite(item) for item in value]
+    return value
+
+
 @dataclass(frozen=True)
 class ServerSettings:
     """How this server was started (``graft serve`` options)."""
@@ -354,7 +373,7 @@ class ServerState:
                 if value <= last_progress:  # the halt snapshot after a cancel/timeout repeats the tick
                     value = last_progress + 0.5
                 last_progress = value
-                await progress(value, json.dumps(payload, default=str, ensure_ascii=False))
+                await progress(value, strict_json(payload))
 
     async def cancel_current(self, reason: str) -> RunningExecution | None:
         """Cancel the running execution (if any) and wait until the robot has stopped."""
