@@ -648,7 +648,7 @@ class GraftApp(App[None]):
             setattr(getattr(stored, section), field, value)
             save_settings(stored)
         except (OSError, ValueError) as exc:
-            self.notify(f"could not save settings: {exc}", severity="warning")
+            self.notify(f"could not save settings: {exc}", severity="warning", markup=False)
 
     def action_contract(self) -> None:
         if isinstance(self.screen, ContractScreen):
@@ -673,17 +673,17 @@ class GraftApp(App[None]):
         try:
             path = export_tree(tree, format, data_dir() / "exports", f"tree-{tree_id}")
         except (OSError, ValueError) as exc:
-            self.notify(f"could not export {format}: {exc}", severity="error")
+            self.notify(f"could not export {format}: {exc}", severity="error", markup=False)
             return
         self.emit("exported", {"format": format, "path": str(path)})
-        self.notify(f"exported {EXPORTERS[format].name} to {path}")
+        self.notify(f"exported {EXPORTERS[format].name} to {path}", markup=False)
 
     def open_replay(self, path: Path) -> None:
         from console.replay import load
 
         events = load(path)
         if not events:
-            self.notify(f"{path.name} holds no events", severity="warning")
+            self.notify(f"{path.name} holds no events", severity="warning", markup=False)
             return
         self.push_screen(ReplayScreen(events, speed=self.speed or 1.0, name=path.name))
 

@@ -462,13 +462,20 @@ def _show_plan(out: Console, outcome: AgentOutcome, session: RobotSession, horiz
         out.print(rich_tree(tree))
     out.print("[bold]The robot will:[/]")
     for line in summarize(tree_doc, session.contract):
-        out.print("  " + escape(line))
+        out.print("  " + _plain(line))
     if runs_until_stopped(tree_doc, session.contract):
-        out.print(f"  [bold yellow]note:[/] {escape(until_stopped_line(horizon_s))}")
+        out.print(f"  [bold yellow]note:[/] {_plain(until_stopped_line(horizon_s))}")
     for note in outcome.notes:
-        out.print(f"  [yellow]note:[/] {escape(note)}")
+        out.print(f"  [yellow]note:[/] {_plain(note)}")
     for line in outcome.intent.lines() if outcome.intent is not None else []:
-        out.print(f"  [bold yellow]warning:[/] {escape(line)}")
+        out.print(f"  [bold yellow]warning:[/] {_plain(line)}")
+
+
+def _plain(text: Any) -> str:
+    """Robot or model text inside a rich markup string: printable, brackets as brackets."""
+    from robot.text import printable
+
+    return escape(printable(text))
 
 
 def _confirm(out: Console, err: Console) -> bool:
@@ -537,7 +544,7 @@ def _emit(args: argparse.Namespace, record: dict[str, Any], code: int, out: Cons
     if args.json:
         print(json.dumps(record, ensure_ascii=False, default=str))
     elif message:
-        out.print(escape(message))
+        out.print(_plain(message))
     return code
 
 
@@ -564,18 +571,18 @@ def _event_printer(out: Console, quiet: bool):
         if line is None:
             return
         colour = ("green" if data.get("status") == "SUCCESS" else "red") if kind == "result" else _SHOWN[kind]
-        text = f"[{colour}]{escape(line)}[/]" if colour else escape(line)
+        text = f"[{colour}]{_plain(line)}[/]" if colour else _plain(line)
         if kind == "attempt_errors":
             errors = error_lines(data)
             out.print(text + hint_markup(errors[0][1] if errors else ""))
             for words, hint in errors[1:]:
-                out.print(f"    [red]{escape(words)}[/]{hint_markup(hint)}")
+                out.print(f"    [red]{_plain(words)}[/]{hint_markup(hint)}")
         elif kind == "tick":
             out.print("  " + text)
         else:
             out.print(text)
         if kind == "result":
-            out.print(escape(robot_whereabouts(data.get("world_after") or {})))
+            out.print(_plain(robot_whereabouts(data.get("world_after") or {})))
     return show
 
 

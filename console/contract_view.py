@@ -10,11 +10,20 @@ from __future__ import annotations
 
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from robot.text import plain_strings
 
 
 class _View(BaseModel):
     model_config = ConfigDict(extra="ignore", frozen=True)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _printable(cls, data: Any) -> Any:
+        """Every name and description is the robot's (or a log's) text and ends up on the screen:
+        one printable line each, whatever the robot sent."""
+        return plain_strings(data) if isinstance(data, dict) else data
 
 
 class ParamView(_View):

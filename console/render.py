@@ -9,6 +9,7 @@ from rich.tree import Tree as RichTree
 
 from robot.formats import json_spec
 from robot.ir import Action, Composite, Condition, Decorator, Node, Tree
+from robot.text import printable, unsafe_character
 
 #: Status -> rich style, the same palette the console's theme variables use.
 STATUS_STYLES = {"IDLE": "dim", "RUNNING": "bold yellow", "SUCCESS": "bold green", "FAILURE": "bold red"}
@@ -21,8 +22,24 @@ def parse_tree(doc: dict[str, Any] | str) -> Tree | None:
     return tree
 
 
+def plain(text: Any) -> Text:
+    """Text from a robot or a model as a rich Text: never read as markup, and any control or format
+    character shown as its escape (``\x1b``), never passed to the terminal."""
+    if isinstance(text, Text):  # built here: its own line breaks are layout, kept
+        if unsafe_character(text.plain.replace("\n", "")) is None:
+            return text
+        return Text("\n").join(line if unsafe_character(line.plain) is None else Text(printable(line.plain), style=line.style)
+                                for line in text.split("\n"))
+    return Text(printable(text))
+
+
 def node_label(node: Node) -> str:
-    """'action navigate target_location=pantry' — type, skill and parameters, as the operator reads them."""
+    """'action navigate target_location=pantry' — type, skill and parameters, as the operator reads
+    them; always printable (the gate refuses control characters, older logs may still hold them)."""
+    return printable(_node_label(node))
+
+
+def _node_label(node: Node) -> str:
     if isinstance(node, Action):
         params = " ".join(f"{k}={_short(p.value if p.source == 'literal' else '{' + str(p.key) + '}')}"
                           for k, p in node.params.items())

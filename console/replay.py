@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from console.log import LogEvent, read_events
+from robot.text import printable
 
 #: The longest pause replay keeps between two events, in recorded seconds (before the speed):
 #: an operator who looked at the confirm modal for a minute does not make the replay wait a minute.
@@ -59,7 +60,13 @@ def gaps(events: list[LogEvent], speed: float = 1.0, max_gap_s: float = MAX_GAP_
 
 
 def describe_event(kind: str, data: dict[str, Any]) -> str | None:
-    """One line for the event log (None: nothing to say)."""
+    """One line for the event log (None: nothing to say), always printable: the words come from the
+    robot, a model or a log file, and none of them may drive the operator's terminal."""
+    line = _describe(kind, data)
+    return None if line is None else printable(line)
+
+
+def _describe(kind: str, data: dict[str, Any]) -> str | None:
     d = data
     if kind == "session_started":
         return f"session: {d.get('target')} · synthesizer {d.get('synth')} · {'M-Core' if d.get('rootstocks', True) else 'B1'}"
@@ -154,7 +161,8 @@ def error_text(error: dict[str, Any]) -> str:
 def error_lines(data: dict[str, Any]) -> list[tuple[str, str]]:
     """The errors of an ``attempt_errors`` event as (words, hint), at most ERRORS_SHOWN. The first is
     the one the event's own line names: a printer adds its hint to that line and lists the others."""
-    return [(error_text(error), str(error.get("hint") or "")) for error in (data.get("errors") or [])[:ERRORS_SHOWN]]
+    return [(printable(error_text(error)), printable(error.get("hint") or ""))
+            for error in (data.get("errors") or [])[:ERRORS_SHOWN]]
 
 
 def duration(ms: Any) -> str:
@@ -230,10 +238,11 @@ def _merge(statuses: dict[str, str], changed: dict[str, str]) -> dict[str, str]:
     return statuses
 
 
-def _escape(text: str) -> str:
+def _escape(text: Any) -> str:
+    """Text for a rich markup string: printable, and its brackets read as brackets."""
     from rich.markup import escape
 
-    return escape(text)
+    return escape(printable(text))
 
 
 def hint_markup(hint: str) -> str:

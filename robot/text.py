@@ -50,6 +50,27 @@ def printable(text: Any) -> str:
                    if unicodedata.category(char) in UNSAFE_CATEGORIES else char for char in text)
 
 
+def one_line(text: Any) -> str:
+    """``text`` as one printable line: line breaks and tabs (a folded YAML description ends in one)
+    become spaces, every other control or format character its escape."""
+    text = text if isinstance(text, str) else str(text)
+    if text.isprintable():
+        return text
+    return printable(" ".join(text.replace("\t", " ").replace("\r", " ").splitlines()).strip())
+
+
+def plain_strings(value: Any) -> Any:
+    """``value`` with every string in it (keys too) made :func:`one_line`: for text that arrived
+    from another process and will be shown."""
+    if isinstance(value, str):
+        return one_line(value)
+    if isinstance(value, dict):
+        return {plain_strings(key): plain_strings(item) for key, item in value.items()}
+    if isinstance(value, list | tuple):
+        return [plain_strings(item) for item in value]
+    return value
+
+
 def hostile_values(value: Any, pointer: str = "") -> Iterator[tuple[str, str, str]]:
     """(pointer, kind, what is wrong) for every string or key holding a control or format character
     (kind ``character``) and every number that is not finite (kind ``number``), anywhere inside

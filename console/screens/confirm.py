@@ -18,6 +18,8 @@ from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.screen import ModalScreen
 from textual.widgets import Button, Label, Static
 
+from robot.text import printable
+
 
 class ConfirmScreen(ModalScreen[str | None]):
     """Shows a validated plan; dismisses with "execute", "edit" or "cancel"."""
@@ -45,8 +47,8 @@ class ConfirmScreen(ModalScreen[str | None]):
                 yield Static(self._intent(), id="confirm-intent")
             if plan.get("notes") or plan.get("warnings"):
                 yield Static(self._notes(), id="confirm-notes")
-            yield Static(Text(f"tree_id {plan.get('tree_id')}  ·  {plan.get('synth', '')}  ·  "
-                              f"attempt {plan.get('attempts', '?')}", style="dim"), id="confirm-meta")
+            yield Static(Text(printable(f"tree_id {plan.get('tree_id')}  ·  {plan.get('synth', '')}  ·  "
+                                        f"attempt {plan.get('attempts', '?')}"), style="dim"), id="confirm-meta")
             with Horizontal(id="confirm-buttons"):
                 yield Button("Execute (x)", variant="success", id="execute", disabled=not self.interactive)
                 yield Button("Edit (e)", variant="primary", id="edit", disabled=not self.interactive)
@@ -61,7 +63,7 @@ class ConfirmScreen(ModalScreen[str | None]):
         for index, line in enumerate(self.plan.get("summary") or ["(no summary)"]):
             if index:
                 text.append("\n")
-            text.append(line)
+            text.append(printable(line))
         return text
 
     def _intent(self) -> Text:
@@ -71,7 +73,7 @@ class ConfirmScreen(ModalScreen[str | None]):
         text = Text()
         for line in self.plan.get("intent") or []:
             text.append("warning: ", style=f"bold {theme.error}")
-            text.append(str(line) + "\n", style="bold")
+            text.append(printable(line) + "\n", style="bold")
         text.rstrip()
         return text
 
@@ -80,10 +82,10 @@ class ConfirmScreen(ModalScreen[str | None]):
         text = Text()
         for note in self.plan.get("notes") or []:
             text.append("note: ", style=f"bold {theme.warning}")
-            text.append(str(note) + "\n")
+            text.append(printable(note) + "\n")
         for warning in self.plan.get("warnings") or []:
             text.append("warning: ", style=f"bold {theme.warning}")
-            text.append(f"{warning.get('node')}: {warning.get('message')}\n")
+            text.append(printable(f"{warning.get('node')}: {warning.get('message')}") + "\n")
         text.rstrip()
         return text
 

@@ -21,10 +21,16 @@ from textual.widgets import Label, Static, TabbedContent, TabPane, Tree
 from textual.widgets.tree import TreeNode
 
 from console.contract_view import ContractView
+from console.render import plain
 
 
 class ContractTree(Tree[Any]):
     """A contract tree whose lines end in "…" at the panel's edge instead of being cut off."""
+
+    def process_label(self, label: str | Text) -> Text:
+        """Names and descriptions come from the robot: shown as written, never read as markup (a
+        ``[/]`` in a world name would raise) and never with a control character."""
+        return plain(label)
 
     def render_label(self, node: TreeNode[Any], base_style: Style, style: Style) -> Text:
         text = super().render_label(node, base_style, style)
@@ -61,7 +67,7 @@ class ContractScreen(ModalScreen[None]):
             title = (f"contract: {contract.robot} · format {contract.format} · {len(contract.skills)} skills · "
                      f"{len(contract.operators)} operators · {len(contract.rootstocks)} rootstocks"
                      if contract else "contract: not fetched yet")
-            yield Label(title, id="contract-title")
+            yield Label(plain(title), id="contract-title")
             yield Label("esc close · 1-4 tabs · enter expands · the highlighted line in full below",
                         id="contract-help")
             with TabbedContent(initial="skills"):
@@ -100,7 +106,7 @@ class ContractScreen(ModalScreen[None]):
 
     def _show_detail(self, node: TreeNode[Any] | None) -> None:
         detail: Any = "" if node is None else node.data if node.data is not None else node.label
-        self.query_one("#contract-detail-text", Static).update(detail)
+        self.query_one("#contract-detail-text", Static).update(plain(detail))
         self.query_one("#contract-detail", VerticalScroll).scroll_home(animate=False)
 
     def detail_text(self) -> str:

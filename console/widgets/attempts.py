@@ -18,6 +18,8 @@ from textual.message import Message
 from textual.widgets import OptionList, Static
 from textual.widgets.option_list import Option
 
+from robot.text import printable
+
 
 @dataclass
 class AttemptRecord:
@@ -130,8 +132,8 @@ class AttemptsPanel(Vertical):
         text = Text()
         if self.prompt:
             text.append("» ", style=f"bold {theme.accent}")
-            text.append(self.prompt, style="bold")
-            text.append(f"  ({self.synth})\n" if self.synth else "\n", style="dim")
+            text.append(printable(self.prompt), style="bold")
+            text.append(printable(f"  ({self.synth})") + "\n" if self.synth else "\n", style="dim")
         timeline = self.timeline()
         lines: list[tuple[str, str]] = []
         if timeline or not self.verdict:  # a refusal before any attempt says so, not "no attempts yet"
@@ -143,7 +145,7 @@ class AttemptsPanel(Vertical):
             declined = self.result.startswith("declined")
             lines.append((self.result, f"bold {theme.warning if declined else theme.success if ok else theme.error}"))
         for index, (line, style) in enumerate(lines):
-            text.append(("\n" if index else "") + line, style=style)
+            text.append(("\n" if index else "") + printable(line), style=style)
         self.query_one("#timeline", Static).update(text)
 
     def _render_errors(self) -> None:
@@ -157,11 +159,11 @@ class AttemptsPanel(Vertical):
                 warning = index >= len(record.errors)
                 line = Text()
                 line.append(f"#{n} ", style="dim")
-                line.append(str(error.get("code", "?")), style=f"bold {theme.warning if warning else theme.error}")
-                line.append(f" {error.get('node') or 'root'}", style=f"{theme.primary}")
-                line.append(f": {error.get('message', '')}")
+                line.append(printable(error.get("code", "?")), style=f"bold {theme.warning if warning else theme.error}")
+                line.append(printable(f" {error.get('node') or 'root'}"), style=f"{theme.primary}")
+                line.append(printable(f": {error.get('message', '')}"))
                 if error.get("hint"):
-                    line.append(f" — {error['hint']}", style="italic dim")
+                    line.append(printable(f" — {error['hint']}"), style="italic dim")
                 options.append(Option(line, id=f"{n}|{error.get('node') or 'root'}|{index}"))
         errors = self.query_one("#errors", OptionList)
         errors.clear_options()

@@ -8,6 +8,8 @@ from rich.text import Text
 from textual.reactive import reactive
 from textual.widgets import Static
 
+from console.render import plain
+
 
 class StatusLine(Static):
     """One line at the top of the main screen."""
@@ -33,8 +35,8 @@ class StatusLine(Static):
         for level in range(3):
             text = self._line(level)
             if not width or text.cell_len <= width:
-                return text
-        return text
+                return plain(text)
+        return plain(text)
 
     def _line(self, level: int) -> Text:
         theme = self.app.current_theme

@@ -16,6 +16,7 @@ from textual.widget import Widget
 from textual.widgets import Static
 
 from console.widgets.braille import BrailleCanvas, inside
+from robot.text import printable
 
 
 def world_lines(state: dict[str, Any] | None) -> list[str]:
@@ -285,7 +286,7 @@ class WorldPanel(Vertical):
             return
         theme = self.app.current_theme
         text = Text()
-        for index, line in enumerate(world_lines(self.state)):
+        for index, line in enumerate(map(printable, world_lines(self.state))):
             if index:
                 text.append("\n")
             key, sep, rest = line.partition(": ")
@@ -296,5 +297,5 @@ class WorldPanel(Vertical):
                 text.append(line)
         if self.change:
             text.append("\nlast run: ", style=f"bold {theme.primary}")
-            text.append("; ".join(self.change), style=str(theme.success))
+            text.append(printable("; ".join(self.change)), style=str(theme.success))
         self.query_one("#world-text", Static).update(text)
