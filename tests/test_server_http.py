@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import secrets
 import signal
@@ -253,3 +254,47 @@ async def test_a_client_killed_mid_execution_over_http_stops_the_robot(tmp_path:
         server.stop()
     dropped = server.log().count("dropped tree request")
     assert dropped == (1 if mode == "legacy" else 0), server.log()
+
+
+@pytest.mark.parametrize("how", ["escaped", "chunked", "escaped-chunked"])
+async def test_a_dropped_tree_call_is_halted_however_its_body_is_written(http_server: HttpServer, how: str) -> None:
+    """A 2025 session's client writes the tool name with JSON escapes (``"send\\u005fto\\u005frobot"``)
+    or sends the body in chunks, then drops the connection mid-run: the robot must stop all the same."""
+    from tests.test_server import FAR_AND_BACK
+
+    long_tree = {"root": {**FAR_AND_BACK["root"], "num_success": 1000}}
+    call_body = json.dumps({"jsonrpc": "2.0", "id": 2, "method": "tools/call",
+                            "params": {"name": "send_to_robot", "arguments": {"bt": long_tree},
+                                       "_meta": {"progressToken": "p"}}}).encode()
+    if how.startswith("escaped"):
+        call_body = call_body.replace(b'"send_to_robot"', b'"send\\u005fto\\u005frobot"')
+        assert b"send_to_robot" not in call_body
+
+    async def chunked() -> Any:
+        for start in range(0, len(call_body), 16):
+            yield call_body[start:start + 16]
+
+    with anyio.fail_after(30):
+        async with authorized(http_server.token) as http:
+            opened = await http.post(http_server.url, json=INITIALIZE, headers=MCP_HEADERS)
+            session = {**MCP_HEADERS, "mcp-session-id": opened.headers["mcp-session-id"],
+                       "mcp-protocol-version": "2025-06-18"}
+            await http.post(http_server.url, json={"jsonrpc": "2.0", "method": "notifications/initialized"}, headers=session)
+            await http.post(http_server.url, json={"jsonrpc": "2.0", "id": 1, "method": "tools/call",
+                                                   "params": {"name": "reset_world", "arguments": {}}}, headers=session)
+            content = chunked() if how.endswith("chunked") else call_body
+            async with http.stream("POST", http_server.url, content=content, headers=session) as response:
+                assert response.status_code == 200
+                ticks = 0
+                async for line in response.aiter_lines():
+                    ticks += "notifications/progress" in line
+                    if ticks >= 3:
+                        break  # leaving the block drops the connection, as a killed client would
+        async with Client(streamable_http_client(http_server.url, http_client=authorized(http_server.token)),
+                          cache=None) as fresh:
+            deadline = time.monotonic() + 10
+            while (status := await call(fresh, "get_execution_status"))["running"]:
+                assert time.monotonic() < deadline, f"the robot still runs the dropped tree: {status}"
+                await anyio.sleep(0.1)
+            assert status["last_result"]["status"] == "CANCELLED", status
+    assert "dropped tree request 2" in http_server.log()

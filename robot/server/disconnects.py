@@ -9,6 +9,10 @@ its answer was sent, it delivers, on the client's behalf, the ``notifications/ca
 sends when it gives up a request. The server then halts the tree as for any cancel. (This server
 keeps no event store, so a dropped stream could not be resumed in any case.)
 
+Which requests run a tree is read from the JSON-RPC body itself, parsed (bounded by the SDK's own
+body limit) with the parser the SDK itself uses, whatever its escapes: a name written
+``"execute\u005fbt"``, a body sent in chunks, a batch are all watched. Matching the tool name as bytes was not enough.
+
 Sessionless (2026) requests need none of this: the SDK cancels such a request when its connection
 goes, and they carry no ``Mcp-Session-Id``, so they pass straight through.
 """
@@ -20,6 +24,7 @@ import logging
 from typing import Any
 
 import anyio
+import pydantic_core
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 log = logging.getLogger("graft.server")
@@ -44,8 +49,8 @@ class CancelOnDisconnect:
         if scope["type"] != "http" or scope.get("method") != "POST" or not _header(scope, SESSION_HEADER):
             await self.app(scope, receive, send)
             return
-        buffered, request_id = await _read_request(receive)
-        if request_id is None:
+        buffered, request_ids = await _read_request(receive)
+        if not request_ids:
             await self.app(scope, _replay(buffered, receive), send)
             return
         answered = False
@@ -62,7 +67,8 @@ class CancelOnDisconnect:
             async def watch_receive() -> Message:
                 message = await replay()
                 if message["type"] == "http.disconnect" and not answered:
-                    tg.start_soon(self._cancel, scope, request_id)
+                    for request_id in request_ids:
+                        tg.start_soon(self._cancel, scope, request_id)
                 return message
 
             await self.app(scope, watch_receive, watch_send)
@@ -92,33 +98,44 @@ class CancelOnDisconnect:
             log.error("cancelling the dropped request %r was refused (HTTP %d)", request_id, status[0])
 
 
-async def _read_request(receive: Receive) -> tuple[list[Message], Any]:
-    """Read the request body (up to a bound); return the messages read and the JSON-RPC id of a
-    tree-running tool call, or None for anything else."""
+async def _read_request(receive: Receive) -> tuple[list[Message], list[Any]]:
+    """Read the request body (up to a bound); return the messages read and the JSON-RPC ids of the
+    tree-running tool calls in it (a batch may hold several; none for anything else)."""
     messages: list[Message] = []
     size, more = 0, True
     while more:
         message = await receive()
         messages.append(message)
         if message["type"] != "http.request":
-            return messages, None
+            return messages, []
         size += len(message.get("body", b""))
         more = bool(message.get("more_body", False))
-        if size > MAX_WATCHED_BODY:
-            return messages, None
+        if size > MAX_WATCHED_BODY:  # the SDK answers 413 to it: nothing will run
+            return messages, []
     body = b"".join(m.get("body", b"") for m in messages)
-    if not any(name.encode() in body for name in RUNS_A_TREE):  # most requests: no need to parse them
-        return messages, None
+    if _plainly_not_a_tree_call(body):
+        return messages, []
     try:
-        request = json.loads(body)
-    except (ValueError, UnicodeDecodeError):
-        return messages, None
+        # The parser the SDK reads the body with, so that the two cannot disagree about what a
+        # body asks for: whatever the SDK would run, this sees.
+        request = pydantic_core.from_json(body)
+    except ValueError:
+        return messages, []
+    requests = request if isinstance(request, list) else [request]
+    return messages, [item["id"] for item in requests if _runs_a_tree(item)]
+
+
+def _plainly_not_a_tree_call(body: bytes) -> bool:
+    """True when the body cannot name a tree-running tool, known without parsing it: text with no
+    escape at all (no backslash) and no NUL byte spells a name only literally."""
+    return b"\\" not in body and b"\x00" not in body and not any(name.encode() in body for name in RUNS_A_TREE)
+
+
+def _runs_a_tree(request: Any) -> bool:
     if not isinstance(request, dict) or request.get("method") != "tools/call" or "id" not in request:
-        return messages, None
+        return False
     params = request.get("params")
-    if not isinstance(params, dict) or params.get("name") not in RUNS_A_TREE:
-        return messages, None
-    return messages, request["id"]
+    return isinstance(params, dict) and params.get("name") in RUNS_A_TREE
 
 
 def _replay(messages: list[Message], receive: Receive | None) -> Receive:
