@@ -127,7 +127,7 @@ class GraftApp(App[None]):
         self.session: RobotSession | None = None
         self.session_log: SessionLog | None = None
         if self.live and write_log:
-            self.session_log = SessionLog(log_path)
+            self.session_log = SessionLog(log_path, on_failure=self._log_failed)
         self.log_path: Path | None = self.session_log.path if self.session_log else None
         self._log_queue: queue.Queue[tuple[str, dict[str, Any]] | None] | None = None
         self._log_thread: threading.Thread | None = None
@@ -201,8 +201,13 @@ class GraftApp(App[None]):
         if self.target.transport == "stdio" and self._errlog is None:
             # the spawned server's stderr: beside the session log (as graft run does), never the screen
             path = self.log_path.with_suffix(".server.log") if self.log_path else data_dir() / "server.log"
-            path.parent.mkdir(parents=True, exist_ok=True)
-            self._errlog = path.open("a", encoding="utf-8")
+            try:
+                path.parent.mkdir(parents=True, exist_ok=True)
+                self._errlog = path.open("a", encoding="utf-8")
+            except OSError as exc:  # the robot runs all the same; its own log is what is lost
+                self.emit("notice", {"level": "warning",
+                                     "message": f"the robot server log {path} cannot be written ({exc.strerror or exc})"})
+                self._errlog = open(os.devnull, "w", encoding="utf-8")  # noqa: SIM115 - closed with the app
         session = RobotSession(self.target, on_event=self._session_event, errlog=self._errlog)
         try:
             contract = await session.start()
@@ -326,6 +331,16 @@ class GraftApp(App[None]):
                 self.session_log.append(*item)
             except (OSError, ValueError):
                 pass
+
+    def _log_failed(self, exc: OSError) -> None:
+        """The writer thread's first failed write (a full disk): said once on the screen; the
+        session goes on, unlogged from here."""
+        path = self.session_log.path if self.session_log else "?"
+        message = f"the session log {path} cannot be written ({exc.strerror or exc}); the session goes on without it"
+        try:
+            self.call_from_thread(self.emit, "notice", {"level": "warning", "message": message}, False)
+        except RuntimeError:  # the app is closing: nothing left to tell
+            pass
 
     @property
     def contract(self) -> ContractView | None:

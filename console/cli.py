@@ -26,7 +26,7 @@ from typing import TYPE_CHECKING, Any
 from rich.console import Console
 from rich.markup import escape
 
-from console.log import SessionLog
+from console.log import LogUnwritable, SessionLog, sessions_dir
 
 if TYPE_CHECKING:
     from console.agent.loop import AgentOutcome
@@ -222,7 +222,11 @@ def tui_command(args: argparse.Namespace) -> int:
     except OSError as exc:
         print(f"graft: {exc}", file=sys.stderr)
         return EXIT_USAGE
-    app = make_app(settings=settings, target=target, synth=args.synth)
+    try:
+        app = make_app(settings=settings, target=target, synth=args.synth)
+    except LogUnwritable as exc:
+        print(f"graft: {exc}; choose another place with $GRAFT_DATA_DIR", file=sys.stderr)
+        return EXIT_USAGE
     app.run()
     return app.return_code or 0
 
@@ -359,8 +363,18 @@ async def run_command(args: argparse.Namespace) -> int:
     record: dict[str, Any] = {"prompt": args.prompt, "synth": None, "outcome": None, "reason": None, "attempts": 0,
                               "tree": None, "intent": None, "result": None, "world_after": None, "usage": {},
                               "cost_usd": None, "model_error": None}
-    log = None if args.no_log else SessionLog(args.log)
-    errlog = _server_errlog(log)
+
+    def log_failed(exc: OSError) -> None:
+        words = f"the session log {args.log or sessions_dir()} cannot be written ({exc.strerror or exc}); the run goes on"
+        err.print(f"[yellow]warning:[/] {_plain(words)}")
+
+    try:
+        log = None if args.no_log else SessionLog(args.log, on_failure=log_failed)
+    except LogUnwritable as exc:
+        err.print(f"graft run: {_plain(exc)}; choose another place with --log FILE (or $GRAFT_DATA_DIR), "
+                  "or run with --no-log")
+        return EXIT_USAGE
+    errlog = _server_errlog(log, err)
     show = _event_printer(out, quiet)
 
     def emit(kind: str, data: dict[str, Any]) -> None:
@@ -533,11 +547,17 @@ async def _stop_robot(session: RobotSession, emit: Any) -> dict[str, Any]:
     return result or {"status": "CANCELLED", "message": "stopped"}
 
 
-def _server_errlog(log: SessionLog | None):
-    """The spawned server's stderr: a file beside the session log, so its logging stays off the output."""
-    if log is None:
-        return open(os.devnull, "w", encoding="utf-8")  # noqa: SIM115 - the caller closes it
-    return log.path.with_suffix(".server.log").open("a", encoding="utf-8")
+def _server_errlog(log: SessionLog | None, err: Console):
+    """The spawned server's stderr: a file beside the session log, so its logging stays off the
+    output; where none can be written beside it (a log on /dev/full), it is dropped, said once."""
+    if log is not None:
+        path = log.path.with_suffix(".server.log")
+        try:
+            return path.open("a", encoding="utf-8")
+        except OSError as exc:
+            words = f"the robot server log {path} cannot be written ({exc.strerror or exc})"
+            err.print(f"[yellow]warning:[/] {_plain(words)}")
+    return open(os.devnull, "w", encoding="utf-8")  # noqa: SIM115 - the caller closes it
 
 
 def _emit(args: argparse.Namespace, record: dict[str, Any], code: int, out: Console, message: str | None) -> int:

@@ -4,6 +4,11 @@ Each line is ``{"seq", "t" (unix time), "kind", "data"}``. A line is written, fl
 before ``append`` returns, so a crash (even ``kill -9``) loses at most the line being written;
 :func:`read_events` stops cleanly at a torn last line. Replay reads these files and never talks to
 a robot.
+
+A log that cannot be written never stops what it records: a log that cannot be created is a
+:class:`LogUnwritable` for the command to report (a usage error: the operator chose the place); a
+write that fails later (a full disk, a removed mount) is reported once to ``on_failure`` and the
+log stops there, so its last line is at worst torn, never followed by more.
 """
 
 from __future__ import annotations
@@ -12,7 +17,7 @@ import json
 import os
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
@@ -36,35 +41,65 @@ def sessions_dir() -> Path:
     return Path(base) / "sessions"
 
 
+class LogUnwritable(OSError):
+    """The session log cannot be created where it was asked for; the message names the path."""
+
+    def __init__(self, path: Path, reason: OSError) -> None:
+        super().__init__(f"cannot write the session log {path}: {reason.strerror or reason}")
+        self.path = path
+
+
 class SessionLog:
     """Append-only JSONL writer; safe to call from the app's workers (one lock per log)."""
 
-    def __init__(self, path: Path | None = None, sync: bool = True) -> None:
+    def __init__(self, path: Path | None = None, sync: bool = True,
+                 on_failure: Callable[[OSError], None] | None = None) -> None:
         if path is None:
             stamp = datetime.now(timezone.utc).strftime("%Y%m%d-%H%M%S")
             path = sessions_dir() / f"session-{stamp}-{os.getpid()}.jsonl"
-        path.parent.mkdir(parents=True, exist_ok=True)
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            self._file = path.open("a", encoding="utf-8")
+        except OSError as exc:
+            raise LogUnwritable(path, exc) from None
         self.path = path
         self.sync = sync
+        self.on_failure = on_failure
+        #: The write that failed (None while the log is whole); nothing is written after it.
+        self.failure: OSError | None = None
         self._lock = threading.Lock()
         self._seq = 0
-        self._file = path.open("a", encoding="utf-8")
 
     def append(self, kind: str, data: dict[str, Any] | None = None) -> LogEvent:
+        """Write one event (flushed and synced); never raises for the disk's sake."""
         with self._lock:
             self._seq += 1
             event = LogEvent(seq=self._seq, t=time.time(), kind=kind, data=data or {})
+            if self.failure is not None:
+                return event
             line = json.dumps(event.model_dump(), ensure_ascii=False, default=str)
-            self._file.write(line + "\n")
-            self._file.flush()
-            if self.sync:
-                os.fsync(self._file.fileno())
+            try:
+                self._file.write(line + "\n")
+                self._file.flush()
+                if self.sync:
+                    os.fsync(self._file.fileno())
+            except OSError as exc:
+                self.failure = exc
+                self._close_quietly()
+                if self.on_failure is not None:
+                    self.on_failure(exc)
             return event
+
+    def _close_quietly(self) -> None:
+        try:
+            self._file.close()
+        except OSError:  # the buffered rest cannot be written either
+            pass
 
     def close(self) -> None:
         with self._lock:
             if not self._file.closed:
-                self._file.close()
+                self._close_quietly()
 
     def __enter__(self) -> SessionLog:
         return self
