@@ -33,6 +33,15 @@ class LogEvent(BaseModel):
     t: float
     kind: str
     data: dict[str, Any] = Field(default_factory=dict)
+    #: The line of the file it was read from (not written: a log line does not name itself).
+    line: int | None = Field(default=None, exclude=True)
+
+
+class BadLine(BaseModel):
+    """A line of a log that is not an event: its number and why."""
+
+    line: int
+    reason: str
 
 
 def sessions_dir() -> Path:
@@ -109,15 +118,39 @@ class SessionLog:
 
 
 def read_events(path: Path) -> Iterator[LogEvent]:
-    """Every whole event in a log, in order; a torn or corrupt line ends the log there."""
+    """Every whole event in a log, in order; a torn last line (the console died writing it) and
+    corrupt lines are skipped (:func:`read_log` says which)."""
+    for item in read_log(path):
+        if isinstance(item, LogEvent):
+            yield item
+
+
+def read_log(path: Path) -> Iterator[LogEvent | BadLine]:
+    """Each line of a log as its event, or as a :class:`BadLine` saying why it is none: a corrupt
+    line in the middle costs that line only, never the rest of the log."""
     with path.open("r", encoding="utf-8", errors="replace") as handle:
-        for line in handle:
+        for number, line in enumerate(handle, 1):
             if not line.endswith("\n"):
-                return  # the last line was being written when the console died
-            try:
-                yield LogEvent.model_validate_json(line)
-            except ValueError:
+                yield BadLine(line=number, reason="torn: the writer stopped in the middle of it")
                 return
+            if not line.strip():
+                continue
+            try:
+                event = LogEvent.model_validate_json(line)
+            except ValueError as exc:
+                yield BadLine(line=number, reason=_first_error(exc))
+                continue
+            event.line = number
+            yield event
+
+
+def _first_error(exc: ValueError) -> str:
+    errors = getattr(exc, "errors", None)
+    if callable(errors):
+        first = errors()[0]
+        where = ".".join(str(part) for part in first.get("loc", ())) or "line"
+        return f"not an event: {where}: {first.get('msg')}"
+    return f"not an event: {exc}"
 
 
 def latest_log() -> Path | None:

@@ -17,7 +17,8 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import Any, TextIO
 
-from console.log import LogEvent, read_events
+from console.events import shape_problem
+from console.log import BadLine, LogEvent, read_log
 from robot.text import printable
 
 #: The longest pause replay keeps between two events, in recorded seconds (before the speed):
@@ -32,9 +33,29 @@ ERRORS_SHOWN = 8
 
 
 def load(path: Path) -> list[LogEvent]:
-    """Every whole event of a log file (a torn last line ends it), without the idle ticks of older
-    logs (a tick that changed no node's status shows nothing; the console no longer logs them)."""
-    return [event for event in read_events(Path(path)) if not is_idle(event)]
+    """Every event of a log file that has the shape of its kind, without the idle ticks of older
+    logs (a tick that changed no node's status shows nothing; the console no longer logs them).
+
+    A line that is not such an event becomes, in its place, a warning ``notice`` naming its number
+    and what is wrong with it, so the rest plays and the operator sees what was skipped."""
+    events: list[LogEvent] = []
+    for item in read_log(Path(path)):
+        if isinstance(item, LogEvent):
+            problem = shape_problem(item.kind, item.data)
+            if problem is None:
+                if not is_idle(item):
+                    events.append(item)
+                continue
+            item = BadLine(line=item.line or 0, reason=f"{item.kind!r} event of the wrong shape: {problem}")
+        events.append(skipped_notice(item, events[-1] if events else None))
+    return events
+
+
+def skipped_notice(bad: BadLine, previous: LogEvent | None) -> LogEvent:
+    """The notice replay shows where a line of the log was skipped."""
+    return LogEvent(seq=previous.seq if previous else 0, t=previous.t if previous else 0.0, kind="notice",
+                    data={"level": "warning", "message": f"log line {bad.line} skipped: {bad.reason}",
+                          "skipped_line": bad.line}, line=bad.line)
 
 
 def is_idle(event: LogEvent) -> bool:
@@ -180,9 +201,6 @@ def headless(path: Path, out: TextIO | None = None, speed: float | None = None) 
 
     from rich.console import Console
 
-    from console.render import parse_tree, rich_tree
-    from console.widgets.world import world_change, world_lines
-
     stream = out or sys.stdout
     console = Console(file=stream, highlight=False, soft_wrap=True, force_terminal=False, width=120)
     try:
@@ -199,34 +217,46 @@ def headless(path: Path, out: TextIO | None = None, speed: float | None = None) 
     for event, wait in zip(events, waits):
         if wait:
             time.sleep(wait)
-        kind, data = event.kind, event.data
-        line = describe_event(kind, data)
-        if kind == "tick":
-            _merge(statuses, data.get("statuses") or {})
-            continue  # the tree with its final statuses is printed at the end of the execution
-        errors = error_lines(data) if kind == "attempt_errors" else []
-        if line:
-            console.print(f"[dim]{event.seq:>4}[/] {_escape(line)}{hint_markup(errors[0][1] if errors else '')}")
-        for text, hint in errors[1:]:
-            console.print(f"       {_escape(text)}{hint_markup(hint)}")
-        if kind == "plan":
-            tree, statuses = data.get("tree"), {}
-            parsed = parse_tree(tree) if tree is not None else None
-            if parsed is not None:
-                console.print(rich_tree(parsed))
-            for step in data.get("summary") or []:
-                console.print("       " + _escape(step))
-            for note in data.get("notes") or []:
-                console.print(f"       [yellow]note:[/] {_escape(note)}")
-        elif kind in ("execution_finished", "result"):
-            parsed = parse_tree(tree) if tree is not None else None
-            if parsed is not None:
-                console.print(rich_tree(parsed, _merge(statuses, data.get("statuses") or {})))
-            for change in world_change(data.get("world_before"), data.get("world_after")):
-                console.print(f"       changed: {_escape(change)}")
-            for world in world_lines(data.get("world_after")):
-                console.print(f"       {_escape(world)}")
+        try:
+            tree, statuses = _print_event(console, event, tree, statuses)
+        except Exception as exc:  # noqa: BLE001 - a crafted log must not end the replay; said, skipped
+            console.print(f"[yellow]log line {event.line} could not be shown ({type(exc).__name__}); skipped[/]")
     return 0
+
+
+def _print_event(console: Any, event: LogEvent, tree: Any, statuses: dict[str, str]) -> tuple[Any, dict[str, str]]:
+    """Print one event of a headless replay; returns the tree and statuses shown so far."""
+    from console.render import parse_tree, rich_tree
+    from console.widgets.world import world_change, world_lines
+
+    kind, data = event.kind, event.data
+    line = describe_event(kind, data)
+    if kind == "tick":
+        _merge(statuses, data.get("statuses") or {})
+        return tree, statuses  # the tree with its final statuses is printed at the end of the execution
+    errors = error_lines(data) if kind == "attempt_errors" else []
+    if line:
+        console.print(f"[dim]{event.seq:>4}[/] {_escape(line)}{hint_markup(errors[0][1] if errors else '')}")
+    for text, hint in errors[1:]:
+        console.print(f"       {_escape(text)}{hint_markup(hint)}")
+    if kind == "plan":
+        tree, statuses = data.get("tree"), {}
+        parsed = parse_tree(tree) if tree is not None else None
+        if parsed is not None:
+            console.print(rich_tree(parsed))
+        for step in data.get("summary") or []:
+            console.print("       " + _escape(step))
+        for note in data.get("notes") or []:
+            console.print(f"       [yellow]note:[/] {_escape(note)}")
+    elif kind in ("execution_finished", "result"):
+        parsed = parse_tree(tree) if tree is not None else None
+        if parsed is not None:
+            console.print(rich_tree(parsed, _merge(statuses, data.get("statuses") or {})))
+        for change in world_change(data.get("world_before"), data.get("world_after")):
+            console.print(f"       changed: {_escape(change)}")
+        for world in world_lines(data.get("world_after")):
+            console.print(f"       {_escape(world)}")
+    return tree, statuses
 
 
 def _merge(statuses: dict[str, str], changed: dict[str, str]) -> dict[str, str]:

@@ -61,7 +61,7 @@ class ReplayScreen(MainScreen):
                 return
             self.position += 1
             previous = event.t
-            self.apply(event.kind, event.data, event.t)
+            self.apply_logged(event)
             if not self.to_end:
                 self._show_progress()
             elif self.position % 200 == 0:
@@ -70,6 +70,15 @@ class ReplayScreen(MainScreen):
             return
         self.finished = True
         self._show_progress()
+
+    def apply_logged(self, event: LogEvent) -> None:
+        """Apply one logged event; one the views cannot show (a crafted log the shapes did not
+        foresee) is said in the event log and skipped, and the replay goes on."""
+        try:
+            self.apply(event.kind, event.data, event.t)
+        except Exception as exc:  # noqa: BLE001 - a file must not take the console down
+            self.apply("notice", {"level": "warning",
+                                  "message": f"log line {event.line} could not be shown ({type(exc).__name__}); skipped"})
 
     async def _wait(self, gap: float) -> None:
         await asyncio.sleep(0)  # always yield: a key (esc, space) is seen between any two events
