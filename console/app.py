@@ -168,6 +168,8 @@ class GraftApp(App[None]):
         if self.live:
             self.main = MainScreen(history=self.history)
             self.emit("session_started", self._session_info())
+            for problem in self.settings.problems:  # a config file that could not be (fully) used
+                self.emit("notice", {"level": "warning", "message": f"settings: {problem}"})
             missing = None if self._agent is not None else synth_unavailable(self.synth_name)
             if missing:
                 self.emit("notice", {"level": "warning", "message": f"synth {self.synth_name}: {missing}"})

@@ -207,6 +207,8 @@ def tui_command(args: argparse.Namespace) -> int:
     from console.settings import load_settings
 
     settings = load_settings()
+    for problem in settings.problems:  # also on the console's screen; here it outlasts it
+        print(f"graft: warning: {problem}", file=sys.stderr)
     for field, value in (("robot", args.robot), ("world", args.world), ("scenario", args.scenario), ("url", args.url),
                          ("token_file", str(args.token_file) if args.token_file else None)):
         if value is not None:

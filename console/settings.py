@@ -1,8 +1,10 @@
 """The console's settings: nested pydantic models, one TOML file in the user config dir, env overrides.
 
 Where: ``$GRAFT_CONFIG_DIR/config.toml`` if that variable is set (tests), else
-``<user config dir>/graft/config.toml`` (platformdirs). A missing or unreadable file means the
-defaults. Any field can be overridden from the environment as ``GRAFT_<SECTION>__<FIELD>``, e.g.
+``<user config dir>/graft/config.toml`` (platformdirs). A missing file means the defaults. A file
+that cannot be read (not UTF-8, not TOML, nested beyond reason) or holds invalid values is never a
+crash: each problem is one line naming the file (``Settings.problems``, shown by the console at
+start) and the console starts with every valid part of it, defaults for the rest. Any field can be overridden from the environment as ``GRAFT_<SECTION>__<FIELD>``, e.g.
 ``GRAFT_APPEARANCE__THEME=graft-light`` or ``GRAFT_ROBOT__ROOTSTOCKS=false``; overrides are not
 written back. The console saves the file when the operator changes something it remembers (the
 theme, the synthesizer, rootstocks on/off).
@@ -18,7 +20,7 @@ from typing import Any
 
 import tomli_w
 from platformdirs import user_config_dir, user_data_dir
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError
 
 ENV_PREFIX = "GRAFT_"
 
@@ -115,6 +117,12 @@ class Settings(_Section):
     """Binding id -> keys, e.g. {"graft.cancel" = "ctrl+k"}; see the footer for the ids."""
     history_size: int = Field(default=200, ge=0)
     """Commands kept in the input's history (saved in the user data dir)."""
+    _problems: list[str] = PrivateAttr(default_factory=list)
+
+    @property
+    def problems(self) -> list[str]:
+        """What was wrong with the config file these settings were read from, one line each."""
+        return self._problems
 
 
 def config_dir() -> Path:
@@ -134,18 +142,62 @@ def history_path() -> Path:
 
 
 def load_settings(path: Path | None = None, environ: dict[str, str] | None = None) -> Settings:
-    """The file's settings (or defaults), then environment overrides on top."""
+    """The file's valid settings (defaults for the rest), then environment overrides on top."""
     path = path or config_path()
-    raw: dict[str, Any] = {}
+    problems: list[str] = []
+    raw = _read_toml(path, problems)
+    settings = _valid_parts(raw, path, problems)
+    settings = apply_env(settings, os.environ if environ is None else environ)
+    settings._problems = problems
+    return settings
+
+
+def _read_toml(path: Path, problems: list[str]) -> dict[str, Any]:
+    """The file's TOML table; {} (and the reason, in ``problems``) when it cannot be read."""
     try:
-        raw = tomllib.loads(path.read_text(encoding="utf-8"))
-    except (OSError, tomllib.TOMLDecodeError):
-        raw = {}
+        data = path.read_bytes()
+    except FileNotFoundError:
+        return {}
+    except OSError as exc:
+        problems.append(f"{path}: cannot be read ({exc.strerror or exc}); using the defaults")
+        return {}
     try:
-        settings = Settings.model_validate(raw)
-    except ValidationError:
-        settings = Settings()
-    return apply_env(settings, os.environ if environ is None else environ)
+        return tomllib.loads(data.decode("utf-8"))
+    except UnicodeDecodeError as exc:
+        problems.append(f"{path}: not UTF-8 text (byte {exc.start}); using the defaults")
+    except tomllib.TOMLDecodeError as exc:
+        problems.append(f"{path}: not TOML: {exc}; using the defaults")
+    except RecursionError:
+        problems.append(f"{path}: nested too deeply to read; using the defaults")
+    return {}
+
+
+def _valid_parts(raw: dict[str, Any], path: Path, problems: list[str]) -> Settings:
+    """Settings from every valid value of ``raw``; each invalid one is a problem and keeps its default."""
+    data: dict[str, Any] = {}
+    for name, field in Settings.model_fields.items():
+        if name not in raw:
+            continue
+        annotation = field.annotation
+        section = annotation if isinstance(annotation, type) and issubclass(annotation, _Section) else None
+        value = raw[name]
+        if section is None or not isinstance(value, dict):
+            if _valid(Settings, {name: value}, f"{path}: {name}", problems):
+                data[name] = value
+            continue
+        data[name] = {key: item for key, item in value.items()
+                      if key in section.model_fields and _valid(section, {key: item}, f"{path}: [{name}] {key}", problems)}
+    return Settings.model_validate(data)
+
+
+def _valid(model: type[BaseModel], data: dict[str, Any], where: str, problems: list[str]) -> bool:
+    """True if ``data`` validates as ``model``; else the first reason is added to ``problems``."""
+    try:
+        model.model_validate(data)
+    except ValidationError as exc:
+        problems.append(f"{where}: {exc.errors()[0]['msg']}; using the default")
+        return False
+    return True
 
 
 def apply_env(settings: Settings, environ: dict[str, str] | Any) -> Settings:

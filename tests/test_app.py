@@ -383,7 +383,9 @@ def test_settings_file_and_environment_overrides(isolated_dirs: Path) -> None:
     assert overridden.appearance.theme == "graft-dark" and overridden.robot.rootstocks is True
     assert overridden.synth.max_retries == 2
     config_path().write_text("this is not toml [")
-    assert load_settings(environ={}) == Settings()
+    garbage = load_settings(environ={})
+    assert garbage.model_dump() == Settings().model_dump()
+    assert len(garbage.problems) == 1 and garbage.problems[0].startswith(f"{config_path()}: not TOML"), garbage.problems
 
 
 def test_every_binding_has_an_id() -> None:
