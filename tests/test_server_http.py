@@ -58,7 +58,15 @@ class HttpServer:
         return self.process.returncode
 
 
-def start_server(tmp: Path, *args: str, token: str | None = None, log_level: str = "info") -> HttpServer:
+def start_server(tmp: Path, *args: str, token: str | None = None, log_level: str = "info",
+                 fd_limit: int | None = None) -> HttpServer:
+    """``graft serve --transport http`` on a free port; ``fd_limit`` caps its open descriptors."""
+    import resource
+
+    def limit() -> None:
+        if fd_limit is not None:
+            resource.setrlimit(resource.RLIMIT_NOFILE, (fd_limit, fd_limit))
+
     port = free_port()
     token = token or secrets.token_urlsafe(32)
     env = {**os.environ, "GRAFT_TOKEN": token, "PYTHONUNBUFFERED": "1"}
@@ -67,7 +75,7 @@ def start_server(tmp: Path, *args: str, token: str | None = None, log_level: str
         process = subprocess.Popen(
             [sys.executable, "-m", "graft", "serve", "--transport", "http", "--port", str(port),
              "--log-level", log_level, *args],
-            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=errlog, env=env, cwd=ROOT)
+            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=errlog, env=env, cwd=ROOT, preexec_fn=limit)
     server = HttpServer(process, f"http://127.0.0.1:{port}/mcp", token, stderr)
     deadline = time.monotonic() + 30
     while "Application startup complete" not in server.log():

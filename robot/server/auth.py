@@ -12,6 +12,7 @@ import ipaddress
 import json
 import logging
 import os
+from collections.abc import Callable
 from pathlib import Path
 
 from starlette.types import ASGIApp, Receive, Scope, Send
@@ -62,16 +63,20 @@ def is_loopback(host: str) -> bool:
 class BearerTokenMiddleware:
     """ASGI middleware: 401 unless the request carries ``Authorization: Bearer <token>``."""
 
-    def __init__(self, app: ASGIApp, token: str, realm: str = "graft") -> None:
+    def __init__(self, app: ASGIApp, token: str, realm: str = "graft",
+                 on_authorized: Callable[[Scope], None] | None = None) -> None:
         self.app = app
         self._token = token.encode("utf-8")
         self._realm = realm
+        self._on_authorized = on_authorized
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":  # lifespan (and websocket, which MCP does not use) pass through
             await self.app(scope, receive, send)
             return
         if self._authorized(scope):
+            if self._on_authorized is not None:
+                self._on_authorized(scope)
             await self.app(scope, receive, send)
             return
         log.info("refused %s %s from %s: missing or wrong bearer token", scope.get("method"), scope.get("path"),

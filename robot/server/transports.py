@@ -20,6 +20,7 @@ import anyio
 from mcp.server.mcpserver import MCPServer
 from mcp.server.transport_security import TransportSecuritySettings
 
+from robot.server.admission import KEEP_ALIVE_S, Admission, admitting_protocol, peer_of
 from robot.server.auth import BearerTokenMiddleware, is_loopback
 from robot.server.disconnects import CancelOnDisconnect
 
@@ -111,11 +112,13 @@ def transport_security(host: str, allowed_hosts: list[str] | None = None) -> Tra
 
 
 def http_app(server: MCPServer[Any], token: str, host: str = "127.0.0.1",
-             allowed_hosts: list[str] | None = None, path: str = "/mcp") -> Any:
-    """The streamable-HTTP ASGI app behind the bearer-token check (its lifespan opens the robot)."""
+             allowed_hosts: list[str] | None = None, path: str = "/mcp", admission: Admission | None = None) -> Any:
+    """The streamable-HTTP ASGI app behind the bearer-token check (its lifespan opens the robot);
+    a request that passes the check proves its connection to ``admission``."""
     app = server.streamable_http_app(streamable_http_path=path, host=host,
                                      transport_security=transport_security(host, allowed_hosts))
-    return BearerTokenMiddleware(CancelOnDisconnect(app), token)
+    proven = (lambda scope: admission.proven(peer_of(scope))) if admission is not None else None
+    return BearerTokenMiddleware(CancelOnDisconnect(app), token, on_authorized=proven)
 
 
 def run_http(server: MCPServer[Any], token: str, host: str = "127.0.0.1", port: int = 8765,
@@ -123,9 +126,11 @@ def run_http(server: MCPServer[Any], token: str, host: str = "127.0.0.1", port: 
     """Serve streamable HTTP at http://host:port/mcp until SIGINT/SIGTERM; returns why it stopped."""
     import uvicorn
 
-    app = http_app(server, token, host, allowed_hosts)
+    admission = Admission()
+    app = http_app(server, token, host, allowed_hosts, admission=admission)
     config = uvicorn.Config(app, host=host, port=port, log_level=log_level.lower(), lifespan="on",
-                            timeout_graceful_shutdown=3, log_config=None, server_header=False)
+                            timeout_graceful_shutdown=3, log_config=None, server_header=False,
+                            http=admitting_protocol(admission), timeout_keep_alive=KEEP_ALIVE_S)
     uv = uvicorn.Server(config)
     with _signals_absorbed() as received:
         uv.run()
