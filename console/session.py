@@ -16,6 +16,7 @@ import json
 import os
 import sys
 import time
+import uuid
 from collections.abc import Awaitable, Callable
 from typing import Any, Literal, TextIO
 
@@ -30,6 +31,11 @@ from pydantic import BaseModel, Field
 from console.contract_view import ContractView
 
 #: Contract tools and what each contributes to the ContractView.
+#: The request ``_meta`` key naming the client's session to the robot (the server's protocol):
+#: over sessionless HTTP each request stands alone, and without it every graft client would be one
+#: "anonymous" session sharing attempt limits, tree ids and resets.
+SESSION_META_KEY = "graft/session"
+
 CONTRACT_TOOLS = ("get_skill_library", "get_bt_operators", "get_rootstocks", "get_world_vocabulary")
 #: Calls that are safe to repeat after a reconnect (they change nothing on the robot).
 IDEMPOTENT_TOOLS = frozenset(CONTRACT_TOOLS) | {"validate_bt", "get_world_state", "get_execution_status",
@@ -112,6 +118,9 @@ class RobotSession:
         self.errlog = errlog
         self.on_event = on_event or (lambda kind, data: None)
         self.connect_timeout_s = connect_timeout_s
+        #: This client's session id, sent with every call (kept across reconnects: a dropped
+        #: connection does not start a new episode or a fresh attempt count).
+        self.session_id = f"graft-{uuid.uuid4().hex}"
         self.contract: ContractView | None = None
         self.tools: list[Any] = []
         self.instructions: str | None = None
@@ -269,7 +278,7 @@ class RobotSession:
         assert client is not None
         try:
             result = await client.call_tool(tool, arguments or {}, read_timeout_seconds=timeout_s,
-                                            progress_callback=progress)
+                                            progress_callback=progress, meta={SESSION_META_KEY: self.session_id})
         except (anyio.ClosedResourceError, anyio.BrokenResourceError, anyio.EndOfStream, ConnectionError,
                 httpx2.TransportError) as exc:
             self._mark_dropped()

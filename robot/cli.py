@@ -57,6 +57,9 @@ def add_commands(commands: argparse._SubParsersAction, robots: Sequence[str]) ->
     serve.add_argument("--no-rootstocks", action="store_true", help="hide the rootstocks (the paper's B1 configuration)")
     serve.add_argument("--max-attempts", type=int, default=None, metavar="N",
                        help="refuse tree submissions after N per client session")
+    serve.add_argument("--share-trees", action="store_true",
+                       help="let any client session execute a tree_id another session validated "
+                            "(default: a tree_id is known only to its session)")
     serve.add_argument("--realtime", action="store_true",
                        help="run the simulator in real time (demos); default: as fast as it can")
     serve.add_argument("--log-level", default=None, choices=("debug", "info", "warning", "error"),
@@ -310,7 +313,7 @@ def serve_command(args: argparse.Namespace) -> int:
     closed = threading.Event()
     server = create_server(args.robot, args.world, rootstocks=not args.no_rootstocks,
                            max_attempts=args.max_attempts, realtime=args.realtime, on_closed=closed.set,
-                           scenario=args.scenario)
+                           scenario=args.scenario, share_trees=args.share_trees)
     if args.transport == "http":
         assert token is not None
         log.info("graft serve: streamable HTTP on http://%s:%d/mcp (bearer token required)", args.host, args.port)

@@ -113,12 +113,12 @@ def create_server(robot: str = "pyrobosim", world: str | None = None, rootstocks
                   backend: RobotBackend | None = None,
                   backend_factory: Callable[[], RobotBackend] | None = None,
                   on_closed: Callable[[], None] | None = None,
-                  scenario: str | None = None) -> MCPServer[ServerState]:
+                  scenario: str | None = None, share_trees: bool = False) -> MCPServer[ServerState]:
     """The robot's MCP server.
 
     ``robot``/``world``/``realtime``/``scenario`` choose the backend (``robot.robots.open_backend``);
     ``rootstocks=False`` hides the rootstocks (B1); ``max_attempts`` caps submissions per client
-    session. ``backend`` serves an already-open backend (the caller keeps it and shuts it down);
+    session; ``share_trees`` lets any session execute a tree_id another validated. ``backend`` serves an already-open backend (the caller keeps it and shuts it down);
     ``backend_factory`` opens one per lifespan instead of the default. ``on_closed`` is called
     when a lifespan has halted the robot and shut the backend down.
     """
@@ -126,7 +126,7 @@ def create_server(robot: str = "pyrobosim", world: str | None = None, rootstocks
         raise ValueError("max_attempts must be at least 1")
     settings = ServerSettings(robot=robot, world=world, rootstocks=rootstocks, max_attempts=max_attempts,
                               realtime=realtime, scenario=scenario, tick_hz=tick_hz, default_timeout_s=default_timeout_s,
-                              max_timeout_s=max_timeout_s)
+                              max_timeout_s=max_timeout_s, share_trees=share_trees)
     contract = load_contract(robot)
     published = _Published()
 
@@ -276,7 +276,7 @@ def _validate(state: ServerState, bt: str | dict[str, Any], fmt: str | None, ses
                               tree_id=verdict.tree_id, format=verdict.format, attempt=attempt,
                               max_attempts=state.settings.max_attempts)
     if verdict.valid and verdict.tree is not None and verdict.tree_id is not None:
-        state.trees.add(verdict.tree_id, verdict.tree)
+        state.registry(session_key).add(verdict.tree_id, verdict.tree)
         result.tree = tree_with_ids(verdict.tree)
         result.summary = summarize(verdict.tree)
     log.debug("attempt %d of session %s: %s", attempt, session_key,
@@ -398,7 +398,7 @@ def _add_runtime_tools(server: MCPServer[ServerState]) -> None:
         when the robot has stopped, with the execution's result (status CANCELLED). With nothing
         running it says so and changes nothing."""
         state = _state(ctx)
-        run = await state.cancel_current("cancel_execution was called")
+        run = await state.cancel_current("cancel_execution was called", by=_session_key(ctx))
         if run is None:
             return CancelReport(cancelled=False, message="nothing running: there is no execution to cancel")
         if not run.done.is_set() or run.result is None:

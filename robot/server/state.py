@@ -88,7 +88,11 @@ class ServerSettings:
     default_timeout_s: float = 120.0
     max_timeout_s: float = 3600.0
     max_trees: int = 512
-    """How many validated trees stay executable; the oldest id expires first."""
+    """How many validated trees of one session stay executable; its oldest id expires first."""
+    share_trees: bool = False
+    """True: a tree_id validated by one session may be executed by another (one registry for the
+    server, ``--share-trees``). False (the default): a tree_id is known only to its session, so
+    neither another client's validations nor its guesses reach this client's trees."""
 
 
 class TreeRegistry:
@@ -118,9 +122,11 @@ class TreeRegistry:
 
 @dataclass
 class Session:
-    """Per-client bookkeeping: how many trees this client has submitted in its episode."""
+    """Per-client bookkeeping: how many trees this client has submitted in its episode, and the
+    trees it may execute."""
 
     key: str
+    trees: TreeRegistry
     attempts: int = 0
 
 
@@ -135,8 +141,9 @@ class Sessions:
     session (with the in-memory client that is still one per client: each enters its own lifespan).
     """
 
-    def __init__(self, limit: int = 4096) -> None:
+    def __init__(self, limit: int = 4096, trees_per_session: int = 512) -> None:
         self.limit = limit
+        self.trees_per_session = trees_per_session
         self._sessions: OrderedDict[str, Session] = OrderedDict()
         self._stream_ids: weakref.WeakKeyDictionary[Any, str] = weakref.WeakKeyDictionary()
 
@@ -168,7 +175,7 @@ class Sessions:
     def get(self, key: str) -> Session:
         session = self._sessions.get(key)
         if session is None:
-            session = self._sessions[key] = Session(key)
+            session = self._sessions[key] = Session(key, TreeRegistry(self.trees_per_session))
             while len(self._sessions) > self.limit:
                 self._sessions.popitem(last=False)
         else:
@@ -228,8 +235,9 @@ class ServerState:
     vocabulary: WorldVocabulary
     gate: Gate
     owns_backend: bool = True
-    trees: TreeRegistry = field(init=False)
-    sessions: Sessions = field(default_factory=Sessions)
+    shared_trees: TreeRegistry = field(init=False)
+    """The one registry of a server started with ``share_trees``."""
+    sessions: Sessions = field(init=False)
     current: RunningExecution | None = None
     last: RunningExecution | None = None
     robot_lock: anyio.Lock = field(default_factory=anyio.Lock)
@@ -237,7 +245,12 @@ class ServerState:
     """Contract tool results, built once (the contract does not change while serving)."""
 
     def __post_init__(self) -> None:
-        self.trees = TreeRegistry(self.settings.max_trees)
+        self.shared_trees = TreeRegistry(self.settings.max_trees)
+        self.sessions = Sessions(trees_per_session=self.settings.max_trees)
+
+    def registry(self, session_key: str) -> TreeRegistry:
+        """Where this session's validated trees are kept (and looked up)."""
+        return self.shared_trees if self.settings.share_trees else self.sessions.get(session_key).trees
 
     # --- attempts ------------------------------------------------------------------------
 
@@ -267,10 +280,11 @@ class ServerState:
     async def execute(self, tree_id: str, timeout_s: float | None, session_key: str,
                       progress: ProgressSink | None) -> ExecutionReport:
         """Run the validated tree ``tree_id`` to its end, streaming one progress message per tick."""
-        tree = self.trees.get(tree_id)
+        tree = self.registry(session_key).get(tree_id)
         if tree is None:
+            whose = "this server" if self.settings.share_trees else "this session"
             raise ToolError(
-                f"unknown tree_id {tree_id[:64]!r}: this server never validated it (or it expired "
+                f"unknown tree_id {tree_id[:64]!r}: {whose} never validated it (or it expired "
                 f"after {self.settings.max_trees} newer trees); submit the tree with validate_bt first "
                 "and execute the tree_id it returns")
         timeout = self.settings.default_timeout_s if timeout_s is None else timeout_s
@@ -375,11 +389,17 @@ class ServerState:
                 last_progress = value
                 await progress(value, strict_json(payload))
 
-    async def cancel_current(self, reason: str) -> RunningExecution | None:
-        """Cancel the running execution (if any) and wait until the robot has stopped."""
+    async def cancel_current(self, reason: str, by: str | None = None) -> RunningExecution | None:
+        """Cancel the running execution (if any) and wait until the robot has stopped.
+
+        Any session may cancel any run: stopping the robot is an emergency stop, and the operator
+        who sees it go wrong may be on another client. A cancel by another session than the one
+        that started the run is logged with both, so it is never anonymous."""
         run = self.current
         if run is None or run.done.is_set():
             return None
+        if by is not None and by != run.session:
+            log.warning("execution %s of session %s is cancelled by session %s", run.id, run.session, by)
         run.cancel(reason)
         with anyio.CancelScope(shield=True):
             await run.wait(HALT_WAIT_S)
