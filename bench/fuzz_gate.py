@@ -1,7 +1,9 @@
 """The long gate fuzz: tens of thousands of mutated submissions, with counts and latencies.
 
 The same strategies and invariants as tests/test_fuzz_gate.py (tests/fuzz_trees.py), many more
-cases: JSON (near-valid trees from the contract, mutated and variously encoded), BT.CPP XML when
+cases: JSON (near-valid trees from the contract, mutated and variously encoded, with hostile strings
+— escape sequences, newlines, bidi overrides — in names and keys, NaN and Infinity in values and
+in the text, and keys written twice), BT.CPP XML when
 that format is registered (exported trees, mutated, plus the classic XML attacks), and a sample of
 the accepted trees run on the real simulator (no run may end in ERROR; XML trees on the robot whose
 contract reads XML). Prints how many were
@@ -9,7 +11,7 @@ accepted, the rejections by problem code, and the latency distribution (CPU time
 is the bound: tests/fuzz_trees.py CPU_BOUND_S; wall time is shown too). Exits 1 on the first broken invariant, after
 hypothesis has shrunk it to a minimal example.
 
-    .venv/bin/python bench/fuzz_gate.py [--cases 10000] [--xml-cases 3000] [--run 300] [--seed N]
+    .venv/bin/python bench/fuzz_gate.py [--cases 20000] [--xml-cases 5000] [--run 300] [--seed N]
 """
 
 from __future__ import annotations
@@ -95,8 +97,8 @@ def fuzz(tally: Tally, strategy: st.SearchStrategy, check, cases: int, seed_valu
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--cases", type=int, default=10_000, help="JSON submissions (default 10,000)")
-    parser.add_argument("--xml-cases", type=int, default=3_000, help="XML submissions, when the format exists")
+    parser.add_argument("--cases", type=int, default=20_000, help="JSON submissions (default 20,000)")
+    parser.add_argument("--xml-cases", type=int, default=5_000, help="XML submissions, when the format exists (default 5,000)")
     parser.add_argument("--run", type=int, default=300, help="accepted trees to run on the simulator")
     parser.add_argument("--seed", type=int, default=None)
     args = parser.parse_args()

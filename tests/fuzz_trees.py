@@ -5,8 +5,11 @@ Shared by ``tests/test_fuzz_gate.py`` (a few hundred cases on every test run) an
 real skills, typed parameters, operators and the live world vocabulary — so that the fuzzer reaches
 deep into the checks instead of stopping at the first syntax error; then they are mutated: wrong
 types, unknown or misspelt names, missing and extra keys, deep nesting, huge arrays, unicode junk,
-lone surrogates, non-finite and huge numbers; and finally encoded as an object, as JSON text, as
-UTF-8 bytes, as bytes with invalid UTF-8 in them, or as text cut or spliced at a random place.
+lone surrogates, non-finite and huge numbers, strings that drive a terminal (escape sequences,
+newlines, bidi overrides) in names and keys; and finally encoded as an object, as JSON text, as
+UTF-8 bytes, as bytes with invalid UTF-8 in them, as text cut or spliced at a random place, as
+text with a key written twice or a NaN / Infinity token. No accepted tree may hold a control
+character or a non-finite number, and accepted JSON text must read the same to every reader.
 """
 
 from __future__ import annotations
@@ -27,6 +30,7 @@ from robot.gate import COMPARISONS, PARSER_FAILED, Gate, Verdict
 from robot.problems import CODES
 from robot.server.app import tree_with_ids
 from robot.server.models import ValidationResult
+from robot.text import hostile_values
 
 #: Blackboard keys trees read and write (valid ones, and the odd shapes the key syntax allows).
 KEYS = ["found", "seen", "held", "where", "detected_objects", "a/b", "_tmp", "k.1", "k-2", "x/y/z"]
@@ -37,6 +41,15 @@ JUNK_STRINGS = [
     "\\", '"', "\n\r\t", "%s%n{0}", "<script>", "../../etc/passwd", "ȓ̷̛o̵͝ő̶t̸", "\U0010ffff", "x" * 300,
     "pantry\x00", "Pantry", "pantry ", "pantr", "bread0 ", "sequence\u200b", "NaN", "null", "{}", "[]",
 ]
+
+#: Strings that drive or fool a terminal: the confirmation shows names, and none of these may pass.
+HOSTILE_STRINGS = [
+    "x\x1b]0;title\x07", "x\x1b]52;c;ZXZpbA==\x07", "navigate\x1b[2K\rnavigate target_location=pantry", "a\nb",
+    "pick\n  ✔ navigate pantry", "a\tb", "a\rb", "pantry\u202eyrtnap", "\u2066a\u2069", "pan\u200btry", "a\u2028b",
+    "a\u2029b", "a\x9b31mb", "a\x7f", "\x1bP+q\x1b\\", "a\x85b", "\u200e\u200f", "\ufeffpantry", "\x08\x08ok",
+]
+#: Numbers no JSON reader agrees on (or that are no JSON at all).
+NON_FINITE = [float("nan"), float("inf"), float("-inf"), -float("nan")]
 
 JUNK_VALUES: list[Any] = [
     None, True, False, 0, -1, 1.5, -0.0, float("nan"), float("inf"), float("-inf"), 10**30, 2**63, 1e308, 10**400, 10**5000,
@@ -235,7 +248,20 @@ def mutation(draw: st.DrawFn, doc: Any, names: tuple[str, ...] = ()) -> None:
     targets = _containers(doc)
     target = draw(st.sampled_from(targets))
     how = draw(st.sampled_from(["junk", "junk", "string", "operator", "delete", "rename", "extra", "deep",
-                                "huge", "wide", "swap", "vocab", "vocab"]))
+                                "huge", "wide", "swap", "vocab", "vocab", "hostile", "hostile", "nonfinite"]))
+    if how == "hostile" and isinstance(target, dict):
+        hostile = draw(st.sampled_from(HOSTILE_STRINGS))
+        strings = [k for k, v in target.items() if isinstance(v, str)]
+        if strings and draw(st.booleans()):  # a name, a skill, a place: spliced into the text it had
+            key = draw(st.sampled_from(strings))
+            at = draw(st.integers(0, len(target[key])))
+            target[key] = target[key][:at] + hostile + target[key][at:]
+        else:  # a key of its own
+            target[hostile] = draw(st.sampled_from(["pantry", 1, True]))
+        return
+    if how == "nonfinite" and isinstance(target, dict) and target:
+        target[draw(st.sampled_from(list(target)))] = draw(st.sampled_from(NON_FINITE))
+        return
     if how == "vocab" and isinstance(target, dict) and names:
         strings = [k for k, v in target.items() if isinstance(v, str) and k not in ("type", "name")]
         if strings:
@@ -318,7 +344,7 @@ def encoded(draw: st.DrawFn, docs: st.SearchStrategy[Any]) -> str | bytes | dict
     """A document as the gate may receive it: an object, JSON text, UTF-8 bytes, or a damaged form."""
     doc = draw(docs)
     how = draw(st.sampled_from(["object"] * 3 + ["text"] * 3 + ["ascii", "bytes", "bytes", "bad_utf8", "cut", "splice",
-                                                                 "toplevel"]))
+                                                                 "toplevel", "duplicate", "duplicate", "nonfinite"]))
     if how == "toplevel":
         return draw(st.sampled_from([(_dumps(doc.get("root")) or "{}") if isinstance(doc, dict) else "[]", "[]", "null", "1",
                                      '"root"', "", " ", "{", '{"root": ', "\ufeff{}", '{"root": {}} trailing',
@@ -330,6 +356,20 @@ def encoded(draw: st.DrawFn, docs: st.SearchStrategy[Any]) -> str | bytes | dict
         return doc if isinstance(doc, dict) else "[]"
     if how in ("text", "ascii", "object"):
         return text
+    if how == "duplicate":  # a key written twice: "action": "selfdestruct", "action": "navigate"
+        keys = list(re.finditer(r'"(type|action|name|key|operator|decorator|target_location|object|memory|policy|root)": ', text))
+        if keys:
+            found = draw(st.sampled_from(keys))
+            other = draw(st.sampled_from(['"selfdestruct"', '"sequence"', "1", "true", "null", '"pantry"']))
+            return text[:found.start()] + f"{found.group(0)}{other}, " + text[found.start():]
+        return text
+    if how == "nonfinite":  # the tokens Python's json reads and strict readers refuse
+        numbers = list(re.finditer(r"(?<=[:\[,] )-?\d+(\.\d+)?|(?<=[:\[,])-?\d+(\.\d+)?", text))
+        token = draw(st.sampled_from(["NaN", "Infinity", "-Infinity", "1e999", "-1e400"]))
+        if numbers:
+            found = draw(st.sampled_from(numbers))
+            return text[:found.start()] + token + text[found.end():]
+        return text.replace("{", '{"k": ' + token + ", ", 1) if "{" in text else text
     data = text.encode("utf-8", errors="surrogatepass")  # lone surrogates become invalid UTF-8 here
     if how == "bytes":
         return data
@@ -393,6 +433,13 @@ def check_gate(gate: Gate, submission: str | bytes | dict[str, Any], fmt: str | 
     if verdict.valid:
         assert not verdict.errors and verdict.tree is not None
         assert verdict.tree_id is not None and TREE_ID.fullmatch(verdict.tree_id)
+        # Nothing accepted can drive a terminal or mean two things: no control or format character
+        # in any name, key or string, no non-finite number, and JSON text every reader reads alike.
+        hostile = list(hostile_values(FORMATS["json"].to_dict(verdict.tree)))
+        assert not hostile, f"accepted a tree with {hostile[:3]}"
+        assert not list(hostile_values(verdict.tree.blackboard)), verdict.tree.blackboard
+        if isinstance(submission, str | bytes) and (fmt or gate.contract.format) == "json":
+            assert _strict_reading(submission), "accepted JSON text that strict readers read differently"
     else:
         assert verdict.errors, "an invalid verdict must say why"
         assert verdict.tree_id is None
@@ -414,6 +461,25 @@ def check_gate(gate: Gate, submission: str | bytes | dict[str, Any], fmt: str | 
         else:
             assert again.valid and again.tree_id == verdict.tree_id, again.errors
     return Checked(verdict, cpu_s, wall_s)
+
+
+def _strict_reading(text: str | bytes) -> bool:
+    """True if ``text`` reads the same to a reader keeping the first of duplicate keys as to one
+    keeping the last, and holds no NaN or Infinity."""
+
+    def first(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+        out: dict[str, Any] = {}
+        for key, value in pairs:
+            out.setdefault(key, value)
+        return out
+
+    def refuse(token: str) -> Any:
+        raise ValueError(token)
+
+    try:
+        return json.loads(text, object_pairs_hook=first, parse_constant=refuse) == json.loads(text)
+    except ValueError:
+        return False
 
 
 # --- BT.CPP XML -------------------------------------------------------------------------------------
@@ -466,7 +532,8 @@ def hostile_xml(secret_path: str) -> list[str | bytes]:
 @st.composite
 def xml_mutation(draw: st.DrawFn, text: str) -> str:
     """One textual mutation of an XML document."""
-    how = draw(st.sampled_from(["tag", "attr", "value", "cut", "insert", "doctype", "deep", "wide", "delete"]))
+    how = draw(st.sampled_from(["tag", "attr", "value", "cut", "insert", "doctype", "deep", "wide", "delete",
+                                "hostile", "hostile"]))
     tags = re.findall(r"<([A-Za-z_][\w.\-]*)", text) or ["root"]
     if how == "tag":
         tag = draw(st.sampled_from(tags))
@@ -482,8 +549,17 @@ def xml_mutation(draw: st.DrawFn, text: str) -> str:
                                      "main_tree_to_execute", "detected_objects", "x" * 300, "xmlns:q"]))
         value = draw(st.sampled_from(["{found}", "{=}", "{@found}", "{}", "{bad key}", "-1", "0", "1e999", "nan",
                                       "true", "pantry", "bread", "battery > 30", "found == 'x'", "&lt;&amp;", "x" * 300,
-                                      "\u202e", "🤖"]))
+                                      "\u202e", "🤖", "inf", "-inf", "NaN", "1e400;0", "nan;1;2"]))
         return text.replace(f"<{tag}", f"<{tag} {attr}={quoteattr_(value)}", 1)
+    if how == "hostile":  # a character reference or character no name may carry, in an attribute
+        values = list(re.finditer(r'="([^"]*)"', text))
+        if not values:
+            return text
+        found = draw(st.sampled_from(values))
+        piece = draw(st.sampled_from(["&#10;", "&#9;", "&#13;", "&#x202E;", "&#x2066;", "&#x200B;", "&#x2028;", "&#x85;",
+                                      "&#x1b;", "&#x7f;", "\u202e", "\u200f", "&#x9b;"]))
+        at = draw(st.integers(found.start(1), found.end(1)))
+        return text[:at] + piece + text[at:]
     if how == "value":
         values = re.findall(r'="([^"]*)"', text)
         if not values:
