@@ -11,7 +11,10 @@ import hmac
 import ipaddress
 import json
 import logging
+import math
 import os
+import stat
+from collections import Counter
 from collections.abc import Callable
 from pathlib import Path
 
@@ -21,6 +24,11 @@ log = logging.getLogger("graft.server.auth")
 
 TOKEN_ENV = "GRAFT_TOKEN"
 MIN_TOKEN_LENGTH = 16
+#: Bits a token must carry by its own character statistics (length × Shannon entropy per
+#: character): ``secrets.token_urlsafe(32)`` carries about 210, 16 random hex digits about 54
+#: (under 36 for 1 in 18,000 of them); sixteen identical characters carry 0, ``abab…`` 16 and
+#: a token that repeats a short unit no more than the unit, whatever their length.
+MIN_TOKEN_BITS = 36.0
 
 
 class TokenError(ValueError):
@@ -47,7 +55,37 @@ def load_token(token_file: str | Path | None = None, environ: dict[str, str] | N
         raise TokenError(f"the token in the {source} is shorter than {MIN_TOKEN_LENGTH} characters")
     if any(ch.isspace() for ch in token) or not token.isprintable():
         raise TokenError(f"the token in the {source} contains whitespace or control characters")
+    if token_bits(token) < MIN_TOKEN_BITS:
+        raise TokenError(f"the token in the {source} is too predictable (repeated or few distinct characters); "
+                         "make one with: python3 -c 'import secrets; print(secrets.token_urlsafe(32))'")
+    if token_file is not None:
+        _warn_if_readable_by_others(Path(token_file))
     return token
+
+
+def token_bits(token: str) -> float:
+    """An estimate of a token's entropy from its own characters: length × Shannon entropy of
+    their frequencies, over one period of a token that repeats itself (``abcd`` for
+    ``abcdabcd…``: repeating adds no secret). It cannot prove a token random, only catch the
+    plainly guessable."""
+    unit = token[:_period(token)]
+    counts = Counter(unit)
+    return -sum(n * math.log2(n / len(unit)) for n in counts.values())
+
+
+def _period(text: str) -> int:
+    """The shortest p with text[i] == text[i + p] throughout (len(text) when it does not repeat)."""
+    return next((p for p in range(1, len(text) // 2 + 1) if text[p:] == text[:-p]), len(text))
+
+
+def _warn_if_readable_by_others(path: Path) -> None:
+    try:
+        mode = path.stat().st_mode
+    except OSError:
+        return
+    if mode & (stat.S_IRWXG | stat.S_IRWXO):
+        log.warning("the token file %s can be read by other users (mode %03o); restrict it with: chmod 600 %s",
+                    path, stat.S_IMODE(mode), path)
 
 
 def is_loopback(host: str) -> bool:

@@ -111,14 +111,53 @@ def transport_security(host: str, allowed_hosts: list[str] | None = None) -> Tra
     return TransportSecuritySettings(enable_dns_rebinding_protection=True, allowed_hosts=hosts, allowed_origins=origins)
 
 
+def matches(value: str, patterns: list[str]) -> bool:
+    """``value`` is one of ``patterns`` exactly, where ``name:*`` stands for the name followed by a
+    numeric port and nothing else. (The SDK matches ``name:*`` by prefix, so
+    ``localhost:8765.evil.com`` passed its check.)"""
+    for pattern in patterns:
+        if value == pattern:
+            return True
+        if pattern.endswith(":*") and value.startswith(pattern[:-1]):
+            port = value[len(pattern) - 1:]
+            if 0 < len(port) <= 5 and port.isascii() and port.isdigit():
+                return True
+    return False
+
+
+class ExactHostCheck:
+    """ASGI middleware: DNS-rebinding protection with exact matching: 421 for a Host, 403 for an
+    Origin that does not name this server (the SDK's own, looser check still runs after it)."""
+
+    def __init__(self, app: Any, security: TransportSecuritySettings) -> None:
+        self.app = app
+        self.security = security
+
+    async def __call__(self, scope: Any, receive: Any, send: Any) -> None:
+        if scope["type"] == "http" and self.security.enable_dns_rebinding_protection:
+            headers = {name: value.decode("latin-1") for name, value in scope.get("headers", ())}
+            refusal = None
+            if not matches(headers.get(b"host", ""), self.security.allowed_hosts):
+                refusal = (421, b"Invalid Host header")
+            elif b"origin" in headers and not matches(headers[b"origin"], self.security.allowed_origins):
+                refusal = (403, b"Invalid Origin header")
+            if refusal is not None:
+                log.info("refused %s %s: %s", scope.get("method"), scope.get("path"), refusal[1].decode())
+                await send({"type": "http.response.start", "status": refusal[0],
+                            "headers": [(b"content-type", b"text/plain"), (b"content-length", str(len(refusal[1])).encode())]})
+                await send({"type": "http.response.body", "body": refusal[1]})
+                return
+        await self.app(scope, receive, send)
+
+
 def http_app(server: MCPServer[Any], token: str, host: str = "127.0.0.1",
              allowed_hosts: list[str] | None = None, path: str = "/mcp", admission: Admission | None = None) -> Any:
     """The streamable-HTTP ASGI app behind the bearer-token check (its lifespan opens the robot);
     a request that passes the check proves its connection to ``admission``."""
-    app = server.streamable_http_app(streamable_http_path=path, host=host,
-                                     transport_security=transport_security(host, allowed_hosts))
+    security = transport_security(host, allowed_hosts)
+    app = server.streamable_http_app(streamable_http_path=path, host=host, transport_security=security)
     proven = (lambda scope: admission.proven(peer_of(scope))) if admission is not None else None
-    return BearerTokenMiddleware(CancelOnDisconnect(app), token, on_authorized=proven)
+    return BearerTokenMiddleware(ExactHostCheck(CancelOnDisconnect(app), security), token, on_authorized=proven)
 
 
 def run_http(server: MCPServer[Any], token: str, host: str = "127.0.0.1", port: int = 8765,
