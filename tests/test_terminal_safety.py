@@ -189,3 +189,27 @@ async def test_the_contract_panel_shows_robot_strings_as_written(tmp_path: Path)
         await pilot.pause()
         rooms = app.screen.query_one("#vocabulary-tree").root.children[0]
         assert [child.label.plain for child in rooms.children] == ["[/]hall", "kitchen[", "bad\\x1b]0;t\\x07"]
+
+
+def test_graft_run_prints_robot_strings_as_written() -> None:
+    """``graft run``'s live lines and its last line (where the robot ended up) carry the robot's
+    words: a ``[/]`` is shown, not parsed as markup, and an escape sequence shows as its escape."""
+    import io
+
+    from rich.console import Console
+
+    from console.cli import _event_printer
+
+    stream = io.StringIO()
+    show = _event_printer(Console(file=stream, force_terminal=True, width=200), quiet=False)
+    show("attempt_errors", {"n": 1, "errors": [{"code": "bad_character", "node": "root/0", "message": "[/]x\x1b]0;t\x07",
+                                                "hint": "[red]h"}]})
+    show("result", {"status": "SUCCESS", "message": "[/]done", "ticks": 1, "runtime_ms": 5,
+                    "world_after": {"robot_room": "[/]hall\x1b]52;c;eA==\x07", "robot_location": "desk[", "held_object": None}})
+    out = stream.getvalue()
+    assert "\x1b]0;" not in out and "\x1b]52;" not in out
+    screen = pyte.Screen(200, 10)
+    pyte.Stream(screen).feed(out.replace("\n", "\r\n"))
+    text = "\n".join(line.rstrip() for line in screen.display)
+    assert "[/]x\\x1b]0;t\\x07" in text and "[red]h" in text and "result: SUCCESS: [/]done" in text
+    assert "robot in [/]hall\\x1b]52;c;eA==\\x07 at desk[, holding nothing" in text
