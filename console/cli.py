@@ -26,7 +26,7 @@ from typing import TYPE_CHECKING, Any
 from rich.console import Console
 from rich.markup import escape
 
-from console.log import SessionLog
+from console.log import LogUnwritable, SessionLog, sessions_dir
 
 if TYPE_CHECKING:
     from console.agent.loop import AgentOutcome
@@ -207,6 +207,8 @@ def tui_command(args: argparse.Namespace) -> int:
     from console.settings import load_settings
 
     settings = load_settings()
+    for problem in settings.problems:  # also on the console's screen; here it outlasts it
+        print(f"graft: warning: {problem}", file=sys.stderr)
     for field, value in (("robot", args.robot), ("world", args.world), ("scenario", args.scenario), ("url", args.url),
                          ("token_file", str(args.token_file) if args.token_file else None)):
         if value is not None:
@@ -222,7 +224,11 @@ def tui_command(args: argparse.Namespace) -> int:
     except OSError as exc:
         print(f"graft: {exc}", file=sys.stderr)
         return EXIT_USAGE
-    app = make_app(settings=settings, target=target, synth=args.synth)
+    try:
+        app = make_app(settings=settings, target=target, synth=args.synth)
+    except LogUnwritable as exc:
+        print(f"graft: {exc}; choose another place with $GRAFT_DATA_DIR", file=sys.stderr)
+        return EXIT_USAGE
     app.run()
     return app.return_code or 0
 
@@ -359,8 +365,18 @@ async def run_command(args: argparse.Namespace) -> int:
     record: dict[str, Any] = {"prompt": args.prompt, "synth": None, "outcome": None, "reason": None, "attempts": 0,
                               "tree": None, "intent": None, "result": None, "world_after": None, "usage": {},
                               "cost_usd": None, "model_error": None}
-    log = None if args.no_log else SessionLog(args.log)
-    errlog = _server_errlog(log)
+
+    def log_failed(exc: OSError) -> None:
+        words = f"the session log {args.log or sessions_dir()} cannot be written ({exc.strerror or exc}); the run goes on"
+        err.print(f"[yellow]warning:[/] {_plain(words)}")
+
+    try:
+        log = None if args.no_log else SessionLog(args.log, on_failure=log_failed)
+    except LogUnwritable as exc:
+        err.print(f"graft run: {_plain(exc)}; choose another place with --log FILE (or $GRAFT_DATA_DIR), "
+                  "or run with --no-log")
+        return EXIT_USAGE
+    errlog = _server_errlog(log, err)
     show = _event_printer(out, quiet)
 
     def emit(kind: str, data: dict[str, Any]) -> None:
@@ -462,13 +478,20 @@ def _show_plan(out: Console, outcome: AgentOutcome, session: RobotSession, horiz
         out.print(rich_tree(tree))
     out.print("[bold]The robot will:[/]")
     for line in summarize(tree_doc, session.contract):
-        out.print("  " + escape(line))
+        out.print("  " + _plain(line))
     if runs_until_stopped(tree_doc, session.contract):
-        out.print(f"  [bold yellow]note:[/] {escape(until_stopped_line(horizon_s))}")
+        out.print(f"  [bold yellow]note:[/] {_plain(until_stopped_line(horizon_s))}")
     for note in outcome.notes:
-        out.print(f"  [yellow]note:[/] {escape(note)}")
+        out.print(f"  [yellow]note:[/] {_plain(note)}")
     for line in outcome.intent.lines() if outcome.intent is not None else []:
-        out.print(f"  [bold yellow]warning:[/] {escape(line)}")
+        out.print(f"  [bold yellow]warning:[/] {_plain(line)}")
+
+
+def _plain(text: Any) -> str:
+    """Robot or model text inside a rich markup string: printable, brackets as brackets."""
+    from robot.text import printable
+
+    return escape(printable(text))
 
 
 def _confirm(out: Console, err: Console) -> bool:
@@ -526,18 +549,24 @@ async def _stop_robot(session: RobotSession, emit: Any) -> dict[str, Any]:
     return result or {"status": "CANCELLED", "message": "stopped"}
 
 
-def _server_errlog(log: SessionLog | None):
-    """The spawned server's stderr: a file beside the session log, so its logging stays off the output."""
-    if log is None:
-        return open(os.devnull, "w", encoding="utf-8")  # noqa: SIM115 - the caller closes it
-    return log.path.with_suffix(".server.log").open("a", encoding="utf-8")
+def _server_errlog(log: SessionLog | None, err: Console):
+    """The spawned server's stderr: a file beside the session log, so its logging stays off the
+    output; where none can be written beside it (a log on /dev/full), it is dropped, said once."""
+    if log is not None:
+        path = log.path.with_suffix(".server.log")
+        try:
+            return path.open("a", encoding="utf-8")
+        except OSError as exc:
+            words = f"the robot server log {path} cannot be written ({exc.strerror or exc})"
+            err.print(f"[yellow]warning:[/] {_plain(words)}")
+    return open(os.devnull, "w", encoding="utf-8")  # noqa: SIM115 - the caller closes it
 
 
 def _emit(args: argparse.Namespace, record: dict[str, Any], code: int, out: Console, message: str | None) -> int:
     if args.json:
         print(json.dumps(record, ensure_ascii=False, default=str))
     elif message:
-        out.print(escape(message))
+        out.print(_plain(message))
     return code
 
 
@@ -564,18 +593,18 @@ def _event_printer(out: Console, quiet: bool):
         if line is None:
             return
         colour = ("green" if data.get("status") == "SUCCESS" else "red") if kind == "result" else _SHOWN[kind]
-        text = f"[{colour}]{escape(line)}[/]" if colour else escape(line)
+        text = f"[{colour}]{_plain(line)}[/]" if colour else _plain(line)
         if kind == "attempt_errors":
             errors = error_lines(data)
             out.print(text + hint_markup(errors[0][1] if errors else ""))
             for words, hint in errors[1:]:
-                out.print(f"    [red]{escape(words)}[/]{hint_markup(hint)}")
+                out.print(f"    [red]{_plain(words)}[/]{hint_markup(hint)}")
         elif kind == "tick":
             out.print("  " + text)
         else:
             out.print(text)
         if kind == "result":
-            out.print(escape(robot_whereabouts(data.get("world_after") or {})))
+            out.print(_plain(robot_whereabouts(data.get("world_after") or {})))
     return show
 
 
