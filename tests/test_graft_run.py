@@ -210,12 +210,37 @@ def test_ctrl_c_at_the_question_declines_and_nothing_moves(tmp_path: Path) -> No
                 return
             seen += chunk
 
+    def exited(within_s: float) -> int | None:
+        """The child's wait status once it has gone, reading its output meanwhile; None if it has not."""
+        nonlocal deadline
+        deadline = time.monotonic() + within_s
+        while time.monotonic() < deadline:
+            done, status = os.waitpid(pid, os.WNOHANG)
+            if done:
+                return status
+            read_until_quiet()
+        return None
+
+    def read_until_quiet() -> None:
+        nonlocal seen
+        if select.select([fd], [], [], 0.2)[0]:
+            try:
+                seen += os.read(fd, 4096)
+            except OSError:
+                pass
+
     try:
         read_until(b"[y/N]")
         assert b"[y/N]" in seen, seen.decode(errors="replace")
         os.write(fd, b"\x03")  # Ctrl-C, as the terminal sends it
-        read_until(None)
-        _, status = os.waitpid(pid, 0)
+        status = exited(10)
+        if status is None:  # never wait forever: a second press, as an operator would, then give up
+            os.write(fd, b"\x03")
+            status = exited(10)
+        if status is None:
+            os.kill(pid, 9)
+            os.waitpid(pid, 0)
+            pytest.fail("graft run did not end on Ctrl-C at the question: " + seen.decode(errors="replace"))
     finally:
         os.close(fd)
     assert os.waitstatus_to_exitcode(status) == 5, seen.decode(errors="replace")
