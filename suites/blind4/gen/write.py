@@ -4,8 +4,8 @@ from pathlib import Path
 import yaml
 import pyro, panther
 
-OUT = Path("/work/blind4")
-WT = Path("/work/wt-blind4/contracts/panther/scenarios")
+OUT = Path(__file__).resolve().parent.parent
+WT = OUT.parent.parent / "contracts" / "panther" / "scenarios"
 
 def task(d, expect="bt"):
     out = {"id": d["id"], "task_prompt": d["prompt"], "archetype": d["archetype"]}
