@@ -19,6 +19,12 @@ PyRoboSim facts this module works around (see ``_prepare_world_dict`` and friend
   here, to an object at the robot's spawn.
 - A cancel flag raised while the robot is still planning is cleared when path following starts;
   the skill handle re-raises it until the worker exits.
+- Loading a world re-merges every polygon after each entity (~35 ms for the default world, about
+  n^1.8 in its size); a reset restores a snapshot of what an episode can change instead
+  (``pyrobosim_episode``), keeping the static geometry.
+- Its bidirectional RRT deep-copies tree nodes with their ancestors, and its place lookup compares
+  every nav pose through numpy; ``pyrobosim_planning`` gives the same answers cheaper and
+  remembers plans an episode repeats.
 """
 
 from __future__ import annotations
@@ -50,12 +56,14 @@ from pyrobosim.utils.path import Path as SimPath
 from pyrobosim.utils.pose import Pose
 from pyrobosim.utils.world_collision import check_occupancy, is_path_collision_free
 
+from robot.backends import pyrobosim_episode
 from robot.backends.base import (
     CompletedSkillHandle,
     RobotBackend,
     SkillHandle,
     ThreadSkillHandle,
 )
+from robot.backends.pyrobosim_planning import CachingRRTPlanner, IndexedWorld, install_planner
 from robot.world import (
     LocationShape,
     NamedPolygon,
@@ -165,17 +173,22 @@ class _LevelFilter(logging.Filter):
 
 class _CachedMetadataLoader(WorldYamlLoader):
     """A world loader that reinstalls already-parsed location/object metadata instead of
-    re-reading the metadata YAML files, which is the slowest part of a reset."""
+    re-reading the metadata YAML files, which is the slowest part of a load, and builds an
+    :class:`IndexedWorld` (PyRoboSim's world with cheaper place lookups)."""
 
     def __init__(self, metadata: tuple[EntityMetadata, EntityMetadata] | None) -> None:
         self._metadata = metadata
 
     def create_world(self, world: World | None = None) -> None:
-        if self._metadata is None or world is not None:
+        if world is not None:
             super().create_world(world)
             return
-        self.world = World(**self.data.get("params", {}))
-        Location.metadata, Object.metadata = self._metadata
+        metadata = self._metadata
+        if metadata is None:  # let PyRoboSim parse the metadata files once, into class state
+            super().create_world(None)
+            metadata = (Location.metadata, Object.metadata)
+        self.world = IndexedWorld(**self.data.get("params", {}))  # its constructor clears metadata
+        Location.metadata, Object.metadata = metadata
 
 
 def _prepare_world_dict(raw: dict[str, Any]) -> dict[str, Any]:
@@ -243,6 +256,7 @@ class PyRoboSimBackend(RobotBackend):
         self._active: SkillHandle | None = None
         self._fail_counts: dict[str, int] = {}
         self._world, self._robot = self._build_world()
+        self._snapshot = self._take_snapshot()
         self._vocabulary = self._compute_vocabulary()
 
     @property
@@ -267,15 +281,23 @@ class PyRoboSimBackend(RobotBackend):
         """A fresh world from the cached YAML dict, with seeded randomness."""
         np.random.seed(self.seed)
         random.seed(self.seed)
+        previous = getattr(self, "_world", None)
         loader = _CachedMetadataLoader(self._metadata)
         world = loader.from_yaml(copy.deepcopy(self._world_dict), self.world_file.parent)
         world.source_yaml_file = self.world_file
         if self._metadata is None:
             self._metadata = (Location.metadata, Object.metadata)
+        for index, sim_robot in enumerate(world.robots):
+            install_planner(sim_robot, cache_from=_planner_of(previous, index))
         robot = self._select_robot(world)
         if not self.realtime:
             robot.set_path_executor(FastPathExecutor())
         return world, robot
+
+    def _take_snapshot(self) -> pyrobosim_episode.WorldSnapshot | None:
+        """What a reset restores, taken right after a load. None in real time: PyRoboSim's own
+        executor keeps thread state across a cancel, so a real-time reset rebuilds the world."""
+        return None if self.realtime else pyrobosim_episode.take(self._world)
 
     def _select_robot(self, world: World) -> Robot:
         if not world.robots:
@@ -287,20 +309,34 @@ class PyRoboSimBackend(RobotBackend):
             raise ValueError(f"World {self.world_file} has no robot {self._robot_name!r}.")
         return robot
 
-    def reset(self, variant: WorldVariant | None = None) -> None:
-        """Rebuild the world from the cached YAML (fast: no file I/O), then apply ``variant``.
-        A variant that names things the world does not have raises ValueError before anything
-        changes."""
+    def reset(self, variant: WorldVariant | None = None, *, rebuild: bool = False) -> None:
+        """Restore the world as loaded, then apply ``variant``. A variant that names things the
+        world does not have raises ValueError before anything changes.
+
+        The static geometry is kept: only what an episode changes (objects, open/closed, the
+        robot, the RNG state) is put back from the snapshot taken at load, which is observably
+        the same as a fresh load and ~30 times cheaper than rebuilding. ``rebuild=True`` (and
+        real-time mode, and a skill that would not stop) rebuilds from the cached YAML instead."""
         if variant is not None:
             self._check_variant(variant)
         with self._lock:
-            self._cancel_active()
-            self._stop_world_threads(self._world)
-            world, robot = self._build_world()
-            self._world, self._robot = world, robot
+            stopped = self._cancel_active()
+            if self._snapshot is not None and stopped and not rebuild:
+                pyrobosim_episode.restore(self._snapshot)
+                self._robot.path_executor = self._snapshot_executor()
+            else:
+                self._stop_world_threads(self._world)
+                self._world, self._robot = self._build_world()
+                self._snapshot = self._take_snapshot()
             self._fail_counts = {}
             if variant is not None:
                 self._apply_variant(variant)
+
+    def _snapshot_executor(self) -> FastPathExecutor:
+        """A fresh fast executor for the restored robot (no flag of the last episode left)."""
+        executor = FastPathExecutor()
+        executor.robot = self._robot
+        return executor
 
     def shutdown(self) -> None:
         """Cancel any running skill and stop every thread PyRoboSim started."""
@@ -308,10 +344,14 @@ class PyRoboSimBackend(RobotBackend):
             self._cancel_active()
             self._stop_world_threads(self._world)
 
-    def _cancel_active(self) -> None:
-        if self._active is not None:
-            self._active.cancel()
-            self._active = None
+    def _cancel_active(self) -> bool:
+        """Cancel the running skill; False if its worker would not stop (the world it may still
+        touch must then be replaced, not restored under it)."""
+        active, self._active = self._active, None
+        if active is None:
+            return True
+        active.cancel()
+        return active.done()
 
     @staticmethod
     def _stop_world_threads(world: World) -> None:
@@ -614,6 +654,14 @@ class PyRoboSimBackend(RobotBackend):
 
 def _name(entity: Entity) -> str:
     return str(entity.name)
+
+
+def _planner_of(world: World | None, index: int) -> CachingRRTPlanner | None:
+    """The caching planner of robot ``index`` of an older load of the same world, if any."""
+    if world is None or index >= len(world.robots):
+        return None
+    planner = world.robots[index].path_planner
+    return planner if isinstance(planner, CachingRRTPlanner) else None
 
 
 def _robot_place(robot: Robot) -> tuple[str | None, str | None]:
