@@ -134,7 +134,8 @@ def run_tasks(backend: PyRoboSimBackend, tasks: list[tuple[str, Tree, WorldVaria
     resets: list[float] = []
     parts: dict[str, list[float]] = {}
     outcomes: dict[str, str] = {}
-    for _ in range(rounds):
+    first_round: list[float] = []
+    for round_index in range(rounds):
         for task_id, tree, variant in tasks:
             start = time.perf_counter()
             backend.reset(variant)
@@ -142,6 +143,8 @@ def run_tasks(backend: PyRoboSimBackend, tasks: list[tuple[str, Tree, WorldVaria
             timers.take()
             result = Execution(tree, backend, keep_trace=False).run()
             runtime.setdefault(task_id, []).append(result.runtime_ms / 1000)
+            if round_index == 0:
+                first_round.append(result.runtime_ms / 1000)
             for label, seconds in timers.take().items():
                 parts.setdefault(label, []).append(seconds)
             after = result.world_after.model_dump_json() if result.world_after else ""
@@ -151,6 +154,7 @@ def run_tasks(backend: PyRoboSimBackend, tasks: list[tuple[str, Tree, WorldVaria
     return {
         "tasks": len(tasks),
         "execution_median_ms": median_ms(per_task),
+        "execution_first_round_median_ms": median_ms(first_round),
         "execution_p95_ms": sorted(per_task)[int(0.95 * (len(per_task) - 1))] * 1000 if per_task else 0.0,
         "execution_total_ms": sum(per_task) * 1000,
         "reset_in_loop_median_ms": median_ms(resets),
@@ -161,8 +165,26 @@ def run_tasks(backend: PyRoboSimBackend, tasks: list[tuple[str, Tree, WorldVaria
     }
 
 
+def planner_counts(backend: PyRoboSimBackend) -> str:
+    """Remembered-plan hits and misses of this build's planner (absent before it)."""
+    planner = backend.sim_robot.path_planner
+    hits, misses = getattr(planner, "hits", None), getattr(planner, "misses", None)
+    return "n/a (stock planner)" if hits is None else f"{hits} hits, {misses} plans made"
+
+
+def no_path_cache() -> None:
+    """Turn remembered plans off in a build that has them, to see what the rest is worth."""
+    try:
+        from robot.backends import pyrobosim_planning
+    except ImportError:
+        return
+    pyrobosim_planning.PATH_CACHE_SIZE = 0
+
+
 def measure(args: argparse.Namespace) -> dict[str, Any]:
     timers = Timers()
+    if args.no_path_cache:
+        no_path_cache()
     start = time.perf_counter()
     backend = PyRoboSimBackend()
     load_ms = (time.perf_counter() - start) * 1000
@@ -171,6 +193,7 @@ def measure(args: argparse.Namespace) -> dict[str, Any]:
         tasks = trees(backend)
         with timers.wrapped(Robot, "plan_path", "planning"), timers.wrapped(Robot, "follow_path", "following"):
             execution = run_tasks(backend, tasks, args.rounds, timers)
+        execution["planner"] = planner_counts(backend)
     finally:
         backend.shutdown()
     return {"code": str(Path(sys.modules["robot"].__file__).resolve().parent.parent), "load_ms": load_ms,
@@ -185,10 +208,12 @@ def report(figures: dict[str, Any]) -> None:
     print(f"reset inside the task loop      {figures['reset_in_loop_median_ms']:8.2f} ms")
     print(f"tasks run                       {figures['tasks']:8d}   ({figures['succeeded']} ended SUCCESS)")
     print(f"execution median per task       {figures['execution_median_ms']:8.2f} ms   (target <= 15 ms)")
+    print(f"  first round only              {figures['execution_first_round_median_ms']:8.2f} ms")
     print(f"execution p95 per task          {figures['execution_p95_ms']:8.2f} ms")
     print(f"execution sum over tasks        {figures['execution_total_ms']:8.1f} ms")
     for label, value in sorted(figures["per_task_part_mean_ms"].items()):
         print(f"  of which {label:<21} {value:8.2f} ms per task (mean)")
+    print(f"planner                         {figures['planner']}")
     print(f"outcome fingerprint             {figures['outcome_fingerprint']}   (equal = same end states)")
 
 
@@ -196,6 +221,7 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--resets", type=int, default=50)
     parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--no-path-cache", action="store_true", help="plan every drive (no remembered plans)")
     parser.add_argument("--json", type=Path, help="also write the figures (and every end state) here")
     args = parser.parse_args(argv)
     figures = measure(args)

@@ -19,6 +19,7 @@ from pyrobosim.core.locations import ObjectSpawn
 from pyrobosim.core.world import World
 from pyrobosim.navigation.rrt import RRTPlanner
 from pyrobosim.utils.pose import Pose
+from pyrobosim.utils.world_collision import is_connectable
 
 from robot.backends import pyrobosim_planning
 from robot.backends.pyrobosim import PyRoboSimBackend
@@ -168,7 +169,7 @@ def test_realtime_resets_rebuild() -> None:
 # ---------------------------------------------------------------------- the planner's hot path
 
 
-def _plans(planner_type: type[RRTPlanner], goals: list[str]) -> list[Any]:
+def _plans(planner_type: type[RRTPlanner], goals: list[str], settings: dict[str, Any]) -> list[Any]:
     """Plan to each goal in turn from the robot's start, on a world loaded with seed 0 (the
     backends run one after the other: the RNG they draw from is global)."""
     backend = PyRoboSimBackend()
@@ -176,7 +177,7 @@ def _plans(planner_type: type[RRTPlanner], goals: list[str]) -> list[Any]:
         robot = backend.sim_robot
         stock = robot.path_planner
         assert stock is not None
-        planner = planner_type(**{k: v for k, v in stock.to_dict().items() if k != "type"})
+        planner = planner_type(**{**{k: v for k, v in stock.to_dict().items() if k != "type"}, **settings})
         robot.set_path_planner(planner)
         out = []
         for goal in goals:
@@ -188,10 +189,26 @@ def _plans(planner_type: type[RRTPlanner], goals: list[str]) -> list[Any]:
         backend.shutdown()
 
 
-def test_planner_without_the_deep_copy_finds_the_same_paths(monkeypatch: pytest.MonkeyPatch) -> None:
+@pytest.mark.parametrize("settings", [{}, {"bidirectional": False}, {"rrt_connect": True},
+                                      {"rrt_star": True, "max_nodes_sampled": 300}, {"compress_path": True}],
+                         ids=lambda s: ",".join(s) or "world's")
+def test_our_rrt_finds_the_same_paths(monkeypatch: pytest.MonkeyPatch, settings: dict[str, Any]) -> None:
     monkeypatch.setattr(pyrobosim_planning, "PATH_CACHE_SIZE", 0)
     goals = ["pantry", "desk", "charger", "dumpster", "fridge", "table", "bin"]
-    assert _plans(CachingRRTPlanner, goals) == _plans(RRTPlanner, goals)
+    assert _plans(CachingRRTPlanner, goals, settings) == _plans(RRTPlanner, goals, settings)
+
+
+def test_vectorised_connection_test_agrees(restored: PyRoboSimBackend) -> None:
+    rng = np.random.default_rng(3)
+    for variant in (None, WorldVariant(close=["hall_dining_kitchen", "hall_kitchen_office"])):
+        restored.reset(variant)
+        world, robot = restored.sim_world, restored.sim_robot
+        for _ in range(1500):
+            a = Pose(x=float(rng.uniform(*world.x_bounds)), y=float(rng.uniform(*world.y_bounds)))
+            b = Pose(x=a.x + float(rng.normal(0, 0.8)), y=a.y + float(rng.normal(0, 0.8)))
+            for bot, limit in ((robot, 1.0), (None, None)):
+                assert pyrobosim_planning.connectable(a, b, world, bot, 0.025, limit) == \
+                    is_connectable(a, b, world, bot, 0.025, limit)
 
 
 def test_remembered_plans_are_the_plans_and_leave_the_rng_where_planning_did(

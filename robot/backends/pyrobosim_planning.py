@@ -8,6 +8,10 @@ had nothing to do with the answer:
   chain and neighbour set, i.e. a large part of the other tree, only for the parent to be
   overwritten. Here the copy is a new node with a copy of the pose and the cost — what the deep
   copy was used for.
+- Every connection test (``is_connectable``) builds a ``Pose`` — a quaternion from Euler angles —
+  for each 2.5 cm step of the segment, to ask shapely about one point at a time: ~75 % of
+  planning. :func:`connectable` asks about all the points in one vectorised call; the points and
+  the predicate are the same, so is the answer.
 - The same planner remembers its successful answers. RRT is a function of (start, goal, the
   collision geometry, the planner's settings, numpy's RNG state): the key holds all of them and
   the entry holds the path and the RNG state planning left behind. A hit returns a copy of the
@@ -27,6 +31,7 @@ from __future__ import annotations
 
 import copy
 import hashlib
+import time
 from collections import OrderedDict
 from dataclasses import dataclass
 from typing import Any
@@ -41,7 +46,6 @@ from pyrobosim.navigation.rrt import RRTPlanner
 from pyrobosim.utils.graph_types import Node
 from pyrobosim.utils.path import Path
 from pyrobosim.utils.pose import Pose
-from pyrobosim.utils.world_collision import is_connectable
 
 PATH_CACHE_SIZE = 512
 """Successful plans remembered per planner (least recently used dropped first); an entry is a
@@ -85,19 +89,19 @@ class CachingRRTPlanner(RRTPlanner):
     def plan(self, start: Pose, goal: Pose) -> Path:
         key = self._key(start, goal) if PATH_CACHE_SIZE > 0 else None
         if key is None:
-            return super().plan(start, goal)
+            return self._search(start, goal)
         known = self._plans.get(key)
         if known is not None:
             self._plans.move_to_end(key)
             self.hits += 1
             self.reset()
             np.random.set_state(known.rng_after)
-            self.latest_path = Path(poses=[copy.deepcopy(p) for p in known.poses])
+            self.latest_path = Path(poses=[copy_pose(p) for p in known.poses])
             return self.latest_path
         self.misses += 1
-        path = super().plan(start, goal)
+        path = self._search(start, goal)
         if path.num_poses > 0:
-            self._plans[key] = _Plan(poses=tuple(copy.deepcopy(p) for p in path.poses),
+            self._plans[key] = _Plan(poses=tuple(copy_pose(p) for p in path.poses),
                                      rng_after=np.random.get_state())
             while len(self._plans) > PATH_CACHE_SIZE:
                 self._plans.popitem(last=False)
@@ -127,6 +131,103 @@ class CachingRRTPlanner(RRTPlanner):
         self._geometry_keys[id(geometry)] = (geometry, digest)
         return digest
 
+    def _connects(self, a: Pose, b: Pose) -> bool:
+        assert (self.world is not None) and (self.robot is not None)
+        return connectable(a, b, self.world, self.robot, self.collision_check_step_dist, self.max_connection_dist)
+
+    def _search(self, start: Pose, goal: Pose) -> Path:
+        """``RRTPlanner.plan`` step for step (same samples, same trees, same path), with
+        :func:`connectable` for its connection tests."""
+        self.reset()
+        t_start = time.time()
+        if (self.world is None) or (self.robot is None):
+            raise RuntimeError("Cannot plan without a robot or world!")
+        n_start, n_goal = Node(start, parent=None), Node(goal, parent=None)
+        n_goal_start_tree: Node | None = None
+        n_goal_goal_tree: Node | None = None
+        self.graph_start.nodes = {n_start}
+        if self.bidirectional:
+            self.graph_goal.nodes = {n_goal}
+        if self._connects(n_start.pose, n_goal.pose):
+            self.latest_path = Path(poses=[n_start.pose, n_goal.pose])
+            self.latest_path.fill_yaws()
+            self.latest_path.planning_time = time.time() - t_start
+            return self.latest_path
+        goal_found = False
+        while not goal_found:
+            q_sample = self.sample_configuration()
+            if q_sample is None:
+                self.world.logger.error("Could not sample more configurations.")
+                self.latest_path = Path()
+                self.latest_path.planning_time = time.time() - t_start
+                return self.latest_path
+            self.nodes_sampled += 1
+            n_near = self.graph_start.nearest(q_sample)
+            assert n_near is not None
+            n_new = self.extend(n_near, q_sample)
+            connected_node = self._connects(n_near.pose, n_new.pose)
+            if connected_node:
+                self.graph_start.add_node(n_new)
+                self.graph_start.add_edge(n_near, n_new)
+            connected_node_goal = False
+            if self.bidirectional:
+                n_near_goal = self.graph_goal.nearest(q_sample)
+                assert n_near_goal is not None
+                n_new_goal = self.extend(n_near_goal, q_sample)
+                connected_node_goal = self._connects(n_near_goal.pose, n_new_goal.pose)
+                if connected_node_goal:
+                    self.graph_goal.add_node(n_new_goal)
+                    self.graph_goal.add_edge(n_near_goal, n_new_goal)
+            if self.rrt_star:
+                if connected_node:
+                    self.rewire_node(self.graph_start, n_new)
+                if connected_node_goal:
+                    self.rewire_node(self.graph_goal, n_new_goal)
+            if self.bidirectional:
+                if connected_node:
+                    n_goal_goal_tree = self.graph_goal.nearest(n_new.pose)
+                    assert n_goal_goal_tree is not None
+                    goal_found, n_goal_start_tree = self.try_connect_until(
+                        self.graph_start, n_new, n_goal_goal_tree)
+                if connected_node_goal and not goal_found:
+                    n_goal_start_tree = self.graph_start.nearest(n_new_goal.pose)
+                    assert n_goal_start_tree is not None
+                    goal_found, n_goal_goal_tree = self.try_connect_until(
+                        self.graph_goal, n_new_goal, n_goal_start_tree)
+            elif connected_node:
+                goal_found, _ = self.try_connect_until(self.graph_start, n_new, n_goal)
+            planning_time = time.time() - t_start
+            if planning_time > self.max_time or self.nodes_sampled > self.max_nodes_sampled:
+                self.world.logger.warning("Could not find a path from start to goal.")
+                self.latest_path = Path(planning_time=planning_time)
+                return self.latest_path
+        return self._backed_out(n_goal_start_tree if self.bidirectional else n_goal, n_goal_goal_tree, t_start)
+
+    def _backed_out(self, n: Node | None, n_other: Node | None, t_start: float) -> Path:
+        """The path from the start tree's root to ``n``, then (bidirectional) up the goal tree
+        from ``n_other``; compressed if the planner is set to."""
+        assert n is not None
+        path_poses = [n.pose]
+        while n is not None:
+            if n.parent is not None:
+                path_poses.append(n.parent.pose)
+            n = n.parent
+        path_poses.reverse()
+        if self.bidirectional:
+            n = n_other
+            while n is not None:
+                if n.parent is not None:
+                    path_poses.append(n.parent.pose)
+                n = n.parent
+        if self.compress_path:
+            from pyrobosim.utils.world_motion_planning import reduce_waypoints_polygon
+
+            assert self.world is not None
+            path_poses = reduce_waypoints_polygon(self.world, path_poses, self.robot, self.collision_check_step_dist)
+        self.latest_path = Path(poses=path_poses, planning_time=time.time() - t_start)
+        self.latest_path.fill_yaws()
+        return self.latest_path
+
     def try_connect_until(self, graph: Any, n_curr: Node, n_tgt: Node) -> tuple[bool, Node]:
         """PyRoboSim's ``try_connect_until``, whose bidirectional copy of ``n_tgt`` is a fresh
         node (pose copied, same cost) instead of a deep copy of it and everything it links to:
@@ -134,13 +235,10 @@ class CachingRRTPlanner(RRTPlanner):
         was never read."""
         assert (self.world is not None) and (self.robot is not None)
         if self.bidirectional:
-            n_tgt = Node(copy.deepcopy(n_tgt.pose), parent=None, cost=n_tgt.cost)
+            n_tgt = Node(copy_pose(n_tgt.pose), parent=None, cost=n_tgt.cost)
         while True:
             dist = n_curr.pose.get_linear_distance(n_tgt.pose)
-            if dist < self.max_connection_dist and is_connectable(
-                n_curr.pose, n_tgt.pose, self.world, self.robot,
-                self.collision_check_step_dist, self.max_connection_dist,
-            ):
+            if dist < self.max_connection_dist and self._connects(n_curr.pose, n_tgt.pose):
                 n_tgt.parent = n_curr
                 graph.nodes.add(n_tgt)
                 if self.rrt_star:
@@ -149,13 +247,44 @@ class CachingRRTPlanner(RRTPlanner):
             if not self.rrt_connect:
                 return False, n_curr
             n_new = self.extend(n_curr, n_tgt.pose)
-            if not is_connectable(
-                n_curr.pose, n_new.pose, self.world, self.robot,
-                self.collision_check_step_dist, self.max_connection_dist,
-            ):
+            if not self._connects(n_curr.pose, n_new.pose):
                 return False, n_curr
             graph.add_node(n_new)
             n_curr = n_new
+
+
+def connectable(start: Pose, goal: Pose, world: World, robot: Any, step_dist: float,
+                max_dist: float | None = None) -> bool:
+    """``pyrobosim.utils.world_collision.is_connectable``: the same points along the segment
+    (``np.arange(0, dist, step_dist)`` past the start; PyRoboSim's own append of the end point
+    is discarded, so it is not checked here either), tested against the same free-space polygon
+    in one vectorised shapely call instead of one ``Pose`` and one call per point."""
+    if start == goal:
+        return True
+    dist = start.get_linear_distance(goal, ignore_z=True)
+    angle = start.get_angular_distance(goal)
+    if max_dist and (dist > max_dist):
+        return False
+    dist_array = np.arange(0, dist, step_dist)
+    if dist_array.size == 0:
+        return True
+    x_pts = start.x + dist_array * np.cos(angle)
+    y_pts = start.y + dist_array * np.sin(angle)
+    if robot is None or robot.total_internal_polygon.is_empty:
+        polygon = world.total_internal_polygon
+    else:
+        polygon = robot.total_internal_polygon
+    return bool(np.all(shapely.intersects_xy(polygon, x_pts[1:], y_pts[1:])))
+
+
+def copy_pose(pose: Pose) -> Pose:
+    """An independent copy of a pose (``copy.deepcopy`` is ~20 times slower): PyRoboSim mutates
+    poses in place (``z`` on set_pose, yaws on fill_yaws), so shared ones would leak."""
+    new = copy.copy(pose)
+    for name, value in vars(pose).items():
+        if isinstance(value, (np.ndarray, list)):
+            setattr(new, name, value.copy())
+    return new
 
 
 def _pose_key(pose: Pose) -> tuple[float, ...]:
