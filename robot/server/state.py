@@ -96,19 +96,38 @@ class ServerSettings:
 
 
 class TreeRegistry:
-    """Trees the gate validated, by tree_id: the only trees this server will execute."""
+    """Trees the gate validated, by tree_id: the only trees this server will execute.
 
-    def __init__(self, limit: int) -> None:
+    Bounded by count and by (estimated) memory: a tree of the contract's largest size (20k nodes)
+    costs ~15 MB in memory, so a count bound alone let one client hold gigabytes. Past either
+    bound the least recently used trees expire; the newest always stays."""
+
+    NODE_BYTES = 1024
+    """Memory of one validated node, an upper estimate: ~710 B measured with short names, plus
+    room for names and parameters up to the contract's string limit."""
+    MAX_BYTES = 64 * 1024 * 1024
+    """Default memory bound of one registry (~64k nodes; the count bound is reached first with
+    trees of ordinary size)."""
+
+    def __init__(self, limit: int, max_bytes: int | None = None) -> None:
         self.limit = limit
+        self.max_bytes = self.MAX_BYTES if max_bytes is None else max_bytes
         self._trees: OrderedDict[str, Tree] = OrderedDict()
+        self._sizes: dict[str, int] = {}
+        self.bytes = 0
+        """Estimated memory of the trees held."""
         self.issued = 0
 
     def add(self, tree_id: str, tree: Tree) -> None:
+        size = self.NODE_BYTES * sum(1 for _ in tree.walk())
+        self.bytes += size - self._sizes.get(tree_id, 0)
+        self._sizes[tree_id] = size
         self._trees[tree_id] = tree
         self._trees.move_to_end(tree_id)
         self.issued += 1
-        while len(self._trees) > self.limit:
-            self._trees.popitem(last=False)
+        while len(self._trees) > 1 and (len(self._trees) > self.limit or self.bytes > self.max_bytes):
+            expired, _ = self._trees.popitem(last=False)
+            self.bytes -= self._sizes.pop(expired)
 
     def get(self, tree_id: str) -> Tree | None:
         tree = self._trees.get(tree_id)
