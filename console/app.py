@@ -40,6 +40,7 @@ from console.screens.replay import ReplayScreen
 from console.session import ConnectionRefused, RobotError, RobotSession, RobotTarget
 from console.settings import Settings, data_dir, load_history, load_settings, save_history, save_settings
 from console.summary import runs_until_stopped, summarize, until_stopped_line
+from console.textual_fixes import install as install_textual_fixes
 from console.widgets.command_input import CommandInput
 from console.widgets.world import only_the_clock, world_delta
 
@@ -788,6 +789,7 @@ def make_app(*, settings: Settings | None = None, target: RobotTarget | None = N
     ``remember``: False keeps the settings and history files untouched.
     ``paused``: start a replay paused (space plays, n steps).
     """
+    install_textual_fixes()
     events: list[LogEvent] | None = None
     name = ""
     if isinstance(replay, Path):

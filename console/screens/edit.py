@@ -16,7 +16,9 @@ from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Vertical
 from textual.screen import Screen
-from textual.widgets import Footer, Label, Static, TextArea
+from textual.widgets import Label, Static, TextArea
+
+from console.widgets.footer import Footer
 
 Validator = Callable[[Any], Awaitable[dict[str, Any]]]
 

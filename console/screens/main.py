@@ -21,13 +21,14 @@ from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
 from textual.screen import Screen
-from textual.widgets import Footer, Label, Tab, Tabs
+from textual.widgets import Label, Tab, Tabs
 
 from console.contract_view import ContractView
 from console.replay import duration
 from console.widgets.attempts import AttemptsPanel
 from console.widgets.command_input import CommandInput, example_command
 from console.widgets.event_log import EventLog
+from console.widgets.footer import Footer
 from console.widgets.status_line import StatusLine
 from console.widgets.tree_view import BTView
 from console.widgets.world import WorldPanel, world_change
