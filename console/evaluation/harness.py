@@ -366,14 +366,17 @@ def run_on_ray(items: list[Scored], config: EvalConfig,
         address = None if config.ray_address in (None, "", "local") else config.ray_address
         ray.init(address=address, include_dashboard=False, log_to_driver=False, configure_logging=False)
     try:
+        from ray.util import ActorPool
+
         actor = ray.remote(_RayWorker)
         actors = [actor.remote(config.model_dump_json()) for _ in range(max(1, config.workers))]
-        pending = [actors[i % len(actors)].run.remote(item.model_dump_json()) for i, item in enumerate(items)]
         order = {(item.suite, item.task.id): i for i, item in enumerate(items)}
         results: list[TaskResult] = []
-        while pending:
-            done, pending = ray.wait(pending, num_returns=1)
-            result = TaskResult.model_validate_json(ray.get(done[0]))
+        # Each actor gets its next task when it hands back the last one (a fixed round-robin
+        # split left one actor idle while the other still worked through slow tasks).
+        pool = ActorPool(actors)
+        for raw in pool.map_unordered(lambda handle, item: handle.run.remote(item.model_dump_json()), items):
+            result = TaskResult.model_validate_json(raw)
             results.append(result)
             if on_result:
                 on_result(result)
