@@ -1,6 +1,6 @@
 """PyRoboSim's navigation hot path, made cheaper without changing a single path or placement.
 
-Profiled on a typical Core task, planning was ~75 % of execution and following ~20 %. Three costs
+Profiled on a typical Core task, planning was ~75 % of execution and following ~20 %. Four costs
 had nothing to do with the answer:
 
 - :class:`CachingRRTPlanner`: PyRoboSim's bidirectional RRT deep-copies the target node on every
