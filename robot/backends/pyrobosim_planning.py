@@ -162,22 +162,10 @@ class CachingRRTPlanner(RRTPlanner):
                 self.latest_path.planning_time = time.time() - t_start
                 return self.latest_path
             self.nodes_sampled += 1
-            n_near = self.graph_start.nearest(q_sample)
-            assert n_near is not None
-            n_new = self.extend(n_near, q_sample)
-            connected_node = self._connects(n_near.pose, n_new.pose)
-            if connected_node:
-                self.graph_start.add_node(n_new)
-                self.graph_start.add_edge(n_near, n_new)
+            n_new, connected_node = self._grow(self.graph_start, q_sample)
             connected_node_goal = False
             if self.bidirectional:
-                n_near_goal = self.graph_goal.nearest(q_sample)
-                assert n_near_goal is not None
-                n_new_goal = self.extend(n_near_goal, q_sample)
-                connected_node_goal = self._connects(n_near_goal.pose, n_new_goal.pose)
-                if connected_node_goal:
-                    self.graph_goal.add_node(n_new_goal)
-                    self.graph_goal.add_edge(n_near_goal, n_new_goal)
+                n_new_goal, connected_node_goal = self._grow(self.graph_goal, q_sample)
             if self.rrt_star:
                 if connected_node:
                     self.rewire_node(self.graph_start, n_new)
@@ -202,6 +190,18 @@ class CachingRRTPlanner(RRTPlanner):
                 self.latest_path = Path(planning_time=planning_time)
                 return self.latest_path
         return self._backed_out(n_goal_start_tree if self.bidirectional else n_goal, n_goal_goal_tree, t_start)
+
+    def _grow(self, graph: Any, q_sample: Pose) -> tuple[Node, bool]:
+        """One RRT step on ``graph``: extend its nearest node towards the sample, and add the new node
+        and its edge when the segment is free."""
+        n_near = graph.nearest(q_sample)
+        assert n_near is not None
+        n_new = self.extend(n_near, q_sample)
+        connected = self._connects(n_near.pose, n_new.pose)
+        if connected:
+            graph.add_node(n_new)
+            graph.add_edge(n_near, n_new)
+        return n_new, connected
 
     def _backed_out(self, n: Node | None, n_other: Node | None, t_start: float) -> Path:
         """The path from the start tree's root to ``n``, then (bidirectional) up the goal tree
