@@ -236,6 +236,10 @@ idle_phrases: [wherever it is, wherever they are, wherever it may be, wherever y
                you are the best, you rock, lol, haha, hahaha, lmao, hehe, xd, this time, for once,
                until i need you, until you are needed, nothing to carry, nothing to carry right now]
 
+# Ways to name whatever the robot holds now: the object in its gripper, from the robot's state.
+held_phrases: ["(whatever|what) you are (holding|carrying)", "(whatever|what) you have",
+               "(whatever|what) is in your (gripper|hand)"]
+
 # Words that may stand after a thing without changing which thing it is ("the rubbish *sitting*
 # on the desk", "the one on the desk *alone*").
 trailing_participles: [sitting, lying, kept, stored, located, left, placed, waiting, standing,

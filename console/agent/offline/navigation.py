@@ -40,6 +40,7 @@ from console.agent.offline.navigation_rootstocks import RootstockFitter
 from console.agent.offline.navigation_tree import TreeBuilder
 from console.agent.offline.normalize import PUNCTUATION, Normalizer, contract_words, english_words
 from console.agent.offline.parse import Refusal
+from console.agent.offline.phrases import PhraseSet
 from console.agent.offline.segment import SENTENCE_ENDS, SOFT_CUTS, match_connective, split
 from console.contract_view import ContractView
 
@@ -75,6 +76,8 @@ class NavigationSynthesizer:
         self.fitter = RootstockFitter(contract)
         self.subjects = frozenset(self.lexicon.data["subjects"]) | {
             w for p in self.entities.things for w in p}
+        self.units = frozenset(w for words in self.lexicon.data["units"].values() for w in words)
+        self.duration_passes = PhraseSet(tuple(p.split()) for p in self.lexicon.data["duration_passes"])
         self.notes: list[str] = []
         self.rootstock: str | None = None
         self.frames: list[Frame] = []
@@ -211,18 +214,14 @@ class NavigationSynthesizer:
     def _duration_passes(self, tokens: list[str]) -> list[str]:
         """"until two minutes pass", "till 30 seconds are up": for that long (a time limit, not a
         condition on something seen)."""
-        units = {w for words in self.lexicon.data["units"].values() for w in words}
-        passing = {("pass",), ("passes",), ("have", "passed"), ("has", "passed"), ("are", "up"), ("is", "up"),
-                   ("go", "by"), ("goes", "by"), ("elapse",), ("elapses",), ("are", "over"), ("is", "over"),
-                   ("have", "gone", "by"), ("run", "out")}
         out = list(tokens)
         for i in range(len(out)):
             if out[i] not in ("until", "till"):
                 continue
-            unit = next((k for k in range(i + 2, min(i + 6, len(out))) if out[k] in units), None)
+            unit = next((k for k in range(i + 2, min(i + 6, len(out))) if out[k] in self.units), None)
             if unit is None:
                 continue
-            tail = next((p for p in passing if tuple(out[unit + 1 : unit + 1 + len(p)]) == p), None)
+            tail = self.duration_passes.match(out, unit + 1)
             if tail is not None:
                 return [*out[:i], "for", *out[i + 1 : unit + 1], *out[unit + 1 + len(tail) :]]
         return out

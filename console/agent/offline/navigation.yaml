@@ -712,6 +712,9 @@ ordinals: {first: 1, second: 2, third: 3, fourth: 4, fifth: 5, sixth: 6, seventh
 # the tour just said, not once at the end.
 # A stop made during the drive just said ("..., stopping at the vending machine on the way").
 on_the_way: [on the way, on your way, along the way, on the way there, en route]
+# What a duration does when it has run ("until two minutes *pass*", "till 30 seconds *are up*").
+duration_passes: ["(pass|passes|elapse|elapses)", "(have|has) passed", "(are|is) (up|over)", "(go|goes) by",
+                  have gone by, run out]
 # The stops said in the opposite order ("visit A, B and C, in reverse order").
 reverse_order: ["(in|) (reverse|the reverse|opposite|the opposite|backwards|backward|inverse|the inverse) order",
                 "(in|) (reverse|the reverse|the opposite order)", "the other way round", "the other way around"]

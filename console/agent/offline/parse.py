@@ -267,6 +267,7 @@ class ClauseParser:
         self.retry_role: str | None = None
         self.next_aside: list[str] = []
         self.consumed_aside: list[str] | None = None
+        self.places_before_clause: list[str] = []
         for number, sentence in enumerate(sentences):
             if number > 0 and self._describes_place(sentence.tokens, clauses):
                 continue  # "Put the snacks on the desk (the one in the office)."
@@ -415,16 +416,17 @@ class ClauseParser:
         if self.robot.holding is not None:
             return tokens
         for i in range(len(tokens)):
-            for n in (5, 4, 3):
-                if " ".join(tokens[i : i + n]) in HELD:
-                    k = i + n
-                    while k < len(tokens) and tokens[k] not in (",", ".", ";", "and", "then"):
-                        k += 1
-                    while k < len(tokens) and tokens[k] in (",", "and", "then"):
-                        k += 1
-                    start = max((j + 1 for j in range(i) if tokens[j] in (",", ".", ";")), default=0)
-                    self.notes.append(f"the robot holds nothing, so '{' '.join(tokens[start : i + n])}' is done already")
-                    return tokens[:start] + tokens[k:]
+            held = HELD_PHRASES.match(tokens, i)
+            if held is None:
+                continue
+            k = i + len(held)
+            while k < len(tokens) and tokens[k] not in (",", ".", ";", "and", "then"):
+                k += 1
+            while k < len(tokens) and tokens[k] in (",", "and", "then"):
+                k += 1
+            start = max((j + 1 for j in range(i) if tokens[j] in (",", ".", ";")), default=0)
+            self.notes.append(f"the robot holds nothing, so '{' '.join(tokens[start : i + len(held)])}' is done already")
+            return tokens[:start] + tokens[k:]
         return tokens
 
     def _salient_thing(self, tokens: list[str]) -> None:
@@ -494,8 +496,7 @@ class ClauseParser:
         if any(_ordinal(tokens[i : i + 3]) is not None for i in range(len(tokens))):
             return True  # "scratch the second one": a reference into a list is never chatter
         for i, token in enumerate(tokens):
-            if token in ("not", "never", "no", "except", "without", "neither", "nor", "none", "nobody", "nowhere") \
-                    or token.isdigit():
+            if token in NEGATING or token.isdigit():
                 return True
             if token in OPERATOR_WORDS or token in PRONOUNS:
                 continue
@@ -1740,7 +1741,7 @@ class ClauseParser:
         world, a number, a duration, a negation, a condition word, or a verb in command position."""
         if self.names_in(words) or any(_number(w) is not None or w in TIME_UNITS for w in words):
             return True
-        if set(words) & {"not", "never", "no", "except", "without", "unless", "if", "until", "while", "nor"}:
+        if set(words) & (NEGATING | {"unless", "if", "until", "while"}):
             return True
         joins = ("and", "or", "then", "but", ",", ";", "plus")
         if words[0] in joins or any(w in joins and k + 2 < len(words) and words[k + 2] in DETERMINERS
@@ -1973,7 +1974,7 @@ class ClauseParser:
             return Mention("here", text=text)
         if not self.discourse.places:
             raise Refusal("I do not know which place 'there' means")
-        before = getattr(self, "places_before_clause", None)
+        before = self.places_before_clause
         # "bring the butter from the fridge to the same place": a place of an earlier clause, not the
         # one this clause just named
         names = list((before or self.discourse.places)[-1:])
@@ -2035,6 +2036,8 @@ FILLER_WORDS = FILLERS | frozenset(w for w in LANGUAGE["filler"] if " " not in w
 SCRATCH_VERBS = [tuple(p.split()) for p in ("scratch", "forget", "forget about", "cancel", "never mind",
                                           "leave out", "cross out", "cross off", "strike", "scrap")]
 SWAP_VERBS = {"swap", "switch", "exchange", "trade", "interchange"}
+NEGATING = frozenset({"not", "never", "no", "except", "without", "neither", "nor", "none", "nobody", "nowhere"})
+"""Words that deny or rule out: never chatter, never a leftover to ignore."""
 CONDITION_MARKERS = frozenset({"if", "unless", "if_so", "while", "if_needed"})
 """Connective tags of a clause the rest of the command depends on: never set aside as a remark."""
 SUBJECTS = frozenset({"i", "we", "someone", "somebody", "they", "he", "she", "you", "my", "our", "your"})
@@ -2043,6 +2046,8 @@ MODALS = frozenset({"might", "may", "must", "could", "probably", "have", "has", 
 CLOSED_PAST = frozenset({"shut", "closed", "locked"})
 AUXILIARIES = frozenset({"is", "are", "was", "were", "been", "has", "have", "had", "be", "being", "got", "get"})
 IDLE_PHRASES = PhraseSet(tuple(p.split()) for p in LANGUAGE["idle_phrases"])
+HELD_PHRASES = PhraseSet(tuple(p.split()) for p in LANGUAGE["held_phrases"])
+"""Ways to name whatever the robot holds now ("whatever you're holding", "what's in your gripper")."""
 TRAILING_PARTICIPLES = frozenset(LANGUAGE["trailing_participles"])
 AFTER_A_NOUN = (PARTICIPLES | TRAILING_PARTICIPLES | {"getting", "going", "turning"}) - {"put", "set"}
 """Participles that, right after a thing's name, say what happens or happened to it ("the snacks
@@ -2203,16 +2208,9 @@ def _absence_condition(chunk: Chunk) -> Chunk:
 START_WORDS = frozenset({"start", "started", "starting", "began", "begin", "beginning", "origin", "original"})
 
 
-HELD = frozenset(" ".join(p) for p in (
-    ("whatever", "you", "are", "holding"), ("what", "you", "are", "holding"), ("whatever", "you", "are", "carrying"),
-    ("what", "you", "are", "carrying"), ("whatever", "you", "have"), ("what", "you", "have"),
-    ("whatever", "is", "in", "your", "gripper"), ("what", "is", "in", "your", "gripper"),
-    ("whatever", "is", "in", "your", "hand"), ("what", "is", "in", "your", "hand")))
-
-
 def _names_held(core: list[str]) -> bool:
     """"whatever you're holding", "what's in your gripper": the object the robot holds now."""
-    return " ".join(core) in HELD
+    return tuple(core) in HELD_PHRASES
 
 
 def _names_origin(core: list[str]) -> bool:

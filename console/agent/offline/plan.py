@@ -227,6 +227,9 @@ class Planner:
         self.branch_state = _State()
         self.primary_state = _State()
         self.last_search: Search | None = None
+        self.search_before_clause: Search | None = None
+        """The last search when the clause being planned began: a search after it is that clause's."""
+        self.clauses: list[Clause] = []
         self.last_pick_source: str | None = None
         self.last_thing: str | None = None
         self.sentence = -1
