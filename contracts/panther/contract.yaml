@@ -31,6 +31,9 @@ aliases:
   nrg entrance: nrg_entrance
   NRG entrance: nrg_entrance
   main entrance: nrg_entrance
+  front door: nrg_entrance
+  front entrance: nrg_entrance
+  main door: nrg_entrance
   start: nrg_entrance
   lab: lab_entrance
   the lab: lab_entrance

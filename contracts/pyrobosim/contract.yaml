@@ -30,6 +30,9 @@ aliases:
   table top: table_tabletop
   tabletop: table_tabletop
   refrigerator: fridge
+  cold box: fridge
+  icebox: fridge
+  ice box: fridge
   the fridge: fridge
   larder: pantry
   cupboard: pantry

@@ -70,6 +70,20 @@ abbreviations:
   pl: please
   sth: something
   smth: something
+  frm: from
+  nav: navigate
+  abt: about
+  bout: about
+  nxt: next
+  bk: back
+  rm: room
+  ppl: people
+  tmrw: tomorrow
+  w8: wait
+  gr8: great
+  ofc: of course
+  idk: i do not know
+  btw: by the way
 
 # Words and phrases that carry no task content anywhere (politeness, greetings, chatter glue).
 # Each is consumed as filler by the coverage accounting; longest phrases first is the reader's job.

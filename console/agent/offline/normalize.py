@@ -122,7 +122,11 @@ class Normalizer:
         clean = clean.replace("'", " ")
         tokens: list[str] = []
         corrections: list[tuple[str, str]] = []
-        for raw in _TOKEN.findall(clean):
+        raws = _TOKEN.findall(clean)
+        for i, raw in enumerate(raws):
+            if raw == "its" and i + 1 < len(raws) and raws[i + 1] in self.possessive_is:
+                tokens.extend(("it", "is"))  # "its on the table": the apostrophe left out
+                continue
             expanded = self.abbreviations.get(raw)
             if expanded is not None:
                 tokens.extend(expanded.split())

@@ -16,7 +16,7 @@ What a clause *means* for the robot (search, fetch, deliver, fallback) is decide
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from rapidfuzz.distance import OSA
 
@@ -289,6 +289,7 @@ class ClauseParser:
         _corrected(clauses, self.notes)
         _scratched(clauses, self.notes)
         _put_away(clauses, self.notes)
+        clauses[:] = _distributed(clauses, self.notes)
         _check_whether(clauses)
         _announcements(clauses)
         _carried_along(clauses)
@@ -755,6 +756,8 @@ class ClauseParser:
         if not tokens or tuple(tokens) in NOOPS:
             clause.role = "empty" if clause.empty_handed else "noop"
             return [clause]
+        if self._circumstance(clause, tokens):
+            return [clause]
         if clause.markers & {"if", "unless", "otherwise", "if_needed"} and (
                 clause.negated or _is_absence(tokens)):
             clause.absence = True
@@ -806,6 +809,16 @@ class ClauseParser:
             clause.role = "noop"  # "... when you have them": nothing new to do
         return [clause] + (self.parse_chunk(Chunk({"and"}, more), sentence, clause if clause.verb else previous)
                            if more else [])
+
+    def _circumstance(self, clause: Clause, tokens: list[str]) -> bool:
+        """"... before it goes off", "before anyone notices": a "before" clause whose subject is
+        someone or something other than the robot (a command has none) and that names nothing says
+        when the operator wants it done, not a step to do first. Said back in a note."""
+        if "before" not in clause.markers or tokens[0] not in _OTHERS or len(tokens) < 2 or self.names_in(tokens):
+            return False
+        clause.role = "noop"
+        self.notes.append(f"read 'before {' '.join(tokens)}' as when it should be done, not as a step")
+        return True
 
     def _operator_forms(self, clause: Clause, tokens: list[str]) -> list[Clause] | None:
         """Ways operators talk about themselves or the robot that read differently from an order:
@@ -2040,6 +2053,8 @@ NEGATING = frozenset({"not", "never", "no", "except", "without", "neither", "nor
 """Words that deny or rule out: never chatter, never a leftover to ignore."""
 CONDITION_MARKERS = frozenset({"if", "unless", "if_so", "while", "if_needed"})
 """Connective tags of a clause the rest of the command depends on: never set aside as a remark."""
+_OTHERS = frozenset({"it", "they", "he", "she", "someone", "somebody", "anyone", "anybody", "everyone",
+                     "everybody", "nobody", "people"})
 SUBJECTS = frozenset({"i", "we", "someone", "somebody", "they", "he", "she", "you", "my", "our", "your"})
 PUT_PAST = frozenset({"left", "put", "dropped", "placed", "stored", "kept", "forgot", "set", "stashed", "stuck"})
 MODALS = frozenset({"might", "may", "must", "could", "probably", "have", "has", "had", "maybe", "think", "i", "already"})
@@ -2493,6 +2508,36 @@ def _put_away(clauses: list[Clause], notes: list[str]) -> None:
         if things and things <= placed:
             clause.role = "noop"
             notes.append(f"read '{clause.text}' as the step before")
+
+
+def _distributed(clauses: list[Clause], notes: list[str]) -> list[Clause]:
+    """"Get the soda and the bread. The soda goes on the desk and the bread on the table": a pick
+    of several things whose places the clauses right after it give one by one is that many errands,
+    each thing picked just before it is put down (the robot holds one thing at a time)."""
+    out: list[Clause] = []
+    i = 0
+    while i < len(clauses):
+        pick = clauses[i]
+        things = [m for m in pick.direct if m.kind == "thing" and not m.pronoun and not m.quantifier]
+        puts: list[Clause] = []
+        if pick.role == "pick" and len(things) > 1 and not pick.negated and not pick.args.get("to"):
+            for later in clauses[i + 1 : i + 1 + len(things)]:
+                named = [m for m in later.direct if m.kind == "thing" and not m.pronoun]
+                if later.role != "place" or later.negated or len(named) != 1 \
+                        or not (later.args.get("at") or later.args.get("to")):
+                    break
+                puts.append(later)
+        order = [next((m for m in things if m.names == p.direct[0].names), None) for p in puts]
+        if not puts or len(puts) != len(things) or None in order or len({id(m) for m in order}) != len(things):
+            out.append(pick)
+            i += 1
+            continue
+        for n, (thing, put) in enumerate(zip(order, puts)):
+            markers = set(pick.markers) if n == 0 else {"then"}
+            out += [replace(pick, direct=[thing], markers=markers), put]
+        notes.append(f"picks each of {', '.join(m.names[0] for m in order)} just before putting it where you said")
+        i += 1 + len(puts)
+    return out
 
 
 def _corrected(clauses: list[Clause], notes: list[str]) -> None:
