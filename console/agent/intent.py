@@ -719,6 +719,9 @@ class IntentReader:
             later = {m.role for start, m in places if start > taken_back}
             places = [(start, m) for start, m in places
                       if start > taken_back or m.role not in later | {"put", "destination", "end"}]
+            before = [m for start, m in things if start < taken_back]
+            if before and any(taken_back < start <= taken_back + 4 for start, _ in things):
+                intent.objects = [o for o in intent.objects if o is not before[-1]]  # "the soda, I mean the bread"
         intent.places.extend(m for _, m in sorted(places, key=lambda pair: pair[0]))
         wants = any(_match(tokens, i, self.operator_wants) for i in range(len(tokens)))
         intent.to_operator = wants

@@ -496,8 +496,8 @@ aux_pairs:
 give_up: [give up, stop trying, quit trying, call it off, call it a day, abandon it, abort, quit]
 # Interjections set off by commas ("wait, no, ..."); those of them that take back what was just said
 # ("actually" alone adds as often as it corrects: "actually, grab the soda too").
-interjections: ["no", wait, actually, sorry, oops, hmm, erm, um, uh, nope, oh]
-self_correcting: ["no", wait, sorry, oops, nope]
+interjections: ["no", wait, actually, sorry, oops, hmm, hm, erm, er, um, uh, uhm, ah, eh, nope, oh, whoops]
+self_correcting: ["no", wait, sorry, oops, whoops, nope]
 # "Second, grab the bread ...": the steps of a numbered list.
 enumerators: [second, secondly, third, thirdly, fourth, fourthly, fifth, next]
 # Where a bulk of things should end up ("everything on the desk goes in the bin").

@@ -122,6 +122,10 @@ filler:
   - um
   - uh
   - erm
+  - er
+  - uhm
+  - ah
+  - eh
   - hmm
   - oh
   - right
@@ -276,6 +280,14 @@ retry_phrases: [try again, retry, try once more, try it again, have another go, 
 failure_words: [fails, fail, failed, slips, slipped, misses, missed, drops, dropped, does not work,
                 did not work, goes wrong, went wrong, is unsuccessful, not work, not working]
 attempt_words: [goes, tries, attempts, times, shots]
+# Failures that can only be a drive's ("if you get stuck on the way"): retrying means navigating again.
+drive_failures: [get stuck, gets stuck, got stuck, are stuck, is stuck, stuck, is blocked, are blocked,
+                 blocked, can not get through, can not get there, can not make it, get lost, gets lost,
+                 lose your way, bump into something, hit something]
+# The other words of a remark that only grants attempts ("give it up to three tries", "you get
+# two attempts", "allow yourself 3 goes max").
+attempt_grants: [give, it, you, yourself, get, have, allow, allowed, up, to, at, most, max, maximum, of,
+                 so, and, then, a, total, just, only, ",", can, take, are, is, "no", more, than, in, all]
 
 # A time limit on the whole task: "within two minutes", "give up after 90 seconds".
 time_limit_leads: [do not spend more than, spend no more than, not spend more than, not more than, within, in under, in less than, no more than, at most, under, inside, before,

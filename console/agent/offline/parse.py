@@ -767,6 +767,10 @@ class ClauseParser:
             statement = self._statement(clause, tokens)
             if statement is not None:
                 return statement
+        if "correction" in chunk.markers and previous is not None and (previous.args.get("to") or previous.args.get("at")) \
+                and _match_prep(tokens, 0) is None and self.lex.match_verb(tokens, 0) is None \
+                and self._whole(_strip_det(tokens), place=True):
+            tokens = ["to", *tokens]  # "take it to the office, I mean the closet": a new destination
         tokens, order = _order_tail(tokens)
         rest = self._verb(clause, tokens, previous)
         antecedent = (list(self.discourse.things), list(self.discourse.thing_kinds), self.discourse.unnamed)
@@ -1786,7 +1790,11 @@ class ClauseParser:
                 and _has_phrase(self.sentence_tokens, FAILURE_WORDS) and not self.has_command(tokens) \
                 and not self.names_in(tokens):
             return True  # "keep trying *if it does not work the first time*": when to retry, said with the retry
-        if "if" in chunk.markers and _has_phrase(tokens, FAILURE_WORDS):
+        if "if" in chunk.markers and _has_phrase(tokens, DRIVE_FAILURES) and not self.names_in(tokens):
+            self.retry_role = "navigate"  # "if you get stuck on the way (somewhere)"
+            if not _has_phrase(tokens, RETRY_PHRASES):
+                return True
+        elif "if" in chunk.markers and _has_phrase(tokens, FAILURE_WORDS):
             role = self._role_named(tokens)
             if role is None and _has_phrase(self.sentence_tokens, RETRY_PHRASES) and self.last_verbal is not None:
                 role = self.last_verbal.role  # "keep trying if it does not work the first time"
@@ -1794,7 +1802,9 @@ class ClauseParser:
                 self.retry_role = role
                 if not _has_phrase(tokens, RETRY_PHRASES):
                     return True
-        if not _has_phrase(tokens, RETRY_PHRASES):
+        granted = _counts_attempts(tokens) and not self.names_in(tokens) and all(
+            _number(t) or t in ATTEMPT_WORDS or t in ATTEMPT_GRANTS for t in tokens)
+        if not granted and not _has_phrase(tokens, RETRY_PHRASES):
             return False
         role = self.retry_role or (self.last_verbal.role if self.last_verbal is not None else None)
         if role is None:
@@ -2004,6 +2014,8 @@ KEEP_TRYING = 5
 """Attempts for "keep trying" with no count: bounded, and said in a note."""
 FAILURE_WORDS = [tuple(p.split()) for p in LANGUAGE["failure_words"]]
 ATTEMPT_WORDS = frozenset(LANGUAGE["attempt_words"])
+ATTEMPT_GRANTS = frozenset(LANGUAGE["attempt_grants"])
+DRIVE_FAILURES = [tuple(p.split()) for p in LANGUAGE["drive_failures"]]
 
 
 ADVERBS = frozenset({"only", "just", "already", "still", "also", "never", "ever", "really", "since", "now"})
@@ -2053,6 +2065,7 @@ NEGATING = frozenset({"not", "never", "no", "except", "without", "neither", "nor
 """Words that deny or rule out: never chatter, never a leftover to ignore."""
 CONDITION_MARKERS = frozenset({"if", "unless", "if_so", "while", "if_needed"})
 """Connective tags of a clause the rest of the command depends on: never set aside as a remark."""
+HESITATIONS = frozenset({"um", "uh", "uhm", "er", "erm", "hmm", "hm", "ah", "eh"})
 _OTHERS = frozenset({"it", "they", "he", "she", "someone", "somebody", "anyone", "anybody", "everyone",
                      "everybody", "nobody", "people"})
 SUBJECTS = frozenset({"i", "we", "someone", "somebody", "they", "he", "she", "you", "my", "our", "your"})
@@ -2089,6 +2102,10 @@ def _interjected_corrections(tokens: list[str]) -> list[str]:
     out: list[str] = []
     i = 0
     while i < len(tokens):
+        if i > 0 and tokens[i - 1] == "," and tokens[i : i + 2] == ["i", "mean"] and i + 2 < len(tokens):
+            out += ["no", "wait"]  # "the office, I mean(,) the closet"
+            i += 3 if tokens[i + 2] == "," else 2
+            continue
         if (i == 0 or tokens[i - 1] == ",") and tokens[i] in INTERJECTIONS:
             j = i
             while j < len(tokens) and (tokens[j] in INTERJECTIONS or tokens[j] == ","):
@@ -2097,6 +2114,9 @@ def _interjected_corrections(tokens: list[str]) -> list[str]:
             if "," in run and set(run) & SELF_CORRECTING and j < len(tokens) and tokens[j] not in ("need", "problem"):
                 out += ["no", "wait"]
                 i = j
+                continue
+            if i > 0 and set(run) - {","} <= HESITATIONS:
+                i = j  # "to the office, um, ...": a pause, not a word of the command
                 continue
         out.append(tokens[i])
         i += 1
@@ -2551,6 +2571,9 @@ def _corrected(clauses: list[Clause], notes: list[str]) -> None:
         if earlier is None:
             continue
         if clause.inherited:
+            if (clause.args.get("to") or clause.args.get("at")) and earlier.role in ("place", "navigate"):
+                earlier.args.pop("to", None)  # a new destination replaces the old one, whichever
+                earlier.args.pop("at", None)  # preposition either was said with
             for key in ("to", "at", "from"):
                 if clause.args.get(key):
                     earlier.args[key] = list(clause.args[key])
