@@ -704,6 +704,12 @@ class IntentReader:
             self._prev_place = max((st for st, _ in places if segments[st] == segments[span.start]), default=-1)
             mention = self._place_role(tokens, span.start, name, kind, words, segments, text_segments, things)
             places.append((span.start, mention))
+        for n in range(len(places) - 1):  # "put everything in the fridge on the table": from the first, onto the second
+            (s1, m1), (s2, m2) = places[n], places[n + 1]
+            if m1.role == m2.role == "put" and segments[s1] == segments[s2] and m1.name != m2.name \
+                    and m1.kind == m2.kind == "location" and not any(s1 < pos < s2 for pos, _ in things):
+                places[n] = (s1, m1.model_copy(update={"role": "source", "things": []}))
+                places[n + 1] = (s2, m2.model_copy(update={"things": m2.things or m1.things}))
         taken = -1
         for i in range(len(tokens)):  # "... then bring the snacks to the same place"
             same = _match(tokens, i, self.same_place) if i > taken else None

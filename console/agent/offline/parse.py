@@ -741,6 +741,8 @@ class ClauseParser:
                 self.notes.append(f"leaves the {quantities[0].names[0]} at {', '.join(place.names)} where it is")
                 clause.role = "noop"
                 return [clause]
+        if (previous or self.last_verbal) is not None and self._narrowed(clause, tokens, previous or self.last_verbal):
+            return [clause]
         if tokens[:1] == ["not"] and len(tokens) > 2 and tokens[1] in ("in", "on", "at", "into", "onto", "to", "from", "out") \
                 and previous is not None:
             tokens = ["except", *tokens[2:]]  # "..., not in the fridge, in the other cupboard"
@@ -775,6 +777,7 @@ class ClauseParser:
         rest = self._verb(clause, tokens, previous)
         antecedent = (list(self.discourse.things), list(self.discourse.thing_kinds), self.discourse.unnamed)
         more = self._arguments(clause, rest)
+        self._source_of_put(clause)
         if order:
             self._reorder(clause, order)
         where_not = clause.role == "place" and bool(clause.args.get("at") or clause.args.get("to"))
@@ -813,6 +816,53 @@ class ClauseParser:
             clause.role = "noop"  # "... when you have them": nothing new to do
         return [clause] + (self.parse_chunk(Chunk({"and"}, more), sentence, clause if clause.verb else previous)
                            if more else [])
+
+    def _narrowed(self, clause: Clause, tokens: list[str], previous: Clause) -> bool:
+        """"Move the food from the pantry to the table. Not the snacks though, just the bread": a
+        verbless clause after an unnamed quantity that leaves things out of it ("not X") or keeps
+        only some ("just X", "only X") narrows that quantity; nothing new to do."""
+        vague = next((m for m in previous.direct if m.kind == "any"), None)
+        words = [t for t in tokens if t in ("just", "only") or t not in FILLER_WORDS and t not in ("though", "tho", "but")]
+        if vague is None or not words or words[0] not in ("not", "just", "only"):
+            return False
+        keep_at = next((k for k, t in enumerate(words) if t in ("just", "only")), None)
+        left_out = words[1 : keep_at] if words[0] == "not" else []
+        kept = words[keep_at + 1 :] if keep_at is not None else []
+        found: dict[str, list[Mention]] = {}
+        for key, part in (("left out", left_out), ("kept", kept)):
+            part = [t for t in part if t != ","]
+            if not part:
+                continue
+            if self.lex.match_verb(part, 0) is not None:
+                return False
+            try:
+                mentions = self._coordinated(part, THING, "thing")
+            except Refusal:
+                return False
+            if not mentions or any(m.kind != "thing" or m.pronoun for m in mentions):
+                return False
+            found[key] = mentions
+        if not found:
+            return False
+        if "kept" in found:
+            for m in found["kept"]:
+                m.quantifier = m.quantifier or vague.count is None
+            previous.direct = found["kept"]
+        else:
+            vague.exclude += [n for m in found["left out"] for n in m.names]
+        clause.role = "noop"
+        self.notes.append(f"read '{clause.text}' as which of them you meant")
+        return True
+
+    def _source_of_put(self, clause: Clause) -> None:
+        """"Put everything in the fridge on the table": of two furniture places after a put, the first
+        says where the things are and the last where they go."""
+        at = clause.args.get("at", [])
+        locations = self.grounder.vocab.locations
+        if clause.role == "place" and len(at) == 2 and not clause.args.get("from") and not clause.args.get("to") \
+                and all(m.kind == "place" and len(m.names) == 1 and m.names[0] in locations for m in at) \
+                and at[0].names != at[1].names:
+            clause.args["from"] = [at.pop(0)]
 
     def _circumstance(self, clause: Clause, tokens: list[str]) -> bool:
         """"... before it goes off", "before anyone notices": a "before" clause whose subject is
@@ -1938,8 +1988,9 @@ class ClauseParser:
         numbers = [n for n in (_number(w) for w in core) if n]
         if numbers:
             count: int | None = numbers[0]
-        elif set(core) & {"everything", "all", "every", "each", "whatever"}:
-            count = None
+        elif set(core) & {"everything", "all", "every", "each", "whatever"} or (
+                set(words) & {"the", "those", "these"} and set(core) & MASS_HEADS):
+            count = None  # "all the things", "move the food": every one of them
         elif "both" in core:
             count = 2
         else:
@@ -2056,6 +2107,8 @@ QUANTITY_WORDS = frozenset({"any", "some", "every", "all", "both", "each", "what
                             "everything", "couple", "few", "several"})
 VAGUE_HEADS = frozenset({"thing", "things", "item", "items", "stuff", "object", "objects", "everything", "anything",
                          "something", "whatever", "one", "all", "both", "edible", "food"})
+MASS_HEADS = frozenset({"food", "stuff", "things", "items", "objects", "groceries"})
+"""Heads that, after "the", mean all of them ("move the food from the pantry")."""
 VAGUE_WORDS = frozenset({"everything", "these", "those", "all", "them", "the following", "things", "stuff", "items"})
 FILLER_WORDS = FILLERS | frozenset(w for w in LANGUAGE["filler"] if " " not in w)
 SCRATCH_VERBS = [tuple(p.split()) for p in ("scratch", "forget", "forget about", "cancel", "never mind",
