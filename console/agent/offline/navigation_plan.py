@@ -581,6 +581,11 @@ class Planner:
                 out[-1:-1] = names  # "go to the vending machine via the kitchen": the kitchen on the way
             else:
                 out.extend(names)
+        stops = _dedupe(out)
+        half = len(stops) // 2
+        if frame.has("each_time") and half and len(stops) % 2 == 0 and stops[:half] == stops[half:] \
+                and any(prep == "between" for _, prep, _ in frame.places):
+            out = stops[:half]  # "patrol between A and B: ..., A to B each time": which way each lap goes
         if frame.has("reverse_order"):
             out.reverse()  # "visit A, B and C, in reverse order"
         return out
@@ -1310,6 +1315,9 @@ class Planner:
         """A condition and what to do then (the rest of its sentence)."""
         cond = cond_frame.cond
         assert cond is not None
+        if cond.kind in ("seen", "unseen") and not cond_frame.verbs:
+            # "go to the vending machine; if you see somebody there, ...": looked for where the robot is
+            cond_frame.places = [(pos, prep, p) for pos, prep, p in cond_frame.places if p.kind != "there"]
         where = [p for _, prep, p in cond_frame.places if prep in ("at", "in") and p.kind == "waypoint"]
         if cond.kind in ("seen", "unseen") and cond.lead == "if" and not cond_frame.verbs and len(where) == 1 \
                 and len(cond_frame.places) == 1:
