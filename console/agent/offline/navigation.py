@@ -203,6 +203,9 @@ class NavigationSynthesizer:
             return tokens
         k = tokens.index(":")
         head, body = tokens[:k], tokens[k + 1 :]
+        rounds = self._counted_rounds(head, body)
+        if rounds is not None:
+            return rounds
         if not head or len(head) > 4 or not body or any(ch.isdigit() for t in head for ch in t) or any(
                 self.entities.mention(tokens, i) is not None for i in range(k)) or not any(
                 self.lexicon.verb_at(body, i) is not None for i in range(len(body))) \
@@ -210,6 +213,21 @@ class NavigationSynthesizer:
             return tokens  # (a heading that is the order itself stays: "Patrol: the lab and the kitchen")
         self.notes.append(f"read '{' '.join(head)}' as the topic of what follows")
         return body
+
+    def _counted_rounds(self, head: list[str], body: list[str]) -> list[str] | None:
+        """"Do two laps: the west end, then the east end." - a count of rounds before a colon and a
+        sentence after it that only lists places: those places are each round's stops, read as
+        "do two laps of the west end, the east end"."""
+        numbers = self.lexicon.data["numbers"]
+        tours = self.lexicon.data["tour_nouns"]
+        if not (set(head) & set(tours) and any(t in numbers or t.isdigit() for t in head)):
+            return None
+        end = next((i for i, t in enumerate(body) if t in (".", "!", "?", ";")), len(body))
+        listed = [t for t in body[:end] if t not in ("then", "and", "after", "that", "next", "finally")]
+        if not any(self.entities.mention(listed, i) is not None for i in range(len(listed))) or any(
+                self.lexicon.verb_at(listed, i) is not None for i in range(len(listed))):
+            return None
+        return [*head, "of", *listed, *body[end:]]
 
     def _duration_passes(self, tokens: list[str]) -> list[str]:
         """"until two minutes pass", "till 30 seconds are up": for that long (a time limit, not a

@@ -111,6 +111,11 @@ class EntityIndex:
         self.groups = {w: tuple(o) for w, o in owners.items() if len(o) > 1}
         self.groups.update({w + "s": o for w, o in list(self.groups.items())})
         self.parts = {w: o[0] for w, o in owners.items() if len(o) == 1}
+        # the head noun of a two-word name that no other name has: "the machine" is the vending machine
+        compass = frozenset(lexicon.words("compass"))  # "the east" is a direction, not the east hallway
+        self.name_heads = {wp.lower().split("_")[-1]: wp for wp in self.waypoints
+                           if "_" in wp and wp.lower().split("_")[-1] in self.parts
+                           and wp.lower().split("_")[-1] not in compass}
         self.heads = frozenset(lexicon.words("place_heads"))
         self.part_heads = frozenset(lexicon.words("part_heads"))
         self.longest = max((len(p) for p in [*self.places, *self.things]), default=1)
@@ -202,6 +207,10 @@ class EntityIndex:
                                              note=f"'{said}' read as {home}, the robot's home (the other "
                                                   f"{tokens[k]}s are named by what they lead to)"))
             return Mention(i, end, Place("group", tokens[k], self.groups[tokens[k]], said=said, count=count))
+        if j > i and tokens[j - 1] in ("the", "that") and j < len(tokens) and tokens[j] in self.name_heads:
+            name = self.name_heads[tokens[j]]
+            said = " ".join(tokens[i : j + 1])
+            return Mention(i, j + 1, Place("waypoint", name, said=said, note=f"'{said}' read as {name}"))
         if j < len(tokens) and tokens[j] in self.parts and j + 1 < len(tokens) and tokens[j + 1] in self.part_heads:
             end = self._heads(tokens, j + 1)
             return Mention(i, end, Place("waypoint", self.parts[tokens[j]], said=" ".join(tokens[i:end])))

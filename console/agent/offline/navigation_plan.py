@@ -718,6 +718,8 @@ class Planner:
         each = self._wait_at_each(frame)
         if each is not None:
             return each
+        if self._during_trip(frame, container):
+            return out
         if frame.first_place is not None:
             self._first(frame, container)
         if frame.has("stop") and frame.seconds and not frame.seconds_vague and not frame.destinations and (
@@ -893,6 +895,22 @@ class Planner:
             head = [s for s in out[:1] if isinstance(s, Go) and station is not None]
             out = head + [Loop(out[len(head):], frame.count)]
         return out
+
+    def _during_trip(self, frame: Frame, container: list[Step]) -> bool:
+        """"Go to the vending machine and back three times, pausing 5 seconds at the machine each time":
+        a wait said as a participle (or "each time") at a stop of the trip just planned is made at that
+        stop, inside the trip, not by driving there once more."""
+        if not frame.verbs or not all(v.sense.role == "wait" for v in frame.verbs) or not frame.seconds \
+                or not (all(v.gerund for v in frame.verbs) or frame.has("each_time")):
+            return False
+        at = [p for _, prep, p in frame.places if prep == "at" and p.kind == "waypoint"]
+        last = container[-1] if container else None
+        body, begin = (last.body, 0) if isinstance(last, Loop) else (container, self.sentence_begin)
+        stops = [k for k in range(begin, len(body)) if isinstance(body[k], Go) and at and body[k].place == at[0].name]
+        if len(at) != 1 or len(frame.places) != 1 or len(stops) != 1:
+            return False
+        body.insert(stops[0] + 1, self._wait(frame.seconds))
+        return True
 
     def _finite_step(self, container: list[Step]) -> bool:
         """Whether the last step ends by itself (a drive, a turn by an angle said), not an open activity."""
