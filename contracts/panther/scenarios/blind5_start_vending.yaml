@@ -1,0 +1,3 @@
+description: The robot starts at the vending machines; nobody around.
+start: {waypoint: vending_machine}
+horizon_s: 200

@@ -1,0 +1,16 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence>
+      <Navigate goal="vending_machine"/>
+      <Fallback>
+        <Sequence>
+          <CheckDetection class="backpack"/>
+          <WaitForDetection class="person" timeout="60"/>
+          <HeadingController class="person"/>
+        </Sequence>
+        <Navigate goal="elevator"/>
+      </Fallback>
+    </Sequence>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,12 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence>
+      <ReactiveFallback>
+        <CheckDetection class="person"/>
+        <Spin direction="left" speed="0.5"/>
+      </ReactiveFallback>
+      <Navigate goal="lab_entrance"/>
+    </Sequence>
+  </BehaviorTree>
+</root>
