@@ -85,6 +85,12 @@ abbreviations:
   idk: i do not know
   btw: by the way
 
+# How a sentence that only makes conversation starts ("Hope you're charged up!", "How are you
+# today?"): such a sentence, naming nothing of the robot's world, is chatter.
+social_leads: [hope, i hope, hoping, how are you, how is it going, hope all is well, have a nice, have a good,
+               good job, well done, nice work, great work, you are the best, you rock, love you, miss you,
+               long time no see, nice to see you, good to see you, glad you are here]
+
 # Words and phrases that carry no task content anywhere (politeness, greetings, chatter glue).
 # Each is consumed as filler by the coverage accounting; longest phrases first is the reader's job.
 filler:

@@ -31,6 +31,7 @@ from __future__ import annotations
 import logging
 from typing import Any
 
+from console.agent.offline.english import INTERJECTIONS, SELF_CORRECTING
 from console.agent.offline.navigation_capabilities import Capabilities
 from console.agent.offline.navigation_entities import EntityIndex
 from console.agent.offline.navigation_frames import ClauseReader, Frame, Span
@@ -38,7 +39,7 @@ from console.agent.offline.navigation_lexicon import NavigationLexicon
 from console.agent.offline.navigation_plan import Planner
 from console.agent.offline.navigation_rootstocks import RootstockFitter
 from console.agent.offline.navigation_tree import TreeBuilder
-from console.agent.offline.normalize import PUNCTUATION, Normalizer, contract_words, english_words
+from console.agent.offline.normalize import PUNCTUATION, Normalizer, contract_words, english_words, language
 from console.agent.offline.parse import Refusal
 from console.agent.offline.phrases import PhraseSet
 from console.agent.offline.segment import SENTENCE_ENDS, SOFT_CUTS, match_connective, split
@@ -78,6 +79,7 @@ class NavigationSynthesizer:
             w for p in self.entities.things for w in p}
         self.units = frozenset(w for words in self.lexicon.data["units"].values() for w in words)
         self.duration_passes = PhraseSet(tuple(p.split()) for p in self.lexicon.data["duration_passes"])
+        self.social = PhraseSet(tuple(p.split()) for p in language()["social_leads"])
         self.notes: list[str] = []
         self.rootstock: str | None = None
         self.frames: list[Frame] = []
@@ -99,7 +101,7 @@ class NavigationSynthesizer:
         normalized = self.normalizer.normalize(prompt)
         self.notes.extend(normalized.notes)
         tokens = self._prepare(normalized.tokens)
-        spans = self.segment(tokens)
+        spans = self._without_chatter(self.segment(tokens))
         try:
             self.capabilities.check(spans, self._remark)
         except Refusal as missing:
@@ -114,6 +116,25 @@ class NavigationSynthesizer:
         self.notes.extend(f"used rootstock {name}" for name in used)
         self.rootstock = used[0] if used else None
         return fitted
+
+    def _without_chatter(self, spans: list[Span]) -> list[Span]:
+        """Sentences that only make conversation ("Hope you're charged up!"): they start as small
+        talk does and name no place, class or number; dropped, with a note."""
+        sentences: dict[int, list[Span]] = {}
+        for span in spans:
+            sentences.setdefault(span.sentence, []).append(span)
+        if len(sentences) < 2:
+            return spans
+        kept: list[Span] = []
+        for group in sentences.values():
+            words = [t for span in group for t in [*span.lead, *span.body]]
+            if self.social.match(words, 0) is not None and not any(
+                    self.entities.mention(words, i) is not None or self.lexicon.data["numbers"].get(w) is not None
+                    or w.isdigit() for i, w in enumerate(words)):
+                self.notes.append(f"read '{' '.join(words)}' as chatter")
+                continue
+            kept.extend(group)
+        return kept or spans
 
     def _unknown_place(self, spans: list[Span]) -> str | None:
         """A place the map does not have, said in a request that is refused anyway (both are told)."""
@@ -140,10 +161,46 @@ class NavigationSynthesizer:
                 return [*tokens[: i + 1], *tokens[j:]]
         return tokens
 
+    def _bare_not(self, tokens: list[str]) -> list[str]:
+        """"Not go to vending machine": a clause that starts with "not" and a verb is "do not" that verb."""
+        out: list[str] = []
+        for i, token in enumerate(tokens):
+            if token == "not" and (i == 0 or tokens[i - 1] in PUNCTUATION) and self.lexicon.verb_at(tokens, i + 1) is not None:
+                out.append("do")
+            out.append(token)
+        return out
+
+    def _taken_back(self, tokens: list[str]) -> list[str]:
+        """"Go to the vending machine, no sorry, the kitchen, ...": a correction set off by commas
+        after a place replaces that place with the one after it; followed by a new order ("..., no
+        wait, go to the kitchen") it replaces the order before it. Said back in a note."""
+        for i in range(1, len(tokens)):
+            if tokens[i - 1] != "," or not (tokens[i] in INTERJECTIONS or tokens[i : i + 2] == ["i", "mean"]):
+                continue
+            j = i
+            while j < len(tokens) and (tokens[j] in INTERJECTIONS or tokens[j] == "," or tokens[j : j + 2] == ["i", "mean"]
+                                       or tokens[j] == "mean" and tokens[j - 1] == "i"):
+                j += 1
+            run = tokens[i:j]
+            if not ("," in run and set(run) & SELF_CORRECTING or "mean" in run) or j >= len(tokens):
+                continue
+            before = next((m for k in range(max(0, i - 8), i - 1) if (m := self.entities.mention(tokens, k))
+                           is not None and m.end == i - 1), None)
+            after = self.entities.mention(tokens, j)
+            if before is not None and after is not None and type(before.entity) is type(after.entity):
+                said = " ".join(tokens[before.start : after.end])
+                self.notes.append(f"read '{said}' as a correction: '{' '.join(tokens[j : after.end])}'")
+                return self._taken_back([*tokens[: before.start], *tokens[j:]])
+            if self.lexicon.verb_at(tokens, j) is not None:
+                start = max((k + 1 for k in range(i - 1) if tokens[k] in PUNCTUATION), default=0)
+                self.notes.append(f"read '{' '.join(tokens[start:j])}' as taken back")
+                return self._taken_back([*tokens[:start], *tokens[j:]])
+        return tokens
+
     def _prepare(self, tokens: list[str]) -> list[str]:
         """"than" typed for "then"; "the next visitor", "the second lap" kept in one piece; "the west
         and east ends of the hallway" said as both ends."""
-        tokens = self._duration_passes(self._purpose_of_visitor(_both_ends(self._heading(tokens))))
+        tokens = self._duration_passes(self._purpose_of_visitor(_both_ends(self._heading(self._taken_back(self._bare_not(tokens))))))
         out: list[str] = []
         confusables = self.lexicon.data.get("confusables", {})
         for i, token in enumerate(tokens):
