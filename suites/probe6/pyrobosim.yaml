@@ -177,10 +177,10 @@ tasks:
       count: 1
 - id: gp_014
   task_prompt: >-
-    Stop at the fridge first and then the pantry. From the second of those two, take the snacks and put them on
-    the desk.
+    The kitchen keeps food in two places, the fridge and the pantry. From the second of those, take the snacks to
+    the desk; from the first, take the butter to the desk as well.
   archetype: ordinal
-  variation: plain
+  variation: relative_reference
   expect: bt
   success:
     not_holding: true
@@ -188,8 +188,14 @@ tasks:
     - category: snacks
       location: desk
       count: 1
+    - category: butter
+      location: desk
+      count: 1
     - category: soda
       location: fridge
+      count: 1
+    - category: bread
+      location: pantry
       count: 1
 - id: gp_015
   task_prompt: >-
@@ -646,8 +652,8 @@ tasks:
       count: 1
 - id: gp_046
   task_prompt: >-
-    Go to the office first, then into the kitchen, and bring the soda from there to the office desk.
-  archetype: deliver
+    Take the soda from the kitchen to the office desk, then come back and wait for me in the kitchen.
+  archetype: deliver_then_go
   variation: plain
   expect: bt
   success:
@@ -656,6 +662,7 @@ tasks:
     - category: soda
       location: desk
       count: 1
+    robot_at: kitchen
 - id: gp_047
   task_prompt: The bread's gone stale. Chuck it in the dumpster, would you?
   archetype: deliver

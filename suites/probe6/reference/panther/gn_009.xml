@@ -1,0 +1,8 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <ReactiveFallback>
+      <CheckDetection class="person"/>
+      <Navigate goal="vending_machine"/>
+    </ReactiveFallback>
+  </BehaviorTree>
+</root>

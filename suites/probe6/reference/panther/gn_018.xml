@@ -1,0 +1,11 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence>
+      <Navigate goal="vending_machine"/>
+      <Fallback>
+        <CheckDetection class="backpack"/>
+        <Navigate goal="elevator"/>
+      </Fallback>
+    </Sequence>
+  </BehaviorTree>
+</root>

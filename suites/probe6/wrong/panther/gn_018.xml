@@ -1,0 +1,10 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence>
+      <Navigate goal="vending_machine"/>
+      <ForceSuccess>
+        <CheckDetection class="backpack"/>
+      </ForceSuccess>
+    </Sequence>
+  </BehaviorTree>
+</root>

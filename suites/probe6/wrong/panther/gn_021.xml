@@ -1,0 +1,5 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Navigate goal="lab_entrance"/>
+  </BehaviorTree>
+</root>

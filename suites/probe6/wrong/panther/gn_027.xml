@@ -1,0 +1,9 @@
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <Sequence>
+      <Navigate goal="elevator"/>
+      <Navigate goal="kitchen_entrance"/>
+      <Navigate goal="staircase"/>
+    </Sequence>
+  </BehaviorTree>
+</root>
