@@ -1412,7 +1412,8 @@ def _check_counts(intent: Intent, facts: _Facts, out: list[Mismatch]) -> None:
     reader = facts.reader
     for count in intent.counts:
         if count.what is None:
-            if not _repeats(count.n or 0, facts):
+            laps = any(w.rstrip("s") in _LAP_NOUNS - {"time", "go", "run"} for w in count.words.split())
+            if not _repeats(count.n or 0, facts, laps):
                 out.append(Mismatch(rule="repeat", message=f"the command asks for '{count.words}' ({count.n} times), "
                                                            f"but nothing in the tree runs {count.n} times"))
             continue
@@ -1445,7 +1446,9 @@ def _check_counts(intent: Intent, facts: _Facts, out: list[Mismatch]) -> None:
                                                       f"but the tree picks {count.what} {times}"))
 
 
-def _repeats(n: int, facts: _Facts) -> bool:
+def _repeats(n: int, facts: _Facts, laps: bool = False) -> bool:
+    """Whether something in the tree runs ``n`` times. A retry decorator counts for "three times"
+    (it may be attempts), never for "three laps": a retry until success is not a lap."""
     for node in facts.tree.walk():
         if isinstance(node, Decorator):
             op = _op(node)
@@ -1456,11 +1459,13 @@ def _repeats(n: int, facts: _Facts) -> bool:
                 if key in _REPEAT_FIELDS or "repeat" in op or "loop" in op:
                     if number == n or number < 0:
                         return True
-                if key in _RETRY_FIELDS or "retry" in op:
+                if (key in _RETRY_FIELDS or "retry" in op) and not laps:
                     if abs(number - n) <= 1 or number < 0:
                         return True
     signatures: dict[str, int] = {}
     for action in facts.actions:
+        if laps and action.skill not in facts.reader.nav_skills:
+            continue  # a lap is a drive repeated: a check or a turn made at every stop is not
         key = action.skill + json.dumps({k: _literal(p) for k, p in sorted(action.params.items())}, default=str)
         signatures[key] = signatures.get(key, 0) + 1
     if any(c >= n for c in signatures.values()):

@@ -33,7 +33,7 @@ from typing import Any
 
 from console.agent.offline.english import INTERJECTIONS, SELF_CORRECTING
 from console.agent.offline.navigation_capabilities import Capabilities
-from console.agent.offline.navigation_entities import EntityIndex
+from console.agent.offline.navigation_entities import EntityIndex, Place
 from console.agent.offline.navigation_frames import ClauseReader, Frame, Span
 from console.agent.offline.navigation_lexicon import NavigationLexicon
 from console.agent.offline.navigation_plan import Planner
@@ -280,7 +280,14 @@ class NavigationSynthesizer:
         if not (set(head) & set(tours) and any(t in numbers or t.isdigit() for t in head)):
             return None
         end = next((i for i, t in enumerate(body) if t in (".", "!", "?", ";")), len(body))
-        listed = [t for t in body[:end] if t not in ("then", "and", "after", "that", "next", "finally")]
+        listed = body[:end]
+        last = max((i for i, t in enumerate(listed) if t == ","), default=-1)
+        if last >= 0 and set(listed[last:]) & set(tours) and not any(
+                isinstance(getattr(self.entities.mention(listed, i), "entity", None), Place)
+                for i in range(last, len(listed))):
+            listed = listed[:last]  # "..., that's one round": the list was the round
+        listed = [t for t in listed if t not in ("then", "and", "after", "that", "next", "finally")]
+        head = [t for t in head if t not in ("please", "pls")]
         if not any(self.entities.mention(listed, i) is not None for i in range(len(listed))) or any(
                 self.lexicon.verb_at(listed, i) is not None for i in range(len(listed))):
             return None

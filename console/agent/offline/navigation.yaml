@@ -531,6 +531,7 @@ retry:
 # Ways of saying "do it all again" (what to repeat is said by the words after: the next visitor,
 # N times, forever).
 repeat:
+  - "(do it|do that|do the same|the same|that|it|) (one more time|once more|once+more) (the same|)"
   - do it again
   - do it all again
   - do that again

@@ -823,6 +823,10 @@ class ClauseReader:
             elif kind == "attempt":
                 pending_attempt = True
                 frame.flags.add("attempt")
+            elif kind == "repeat" and (i > 0 and tokens[i - 1] in ("try", "attempt", "retry") or tokens[i] in (
+                    "one", "once", "once+more") and any(isinstance(getattr(self.entities.mention(tokens, k), "entity", None),
+                                                                   Place) for k in range(len(tokens)))):
+                continue  # "try one more time": another attempt; "then the lab once more": a stop, not the trip again
             elif kind == "repeat":
                 frame.flags.add("repeat")
                 if "all" in tokens[i : i + length] or "whole" in tokens[i : i + length]:
