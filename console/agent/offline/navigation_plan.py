@@ -189,6 +189,10 @@ class Planner:
         self.used_values: set[float] = set()
         """Numbers honoured in ways the final plan does not show (laps unrolled)."""
         self.pending: PendingTour | None = None
+        self.next_cond: Cond | None = None
+        self.stays_after = False
+        """The next sentence only says not to drive on ("Don't drive any further after that")."""
+        """The first condition of the sentence after the one being planned (is it this one's other case?)."""
         self.uses_start = False
         self.open_patrol: tuple[Loop, int] | None = None
         """The patrol just said, and its sentence: places listed after it are more of its stops."""
@@ -214,6 +218,10 @@ class Planner:
             else:
                 sentences.append([frame])
         for number, sentence in enumerate(sentences):
+            following = sentences[number + 1] if number + 1 < len(sentences) else []
+            self.next_cond = next((f.cond for f in following if f.cond is not None), None)
+            self.stays_after = any((f.has("stay_in_place") or f.has("no_resume")) and not f.verbs
+                                   and not f.destinations and f.cond is None for f in following)
             self._sentence(self._before_comes_last(sentence), number)
         self._finish()
         self._honoured(frames)
@@ -504,10 +512,22 @@ class Planner:
             if cond is not None and cond.kind in ("seen", "unseen", "failed", "otherwise", "pro") \
                     and cond.lead not in ("until", "while"):
                 break
-            if i > first and {"then", "before"} & frames[i].span.tags and self._drives_on(frames[i]):
+            if i > first and {"then", "before"} & frames[i].span.tags and self._drives_on(frames[i]) \
+                    and not self._else_follows(frames, first - 1, i):
                 break
             i += 1
         return i
+
+    def _else_follows(self, frames: list[Frame], gate: int, i: int) -> bool:
+        """"If they show up, face them, then come home. If nobody shows, go to the stairs": when the
+        next condition is the other case of the same one, the drive after "then" is part of this case
+        (the robot goes home only if someone came)."""
+        cond = frames[gate].cond if gate >= 0 else None
+        nxt = next((f.cond for f in frames[i:] if f.cond is not None and f.cond.lead not in ("until", "while")),
+                   self.next_cond)  # (the next sentence's, when this one has no other)
+        if cond is None or nxt is None:
+            return False
+        return nxt.kind == "otherwise" or {cond.kind, nxt.kind} == {"seen", "unseen"}
 
     def _drives_on(self, frame: Frame) -> bool:
         """A clause that only drives on to a named waypoint ("then go to the lab entrance")."""
@@ -1717,7 +1737,7 @@ class Planner:
                 f.flags -= {"next_one", "repeat", "repeat_all"}
         frames = [f for f in frames if not (f.has("next_one") is False and repeat_said and f.acts == ["watch"]
                                             and not f.things and not f.places)]
-        stop = any(f.has("stop") or f.has("no_resume") for f in frames)
+        stop = any(f.has("stop") or f.has("no_resume") for f in frames) or self.stays_after
         resume = any(f.has("resume") for f in frames) and not any(f.has("no_resume") for f in frames)
         repeat = cond.repeat or repeat_said
         reaction: list[Step] = []
@@ -1768,7 +1788,8 @@ class Planner:
             if others:
                 for guard in [guarded, *(_all_steps(guarded))]:
                     if isinstance(guard, Guard):
-                        guard.steps = [s for s in reaction if not isinstance(s, (Stay, WaitGone))]
+                        guard.steps = [s for s in reaction if not isinstance(s, Stay)]  # ("..., and wait until
+                        # they are gone": the drive resumes only then)
             container[-1] = guarded
             return container
         if stop and isinstance(previous, Motion) and previous.role == "spin":
