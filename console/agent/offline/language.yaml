@@ -136,6 +136,7 @@ filler:
   - oh
   - right
   - real quick
+  - exactly
   - quickly
   - quick
   - carefully

@@ -33,7 +33,7 @@ from typing import Any
 
 from console.agent.offline.english import INTERJECTIONS, SELF_CORRECTING
 from console.agent.offline.navigation_capabilities import Capabilities
-from console.agent.offline.navigation_entities import EntityIndex, Place
+from console.agent.offline.navigation_entities import EntityIndex, Place, Thing
 from console.agent.offline.navigation_frames import ClauseReader, Frame, Span
 from console.agent.offline.navigation_lexicon import NavigationLexicon
 from console.agent.offline.navigation_plan import Planner
@@ -79,6 +79,7 @@ class NavigationSynthesizer:
             w for p in self.entities.things for w in p}
         self.units = frozenset(w for words in self.lexicon.data["units"].values() for w in words)
         self.duration_passes = PhraseSet(tuple(p.split()) for p in self.lexicon.data["duration_passes"])
+        self.search_verbs = frozenset(self.lexicon.data["search_place_verbs"])
         self.social = PhraseSet(tuple(p.split()) for p in language()["social_leads"])
         self.notes: list[str] = []
         self.rootstock: str | None = None
@@ -161,12 +162,58 @@ class NavigationSynthesizer:
                 return [*tokens[: i + 1], *tokens[j:]]
         return tokens
 
+    def _can_see(self, tokens: list[str]) -> list[str]:
+        """"if you can see a chair": can (or could) before a verb of seeing says no more than the verb."""
+        see = {p.split()[0] for p in self.lexicon.data["see_verbs"]}
+        out: list[str] = []
+        i = 0
+        while i < len(tokens):
+            token = tokens[i]
+            if token in ("can", "could", "do", "did") and out[-1:] == ["you"] and i + 1 < len(tokens):
+                if tokens[i + 1] in see and token in ("can", "could"):
+                    i += 1
+                    continue  # "if you can see a chair": if you see one
+                if tokens[i + 1] == "not" and i + 3 < len(tokens) and tokens[i + 2] in see:
+                    # "if you can not / do not see anyone (a backpack)": if you see nobody (no backpack)
+                    what = tokens[i + 3]
+                    if what in ("anyone", "anybody", "someone", "somebody"):
+                        out += [tokens[i + 2], "nobody"]
+                        i += 4
+                        continue
+                    if what in ("a", "an", "any", "the"):
+                        out += [tokens[i + 2], "no"]
+                        i += 4
+                        continue
+            out.append(token)
+            i += 1
+        return out
+
+    def _place_for_thing(self, tokens: list[str]) -> list[str]:
+        """"check the vending machine for a backpack": go there and look for one."""
+        for i, token in enumerate(tokens):
+            if token not in self.search_verbs:
+                continue
+            place = self.entities.mention(tokens, i + 1)
+            if place is None or not isinstance(place.entity, Place) or place.entity.kind != "waypoint" \
+                    or tokens[place.end : place.end + 1] != ["for"]:
+                continue
+            thing = self.entities.mention(tokens, place.end + 1)
+            if thing is not None and isinstance(thing.entity, Thing):
+                return [*tokens[:i], "go", "to", *tokens[i + 1 : place.end], "and", "look", "for",
+                        *self._place_for_thing(tokens[place.end + 1 :])]
+        return tokens
+
     def _bare_not(self, tokens: list[str]) -> list[str]:
-        """"Not go to vending machine": a clause that starts with "not" and a verb is "do not" that verb."""
+        """"Not go to vending machine": a clause that starts with "not" and a verb is "do not" that verb;
+        one that starts with "forward" and a distance ("then forward 3 m") drives forward."""
         out: list[str] = []
         for i, token in enumerate(tokens):
-            if token == "not" and (i == 0 or tokens[i - 1] in PUNCTUATION) and self.lexicon.verb_at(tokens, i + 1) is not None:
+            starts = i == 0 or tokens[i - 1] in PUNCTUATION or tokens[i - 1] in ("then", "and")
+            if token == "not" and starts and self.lexicon.verb_at(tokens, i + 1) is not None:
                 out.append("do")
+            if token in self.lexicon.data["forward_words"] and starts and i + 1 < len(tokens) and (
+                    tokens[i + 1].replace(".", "", 1).isdigit() or tokens[i + 1] in self.lexicon.data["numbers"]):
+                out.append("drive")  # "then forward 3 m": a drive forward
             out.append(token)
         return out
 
@@ -200,7 +247,7 @@ class NavigationSynthesizer:
     def _prepare(self, tokens: list[str]) -> list[str]:
         """"than" typed for "then"; "the next visitor", "the second lap" kept in one piece; "the west
         and east ends of the hallway" said as both ends."""
-        tokens = self._duration_passes(self._purpose_of_visitor(_both_ends(self._heading(self._taken_back(self._bare_not(tokens))))))
+        tokens = self._duration_passes(self._purpose_of_visitor(_both_ends(self._heading(self._taken_back(self._bare_not(self._can_see(self._place_for_thing(tokens))))))))
         out: list[str] = []
         confusables = self.lexicon.data.get("confusables", {})
         for i, token in enumerate(tokens):

@@ -909,7 +909,8 @@ fail:
   - "(the|) time (runs|ran|is) (out|up)"
   - "(fail|fails|failed|fails again|still fails|keeps failing|keeps on failing|continues to fail|goes on failing)"
   - "(does not|did not|do not|will not|still will not|still does not|still did not) (work|go through|succeed|pan out)"
-  - "(is|are|get|gets|got|become|becomes|is still|are still|get|end up) (blocked|stuck|obstructed|jammed|in trouble)"
+  - "(is|are|get|gets|got|become|becomes|is still|are still|get|end up) (blocked|stuck|obstructed|jammed|in trouble|aborted|cancelled|canceled|interrupted)"
+  - "(aborts|is aborted|gets aborted|errors out|times out|gives up)"
   - "(is|is still) (not reachable|unreachable|not accessible|inaccessible|no good|closed off)"
   - "can not be (reached|accessed)"
   - "(all fail|they all fail|all of them fail)"
@@ -1008,6 +1009,11 @@ pan: [left and right, right and left, back and forth, side to side, from side to
       back and forward]
 # Compass directions: "head east to the elevator" is the way there (the place is the goal); without a
 # place no skill drives in a compass direction.
+# Verbs of searching a place for something ("check the vending machine for a backpack"): go there
+# and look for it.
+search_place_verbs: [check, inspect, search, scan, examine, sweep]
+# Words people use for a word of the map's names ("the east end of the hall"): read as that word.
+name_word_synonyms: {hall: hallway, halls: hallways}
 compass: [north, south, east, west, northeast, northwest, southeast, southwest, north-east, north-west,
           south-east, south-west, northward, northwards, southward, southwards, eastward, eastwards, westward,
           westwards, northbound, southbound, eastbound, westbound]

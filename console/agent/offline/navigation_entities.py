@@ -58,6 +58,8 @@ class Thing:
     said: str = ""
     count: int | None = None
     """"two people": how many the operator said (the detector tells whether one is in view, not how many)."""
+    unchecked: str = ""
+    """"a *lost* backpack": a word of the phrase the detector does not tell apart (said back in a note)."""
 
 
 @dataclass(frozen=True)
@@ -110,6 +112,9 @@ class EntityIndex:
                 owners.setdefault(word, []).append(wp)
         self.groups = {w: tuple(o) for w, o in owners.items() if len(o) > 1}
         self.groups.update({w + "s": o for w, o in list(self.groups.items())})
+        for word, same in lexicon.data.get("name_word_synonyms", {}).items():  # "the hall": the hallway
+            if same in self.groups:
+                self.groups.setdefault(word, self.groups[same])
         self.parts = {w: o[0] for w, o in owners.items() if len(o) == 1}
         # the head noun of a two-word name that no other name has: "the machine" is the vending machine
         compass = frozenset(lexicon.words("compass"))  # "the east" is a direction, not the east hallway
@@ -170,6 +175,11 @@ class EntityIndex:
         for phrase in NEGATED:
             if tuple(tokens[j : j + len(phrase)]) == phrase and self.person:
                 return Mention(i, j + len(phrase), Thing("class", self.person, negated=True, said=" ".join(phrase)))
+        if j < len(tokens) and tokens[j] == "no" and j + 1 < len(tokens):
+            inner = self.mention(tokens, j + 1)  # "no backpack", "no chairs": none of that class
+            if inner is not None and isinstance(inner.entity, Thing) and inner.entity.kind == "class":
+                return Mention(i, inner.end, Thing("class", inner.entity.name, negated=True,
+                                                   said=" ".join(tokens[i : inner.end])))
         for phrase in self.everyone:
             if tuple(tokens[j : j + len(phrase)]) == phrase and self.person:
                 # "everyone who comes in": each person, one after another
@@ -194,6 +204,11 @@ class EntityIndex:
                     thing = Thing("class", self.things[words], quantifier=quantifier,
                                   said=" ".join(tokens[i : start + n]), count=count if start == k else None)
                     return Mention(i, start + n, thing)
+        if j > i and j + 1 < len(tokens) and (tokens[j + 1],) in self.things and not self.is_place_word(tokens[j]) \
+                and not self.is_thing_word(tokens[j]) and tokens[j] not in self.lexicon.data["numbers"]:
+            # "a lost backpack", "a red chair": a word the detector does not tell apart, before the class
+            return Mention(i, j + 2, Thing("class", self.things[(tokens[j + 1],)], quantifier=quantifier,
+                                           said=" ".join(tokens[i : j + 2]), unchecked=tokens[j]))
         if k < len(tokens) and tokens[k] in self.groups:
             end = self._heads(tokens, k + 1)
             said = " ".join(tokens[i:end])

@@ -323,6 +323,9 @@ class ClauseReader:
             if tail_word == "first" and frame.places and frame.first_place is None and frame.places[-1][0] >= len(tokens) - 1:
                 frame.first_place = frame.places[-1][2]
                 frame.places.pop()
+        if frame.cond is not None and frame.cond.kind == "seen" and frame.cond.thing is not None \
+                and frame.cond.thing.negated:
+            frame.cond.kind = "unseen"  # "if you see nobody there": nobody is seen
         if frame.cond is not None and frame.cond.kind in ("seen", "unseen") and frame.has("on_the_way"):
             frame.cond.in_way = True  # "if you spot a person on the way": while driving, not once there
         self._coverage(frame, start)

@@ -559,6 +559,10 @@ class Planner:
             if thing is None:
                 return self._person_default()
         if thing.kind == "class":
+            if thing.unchecked:
+                note = f"the detector reports any {thing.name}; '{thing.unchecked}' is not checked"
+                if note not in self.notes:
+                    self.notes.append(note)
             if thing.count is not None and thing.count > 1:
                 raise Refusal(f"this robot has no skill for counting ('{thing.said}'): it sees whether a "
                               f"{thing.name} is in view, not how many")
@@ -1374,6 +1378,14 @@ class Planner:
                 timed = Timed([search], cond.within)
                 container[-1] = timed
                 return self._fill(timed.otherwise, [f for f in frames if not (f.has("give_up") and not f.verbs)])
+            if not (cond.within and cond.within > 0) and self._find_timed(self.top) is None and not any(
+                    isinstance(b, Branch) and not b.otherwise for b in self.alternatives) \
+                    and isinstance(container[-1] if container else None, Go):
+                # "go to the lab; if nobody is there, go home": look once on arrival
+                check = IfSeen(self._thing(cond.thing) if cond.thing is not None else self._person_default(), [])
+                container.append(check)
+                self.alternatives.append(check)
+                return self._fill(check.otherwise, frames)
             branch = self._open_wait(container, cond)
             return self._fill(branch.otherwise, frames)
         if cond.kind in ("otherwise", "failed") and container and isinstance(container[-1], Timed) \
@@ -1394,7 +1406,7 @@ class Planner:
                               f"'{cond_frame.text}'")
             if isinstance(target, Retry):
                 return self._give_up(target, frames)
-            if isinstance(target, Branch) and target.otherwise and not target.then:
+            if isinstance(target, (Branch, IfSeen)) and target.otherwise and not target.then:
                 return self._fill(target.then, frames)  # "if nobody comes go home, otherwise face them"
             return self._fill(target.otherwise, frames)
         if cond.kind == "failed":
@@ -1479,7 +1491,7 @@ class Planner:
                 return target
             if isinstance(target, (Branch, IfSeen)) and not target.otherwise:
                 return target
-            if isinstance(target, Branch) and not target.then:
+            if isinstance(target, (Branch, IfSeen)) and not target.then:
                 return target
         return None
 
@@ -2038,6 +2050,9 @@ def _dedupe_steps(steps: list[Step]) -> None:
         a, b = steps[index - 1], steps[index]
         if isinstance(a, Go) and isinstance(b, Go) and a.place == b.place:
             del steps[index]
+        elif isinstance(a, Loop) and a.count > 0 and a.body and isinstance(a.body[-1], Go) \
+                and isinstance(b, Go) and a.body[-1].place == b.place:
+            del steps[index]  # "three laps, ... Stop at the vending machine when done": where the last lap ends
     for step in steps:
         for inner in _children(step):
             _dedupe_steps(inner)

@@ -183,9 +183,10 @@ class Normalizer:
 def _clean(text: str) -> str:
     """Lower case, plain quotes and dashes, no emoji or symbols, arrows as '->', no '!!!'."""
     text = unicodedata.normalize("NFKC", text)
+    text = re.sub(r"\s*(?:<-+>|<=+>|↔|⟷)\s*", " and ", text)  # "lab <-> vending machine": both ends
     text = _ARROWS.sub(" -> ", text)
     text = re.sub(r"(?<=\w)\s*[&+]\s*(?=\w)", " and ", text)  # "bread & butter", "soda+snacks"
-    text = re.sub(r"\b2 (?=(?:the|my|me|you|us|her|him|them)\b)", "to ", text, flags=re.IGNORECASE)  # "take it 2 the table"
+    text = re.sub(r"\b2 (?=(?:the|teh|my|me|you|us|her|him|them)\b)", "to ", text, flags=re.IGNORECASE)  # "take it 2 the table"
     text = re.sub(r"\b4 (?=(?:me|you|us|her|him|them)\b)", "for ", text, flags=re.IGNORECASE)  # "get it 4 me"
     text = re.sub(r"\btoo (?=(?:the|my|your|our)\b)", "to ", text, flags=re.IGNORECASE)  # "bring it too the table"
     out: list[str] = []
