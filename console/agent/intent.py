@@ -675,7 +675,9 @@ class IntentReader:
                 continue
             name, kind = entity
             words = " ".join(tokens[span.start : span.end])
-            if kind in THING_KINDS and self._in_condition(tokens, span, segments):
+            if kind in THING_KINDS and self._in_condition(tokens, span, segments) \
+                    and not _told_placing(tokens[span.end : span.end + 3]):  # not "whether *someone* left a bag"
+                # ("someone" there is who did it, not what is looked for)
                 # "if the bread is gone, ...", "if there is no soda, ...": the tree has to look for it
                 intent.objects.append(Mention(name=name, kind=kind, words=words, role="condition"))
                 if span.start not in absent:

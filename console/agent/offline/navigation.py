@@ -199,7 +199,7 @@ class NavigationSynthesizer:
                 continue
             thing = self.entities.mention(tokens, place.end + 1)
             if thing is not None and isinstance(thing.entity, Thing):
-                return [*tokens[:i], "go", "to", *tokens[i + 1 : place.end], "and", "look", "for",
+                return [*tokens[:i], "go", "to", *tokens[i + 1 : place.end], "and", "check", "for",
                         *self._place_for_thing(tokens[place.end + 1 :])]
         return tokens
 

@@ -304,6 +304,12 @@ class Planner:
                 continue
             self.pending = None if frame.verbs else self.pending
             nxt = frames[i + 1] if i + 1 < len(frames) else None
+            if frame.acts == ["check"] and not frame.things and not frame.destinations and nxt is not None \
+                    and nxt.cond is not None and nxt.cond.lead in ("whether", "if") and nxt.things:
+                # "check whether someone left a backpack there": what is looked for is in the clause after
+                frame.things = [max(nxt.things, key=lambda pair: (pair[1].kind == "class", pair[0]))]
+                frames = [*frames[: i + 1], *frames[i + 2 :]]
+                nxt = frames[i + 1] if i + 1 < len(frames) else None
             if frame.cond is not None or frame.relative is not None:
                 self._materialize(container)
             if frame.cond is not None and frame.cond.kind in ("earlier", "later"):
@@ -982,6 +988,13 @@ class Planner:
         if act == "check":
             if frame.destinations:
                 return self._drive(frame, container)
+            looked = next((t for _, t in reversed(frame.things) if t.kind == "class"), None)
+            if looked is not None and not frame.cond:
+                # "go to the kitchen and check for a backpack. If there is one, ...; if not, ...": a look,
+                # whose cases the conditions after it give
+                check = IfSeen(self._thing(looked), [])
+                self.alternatives.append(check)
+                return [check]
             raise Refusal(f"I did not understand '{frame.text}'; this robot checks for "
                           f"{', '.join(self.entities.classes)} while it does something else")
         return []
@@ -1420,6 +1433,9 @@ class Planner:
         if cond.kind == "pro" and self.last_until is not None:
             return self._fill(container, frames)
         last = container[-1] if container else None
+        if cond.kind == "seen" and cond.lead == "if" and isinstance(last, IfSeen) and not last.then \
+                and not last.otherwise and self._thing(cond.thing) == last.klass:
+            return self._fill(last.then, frames)  # "... check for a backpack. If there is one, stay there"
         if cond.kind == "seen" and cond.lead == "while" and not frames and isinstance(last, Face) \
                 and last.klass == self._thing(cond.thing):
             return container  # "face them while they stay": facing lasts while they are in view
@@ -1774,7 +1790,11 @@ class Planner:
             container.append(branch)
             self.alternatives.append(branch)
             return container
-        motion = self._motion(previous) and not arrived
+        said = cond.words.split()
+        there_is = cond.lead == "if" and said[1:3] in (["there", "is"], ["there", "are"]) and not cond.in_way
+        # ("go to the vending machine; if there is a backpack, stay there": a look on arrival, not a watch
+        # during the drive)
+        motion = self._motion(previous) and not arrived and not there_is
         pauses = any(isinstance(s, (Motion, Stay)) and (not isinstance(s, Motion) or s.role == "wait")
                      or isinstance(s, WaitGone) for s in reaction)
         if motion and (resume or cond.lead == "while" or (repeat or cond.in_way) and not stop
