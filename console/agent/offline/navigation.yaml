@@ -995,7 +995,9 @@ vague:
 # "up to 20 seconds", "2 tries max": an upper bound (a time limit, the most attempts).
 bound: [up to, no longer, at most, max, maximum, tops, no more than, no longer than, not more than, not longer than,
         within, in under, under, or less, at the most, limit, a limit of, at max, you have got, you have,
-        you get, you only have, you have only got, you have only]
+        you get, you only have, you have only got, you have only,
+        "(do not|don't|never) (spend|take|use) (more|longer) than", "(spend|take|use) no (more|longer) than",
+        "(take|spend) at most", "give (it|yourself|up) (after|)"]
 # "three attempts in total" counts all of them, "two more" counts the extra ones.
 total: [in total, in all, all together, altogether, total, all told, overall]
 more: [more, again, extra, additional, another]

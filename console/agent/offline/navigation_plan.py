@@ -99,6 +99,8 @@ class Timed:
     seconds: float
     otherwise: list[Step] = field(default_factory=list)
     """What to do when the time ran out first ("look for a backpack; if you don't find one in 20 s, go home")."""
+    then: list[Step] = field(default_factory=list)
+    """What to do when the body ended in time (a timed search found what it looked for)."""
     deadline: bool = False
     """A drive that must be done in time ("get to the elevator within 15 s"): running out fails it."""
 
@@ -286,6 +288,7 @@ class Planner:
         if len(container) > self.sentence_begin:
             self.previous_begin = self.sentence_begin  # the last sentence that added steps
         self.sentence_begin = len(container)
+        frames = self._one_search(frames)
         i = 0
         while i < len(frames):
             frame = frames[i]
@@ -310,6 +313,12 @@ class Planner:
                 frame.things = [max(nxt.things, key=lambda pair: (pair[1].kind == "class", pair[0]))]
                 frames = [*frames[: i + 1], *frames[i + 2 :]]
                 nxt = frames[i + 1] if i + 1 < len(frames) else None
+            if frame.acts == ["spin"] and not frame.things and frame.radians is None and frame.seconds is None \
+                    and frame.count is None and nxt is not None and "and" in nxt.span.tags and "search" in nxt.acts \
+                    and nxt.things and nxt.cond is None:
+                nxt.direction = nxt.direction or frame.direction  # "spin left and look for a person": one search
+                i += 1
+                continue
             if frame.cond is not None or frame.relative is not None:
                 self._materialize(container)
             if frame.cond is not None and frame.cond.kind in ("earlier", "later"):
@@ -428,6 +437,26 @@ class Planner:
                 self._after_the_last(cond, container)
             self._action(frame, container)
             i += 1
+
+    def _one_search(self, frames: list[Frame]) -> list[Frame]:
+        """"Have a look around for someone, turning to your left, but don't spend more than twenty seconds
+        on it": the clauses after a search that only say how it turns or how long it may take are that
+        search's direction and time limit."""
+        out: list[Frame] = []
+        for frame in frames:
+            search = out[-1] if out and "search" in out[-1].acts and out[-1].things and out[-1].cond is None else None
+            if search is not None and frame.cond is None and not frame.destinations \
+                    and all(t.kind == "pronoun" for _, t in frame.things):
+                if frame.acts == ["spin"] and frame.radians is None and frame.seconds is None and frame.count is None \
+                        and all(v.gerund for v in frame.verbs) and not frame.things:
+                    search.direction = search.direction or frame.direction  # "..., turning to your left"
+                    continue
+                if not frame.verbs and not frame.places and not frame.tour and frame.bounded and frame.seconds \
+                        and search.seconds is None and not (frame.flags - {"vague"}):
+                    search.seconds, search.bounded = frame.seconds, True  # "..., but no more than 20 s on it"
+                    continue
+            out.append(frame)
+        return out
 
     def _permissions(self, frames: list[Frame]) -> list[Frame]:
         """"Turn if you need to": leave to turn, which facing someone does anyway; leave for anything else
@@ -735,6 +764,9 @@ class Planner:
 
     def _steps(self, frame: Frame, container: list[Step]) -> list[Step]:
         """The steps one frame adds (it may also change the steps before it)."""
+        if "search" in frame.acts and "spin" in frame.acts and frame.things:
+            # "spin left and look for a person": the turn is how it looks, one search
+            frame.verbs = [v for v in frame.verbs if v.sense.act != "spin"]
         acts = frame.acts
         out: list[Step] = []
         if frame.has("either"):
@@ -1192,6 +1224,11 @@ class Planner:
         if act == "search" and thing is not None:
             klass = self._thing(thing, frame)
             params["direction"] = frame.direction or "left"
+            if frame.seconds is not None and not frame.seconds_vague:
+                # "look for a backpack for up to 10 seconds": the search has that long (its cases may follow)
+                timed = Timed([Until(klass, [Motion("spin", params)])], frame.seconds)
+                self.alternatives.append(timed)  # type: ignore[arg-type]
+                return [timed]
             return [Until(klass, [Motion("spin", params)])]
         if frame.radians is not None:
             params["angle"] = round(sign * frame.radians, 2)
@@ -1384,6 +1421,8 @@ class Planner:
         frames = ([cond_frame] if self._has_action(cond_frame) else []) + rest
         if cond.kind == "unseen":
             search = container[-1] if container else None
+            if _timed_search(search) and not search.otherwise:  # type: ignore[union-attr]
+                return self._fill(search.otherwise, [f for f in frames if not (f.has("give_up") and not f.verbs)])  # type: ignore[union-attr]
             if isinstance(search, Until) and cond.within and cond.within > 0 and (
                     cond.thing is None or cond.thing.kind == "pronoun" or self._thing(cond.thing) == search.klass):
                 # "look around for a backpack; if you don't find one in 20 seconds, go home": the search has
@@ -1421,6 +1460,8 @@ class Planner:
                 return self._give_up(target, frames)
             if isinstance(target, (Branch, IfSeen)) and target.otherwise and not target.then:
                 return self._fill(target.then, frames)  # "if nobody comes go home, otherwise face them"
+            if _timed_search(target):
+                return self._fill(target.otherwise if not target.otherwise else target.then, frames)
             return self._fill(target.otherwise, frames)
         if cond.kind == "failed":
             if not frames and any(isinstance(a, Retry) for a in self.alternatives):
@@ -1436,6 +1477,9 @@ class Planner:
         if cond.kind == "seen" and cond.lead == "if" and isinstance(last, IfSeen) and not last.then \
                 and not last.otherwise and self._thing(cond.thing) == last.klass:
             return self._fill(last.then, frames)  # "... check for a backpack. If there is one, stay there"
+        if cond.kind == "seen" and cond.lead == "if" and _timed_search(last) and not last.then \
+                and self._thing(cond.thing) == last.body[0].klass:
+            return self._fill(last.then, frames)  # "look for someone for 20 s. If you find them, face them"
         if cond.kind == "seen" and cond.lead == "while" and not frames and isinstance(last, Face) \
                 and last.klass == self._thing(cond.thing):
             return container  # "face them while they stay": facing lasts while they are in view
@@ -1508,6 +1552,8 @@ class Planner:
             if isinstance(target, (Branch, IfSeen)) and not target.otherwise:
                 return target
             if isinstance(target, (Branch, IfSeen)) and not target.then:
+                return target
+            if _timed_search(target) and not (target.then and target.otherwise):  # type: ignore[union-attr]
                 return target
         return None
 
@@ -2023,6 +2069,11 @@ class Planner:
                     self._stays(step.give_up)
 
 
+def _timed_search(step: object) -> bool:
+    """A search with a time limit ("look for a backpack for up to 10 seconds")."""
+    return isinstance(step, Timed) and len(step.body) == 1 and isinstance(step.body[0], Until)
+
+
 def _all_steps(step: Step) -> list[Step]:
     out: list[Step] = []
     for inner in _children(step):
@@ -2120,7 +2171,7 @@ def _replace(steps: list[Step], old: Step, new: Step) -> bool:
 
 def _children(step: Step) -> list[list[Step]]:
     if isinstance(step, Timed):
-        return [step.body, step.otherwise]
+        return [step.body, step.then, step.otherwise]
     if isinstance(step, (Loop, Until)):
         return [step.body]
     if isinstance(step, (Branch, IfSeen)):

@@ -120,6 +120,8 @@ class TreeBuilder:
         if isinstance(step, Timed):
             body = self.seq([self.node(s) for s in step.body])
             limited = self.deco("Timeout", body, msec=int(step.seconds * 1000))
+            if step.then:
+                limited = self.seq([limited, *(self.node(s) for s in step.then)])
             if step.otherwise:
                 return self.comp("Fallback", [limited, self.seq([self.node(s) for s in step.otherwise])])
             return limited if step.deadline else self.deco("ForceSuccess", limited)
