@@ -731,7 +731,7 @@ class IntentReader:
             if before and any(taken_back < start <= taken_back + 4 for start, _ in things):
                 intent.objects = [o for o in intent.objects if o is not before[-1]]  # "the soda, I mean the bread"
         intent.places.extend(m for _, m in sorted(places, key=lambda pair: pair[0]))
-        wants = any(_match(tokens, i, self.operator_wants) for i in range(len(tokens)))
+        wants = any(self._wants_at(tokens, i, segments) for i in range(len(tokens)))
         intent.to_operator = wants
         if operator is not None and wants:
             intent.places.append(operator.model_copy(update={"role": "destination"}))
@@ -748,6 +748,20 @@ class IntentReader:
                         set(sentence) & {"from"}) and self._word_before(tokens, i, frozenset()) not in self.words[
                             "back_not_after"]:
                     intent.places.append(Mention(name="", kind="robot", words=" ".join(back), role="back"))
+
+    def _wants_at(self, tokens: list[str], i: int, segments: list[int]) -> bool:
+        """Whether the operator asks for the thing at ``tokens[i]`` ("bring me", "to me"). "For me" counts
+        only after a verb that fetches ("get the soda for me"), not as a courtesy ("swap them round for me")."""
+        hit = _match(tokens, i, self.operator_wants)
+        if not hit:
+            return False
+        if tuple(hit) != ("for", "me"):
+            return True
+        verbs = set(self.words["grasp_verbs_extra"]) | set(self.words["release_verbs_extra"]) | set(self.words["fetch_verbs"])
+        j = i - 1
+        while j >= 0 and segments[j] == segments[i] and tokens[j] not in verbs:
+            j -= 1
+        return j >= 0 and segments[j] == segments[i] and tokens[j] in self.words["fetch_verbs"]
 
     def _place_role(self, tokens: list[str], start: int, name: str, kind: str, words: str, segments: list[int],
                     text_segments: dict[int, list[int]], things: list[tuple[int, Mention]]) -> Mention:

@@ -168,6 +168,8 @@ same_place: [the same place, the same spot, the same location, the same table, t
 # Phrases whose verb handles nothing ("take a look at the bread").
 not_verbs: [take a look, have a look, take a peek, have a peek, get a look, take a picture]
 # English verbs (beyond the contract's hints) that take a thing, and that put it down.
+# Verbs after which "for me" asks for the thing itself ("get the soda for me"; not "swap them round for me").
+fetch_verbs: [bring, fetch, get, grab, take, carry, hand, give, deliver, collect, retrieve, pick, find]
 grasp_verbs_extra: [bring, take, fetch, grab, get, carry, move, swap, switch, throw, toss, chuck, dump, hand, give,
                     deliver, collect, retrieve, pick]
 release_verbs_extra: [throw, toss, chuck, dump, stash, stick, put, place, set, leave, drop, lay, stow, store]

@@ -256,6 +256,7 @@ lead_ins:
    the task is to, then, time to, to begin, to start, try and, try to, uh, um, we need to,
    we need you to, well, when done, when finished, when you are done, will you, would you,
    would you be kind enough to, would you be so kind as to, would you kindly, would you mind,
+   "(would|do) you mind (terribly|awfully|very much|too much|at all)",
    would you please, yo, you, you are to, you can, you could, you have, you have been, you have to,
    you may, you must, you need to, you should, you will, your job is to, your task is to]
 
@@ -453,7 +454,8 @@ everywhere:
   [all locations, all over, all places, all possible locations, all spots, all the locations,
    all the places, any location, anywhere, apartment, around, each location, each place,
    every location, every place, every possible location, every spot, everywhere, home, house,
-   possible locations, wherever, whole apartment, whole house]
+   possible locations, wherever, whole apartment, whole house, flat, whole flat, "(the|this) (place|building)",
+   whole place, whole building]
 
 # Negations, each read as "not".
 negations:
@@ -508,7 +510,9 @@ bulk_leads: [whatever, everything, all, every, each, both, anything]
 # Where one thing should end up ("the butter needs to be in the fridge"; not "should be", which may
 # be a belief).
 obligations: [needs to be, need to be, has to be, have to be, must be, ought to be, needs to go, need to go,
-              has to go, have to go, must go, ought to go, needs to end up, has to end up, must end up]
+              has to go, have to go, must go, ought to go, needs to end up, has to end up, must end up,
+              should live, should be kept, should be stored, should stay, needs to live, has to live,
+              belongs, belong]
 # In front of a second belief ("..., or maybe I put it in the fridge").
 hedges: [maybe, perhaps, probably, possibly]
 # Gerunds of a trip after "without" ("without going through the kitchen").

@@ -285,7 +285,9 @@ retry_phrases: [try again, retry, try once more, try it again, have another go, 
                 another go, another try, have another try, keep trying, try a second time, redo it,
                 attempt it again, try that again]
 failure_words: [fails, fail, failed, slips, slipped, misses, missed, drops, dropped, does not work,
-                did not work, goes wrong, went wrong, is unsuccessful, not work, not working]
+                did not work, goes wrong, went wrong, is unsuccessful, not work, not working, fumbles, fumble,
+                fumbled, botches, botched, "(messes|messed|mess|screws|screwed|screw) up", flubs, flubbed,
+                "(does not|did not|fails to|failed to) (let go|release it|grab it|get it|hold it)"]
 attempt_words: [goes, tries, attempts, times, shots]
 # Failures that can only be a drive's ("if you get stuck on the way"): retrying means navigating again.
 drive_failures: [get stuck, gets stuck, got stuck, are stuck, is stuck, stuck, is blocked, are blocked,

@@ -515,7 +515,7 @@ class ClauseParser:
         tokens = _unsure(tokens)
         tokens = _on_the_way(_trailing_else(_first_then_tail(_drop_idle_clauses(_interjected_corrections(
             _enumerator(self._empty_handed_already(tokens)))))))
-        for chunk in self.split_clauses(_bulk_goals_as_moves(_inverted_condition(tokens))):
+        for chunk in self.split_clauses(_bulk_goals_as_moves(_inverted_condition(_goal_as_goes(tokens)))):
             if condition and not out:
                 chunk.markers.add("if")  # "Is there waste there? If so, pick it up."
             if self._retry(chunk):

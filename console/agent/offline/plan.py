@@ -124,8 +124,9 @@ def order_clauses(clauses: list[Clause]) -> list[Clause]:
         if firsts:
             rest = [c for c in s if c not in firsts]
             s[:] = firsts + rest
-        if len(s) == 1 and s[0].first and out:
-            out.insert(len(out) - 1, s)
+        lead = next((k for k, c in enumerate(s) if c.role != "noop"), 0)  # (after an "Oh," said first)
+        if s[lead].first and out and all(c.role == "noop" for c in s[_group_end(s, lead):]):
+            out.insert(len(out) - 1, s)  # ("But before that, take the soda out and leave it in the pantry": both)
         else:
             out.append(s)
     return [c for s in out for c in s]
@@ -729,6 +730,9 @@ class Planner:
         fridge and the butter in the pantry"), else it is refused at the end."""
         mentions = [m for m in c.mentions("", "with") if m.kind == "thing"]
         things = list(dict.fromkeys(n for m in mentions for n in m.names))
+        if not things:  # "Could you swap two things round for me? The bread should live in the fridge and ..."
+            self.notes.append(f"read '{c.text}' as what the rest of the command spells out")
+            return
         if len(things) != 2:
             raise Refusal(f"a swap needs two things, '{c.text}' names {len(things)}")
         named = self._sources([m for m in c.mentions("at", "from") if m.kind == "place"], c)
