@@ -99,6 +99,15 @@ def add_model_options(parser: argparse.ArgumentParser) -> None:
                              "(default: the settings'; else 180 for claude, 600 for ollama)")
 
 
+def _warn_settings(err: Console) -> None:
+    """Each problem of the config file or the GRAFT_… variables, one warning line on stderr (the
+    run goes on with every valid setting)."""
+    from console.settings import load_settings
+
+    for problem in load_settings().problems:
+        err.print(f"[yellow]warning:[/] settings: {_plain(problem)}")
+
+
 def model_options(args: argparse.Namespace, synth: str) -> dict[str, Any]:
     """make_agent options from --model and --model-timeout, on top of the settings' [model]."""
     if synth == "offline":
@@ -395,6 +404,8 @@ async def run_command(args: argparse.Namespace) -> int:
         from console.agent.backends import default_synth, make_agent, preload_sdk
 
         synth = args.synth or default_synth()
+        if synth != "offline":  # a model synthesizer reads the settings' [synth] and [model]
+            _warn_settings(err)
         preload = asyncio.ensure_future(asyncio.to_thread(preload_sdk, synth))  # while the robot starts
         async with RobotSession(target, on_event=emit, errlog=errlog) as session:
             await session.start_scenario()

@@ -1,28 +1,47 @@
 """The console's settings: nested pydantic models, one TOML file in the user config dir, env overrides.
 
 Where: ``$GRAFT_CONFIG_DIR/config.toml`` if that variable is set (tests), else
-``<user config dir>/graft/config.toml`` (platformdirs). A missing file means the defaults. A file
-that cannot be read (not UTF-8, not TOML, nested beyond reason) or holds invalid values is never a
-crash: each problem is one line naming the file (``Settings.problems``, shown by the console at
-start) and the console starts with every valid part of it, defaults for the rest. Any field can be overridden from the environment as ``GRAFT_<SECTION>__<FIELD>``, e.g.
-``GRAFT_APPEARANCE__THEME=graft-light`` or ``GRAFT_ROBOT__ROOTSTOCKS=false``; overrides are not
-written back. The console saves the file when the operator changes something it remembers (the
-theme, the synthesizer, rootstocks on/off).
+``<user config dir>/graft/config.toml`` (platformdirs). A missing file means the defaults. Any field
+can be overridden from the environment as ``GRAFT_<SECTION>__<FIELD>``, e.g.
+``GRAFT_APPEARANCE__THEME=graft-light`` or ``GRAFT_ROBOT__ROOTSTOCKS=false`` (``none``, ``null`` or
+an empty value: None); overrides are not written back. The console saves the file when the operator
+changes something it remembers (the theme, the synthesizer, rootstocks on/off).
+
+Reading is pydantic-settings' (the TOML file and the environment are its sources, with the prefix
+and the nested delimiter of :class:`Settings`' config), validated one field at a time: a file that
+cannot be read (not UTF-8, not TOML, nested beyond reason), a value that does not fit its field or
+an environment variable that does not is never a crash and never costs the other settings. Each is
+one line naming the file or the variable and the field (``Settings.problems``, shown by the console
+at start and by ``graft`` on stderr); that field keeps its default (or the file's value, when only
+the variable was wrong) and everything else applies.
 """
 
 from __future__ import annotations
 
-import json
 import os
 import tomllib
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
 import tomli_w
 from platformdirs import user_config_dir, user_data_dir
 from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError
+from pydantic.fields import FieldInfo
+from pydantic_settings import (
+    BaseSettings,
+    EnvSettingsSource,
+    PydanticBaseSettingsSource,
+    SettingsConfigDict,
+    TomlConfigSettingsSource,
+)
+from pydantic_settings.sources.utils import parse_env_vars
 
 ENV_PREFIX = "GRAFT_"
+ENV_NESTED_DELIMITER = "__"
+#: Environment values that mean None (compared lower-cased, after stripping blanks).
+_ENV_NONE = ("", "none", "null")
+_NONE_MARK = "null"
 
 
 class _Section(BaseModel):
@@ -105,14 +124,27 @@ class ExecutionSettings(_Section):
     """Wall-clock limit for one execution (None: the robot's default)."""
 
 
-class Settings(_Section):
-    """Everything the console remembers between sessions."""
+class Settings(BaseSettings):
+    """Everything the console remembers between sessions.
+
+    ``Settings(...)`` is a value: constructing one reads neither the file nor the environment (a
+    test or a command-line option builds exactly what it says); :func:`load_settings` reads both.
+    """
+
+    model_config = SettingsConfigDict(env_prefix=ENV_PREFIX, env_nested_delimiter=ENV_NESTED_DELIMITER,
+                                      env_parse_none_str=_NONE_MARK, case_sensitive=False, extra="ignore",
+                                      validate_assignment=True, use_attribute_docstrings=True)
 
     appearance: AppearanceSettings = Field(default_factory=AppearanceSettings)
+    """How the console looks: the theme and the tree view's node ids ([appearance])."""
     robot: RobotSettings = Field(default_factory=RobotSettings)
+    """Which robot the console reaches, spawned over stdio or over HTTP ([robot])."""
     synth: SynthSettings = Field(default_factory=SynthSettings)
+    """Which synthesizer writes the trees, and how often it may repair one ([synth])."""
     model: ModelSettings = Field(default_factory=ModelSettings)
+    """Time limits and retries of the model services (Claude, Ollama) ([model])."""
     execution: ExecutionSettings = Field(default_factory=ExecutionSettings)
+    """How a running tree is watched and how long it may run ([execution])."""
     keymap: dict[str, str] = Field(default_factory=dict)
     """Binding id -> keys, e.g. {"graft.cancel" = "ctrl+k"}; see the footer for the ids."""
     history_size: int = Field(default=200, ge=0)
@@ -121,8 +153,17 @@ class Settings(_Section):
 
     @property
     def problems(self) -> list[str]:
-        """What was wrong with the config file these settings were read from, one line each."""
+        """What was wrong with the config file or the environment these settings were read from,
+        one line each."""
         return self._problems
+
+    @classmethod
+    def settings_customise_sources(cls, settings_cls: type[BaseSettings], init_settings: PydanticBaseSettingsSource,
+                                   env_settings: PydanticBaseSettingsSource, dotenv_settings: PydanticBaseSettingsSource,
+                                   file_secret_settings: PydanticBaseSettingsSource) -> tuple[PydanticBaseSettingsSource, ...]:
+        """Construction reads only its arguments; the file and the environment are read by
+        :func:`load_settings`, which can then keep every valid field when one is wrong."""
+        return (init_settings,)
 
 
 def config_dir() -> Path:
@@ -141,28 +182,23 @@ def history_path() -> Path:
     return data_dir() / "history.txt"
 
 
-def load_settings(path: Path | None = None, environ: dict[str, str] | None = None) -> Settings:
-    """The file's valid settings (defaults for the rest), then environment overrides on top."""
+def load_settings(path: Path | None = None, environ: Mapping[str, str] | None = None) -> Settings:
+    """The file's valid settings (defaults for the rest), then the valid environment overrides on top."""
     path = path or config_path()
     problems: list[str] = []
-    raw = _read_toml(path, problems)
-    settings = _valid_parts(raw, path, problems)
-    settings = apply_env(settings, os.environ if environ is None else environ)
+    from_file = _read_toml(path, problems)
+    from_env = _read_env(os.environ if environ is None else environ, problems)
+    settings = _validated(from_file, from_env, path, problems)
     settings._problems = problems
     return settings
 
 
 def _read_toml(path: Path, problems: list[str]) -> dict[str, Any]:
-    """The file's TOML table; {} (and the reason, in ``problems``) when it cannot be read."""
+    """The file's table (pydantic-settings' TOML source); {} and the reason when it cannot be read."""
     try:
-        data = path.read_bytes()
-    except FileNotFoundError:
-        return {}
+        return TomlConfigSettingsSource(Settings, toml_file=path)()
     except OSError as exc:
         problems.append(f"{path}: cannot be read ({exc.strerror or exc}); using the defaults")
-        return {}
-    try:
-        return tomllib.loads(data.decode("utf-8"))
     except UnicodeDecodeError as exc:
         problems.append(f"{path}: not UTF-8 text (byte {exc.start}); using the defaults")
     except tomllib.TOMLDecodeError as exc:
@@ -172,61 +208,91 @@ def _read_toml(path: Path, problems: list[str]) -> dict[str, Any]:
     return {}
 
 
-def _valid_parts(raw: dict[str, Any], path: Path, problems: list[str]) -> Settings:
-    """Settings from every valid value of ``raw``; each invalid one is a problem and keeps its default."""
-    data: dict[str, Any] = {}
-    for name, field in Settings.model_fields.items():
-        if name not in raw:
-            continue
-        annotation = field.annotation
-        section = annotation if isinstance(annotation, type) and issubclass(annotation, _Section) else None
-        value = raw[name]
-        if section is None or not isinstance(value, dict):
-            if _valid(Settings, {name: value}, f"{path}: {name}", problems):
-                data[name] = value
-            continue
-        data[name] = {key: item for key, item in value.items()
-                      if key in section.model_fields and _valid(section, {key: item}, f"{path}: [{name}] {key}", problems)}
-    return Settings.model_validate(data)
+class _Environment(EnvSettingsSource):
+    """pydantic-settings' environment source over a given mapping, where a variable it cannot
+    parse (a section given as something other than JSON) is a problem instead of an exception
+    that would drop every other override."""
+
+    def __init__(self, environ: Mapping[str, str], problems: list[str]) -> None:
+        self._environ = {key: _NONE_MARK if value.strip().lower() in _ENV_NONE else value
+                         for key, value in environ.items() if key.upper().startswith(ENV_PREFIX)}
+        self._problems = problems
+        super().__init__(Settings)
+
+    def _load_env_vars(self) -> Mapping[str, str | None]:
+        return parse_env_vars(self._environ, self.case_sensitive, self.env_ignore_empty, self.env_parse_none_str)
+
+    def prepare_field_value(self, field_name: str, field: FieldInfo, value: Any, value_is_complex: bool) -> Any:
+        try:
+            return super().prepare_field_value(field_name, field, value, value_is_complex)
+        except ValueError as exc:
+            cause = exc.__cause__ or exc
+            name = _env_name((field_name,))
+            self._problems.append(f"{name}: not JSON for [{field_name}] ({cause}); ignored (or set one field: "
+                                  f"{name}{ENV_NESTED_DELIMITER}<FIELD>)")
+            return self.explode_env_vars(field_name, field, self.env_vars) or None
 
 
-def _valid(model: type[BaseModel], data: dict[str, Any], where: str, problems: list[str]) -> bool:
-    """True if ``data`` validates as ``model``; else the first reason is added to ``problems``."""
-    try:
-        model.model_validate(data)
-    except ValidationError as exc:
-        problems.append(f"{where}: {exc.errors()[0]['msg']}; using the default")
-        return False
-    return True
+def _read_env(environ: Mapping[str, str], problems: list[str]) -> dict[str, Any]:
+    """The GRAFT_… overrides as nested data, not yet validated."""
+    return _Environment(environ, problems)()
 
 
-def apply_env(settings: Settings, environ: dict[str, str] | Any) -> Settings:
-    """Apply GRAFT_<SECTION>__<FIELD> variables; a value that does not fit is ignored."""
-    data = settings.model_dump()
-    changed = False
-    for key, value in environ.items():
-        if not key.startswith(ENV_PREFIX) or "__" not in key:
-            continue
-        section, _, field = key[len(ENV_PREFIX):].lower().partition("__")
-        if section in data and isinstance(data[section], dict) and field in data[section]:
-            data[section][field] = _env_value(value)
-            changed = True
-    if not changed:
-        return settings
-    try:
-        return Settings.model_validate(data)
-    except ValidationError:
-        return settings
+def _validated(from_file: dict[str, Any], from_env: dict[str, Any], path: Path, problems: list[str]) -> Settings:
+    """Settings from the file, then the environment on top. Each value that does not validate is
+    taken out of its layer (said in ``problems``) and the rest is validated again, so one wrong
+    value costs only its own field; the file is checked on its own first, so a wrong value in it is
+    said even when a variable overrides it."""
+    _pruned({}, from_file, lambda loc: f"{path}: {_field_name(loc)}: {{msg}}; using the default", problems)
+    return _pruned(from_file, from_env, lambda loc: f"{_env_name(loc)}: {{msg}}; ignored", problems)
 
 
-def _env_value(value: str) -> Any:
-    lowered = value.strip().lower()
-    if lowered in ("", "none", "null"):
-        return None
-    try:
-        return json.loads(lowered if lowered in ("true", "false") else value)
-    except json.JSONDecodeError:
-        return value
+def _pruned(base: dict[str, Any], layer: dict[str, Any], describe: Callable[[tuple[str, ...]], str],
+            problems: list[str]) -> Settings:
+    """``layer`` over ``base`` (which validates on its own), less every value of ``layer`` that does not."""
+    while True:
+        try:
+            return Settings.model_validate(_merged(base, layer))
+        except ValidationError as exc:
+            errors = exc.errors()
+        taken = [(loc, error["msg"]) for error in errors
+                 if (loc := _take_out(layer, tuple(str(part) for part in error["loc"]))) is not None]
+        if not taken:  # nothing left to take out: cannot happen with these models, but never loop
+            problems.append(f"the settings do not validate ({errors[0]['msg']}); using the defaults")
+            return Settings()
+        problems.extend(describe(loc).format(msg=msg) for loc, msg in taken)
+
+
+def _merged(base: dict[str, Any], top: dict[str, Any]) -> dict[str, Any]:
+    """``base`` with ``top`` laid over it, table by table."""
+    merged = dict(base)
+    for key, value in top.items():
+        merged[key] = _merged(merged[key], value) if isinstance(value, dict) and isinstance(merged.get(key), dict) else value
+    return merged
+
+
+def _take_out(data: dict[str, Any], loc: tuple[str, ...]) -> tuple[str, ...] | None:
+    """Remove the value at the longest prefix of ``loc`` that ``data`` holds; its path, or None
+    when ``data`` holds none of it (the value came from the other layer)."""
+    node: Any = data
+    for depth, key in enumerate(loc):
+        if not isinstance(node, dict) or key not in node:
+            return None
+        if depth == len(loc) - 1 or not isinstance(node[key], dict):  # the value, or a table of the wrong shape
+            del node[key]
+            return loc[:depth + 1]
+        node = node[key]
+    return None
+
+
+def _field_name(loc: tuple[str, ...]) -> str:
+    """How a field is named in the file: ``[synth] max_retries``, or ``history_size`` at the top."""
+    return f"[{loc[0]}] {'.'.join(loc[1:])}" if len(loc) > 1 else loc[0]
+
+
+def _env_name(loc: tuple[str, ...]) -> str:
+    """The variable that sets a field: ``GRAFT_SYNTH__MAX_RETRIES``."""
+    return ENV_PREFIX + ENV_NESTED_DELIMITER.join(loc).upper()
 
 
 def save_settings(settings: Settings, path: Path | None = None) -> Path:
