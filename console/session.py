@@ -12,6 +12,7 @@ open and every caller just sends requests through it; closing or reconnecting is
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import json
 import os
 import sys
@@ -28,6 +29,7 @@ from mcp.client.streamable_http import streamable_http_client
 from mcp.shared.exceptions import MCPError
 from pydantic import BaseModel, Field
 
+from console.backoff import Backoff
 from console.contract_view import ContractView
 
 #: Contract tools and what each contributes to the ContractView.
@@ -111,8 +113,12 @@ class RobotSession:
     """A warm session. Use ``async with RobotSession(target) as robot:`` or start()/close()."""
 
     def __init__(self, target: RobotTarget | None = None, on_event: EventSink | None = None,
-                 connect_timeout_s: float = 30.0, errlog: TextIO | None = None) -> None:
+                 connect_timeout_s: float = 30.0, errlog: TextIO | None = None,
+                 reconnect_backoff: Backoff | None = None) -> None:
         self.target = target or RobotTarget()
+        #: The waits between reconnect tries while the server is down (restarted by a connection
+        #: that holds): from 0.5 s, doubling, at most 10 s, jittered.
+        self.reconnect_backoff = reconnect_backoff or Backoff(first_s=0.5, max_s=10.0)
         #: Where a spawned server's stderr goes (a file for the console, so its logging cannot
         #: write over the screen); None: this process's stderr.
         self.errlog = errlog
@@ -210,6 +216,7 @@ class RobotSession:
                     self.on_event("connected" if attempt == 0 else "reconnected",
                                   {"target": self.target.describe(), "attempt": attempt})
                     self._ready.set()
+                    self.reconnect_backoff.reset()
                     attempt += 1
                     await _first_of(self._stop.wait(), self._drop.wait())
             except Exception as exc:  # noqa: BLE001 - a failed connection is reported, then retried
@@ -230,7 +237,12 @@ class RobotSession:
                     self.on_event("disconnected", {"target": self.target.describe()})
             if not self._stop.is_set():
                 self._ready.clear()
-                await asyncio.sleep(0.5)  # do not spin while the server is down
+                await self._pause(self.reconnect_backoff.next_wait())  # do not hammer a server that is down
+
+    async def _pause(self, seconds: float) -> None:
+        """Wait before the next connection try; close() ends the wait at once."""
+        with contextlib.suppress(TimeoutError):
+            await asyncio.wait_for(self._stop.wait(), timeout=seconds)
 
     async def reconnect(self) -> None:
         """Drop the current connection and wait for the owner task to make a fresh one."""

@@ -26,6 +26,7 @@ from typing import Any, Literal, TypeVar
 import yaml
 from pydantic import BaseModel
 
+from console.backoff import backoff_s as jittered_backoff_s
 from console.settings import ModelSettings
 
 T = TypeVar("T")
@@ -96,8 +97,7 @@ def retry_line(service: str, trouble: str, wait_s: float, attempt: int, attempts
 def backoff_s(retry: int, policy: ModelSettings, rng: random.Random | None = None) -> float:
     """The wait before retry number ``retry`` (1, 2, ...): exponential, capped, with full jitter
     over its upper half so that many clients do not come back at the same moment."""
-    ceiling = min(policy.backoff_s * (2 ** (retry - 1)), policy.backoff_max_s)
-    return ceiling * (0.5 + 0.5 * (rng or random).random())
+    return jittered_backoff_s(retry, policy.backoff_s, policy.backoff_max_s, rng)
 
 
 def wait_before_retry(trouble: ServiceTrouble, retry: int, policy: ModelSettings) -> float:
