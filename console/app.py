@@ -12,7 +12,6 @@ only the operator's Execute starts ``execute_bt``.
 from __future__ import annotations
 
 import asyncio
-import json
 import os
 import queue
 import threading
@@ -37,7 +36,7 @@ from console.screens.contract import ContractScreen
 from console.screens.edit import EditScreen
 from console.screens.main import MainScreen
 from console.screens.replay import ReplayScreen
-from console.session import ConnectionRefused, RobotError, RobotSession, RobotTarget
+from console.session import ConnectionRefused, Progress, RobotError, RobotSession, RobotTarget
 from console.settings import Settings, data_dir, load_history, load_settings, save_history, save_settings
 from console.summary import runs_until_stopped, summarize, until_stopped_line
 from console.textual_fixes import install as install_textual_fixes
@@ -497,19 +496,16 @@ class GraftApp(App[None]):
         if not after:
             await self.refresh_world()
 
-    async def _progress(self, value: float, total: float | None, message: str | None) -> None:
+    async def _progress(self, progress: Progress) -> None:
         """An MCP progress notification: one tick snapshot, straight into the tree view.
 
         Only a tick that changed a node's status is an event (shown and logged): a robot driving
         for a minute sends a thousand ticks that change nothing, and those are neither drawn nor
         written (the log keeps what the operator saw; replay caps the quiet stretch between)."""
-        if not message:
+        snapshot = progress.snapshot
+        if not snapshot:
             return
         started = time.perf_counter()
-        try:
-            snapshot = json.loads(message)
-        except json.JSONDecodeError:
-            return
         statuses = snapshot.get("statuses") or {}
         if not statuses:
             return

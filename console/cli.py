@@ -30,7 +30,7 @@ from console.log import LogUnwritable, SessionLog, sessions_dir
 
 if TYPE_CHECKING:
     from console.agent.loop import AgentOutcome
-    from console.session import RobotSession, RobotTarget
+    from console.session import Progress, RobotSession, RobotTarget
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_REFUSED, EXIT_NEVER_VALID, EXIT_DECLINED = 0, 1, 2, 3, 4, 5
 EXIT_UNFINISHED, EXIT_MODEL = 6, 7
@@ -525,14 +525,9 @@ def _confirm(out: Console, err: Console) -> bool:
 async def _execute(session: RobotSession, outcome: AgentOutcome, args: argparse.Namespace, emit: Any) -> dict[str, Any]:
     """Execute the validated tree; every progress snapshot becomes a ``tick`` event."""
 
-    async def progress(value: float, total: float | None, message: str | None) -> None:
-        if not message:
-            return
-        try:
-            snapshot = json.loads(message)
-        except json.JSONDecodeError:
-            return
-        emit("tick", snapshot)
+    async def progress(update: Progress) -> None:
+        if update.snapshot:
+            emit("tick", update.snapshot)
 
     arguments: dict[str, Any] = {"tree_id": outcome.tree_id}
     if args.timeout is not None:

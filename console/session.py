@@ -19,6 +19,7 @@ import sys
 import time
 import uuid
 from collections.abc import Awaitable, Callable
+from dataclasses import dataclass
 from typing import Any, Literal, TextIO
 
 import anyio
@@ -27,6 +28,7 @@ from mcp import Client
 from mcp.client.stdio import StdioServerParameters, stdio_client
 from mcp.client.streamable_http import streamable_http_client
 from mcp.shared.exceptions import MCPError
+from mcp_types import ProgressNotification
 from pydantic import BaseModel, Field
 
 from console.backoff import Backoff
@@ -43,7 +45,22 @@ CONTRACT_TOOLS = ("get_skill_library", "get_bt_operators", "get_rootstocks", "ge
 IDEMPOTENT_TOOLS = frozenset(CONTRACT_TOOLS) | {"validate_bt", "get_world_state", "get_execution_status",
                                                 "instantiate_rootstock"}
 
-ProgressCallback = Callable[[float, float | None, str | None], Awaitable[None]]
+#: The progress ``_meta`` key under which the robot puts an execution tick's structured snapshot
+#: (the server's protocol): {execution_id, tree_id, tick, elapsed_ms, full, statuses, blackboard}.
+SNAPSHOT_META_KEY = "graft/execution"
+
+
+@dataclass(frozen=True, slots=True)
+class Progress:
+    """One progress notification of a call: the robot's line in plain words, and the tick's
+    structured snapshot when the call runs a tree (None for a notification without one)."""
+
+    value: float
+    message: str | None = None
+    snapshot: dict[str, Any] | None = None
+
+
+ProgressCallback = Callable[[Progress], Awaitable[None]]
 EventSink = Callable[[str, dict[str, Any]], None]
 
 
@@ -141,6 +158,8 @@ class RobotSession:
         self.refused: ConnectionRefused | None = None
         self._http_status: int | None = None
         self._reconnect_lock = asyncio.Lock()
+        #: Progress token -> the callback of the call that asked for it (see _call_once).
+        self._progress: dict[str, ProgressCallback] = {}
 
     # --- lifecycle -----------------------------------------------------------------------
 
@@ -188,13 +207,27 @@ class RobotSession:
             headers = {"Authorization": f"Bearer {self.target.token}"} if self.target.token else {}
             http = httpx2.AsyncClient(headers=headers, timeout=httpx2.Timeout(30.0, read=300.0),
                                       event_hooks={"response": [self._seen_response]})
-            return Client(streamable_http_client(self.target.url, http_client=http), cache=None)
+            return Client(streamable_http_client(self.target.url, http_client=http), cache=None,
+                          message_handler=self._on_message)
         command = self.target.server_command()
         params = StdioServerParameters(command=command[0], args=command[1:],
                                        env={"PYTHONUNBUFFERED": "1", **_passthrough_env()})
         if self.errlog is not None:
-            return Client(stdio_client(params, errlog=self.errlog), cache=None)
-        return Client(params, cache=None)
+            return Client(stdio_client(params, errlog=self.errlog), cache=None, message_handler=self._on_message)
+        return Client(params, cache=None, message_handler=self._on_message)
+
+    async def _on_message(self, message: Any) -> None:
+        """A notification from the robot: a progress notification goes to the call that asked for
+        it, with the snapshot from its ``_meta`` (the SDK's progress callback sees only the words)."""
+        if not isinstance(message, ProgressNotification):
+            return
+        params = message.params
+        callback = self._progress.get(str(params.progress_token))
+        if callback is None:
+            return
+        snapshot = (params.meta or {}).get(SNAPSHOT_META_KEY)
+        await callback(Progress(value=params.progress, message=params.message,
+                                snapshot=snapshot if isinstance(snapshot, dict) else None))
 
     async def _seen_response(self, response: Any) -> None:
         """Every HTTP response: the MCP client turns a refusal into a bare "error response", so
@@ -288,9 +321,14 @@ class RobotSession:
             await self._wait_ready()
         client = self._client
         assert client is not None
+        meta: dict[str, Any] = {SESSION_META_KEY: self.session_id}
+        if progress is not None:
+            # This call's own progress token, so its notifications (with their _meta) reach it
+            # through _on_message; the SDK would mint one only for a callback of words.
+            token = meta["progressToken"] = f"graft-progress-{uuid.uuid4().hex}"
+            self._progress[token] = progress
         try:
-            result = await client.call_tool(tool, arguments or {}, read_timeout_seconds=timeout_s,
-                                            progress_callback=progress, meta={SESSION_META_KEY: self.session_id})
+            result = await client.call_tool(tool, arguments or {}, read_timeout_seconds=timeout_s, meta=meta)
         except (anyio.ClosedResourceError, anyio.BrokenResourceError, anyio.EndOfStream, ConnectionError,
                 httpx2.TransportError) as exc:
             self._mark_dropped()
@@ -300,6 +338,9 @@ class RobotSession:
                 self._mark_dropped()
                 raise ConnectionLost(f"lost the connection to the robot during {tool}: {exc}") from exc
             raise RobotError(f"{tool}: {exc}") from exc
+        finally:
+            if progress is not None:
+                self._progress.pop(meta["progressToken"], None)
         text = " ".join(getattr(block, "text", "") for block in result.content).strip()
         if result.is_error:
             raise RobotError(text or f"{tool} failed")

@@ -33,12 +33,19 @@ def _contracts_dir() -> Path:
 
 CONTRACTS_DIR = _contracts_dir()
 
+#: The tree formats a robot may read (robot.formats.FORMATS has a parser for each).
+TreeFormat = Literal["json", "xml"]
 ParamType = Literal["string", "number", "integer", "bool", "pose", "path"]
 FieldType = Literal["bool", "integer", "number", "string", "any"]
 SlotType = Literal["string", "bool", "string_list", "integer", "number"]
 VocabClass = Literal["room", "location", "spawn", "object", "category", "hallway", "waypoint", "detection_class"]
 ValueSource = Literal["literal", "blackboard"]
 OperatorKind = Literal["composite", "decorator", "condition", "action"]
+#: A literal a contract names as an allowed value: a JSON scalar (typed, so a client's schema says
+#: which JSON types may appear instead of leaving the value open).
+ContractScalar = str | bool | int | float
+#: A default a contract documents: a scalar, or a list of names (a string_list slot).
+ContractDefault = ContractScalar | list[str]
 
 
 class _Model(BaseModel):
@@ -53,10 +60,11 @@ class ParamSpec(_Model):
     description: str = ""
     vocabulary: list[VocabClass] = Field(default_factory=list)
     sources: list[ValueSource] = Field(default_factory=lambda: ["literal", "blackboard"])
-    enum: list[Any] | None = Field(default=None, description="The only values allowed (bad_value otherwise).")
+    enum: list[ContractScalar] | None = Field(default=None, description="The only values allowed (bad_value otherwise).")
     minimum: float | None = Field(default=None, description="Smallest number allowed (safety bounds: speeds, distances).")
     maximum: float | None = Field(default=None, description="Largest number allowed.")
-    default: Any = Field(default=None, description="What the skill uses when the parameter is omitted (documentation).")
+    default: ContractDefault | None = Field(default=None, description=(
+        "What the skill uses when the parameter is omitted (documentation)."))
     aliases: list[str] = Field(default_factory=list, description=(
         "Former or other names of this parameter: accepted in a tree, renamed to this one with a "
         "renamed_param warning, so trees written against an older contract keep working."))
@@ -111,8 +119,8 @@ class FieldSpec(_Model):
 
     type: FieldType
     required: bool = False
-    default: Any = None
-    enum: list[Any] | None = None
+    default: ContractDefault | None = None
+    enum: list[ContractScalar] | None = None
     minimum: float | None = None
     maximum: float | None = None
     description: str = ""
@@ -139,7 +147,7 @@ class SlotSpec(_Model):
 
     type: SlotType
     required: bool = False
-    default: Any = None
+    default: ContractDefault | None = None
     vocabulary: list[VocabClass] = Field(default_factory=list)
     enum: list[str] | None = None
     min_items: int = 0
@@ -164,7 +172,7 @@ class Contract(_Model):
     robot: str
     title: str
     description: str
-    format: Literal["json", "xml"]
+    format: TreeFormat
     world: str | None = None
     limits: Limits = Field(default_factory=Limits)
     aliases: dict[str, str] = Field(default_factory=dict)

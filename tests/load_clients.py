@@ -9,7 +9,6 @@ progress notifications.
 
 from __future__ import annotations
 
-import json
 import os
 import random
 import secrets
@@ -215,7 +214,8 @@ async def run_load(url: str, token: str, clients: int = 50, rounds: int | None =
                 async def on_progress(value: float, total: float | None, message: str | None) -> None:
                     report.progress += 1
                     executing.set()
-                    json.loads(message or "{}")
+                    if not message:  # every tick says in words what runs
+                        raise ValueError(f"progress notification {value} without a message")
 
                 result = await client.call_tool("execute_bt", {"tree_id": verdict["tree_id"]}, progress_callback=on_progress)
                 report.execution = result.structured_content if not result.is_error else {"status": "tool error",

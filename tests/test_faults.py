@@ -28,13 +28,14 @@ import pytest
 from mcp import Client
 
 from console.log import SessionLog, read_events
-from console.session import ConnectionLost, RobotError, RobotSession, RobotTarget
+from console.session import ConnectionLost, Progress, RobotError, RobotSession, RobotTarget
 from robot.backends.base import ThreadSkillHandle
 from robot.backends.pyrobosim import PyRoboSimBackend
 from robot.gate import Gate
 from robot.runtime import Execution
 from robot.server import create_server
 from tests.polling import process_gone, wait_for
+from tests.progress_log import ProgressLog, progress_client
 from tests.test_server import FAR_AND_BACK, call, robot_at_rest, structured, validated_id
 from tests.trees import act, deco, par, pick_from, seq, tree
 
@@ -138,13 +139,10 @@ async def test_a_skill_that_raises_ends_the_execution_with_error_and_the_server_
     backend = RaisingGripperBackend()
     caplog.set_level(logging.INFO, logger="graft.server")
     try:
-        async with Client(create_server(backend=backend)) as client:
-            ticks: list[dict[str, Any]] = []
-
-            async def on_progress(value: float, total: float | None, message: str | None) -> None:
-                ticks.append(json.loads(message or "{}"))
-
-            sent = structured(await client.call_tool("send_to_robot", {"bt": PICK_BREAD}, progress_callback=on_progress))
+        log = ProgressLog()
+        async with progress_client(create_server(backend=backend), log) as client:
+            sent = structured(await client.call_tool("send_to_robot", {"bt": PICK_BREAD}, progress_callback=log.callback))
+            ticks = log.snapshots
             run = sent["execution"]
             assert run["status"] == "ERROR" and "gripper driver crashed" in run["message"]
             assert run["statuses"]["root/0"] == "SUCCESS" and run["statuses"]["root/1"] == "SUCCESS"
@@ -253,17 +251,12 @@ async def test_skills_that_fail_n_times_are_retried_up_to_the_decorator_count(
         fail: dict[str, int], expected: str) -> None:
     backend = CountingBackend()
     try:
-        async with Client(create_server(backend=backend)) as client:
+        log = ProgressLog()
+        async with progress_client(create_server(backend=backend), log) as client:
             await call(client, "reset_world", variant={"fail": fail})
             backend.starts.clear()
-            pick_states: list[str] = []
-
-            async def on_progress(value: float, total: float | None, message: str | None) -> None:
-                state = json.loads(message or "{}")["statuses"].get("root/2/0")
-                if state:
-                    pick_states.append(state)
-
-            sent = structured(await client.call_tool("send_to_robot", {"bt": RETRIED_PICK}, progress_callback=on_progress))
+            sent = structured(await client.call_tool("send_to_robot", {"bt": RETRIED_PICK}, progress_callback=log.callback))
+            pick_states = [state for snapshot in log.snapshots if (state := snapshot["statuses"].get("root/2/0"))]
             run = sent["execution"]
             assert run["status"] == expected, run["message"]
             world = run["world_after"]
@@ -441,9 +434,9 @@ async def test_a_server_killed_mid_execution_is_reported_and_the_session_reconne
             assert verdict["valid"]
             ticked = asyncio.Event()
 
-            async def on_progress(value: float, total: float | None, message: str | None) -> None:
-                on_event("tick", json.loads(message or "{}"))
-                if value >= 5:
+            async def on_progress(progress: Progress) -> None:
+                on_event("tick", progress.snapshot or {})
+                if progress.value >= 5:
                     ticked.set()
 
             execute = asyncio.create_task(session.call("execute_bt", {"tree_id": verdict["tree_id"]}, progress=on_progress))

@@ -91,10 +91,12 @@ def test_wheel_lists_the_runtime_data(wheel: Path) -> None:
     expected |= {f"console/themes/{p.name}" for p in (ROOT / "themes").glob("*.toml")}
     expected |= {p.relative_to(ROOT).as_posix() for p in (ROOT / "console" / "styles").glob("*.tcss")}
     expected |= {p.relative_to(ROOT).as_posix() for p in (ROOT / "console" / "agent").glob("*.yaml")}
+    expected |= {p.relative_to(ROOT).as_posix() for p in (ROOT / "robot" / "server").glob("*.yaml")}
     assert {"robot/contracts/pyrobosim/contract.yaml", "robot/contracts/pyrobosim/skills.yaml",
             "robot/contracts/panther/contract.yaml", "robot/contracts/panther/world.yaml",
             "robot/contracts/panther/scenarios/quiet.yaml", "console/themes/graft-dark.toml",
-            "console/themes/graft-light.toml", "console/styles/app.tcss", "console/agent/prompts.yaml"} <= expected
+            "console/themes/graft-light.toml", "console/styles/app.tcss", "console/agent/prompts.yaml",
+            "robot/server/prompts.yaml"} <= expected
     assert sorted(expected - names) == []
 
 
@@ -115,6 +117,7 @@ from robot.contract import CONTRACTS_DIR, available_robots, load_contract
 from robot.backends.panther import DEFAULT_WORLD, SCENARIO_DIR, PantherBackend, Scenario, scenario_names
 from console.app import THEMES_DIR, GraftApp, load_themes
 from console.settings import Settings
+from robot.server.app import PROMPTS_FILE, load_prompts
 from textual.css.stylesheet import Stylesheet
 
 contracts = {name: sorted(load_contract(name).skills) for name in available_robots()}
@@ -129,6 +132,7 @@ print(json.dumps({
     "contracts_dir": str(CONTRACTS_DIR), "themes_dir": str(THEMES_DIR), "world": str(DEFAULT_WORLD),
     "css": [str(p) for p in app.css_path], "rules": len(styles.rules),
     "contracts": contracts, "scenarios": scenarios, "themes": [t.name for t in load_themes()],
+    "prompts_file": str(PROMPTS_FILE), "prompts": sorted(load_prompts()),
     "modules": sorted({m.__file__ for n, m in list(sys.modules.items())
                        if n.split(".")[0] in ours and getattr(m, "__file__", None)}),
     "finders": [getattr(f, "__name__", type(f).__name__) for f in sys.meta_path],
@@ -152,6 +156,8 @@ def test_unpacked_wheel_loads_contracts_themes_and_styles(unpacked: Path, work: 
     assert "navigate" in found["contracts"]["pyrobosim"] and "Navigate" in found["contracts"]["panther"]
     assert found["scenarios"] == sorted(p.stem for p in (ROOT / "contracts" / "panther" / "scenarios").glob("*.yaml"))
     assert {"graft-dark", "graft-light"} <= set(found["themes"])
+    assert Path(found["prompts_file"]) == unpacked / "robot" / "server" / "prompts.yaml"
+    assert found["prompts"] == ["synthesize_bt"]
 
 
 @pytest.mark.parametrize(("robot", "example"), [("pyrobosim", "pyrobosim/search_pick_return.json"),

@@ -17,6 +17,7 @@ from mcp import Client
 
 from robot.backends.pyrobosim import PyRoboSimBackend
 from robot.server import create_server
+from tests.progress_log import ProgressLog, progress_client
 from tests.trees import act, cond, deco, pick_from, sel, seq, tree
 
 TOOLS = {"get_skill_library", "get_bt_operators", "get_rootstocks", "get_world_vocabulary", "validate_bt",
@@ -221,24 +222,23 @@ async def test_execute_refuses_an_id_this_server_never_issued(backend: PyRoboSim
 
 
 async def test_a_detect_gated_pick_runs_and_streams_one_progress_per_tick(backend: PyRoboSimBackend) -> None:
-    async with Client(create_server(backend=backend)) as client:
+    log = ProgressLog()
+    async with progress_client(create_server(backend=backend), log) as client:
         tree_id = await validated_id(client, PICK_BREAD)
-        progress: list[tuple[float, dict[str, Any]]] = []
-
-        async def on_progress(value: float, total: float | None, message: str | None) -> None:
-            progress.append((value, json.loads(message or "{}")))
-
-        result = structured(await client.call_tool("execute_bt", {"tree_id": tree_id}, progress_callback=on_progress))
+        result = structured(await client.call_tool("execute_bt", {"tree_id": tree_id}, progress_callback=log.callback))
         assert result["status"] == "SUCCESS", result["message"]
         assert result["tree_id"] == tree_id and result["ticks"] >= 1
         assert result["world_before"]["held_category"] is None
         assert result["world_after"]["held_category"] == "bread"
         assert result["statuses"] == {"root": "SUCCESS", "root/0": "SUCCESS", "root/1": "SUCCESS", "root/2": "SUCCESS"}
 
-        assert progress, "no progress notifications"
-        values = [value for value, _ in progress]
+        assert log.ticks, "no progress notifications"
+        values = [tick.value for tick in log.ticks]
         assert values == sorted(values) and len(set(values)) == len(values)
-        first, last = progress[0][1], progress[-1][1]
+        assert log.words == [tick.message for tick in log.ticks], "the SDK's callback gets the same words"
+        assert log.words[0] == "navigate target_location=pantry: RUNNING, 0/4 nodes done", log.words
+        assert log.words[-1].endswith(": SUCCESS, 4/4 nodes done"), log.words
+        first, last = log.snapshots[0], log.snapshots[-1]
         assert first["full"] is True and set(first["statuses"]) == {"root", "root/0", "root/1", "root/2"}
         assert first["execution_id"] == result["execution_id"] and first["tree_id"] == tree_id
         assert last["tick"] == result["ticks"] and last["statuses"].get("root") == "SUCCESS"
@@ -248,21 +248,20 @@ async def test_a_detect_gated_pick_runs_and_streams_one_progress_per_tick(backen
 
 
 async def test_blackboard_outputs_are_streamed_and_reported(backend: PyRoboSimBackend) -> None:
-    async with Client(create_server(backend=backend)) as client:
+    log = ProgressLog()
+    async with progress_client(create_server(backend=backend), log) as client:
         bt = tree(seq(act("navigate", target_location="pantry"),
                       act("detect", object="bread", outputs={"detected_categories": "seen"}),
                       cond("seen", "contains", "bread"), act("pick", object="bread")))
-        seen: dict[str, Any] = {}
-
-        async def on_progress(value: float, total: float | None, message: str | None) -> None:
-            seen.update(json.loads(message or "{}")["blackboard"])
-
         verdict = await call(client, "send_to_robot", bt=bt)
         assert verdict["executed"] and verdict["execution"]["status"] == "SUCCESS"
         assert verdict["execution"]["blackboard"]["seen"] == ["bread"]
         tree_id = verdict["validation"]["tree_id"]
         await call(client, "reset_world")
-        await client.call_tool("execute_bt", {"tree_id": tree_id}, progress_callback=on_progress)
+        await client.call_tool("execute_bt", {"tree_id": tree_id}, progress_callback=log.callback)
+        seen: dict[str, Any] = {}
+        for snapshot in log.snapshots:
+            seen.update(snapshot["blackboard"])
         assert seen["seen"] == ["bread"]
 
 

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import signal
 import subprocess
 import sys
@@ -14,6 +13,7 @@ import anyio
 from mcp import Client
 from mcp.client.stdio import StdioServerParameters, stdio_client
 
+from tests.progress_log import ProgressLog
 from tests.test_server import FAR_AND_BACK, PICK_BREAD, TOOLS, error_text, structured
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -29,8 +29,9 @@ async def call(client: Client, tool: str, **arguments: Any) -> dict[str, Any]:
 
 
 async def test_every_tool_over_stdio_and_a_detect_gated_pick(tmp_path: Path) -> None:
+    log = ProgressLog()
     with (tmp_path / "stderr.log").open("w") as errlog:
-        async with Client(stdio_client(serve_params(), errlog=errlog), cache=None) as client:
+        async with Client(stdio_client(serve_params(), errlog=errlog), cache=None, message_handler=log.handle) as client:
             assert {t.name for t in (await client.list_tools()).tools} == TOOLS
             assert "validate_bt" in (client.instructions or "")
             assert (await call(client, "get_skill_library"))["skills"]["pick"]
@@ -44,15 +45,12 @@ async def test_every_tool_over_stdio_and_a_detect_gated_pick(tmp_path: Path) -> 
             verdict = await call(client, "validate_bt", bt=filled["tree"])
             assert verdict["valid"] and verdict["attempt"] == 1
 
-            progress: list[dict[str, Any]] = []
-
-            async def on_progress(value: float, total: float | None, message: str | None) -> None:
-                progress.append(json.loads(message or "{}"))
-
             result = structured(await client.call_tool("execute_bt", {"tree_id": verdict["tree_id"]},
-                                                       progress_callback=on_progress))
+                                                       progress_callback=log.callback))
             assert result["status"] == "SUCCESS" and result["world_after"]["held_category"] == "bread"
+            progress = log.snapshots
             assert progress and progress[0]["full"] and "root/0" in progress[0]["statuses"]
+            assert log.words and log.words == [tick.message for tick in log.ticks] and "RUNNING" in log.words[0]
             assert (await call(client, "get_execution_status"))["last_result"]["status"] == "SUCCESS"
 
             reset = await call(client, "reset_world", variant={"move": {"bread": "table"}})

@@ -6,21 +6,26 @@ HTTP, and tests connect the SDK's in-memory client to it. The robot is the autho
 only if this server's gate validated it and issued its ``tree_id``.
 """
 
+import importlib.metadata
+import inspect
 import json
 import logging
 from collections.abc import AsyncIterator, Callable
 from contextlib import asynccontextmanager
 from dataclasses import dataclass
-from typing import Annotated, Any
+from functools import cache
+from pathlib import Path
+from typing import Annotated, Any, TypeVar
 
 import anyio
+import yaml
 from mcp.server.mcpserver import Context, MCPServer
 from mcp.server.mcpserver.exceptions import ResourceError, ToolError
 from mcp_types import ToolAnnotations
-from pydantic import Field
+from pydantic import BaseModel, Field
 
 from robot.backends.base import RobotBackend
-from robot.contract import Contract, load_contract
+from robot.contract import Contract, TreeFormat, load_contract
 from robot.formats import FORMATS, btcpp_xml, json_spec
 from robot.gate import COMPARISONS, Gate, Verdict
 from robot.ir import Action, Composite, Decorator, Node, Tree
@@ -41,6 +46,7 @@ from robot.server.models import (
     ValidationResult,
     Vocabulary,
 )
+from robot.server.progress import progress_sink
 from robot.server.state import ServerSettings, ServerState
 from robot.world import WorldGeometry, WorldState, WorldVariant
 
@@ -93,7 +99,7 @@ FORMAT_GUIDES = {"json": FORMAT_GUIDE, "xml": XML_FORMAT_GUIDE}
 
 BtInput = Annotated[str | dict[str, Any], Field(description=(
     "The tree: text in the robot's format (PyTrees JSON, or BT.CPP v4 XML for an xml robot), or a JSON object."))]
-FormatInput = Annotated[str | None, Field(description=(
+FormatInput = Annotated[TreeFormat | None, Field(description=(
     f"Tree format, one of {', '.join(sorted(FORMATS))}; default: the robot's own (get_skill_library.format)."))]
 SlotsInput = Annotated[dict[str, Any] | None,
                        Field(description='Slot values, e.g. {"object": "bread", "src_loc": "pantry"}.')]
@@ -168,6 +174,7 @@ def create_server(robot: str = "pyrobosim", world: str | None = None, rootstocks
 
     server: MCPServer[ServerState] = MCPServer(
         "graft",
+        version=package_version(),
         title=f"Graft robot: {contract.title}",
         description="Contract-grounded behavior-tree synthesis: the robot's contract, validation gate and runtime.",
         instructions=INSTRUCTIONS.format(
@@ -175,12 +182,24 @@ def create_server(robot: str = "pyrobosim", world: str | None = None, rootstocks
             attempts=f" (at most {max_attempts} per session)" if max_attempts else ""),
         lifespan=lifespan,
         log_level="WARNING",  # only used by the SDK's basicConfig, a no-op once graft serve configured logging
+        # Nothing here changes while a client is connected (the tools, prompts and resources are
+        # fixed, the live parts are read on each call), so no subscriptions are offered.
+        subscriptions=False,
     )
     _add_contract_tools(server)
     _add_gate_tools(server)
     _add_runtime_tools(server)
     _add_resources(server, contract, settings, published)
+    _add_prompts(server)
     return server
+
+
+def package_version() -> str:
+    """The installed graft's version (the one ``graft --version`` prints), for ``serverInfo``."""
+    try:
+        return importlib.metadata.version("graft")
+    except importlib.metadata.PackageNotFoundError:  # run from a checkout that was never installed
+        return "0+unknown"
 
 
 def _state(ctx: Context) -> ServerState:
@@ -194,7 +213,27 @@ def _session_key(ctx: Context) -> str:
     return state.sessions.key_for(ctx.request_context)
 
 
+#: A tool that changes nothing: the contract, the world as it is, a filled template.
 READ_ONLY = ToolAnnotations(read_only_hint=True, open_world_hint=False)
+#: Runs a tree on the robot: it moves, picks and places in its world, and the result depends on that world.
+RUNS_THE_ROBOT = ToolAnnotations(read_only_hint=False, destructive_hint=True, idempotent_hint=False,
+                                 open_world_hint=True)
+
+ToolFn = TypeVar("ToolFn", bound=Callable[..., Any])
+
+
+def tool_description(fn: Callable[..., Any]) -> str:
+    """A tool's docstring as a client shows it: no indentation, each paragraph on one line."""
+    paragraphs = inspect.cleandoc(fn.__doc__ or "").split("\n\n")
+    return "\n\n".join(" ".join(line.strip() for line in paragraph.splitlines()) for paragraph in paragraphs)
+
+
+def _tool(server: MCPServer[ServerState], title: str, annotations: ToolAnnotations) -> Callable[[ToolFn], ToolFn]:
+    """Register a tool with its title, its hints and its docstring as the description."""
+    def register(fn: ToolFn) -> ToolFn:
+        return server.tool(title=title, description=tool_description(fn), annotations=annotations)(fn)
+
+    return register
 
 
 # --- contract ------------------------------------------------------------------------------
@@ -224,7 +263,7 @@ def _fill_cache(state: ServerState) -> None:
 
 
 def _add_contract_tools(server: MCPServer[ServerState]) -> None:
-    @server.tool(annotations=READ_ONLY)
+    @_tool(server, "Skill library", READ_ONLY)
     def get_skill_library(ctx: Context) -> SkillLibrary:
         """The robot's skill library: every skill an action node may name, with its typed
         parameters (which world-vocabulary class a string must come from, literal or blackboard
@@ -232,7 +271,7 @@ def _add_contract_tools(server: MCPServer[ServerState]) -> None:
         Read this first; a tree may use nothing else."""
         return _state(ctx).cache["skills"]
 
-    @server.tool(annotations=READ_ONLY)
+    @_tool(server, "BT operators", READ_ONLY)
     def get_bt_operators(ctx: Context) -> OperatorLibrary:
         """The behavior-tree operators this robot permits (composites such as sequence and
         selector, decorators such as retry and timeout, the condition and action leaves), their
@@ -240,7 +279,7 @@ def _add_contract_tools(server: MCPServer[ServerState]) -> None:
         Operators not listed are refused by the gate."""
         return _state(ctx).cache["operators"]
 
-    @server.tool(annotations=READ_ONLY)
+    @_tool(server, "Rootstocks (BT templates)", READ_ONLY)
     def get_rootstocks(ctx: Context) -> RootstockLibrary:
         """Rootstocks: BT templates for recurring task structures (detect-gated pick, search over
         candidate locations, ...), each with typed slots, when to use it and the mistake it
@@ -248,7 +287,7 @@ def _add_contract_tools(server: MCPServer[ServerState]) -> None:
         rootstocks (--no-rootstocks)."""
         return _state(ctx).cache["rootstocks"]
 
-    @server.tool(annotations=READ_ONLY)
+    @_tool(server, "World vocabulary", READ_ONLY)
     def get_world_vocabulary(ctx: Context) -> Vocabulary:
         """The names of the live world a tree may use: rooms, locations (furniture), spawns (the
         surfaces objects rest on), object instances, categories, hallways, which locations open,
@@ -256,7 +295,7 @@ def _add_contract_tools(server: MCPServer[ServerState]) -> None:
         Names only: where an object is now is never published; navigate and detect to find out."""
         return _state(ctx).cache["vocabulary"]
 
-    @server.tool(annotations=READ_ONLY)
+    @_tool(server, "Groot2 TreeNodesModel", READ_ONLY)
     def get_tree_nodes_model(ctx: Context) -> TreeNodesModel:
         """The skill library as a BehaviorTree.CPP/Groot2 <TreeNodesModel> (each skill an Action or
         Condition with typed input_port/output_port entries), so Groot2 can open and edit trees for
@@ -296,7 +335,9 @@ def _as_submission(bt: str | dict[str, Any]) -> str | dict[str, Any]:
 
 
 def _add_gate_tools(server: MCPServer[ServerState]) -> None:
-    @server.tool(annotations=ToolAnnotations(read_only_hint=True, idempotent_hint=False, open_world_hint=False))
+    # Read-only (nothing moves), and not idempotent in what it answers: each call is one attempt.
+    @_tool(server, "Validate a behavior tree", ToolAnnotations(read_only_hint=True, idempotent_hint=False,
+                                                               open_world_hint=False))
     def validate_bt(bt: BtInput, ctx: Context, format: FormatInput = None) -> ValidationResult:
         """Check a behavior tree against the robot's contract and live vocabulary. A dry run:
         nothing moves. Returns every problem at once (stable code, node id, JSON pointer, message,
@@ -305,7 +346,7 @@ def _add_gate_tools(server: MCPServer[ServerState]) -> None:
         result, _ = _validate(_state(ctx), bt, format, _session_key(ctx))
         return result
 
-    @server.tool(annotations=ToolAnnotations(destructive_hint=False, open_world_hint=False))
+    @_tool(server, "Fill a rootstock", READ_ONLY)
     def instantiate_rootstock(
         name: Annotated[str, Field(description="The rootstock's name, from get_rootstocks.")],
         ctx: Context,
@@ -337,36 +378,31 @@ TimeoutInput = Annotated[float | None, Field(gt=0, le=86_400,
                                              description="Wall-clock limit in seconds (default: the server's, 120 s).")]
 
 
-def _progress_sink(ctx: Context):  # noqa: ANN202 - returns the ProgressSink protocol
-    async def sink(progress: float, message: str) -> None:
-        await ctx.report_progress(progress, None, message)
-
-    return sink
-
-
 def _check_timeout(state: ServerState, timeout_s: float | None) -> None:
     if timeout_s is not None and timeout_s > state.settings.max_timeout_s:
         raise ToolError(f"timeout_s {timeout_s:g} is above this robot's limit of {state.settings.max_timeout_s:g} s")
 
 
 def _add_runtime_tools(server: MCPServer[ServerState]) -> None:
-    @server.tool(annotations=ToolAnnotations(destructive_hint=True, open_world_hint=True))
+    @_tool(server, "Execute a validated tree", RUNS_THE_ROBOT)
     async def execute_bt(
         tree_id: Annotated[str, Field(max_length=256, description="A tree_id returned by validate_bt or send_to_robot.")],
         ctx: Context,
         timeout_s: TimeoutInput = None,
     ) -> ExecutionReport:
         """Run the tree that validated under tree_id on the robot, to its end (SUCCESS, FAILURE,
-        TIMEOUT, CANCELLED or ERROR). Streams one progress notification per tick whose message is
-        JSON: {execution_id, tree_id, tick, elapsed_ms, full, statuses, blackboard} (statuses:
-        node id -> IDLE/RUNNING/SUCCESS/FAILURE, only those that changed since the previous
-        notification; the first one has all nodes). Only ids this server issued run; one
-        execution at a time (a second gets a busy error). Cancelling the request stops the robot."""
+        TIMEOUT, CANCELLED or ERROR). Streams one progress notification per tick: its message says
+        in words what runs and how far the tree is ("Navigate goal=elevator: RUNNING, 3/5 nodes
+        done"); its _meta["graft/execution"] holds the snapshot {execution_id, tree_id, tick,
+        elapsed_ms, full, statuses, blackboard} (statuses: node id -> IDLE/RUNNING/SUCCESS/FAILURE,
+        only those that changed since the previous notification; the first one has all nodes).
+        Only ids this server issued run; one execution at a time (a second gets a busy error).
+        Cancelling the request stops the robot."""
         state = _state(ctx)
         _check_timeout(state, timeout_s)
-        return await state.execute(tree_id, timeout_s, _session_key(ctx), _progress_sink(ctx))
+        return await state.execute(tree_id, timeout_s, _session_key(ctx), progress_sink(ctx))
 
-    @server.tool(annotations=ToolAnnotations(destructive_hint=True, open_world_hint=True))
+    @_tool(server, "Validate and execute a tree", RUNS_THE_ROBOT)
     async def send_to_robot(
         bt: BtInput,
         ctx: Context,
@@ -383,16 +419,17 @@ def _add_runtime_tools(server: MCPServer[ServerState]) -> None:
         validation, verdict = _validate(state, bt, format, session)
         if not (verdict.valid and execute and verdict.tree_id):
             return SendResult(validation=validation, executed=False)
-        report = await state.execute(verdict.tree_id, timeout_s, session, _progress_sink(ctx))
+        report = await state.execute(verdict.tree_id, timeout_s, session, progress_sink(ctx))
         return SendResult(validation=validation, executed=True, execution=report)
 
-    @server.tool(annotations=READ_ONLY)
+    @_tool(server, "Execution status", READ_ONLY)
     def get_execution_status(ctx: Context) -> ExecutionStatusReport:
         """Whether the robot is executing a tree now (execution id, tree_id, tick, every node's
         status) or, if not, how the last execution ended."""
         return _state(ctx).status()
 
-    @server.tool(annotations=ToolAnnotations(destructive_hint=False, idempotent_hint=True, open_world_hint=True))
+    @_tool(server, "Cancel the execution", ToolAnnotations(read_only_hint=False, destructive_hint=False,
+                                                           idempotent_hint=True, open_world_hint=True))
     async def cancel_execution(ctx: Context) -> CancelReport:
         """Stop the running execution: running skills are cancelled and the robot stops. Returns
         when the robot has stopped, with the execution's result (status CANCELLED). With nothing
@@ -407,20 +444,20 @@ def _add_runtime_tools(server: MCPServer[ServerState]) -> None:
         return CancelReport(cancelled=True, execution_id=run.id, result=run.report(),
                             message=f"execution {run.id} stopped: {run.result.status}")
 
-    @server.tool(annotations=READ_ONLY)
+    @_tool(server, "World state", READ_ONLY)
     def get_world_state(ctx: Context) -> WorldState:
         """The world as it is now: the robot's room, location and pose, what it holds, where every
         object is, which locations are open or closed. For operators and evaluation; an agent
         synthesizing a tree should rely on the vocabulary and on detect, not on this."""
         return _state(ctx).backend.world_state()
 
-    @server.tool(annotations=READ_ONLY)
+    @_tool(server, "World geometry", READ_ONLY)
     def get_world_geometry(ctx: Context) -> WorldGeometry:
         """Outlines of the rooms, hallways and locations (metres, world frame) and the map's
         bounds: enough for an operator's console to draw a small map. Static for a loaded world."""
         return _state(ctx).backend.geometry()
 
-    @server.tool(annotations=READ_ONLY)
+    @_tool(server, "Scenarios", READ_ONLY)
     def get_scenarios(ctx: Context) -> ScenarioLibrary:
         """The scripted episodes this robot offers (who appears where and when, which goals are
         blocked, the simulated-time horizon), for an operator choosing one with reset_world's
@@ -432,7 +469,8 @@ def _add_runtime_tools(server: MCPServer[ServerState]) -> None:
                                default=state.settings.scenario, horizon_s=base.horizon_s if base else None,
                                scenarios=state.backend.scenarios())
 
-    @server.tool(annotations=ToolAnnotations(destructive_hint=True, idempotent_hint=True, open_world_hint=True))
+    @_tool(server, "Reset the world", ToolAnnotations(read_only_hint=False, destructive_hint=True,
+                                                      idempotent_hint=True, open_world_hint=True))
     async def reset_world(
         ctx: Context,
         variant: Annotated[WorldVariant | None, Field(description=(
@@ -501,6 +539,43 @@ def _add_resources(server: MCPServer[ServerState], contract: Contract, settings:
                      description="The live world vocabulary and aliases (same as get_world_vocabulary).")
     def vocabulary_resource() -> str:
         return _dump_when_ready(published.vocabulary)
+
+
+# --- prompts -------------------------------------------------------------------------------
+
+PROMPTS_FILE = Path(__file__).with_name("prompts.yaml")
+
+
+class PromptSpec(BaseModel):
+    """One prompt of prompts.yaml: what a client lists, and the text it fills in."""
+
+    title: str
+    description: str
+    arguments: dict[str, str] = Field(description="Argument name -> what to give for it.")
+    text: str = Field(description="The message; {name} stands for the argument of that name.")
+
+    def fill(self, values: dict[str, str]) -> str:
+        text = self.text
+        for name, value in values.items():
+            text = text.replace("{" + name + "}", value.strip())
+        return text
+
+
+@cache
+def load_prompts() -> dict[str, PromptSpec]:
+    data = yaml.safe_load(PROMPTS_FILE.read_text(encoding="utf-8")) or {}
+    return {name: PromptSpec.model_validate(spec) for name, spec in data.items()}
+
+
+def _add_prompts(server: MCPServer[ServerState]) -> None:
+    spec = load_prompts()["synthesize_bt"]
+    if set(spec.arguments) != {"task"}:
+        raise ValueError(f"{PROMPTS_FILE}: synthesize_bt takes exactly one argument, task")
+
+    def synthesize_bt(task: Annotated[str, Field(min_length=1, description=spec.arguments["task"])]) -> str:
+        return spec.fill({"task": task})
+
+    server.prompt(name="synthesize_bt", title=spec.title, description=spec.description)(synthesize_bt)
 
 
 # --- trees as clients see them ---------------------------------------------------------------

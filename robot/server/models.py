@@ -10,7 +10,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, Field
 
-from robot.contract import OperatorSpec, RootstockSpec, SkillSpec
+from robot.contract import OperatorSpec, RootstockSpec, SkillSpec, TreeFormat
 from robot.problems import Problem
 from robot.world import ScenarioInfo, WorldState, WorldVariant
 
@@ -24,7 +24,8 @@ class SkillLibrary(BaseModel):
     robot: str
     title: str
     description: str
-    format: str = Field(description="The tree format this robot reads (json: the PyTrees JSON spec).")
+    format: TreeFormat = Field(description="The tree format this robot reads (json: the PyTrees JSON spec; xml: "
+                                           "BehaviorTree.CPP v4 XML).")
     skills: dict[str, SkillSpec]
 
 
@@ -32,7 +33,7 @@ class OperatorLibrary(BaseModel):
     """The BT operators this robot permits (composites, decorators, condition, action)."""
 
     robot: str
-    format: str
+    format: TreeFormat
     operators: dict[str, OperatorSpec]
     comparisons: list[str] = Field(description="Comparisons a condition node may use.")
     format_guide: str = Field(description="How a tree is written in this format.")
@@ -78,7 +79,7 @@ class ValidationResult(BaseModel):
     errors: list[Problem] = Field(default_factory=list)
     warnings: list[Problem] = Field(default_factory=list)
     tree_id: str | None = Field(default=None, description="Content hash of the normalized tree; pass it to execute_bt.")
-    format: str = "json"
+    format: TreeFormat = "json"
     attempt: int = Field(description="This submission's number in the client's session (1 = first).")
     max_attempts: int | None = Field(default=None, description="Submissions allowed per session (None: no cap).")
     tree: dict[str, Any] | None = Field(default=None, description="The normalized tree (JSON spec) with an 'id' on every node.")
@@ -164,5 +165,5 @@ class TreeNodesModel(BaseModel):
     """The skill library as a BT.CPP/Groot2 <TreeNodesModel>, so Groot2 can open this robot's trees."""
 
     robot: str
-    format: str = "xml"
+    format: Literal["xml"] = "xml"
     xml: str = Field(description="<root BTCPP_format=\"4\"><TreeNodesModel>...</TreeNodesModel></root>")

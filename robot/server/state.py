@@ -37,12 +37,14 @@ from robot.gate import Gate
 from robot.ir import Tree
 from robot.runtime import Execution, ExecutionResult, Snapshot
 from robot.server.models import ExecutionReport, ExecutionStatusReport
+from robot.server.progress import TickWords
 from robot.world import WorldVocabulary
 
 log = logging.getLogger("graft.server")
 
-ProgressSink = Callable[[float, str], Awaitable[None]]
-"""``await sink(progress, message)``: where an execution's snapshots go (MCP progress)."""
+ProgressSink = Callable[[float, str, dict[str, Any]], Awaitable[None]]
+"""``await sink(progress, message, snapshot)``: where an execution's ticks go (MCP progress: the
+message in plain words, the snapshot as JSON data; robot/server/progress.py)."""
 
 #: Meta key a client may set on every request to name its session on a sessionless transport.
 SESSION_META_KEY = "graft/session"
@@ -385,6 +387,7 @@ class ServerState:
         """Forward snapshots as progress; snapshots that queued up while sending are merged."""
         sent: dict[str, str] = {}
         last_progress = 0.0
+        words = TickWords(run.execution.tree) if progress is not None else None
         async with receive:
             async for snapshot in receive:
                 blackboard = dict(snapshot.blackboard)
@@ -395,7 +398,7 @@ class ServerState:
                         break
                     blackboard.update(newer.blackboard)
                     snapshot = newer
-                if progress is None:
+                if progress is None or words is None:
                     continue
                 changed = {k: v for k, v in snapshot.statuses.items() if sent.get(k) != v}
                 payload = {"execution_id": run.id, "tree_id": run.tree_id, "tick": snapshot.tick,
@@ -406,7 +409,7 @@ class ServerState:
                 if value <= last_progress:  # the halt snapshot after a cancel/timeout repeats the tick
                     value = last_progress + 0.5
                 last_progress = value
-                await progress(value, strict_json(payload))
+                await progress(value, words.line(sent), json.loads(strict_json(payload)))
 
     async def cancel_current(self, reason: str, by: str | None = None) -> RunningExecution | None:
         """Cancel the running execution (if any) and wait until the robot has stopped.
