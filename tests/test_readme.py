@@ -56,3 +56,14 @@ def test_readme_says_what_claude_mcp_add_does_with_the_token_and_that_the_inspec
 
 def test_readme_shows_xml_problems_with_node_and_line() -> None:
     assert "error unknown_skill root/1 (line 5)" in readme()
+
+
+def test_readme_gives_a_claude_desktop_configuration_that_spawns_graft_serve() -> None:
+    import json
+
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    section = text.split("**Claude Desktop**", 1)[1]
+    config = json.loads(re.findall(r"```json\n(.*?)```", section, flags=re.S)[0])
+    server = config["mcpServers"]["graft"]
+    assert server["command"].endswith("/.venv/bin/graft") and server["args"][0] == "serve"
+    assert "claude_desktop_config.json" in section.split("```", 1)[0]

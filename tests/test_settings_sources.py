@@ -109,3 +109,19 @@ def test_graft_run_says_what_was_wrong_on_stderr(isolated_dirs: Path, monkeypatc
     lines = buffer.getvalue().splitlines()
     assert len(lines) == 2 and all(line.startswith("warning: settings: ") for line in lines), lines
     assert "[synth] max_retries" in lines[0] and lines[1].startswith("warning: settings: GRAFT_MODEL__RETRIES: ")
+
+
+async def test_the_console_says_a_wrong_variable_at_start_and_uses_the_rest(isolated_dirs: Path,
+                                                                           monkeypatch: pytest.MonkeyPatch) -> None:
+    from app_helpers import ready, wait_until
+    from console.app import make_app
+
+    monkeypatch.setenv("GRAFT_DATA_DIR", str(isolated_dirs / "data"))
+    monkeypatch.setenv("GRAFT_APPEARANCE__THEME", "graft-light")
+    monkeypatch.setenv("GRAFT_SYNTH__MAX_RETRIES", "99")
+    app = make_app(remember=False)
+    async with app.run_test(size=(120, 40)) as pilot:
+        await ready(pilot)
+        entries = await wait_until(pilot, lambda: [e for e in app.main.event_log.entries if e.startswith("settings: ")])
+        assert entries == ["settings: GRAFT_SYNTH__MAX_RETRIES: Input should be less than or equal to 20; ignored"]
+        assert app.theme == "graft-light" and app.settings.synth.max_retries == 5
