@@ -8,6 +8,7 @@ after the client has gone.
 from __future__ import annotations
 
 import json
+import re
 import threading
 import time
 from typing import Any
@@ -236,8 +237,8 @@ async def test_a_detect_gated_pick_runs_and_streams_one_progress_per_tick(backen
         values = [tick.value for tick in log.ticks]
         assert values == sorted(values) and len(set(values)) == len(values)
         assert log.words == [tick.message for tick in log.ticks], "the SDK's callback gets the same words"
-        assert log.words[0] == "navigate target_location=pantry: RUNNING, 0/4 nodes done", log.words
-        assert log.words[-1].endswith(": SUCCESS, 4/4 nodes done"), log.words
+        assert all(re.fullmatch(r".+: (RUNNING|SUCCESS), \d/4 nodes done", words) for words in log.words), log.words
+        assert log.words[-1] == "sequence 'pick bread at pantry': SUCCESS, 4/4 nodes done", log.words
         first, last = log.snapshots[0], log.snapshots[-1]
         assert first["full"] is True and set(first["statuses"]) == {"root", "root/0", "root/1", "root/2"}
         assert first["execution_id"] == result["execution_id"] and first["tree_id"] == tree_id

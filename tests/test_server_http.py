@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import secrets
 import signal
 import socket
@@ -116,6 +117,26 @@ async def test_with_the_token_the_sdk_client_works_and_runs_a_pick(http_server: 
         assert result["execution"]["status"] == "SUCCESS"
         assert result["execution"]["world_after"]["held_category"] == "bread"
         assert ticks
+
+
+async def test_the_console_session_over_http_gets_words_and_the_snapshot_of_each_tick(http_server: HttpServer) -> None:
+    from console.session import Progress, RobotSession, RobotTarget
+
+    ticks: list[Progress] = []
+
+    async def on_progress(progress: Progress) -> None:
+        ticks.append(progress)
+
+    target = RobotTarget(transport="http", url=http_server.url, token=http_server.token)
+    async with RobotSession(target) as session:
+        await session.call("reset_world")
+        verdict = await session.call("validate_bt", {"bt": PICK_BREAD})
+        result = await session.call("execute_bt", {"tree_id": verdict["tree_id"]}, progress=on_progress)
+    assert result["status"] == "SUCCESS" and ticks, [(t.value, t.message) for t in ticks]
+    assert [t.value for t in ticks] == sorted(t.value for t in ticks), "in order"
+    assert all(re.fullmatch(r".+: (RUNNING|SUCCESS|FAILURE), \d/4 nodes done", t.message or "") for t in ticks), ticks
+    assert ticks[0].snapshot is not None and ticks[0].snapshot["full"] and "root/0" in ticks[0].snapshot["statuses"]
+    assert ticks[-1].snapshot is not None and ticks[-1].snapshot["statuses"].get("root") == "SUCCESS"
 
 
 async def test_a_legacy_session_over_http_counts_its_own_attempts(http_server: HttpServer) -> None:

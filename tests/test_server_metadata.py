@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import importlib.metadata
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -20,14 +21,18 @@ import graft
 from console.session import SNAPSHOT_META_KEY as CONSOLE_SNAPSHOT_KEY
 from console.session import Progress, RobotSession
 from robot.backends.pyrobosim import PyRoboSimBackend
+from robot.formats import btcpp_xml, json_spec
+from robot.limits import Limits
 from robot.server import create_server
 from robot.server.app import load_prompts
-from robot.server.progress import SNAPSHOT_META_KEY
+from robot.server.progress import SNAPSHOT_META_KEY, TickWords
 from tests.robot_sessions import fresh, robot  # noqa: F401 - fixtures
 from tests.test_server import PICK_BREAD, TOOLS, structured
 
 ROOT = Path(__file__).resolve().parent.parent
 MODES = ["auto", "legacy"]
+#: What every progress message looks like: the running node(s) or the root, its status, how far.
+WORDS = re.compile(r"[^{].*: (IDLE|RUNNING|SUCCESS|FAILURE), \d+/\d+ nodes done")
 
 #: Tools that change nothing (readOnlyHint), and the hints of those that do.
 READ_ONLY = {"get_skill_library", "get_bt_operators", "get_rootstocks", "get_world_vocabulary", "get_tree_nodes_model",
@@ -141,14 +146,31 @@ async def test_over_stdio_progress_is_words_and_the_snapshot_rides_in_meta(fresh
     result = await robot_session.call("execute_bt", {"tree_id": verdict["tree_id"]}, progress=on_progress)
     assert result["status"] == "SUCCESS" and ticks
     first, last = ticks[0], ticks[-1]
-    assert first.message == "navigate target_location=pantry: RUNNING, 0/4 nodes done", first.message
+    assert all(WORDS.fullmatch(tick.message or "") for tick in ticks), [tick.message for tick in ticks]
     assert last.message == "sequence 'pick bread at pantry': SUCCESS, 4/4 nodes done", last.message
-    assert all(not (tick.message or "").lstrip().startswith("{") for tick in ticks), "no JSON in the words"
     assert first.snapshot is not None and first.snapshot["full"] is True
     assert first.snapshot["execution_id"] == result["execution_id"] and first.snapshot["tree_id"] == verdict["tree_id"]
     assert set(first.snapshot["statuses"]) == {"root", "root/0", "root/1", "root/2"}
     assert last.snapshot is not None and last.snapshot["statuses"].get("root") == "SUCCESS"
     assert [tick.value for tick in ticks] == sorted({tick.value for tick in ticks})
+
+
+def test_a_tick_in_plain_words() -> None:
+    parsed, problems = json_spec.parse(PICK_BREAD, Limits())
+    assert parsed is not None and not problems
+    words = TickWords(parsed)
+    assert words.line({"root": "RUNNING", "root/0": "RUNNING", "root/1": "IDLE", "root/2": "IDLE"}) == (
+        "navigate target_location=pantry: RUNNING, 0/4 nodes done")
+    assert words.line({"root": "RUNNING", "root/0": "SUCCESS", "root/1": "RUNNING", "root/2": "IDLE"}) == (
+        "detect object=bread: RUNNING, 1/4 nodes done")
+    assert words.line({"root": "FAILURE", "root/0": "SUCCESS", "root/1": "FAILURE", "root/2": "IDLE"}) == (
+        "sequence 'pick bread at pantry': FAILURE, 3/4 nodes done")
+    xml = ('<root BTCPP_format="4"><BehaviorTree ID="MainTree"><Sequence><Navigate goal="lab"/>'
+           '<Navigate goal="hall"/><Navigate goal="lobby"/><Navigate goal="elevator"/></Sequence></BehaviorTree></root>')
+    panther, problems = btcpp_xml.parse(xml, Limits())
+    assert panther is not None and not problems
+    statuses = {"root": "RUNNING", "root/0": "SUCCESS", "root/1": "SUCCESS", "root/2": "SUCCESS", "root/3": "RUNNING"}
+    assert TickWords(panther).line(statuses) == "Navigate goal=elevator: RUNNING, 3/5 nodes done"
 
 
 def _inspector() -> str | None:
