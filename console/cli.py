@@ -30,7 +30,7 @@ from console.log import LogUnwritable, SessionLog, sessions_dir
 
 if TYPE_CHECKING:
     from console.agent.loop import AgentOutcome
-    from console.session import RobotSession, RobotTarget
+    from console.session import Progress, RobotSession, RobotTarget
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_REFUSED, EXIT_NEVER_VALID, EXIT_DECLINED = 0, 1, 2, 3, 4, 5
 EXIT_UNFINISHED, EXIT_MODEL = 6, 7
@@ -97,6 +97,15 @@ def add_model_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--model-timeout", type=float, default=None, metavar="S",
                         help="wall-clock limit of one model call, retries included "
                              "(default: the settings'; else 180 for claude, 600 for ollama)")
+
+
+def _warn_settings(err: Console) -> None:
+    """Each problem of the config file or the GRAFT_… variables, one warning line on stderr (the
+    run goes on with every valid setting)."""
+    from console.settings import load_settings
+
+    for problem in load_settings().problems:
+        err.print(f"[yellow]warning:[/] settings: {_plain(problem)}")
 
 
 def model_options(args: argparse.Namespace, synth: str) -> dict[str, Any]:
@@ -395,6 +404,8 @@ async def run_command(args: argparse.Namespace) -> int:
         from console.agent.backends import default_synth, make_agent, preload_sdk
 
         synth = args.synth or default_synth()
+        if synth != "offline":  # a model synthesizer reads the settings' [synth] and [model]
+            _warn_settings(err)
         preload = asyncio.ensure_future(asyncio.to_thread(preload_sdk, synth))  # while the robot starts
         async with RobotSession(target, on_event=emit, errlog=errlog) as session:
             await session.start_scenario()
@@ -514,14 +525,9 @@ def _confirm(out: Console, err: Console) -> bool:
 async def _execute(session: RobotSession, outcome: AgentOutcome, args: argparse.Namespace, emit: Any) -> dict[str, Any]:
     """Execute the validated tree; every progress snapshot becomes a ``tick`` event."""
 
-    async def progress(value: float, total: float | None, message: str | None) -> None:
-        if not message:
-            return
-        try:
-            snapshot = json.loads(message)
-        except json.JSONDecodeError:
-            return
-        emit("tick", snapshot)
+    async def progress(update: Progress) -> None:
+        if update.snapshot:
+            emit("tick", update.snapshot)
 
     arguments: dict[str, Any] = {"tree_id": outcome.tree_id}
     if args.timeout is not None:

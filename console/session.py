@@ -12,12 +12,14 @@ open and every caller just sends requests through it; closing or reconnecting is
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import json
 import os
 import sys
 import time
 import uuid
 from collections.abc import Awaitable, Callable
+from dataclasses import dataclass
 from typing import Any, Literal, TextIO
 
 import anyio
@@ -26,8 +28,10 @@ from mcp import Client
 from mcp.client.stdio import StdioServerParameters, stdio_client
 from mcp.client.streamable_http import streamable_http_client
 from mcp.shared.exceptions import MCPError
+from mcp_types import ProgressNotification
 from pydantic import BaseModel, Field
 
+from console.backoff import Backoff
 from console.contract_view import ContractView
 
 #: Contract tools and what each contributes to the ContractView.
@@ -41,7 +45,22 @@ CONTRACT_TOOLS = ("get_skill_library", "get_bt_operators", "get_rootstocks", "ge
 IDEMPOTENT_TOOLS = frozenset(CONTRACT_TOOLS) | {"validate_bt", "get_world_state", "get_execution_status",
                                                 "instantiate_rootstock"}
 
-ProgressCallback = Callable[[float, float | None, str | None], Awaitable[None]]
+#: The progress ``_meta`` key under which the robot puts an execution tick's structured snapshot
+#: (the server's protocol): {execution_id, tree_id, tick, elapsed_ms, full, statuses, blackboard}.
+SNAPSHOT_META_KEY = "graft/execution"
+
+
+@dataclass(frozen=True, slots=True)
+class Progress:
+    """One progress notification of a call: the robot's line in plain words, and the tick's
+    structured snapshot when the call runs a tree (None for a notification without one)."""
+
+    value: float
+    message: str | None = None
+    snapshot: dict[str, Any] | None = None
+
+
+ProgressCallback = Callable[[Progress], Awaitable[None]]
 EventSink = Callable[[str, dict[str, Any]], None]
 
 
@@ -111,8 +130,12 @@ class RobotSession:
     """A warm session. Use ``async with RobotSession(target) as robot:`` or start()/close()."""
 
     def __init__(self, target: RobotTarget | None = None, on_event: EventSink | None = None,
-                 connect_timeout_s: float = 30.0, errlog: TextIO | None = None) -> None:
+                 connect_timeout_s: float = 30.0, errlog: TextIO | None = None,
+                 reconnect_backoff: Backoff | None = None) -> None:
         self.target = target or RobotTarget()
+        #: The waits between reconnect tries while the server is down (restarted by a connection
+        #: that holds): from 0.5 s, doubling, at most 10 s, jittered.
+        self.reconnect_backoff = reconnect_backoff or Backoff(first_s=0.5, max_s=10.0)
         #: Where a spawned server's stderr goes (a file for the console, so its logging cannot
         #: write over the screen); None: this process's stderr.
         self.errlog = errlog
@@ -135,6 +158,8 @@ class RobotSession:
         self.refused: ConnectionRefused | None = None
         self._http_status: int | None = None
         self._reconnect_lock = asyncio.Lock()
+        #: Progress token -> the callback of the call that asked for it (see _call_once).
+        self._progress: dict[str, ProgressCallback] = {}
 
     # --- lifecycle -----------------------------------------------------------------------
 
@@ -182,13 +207,27 @@ class RobotSession:
             headers = {"Authorization": f"Bearer {self.target.token}"} if self.target.token else {}
             http = httpx2.AsyncClient(headers=headers, timeout=httpx2.Timeout(30.0, read=300.0),
                                       event_hooks={"response": [self._seen_response]})
-            return Client(streamable_http_client(self.target.url, http_client=http), cache=None)
+            return Client(streamable_http_client(self.target.url, http_client=http), cache=None,
+                          message_handler=self._on_message)
         command = self.target.server_command()
         params = StdioServerParameters(command=command[0], args=command[1:],
                                        env={"PYTHONUNBUFFERED": "1", **_passthrough_env()})
         if self.errlog is not None:
-            return Client(stdio_client(params, errlog=self.errlog), cache=None)
-        return Client(params, cache=None)
+            return Client(stdio_client(params, errlog=self.errlog), cache=None, message_handler=self._on_message)
+        return Client(params, cache=None, message_handler=self._on_message)
+
+    async def _on_message(self, message: Any) -> None:
+        """A notification from the robot: a progress notification goes to the call that asked for
+        it, with the snapshot from its ``_meta`` (the SDK's progress callback sees only the words)."""
+        if not isinstance(message, ProgressNotification):
+            return
+        params = message.params
+        callback = self._progress.get(str(params.progress_token))
+        if callback is None:
+            return
+        snapshot = (params.meta or {}).get(SNAPSHOT_META_KEY)
+        await callback(Progress(value=params.progress, message=params.message,
+                                snapshot=snapshot if isinstance(snapshot, dict) else None))
 
     async def _seen_response(self, response: Any) -> None:
         """Every HTTP response: the MCP client turns a refusal into a bare "error response", so
@@ -210,6 +249,7 @@ class RobotSession:
                     self.on_event("connected" if attempt == 0 else "reconnected",
                                   {"target": self.target.describe(), "attempt": attempt})
                     self._ready.set()
+                    self.reconnect_backoff.reset()
                     attempt += 1
                     await _first_of(self._stop.wait(), self._drop.wait())
             except Exception as exc:  # noqa: BLE001 - a failed connection is reported, then retried
@@ -230,7 +270,12 @@ class RobotSession:
                     self.on_event("disconnected", {"target": self.target.describe()})
             if not self._stop.is_set():
                 self._ready.clear()
-                await asyncio.sleep(0.5)  # do not spin while the server is down
+                await self._pause(self.reconnect_backoff.next_wait())  # do not hammer a server that is down
+
+    async def _pause(self, seconds: float) -> None:
+        """Wait before the next connection try; close() ends the wait at once."""
+        with contextlib.suppress(TimeoutError):
+            await asyncio.wait_for(self._stop.wait(), timeout=seconds)
 
     async def reconnect(self) -> None:
         """Drop the current connection and wait for the owner task to make a fresh one."""
@@ -276,9 +321,14 @@ class RobotSession:
             await self._wait_ready()
         client = self._client
         assert client is not None
+        meta: dict[str, Any] = {SESSION_META_KEY: self.session_id}
+        if progress is not None:
+            # This call's own progress token, so its notifications (with their _meta) reach it
+            # through _on_message; the SDK would mint one only for a callback of words.
+            token = meta["progressToken"] = f"graft-progress-{uuid.uuid4().hex}"
+            self._progress[token] = progress
         try:
-            result = await client.call_tool(tool, arguments or {}, read_timeout_seconds=timeout_s,
-                                            progress_callback=progress, meta={SESSION_META_KEY: self.session_id})
+            result = await client.call_tool(tool, arguments or {}, read_timeout_seconds=timeout_s, meta=meta)
         except (anyio.ClosedResourceError, anyio.BrokenResourceError, anyio.EndOfStream, ConnectionError,
                 httpx2.TransportError) as exc:
             self._mark_dropped()
@@ -288,6 +338,9 @@ class RobotSession:
                 self._mark_dropped()
                 raise ConnectionLost(f"lost the connection to the robot during {tool}: {exc}") from exc
             raise RobotError(f"{tool}: {exc}") from exc
+        finally:
+            if progress is not None:
+                self._progress.pop(meta["progressToken"], None)
         text = " ".join(getattr(block, "text", "") for block in result.content).strip()
         if result.is_error:
             raise RobotError(text or f"{tool} failed")
