@@ -62,6 +62,10 @@ aliases:
   can of soda: soda
   soda can: soda
   cola: soda
+  coke: soda
+  pepsi: soda
+  fizzy drink: soda
+  soda pop: soda
   drink: soda
   trash: waste
   rubbish: waste

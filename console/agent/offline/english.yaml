@@ -11,7 +11,7 @@ synonyms:
   go:
     [walk, roll, run, hurry, rush, wander, make your way, swing by, stop by, drop by, pass by, come,
      get over, reach, arrive, enter, cruise, advance, continue, park, sit, wait at, stay at, wait by,
-     wait next to, wait near, stay by, "hang out (at|by|in|near)", "hang around (at|by|in|near)", wait in, go wait in, go wait at, go and wait in,
+     wait next to, wait near, stay by, "wait for (me|us) (in|at|by|near|next to)", "hang out (at|by|in|near)", "hang around (at|by|in|near)", wait in, go wait in, go wait at, go and wait in,
      go and wait at, wait inside]
   visit:
     [tour]

@@ -289,6 +289,10 @@ failure_words: [fails, fail, failed, slips, slipped, misses, missed, drops, drop
                 fumbled, botches, botched, "(messes|messed|mess|screws|screwed|screw) up", flubs, flubbed,
                 "(does not|did not|fails to|failed to) (let go|release it|grab it|get it|hold it)"]
 attempt_words: [goes, tries, attempts, times, shots]
+# The robot's own parts: a sentence about one of them ("the arm sometimes fails to let go") is a
+# remark on how reliable the robot is, not a step.
+robot_parts: [arm, arms, gripper, grippers, hand, hands, claw, claws, fingers, wheels, wheel, base, motor, motors,
+              camera, cameras, sensor, sensors, battery, joints, wrist, grip]
 # Failures that can only be a drive's ("if you get stuck on the way"): retrying means navigating again.
 drive_failures: [get stuck, gets stuck, got stuck, are stuck, is stuck, stuck, is blocked, are blocked,
                  blocked, can not get through, can not get there, can not make it, get lost, gets lost,

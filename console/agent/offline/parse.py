@@ -393,6 +393,10 @@ class ClauseParser:
             if tokens[:1] == ["hope"] or tokens[:2] == ["i", "hope"] or tokens[:2] == ["hope", "you"]:
                 self.notes.append(f"ignored '{text}': a wish, nothing for the robot to do")  # "hope you're charged"
                 continue
+            if tokens[:1] in (["the"], ["my"], ["your"], ["its"]) and tokens[1:2] and tokens[1] in ROBOT_PARTS \
+                    and not self.names_in(tokens) and not markers & CONDITION_MARKERS:
+                self.notes.append(f"read '{text}' as a remark about the robot")  # "the arm sometimes fails to let go"
+                continue
             if markers & CONDITION_MARKERS and self.carries_meaning(tokens):
                 raise Refusal(f"I can not check '{text}' with this robot's skills ({self._capabilities()}), "
                               "and the command depends on it")
@@ -512,7 +516,7 @@ class ClauseParser:
         self.sentence_tokens = tokens
         out: list[Clause] = []
         previous: Clause | None = None
-        tokens = _unsure(tokens)
+        tokens = self._comma_after_existence(_unsure(tokens))
         tokens = _on_the_way(_trailing_else(_first_then_tail(_drop_idle_clauses(_interjected_corrections(
             _enumerator(self._empty_handed_already(tokens)))))))
         for chunk in self.split_clauses(_bulk_goals_as_moves(_inverted_condition(_goal_as_goes(tokens)))):
@@ -1836,6 +1840,11 @@ class ClauseParser:
         tokens = chunk.tokens
         if self._inline_attempts(chunk):
             return False
+        gerund = self._gerund_retry(tokens)
+        if gerund is not None:  # "so try placing again if it does"
+            self.retries[gerund] = max(self.retries.get(gerund, 0), 2)
+            self.notes.append(f"the robot tries each {gerund} up to {self.retries[gerund]} times")
+            return True
         if chunk.markers & {"if", "if_so", "otherwise"} and _has_phrase(self.sentence_tokens, RETRY_PHRASES) \
                 and _has_phrase(self.sentence_tokens, FAILURE_WORDS) and not self.has_command(tokens) \
                 and not self.names_in(tokens):
@@ -1864,6 +1873,32 @@ class ClauseParser:
         self.retries[role] = max(attempts, 2)
         self.notes.append(f"the robot tries each {role} up to {self.retries[role]} times")
         return True
+
+    def _comma_after_existence(self, tokens: list[str]) -> list[str]:
+        """"if there is one put it on the table": the condition ends where a command verb starts (the
+        comma left out)."""
+        for i in range(len(tokens) - 3):
+            if tokens[i] != "if" or tokens[i + 1 : i + 3] not in (["there", "is"], ["there", "are"]):
+                continue
+            for j in range(i + 4, min(len(tokens), i + 9)):
+                if tokens[j] in (",", ".", ";"):
+                    break
+                if self.lex.match_verb(tokens, j) is not None and not _after_auxiliary(tokens, j):
+                    return [*tokens[:j], ",", *tokens[j:]]
+        return tokens
+
+    def _gerund_retry(self, tokens: list[str]) -> str | None:
+        """"try placing again", "retry picking it once more": the skill role to try again, named by its gerund."""
+        for k in range(len(tokens) - 2):
+            word = tokens[k + 1]
+            if tokens[k] not in ("try", "retry") or not word.endswith("ing") or not ({"again", "once"} & set(tokens[k + 2 : k + 5])):
+                continue
+            stem = word[:-3]
+            for base in (stem, stem + "e", stem[:-1]):
+                hit = self.lex.match_verb([base], 0)
+                if hit is not None:
+                    return hit[0].role
+        return None
 
     def _inline_attempts(self, chunk: Chunk) -> bool:
         """"Try to pick up the soda up to three times": the count of attempts is on the step itself.
@@ -2067,6 +2102,7 @@ FAILURE_WORDS = [tuple(p.split()) for p in LANGUAGE["failure_words"]]
 ATTEMPT_WORDS = frozenset(LANGUAGE["attempt_words"])
 ATTEMPT_GRANTS = frozenset(LANGUAGE["attempt_grants"])
 DRIVE_FAILURES = [tuple(p.split()) for p in LANGUAGE["drive_failures"]]
+ROBOT_PARTS = frozenset(LANGUAGE["robot_parts"])
 
 
 ADVERBS = frozenset({"only", "just", "already", "still", "also", "never", "ever", "really", "since", "now"})
