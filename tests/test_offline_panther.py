@@ -981,3 +981,93 @@ def test_tracking_someone_for_a_while_faces_them(nav, gate, prompt: str) -> None
 def test_having_a_quick_look_around_is_a_search(nav, gate) -> None:
     tree = tree_of(nav, gate, "Pop over to the staircase and have a quick look around for a backpack.")
     assert goals(tree) == ["staircase"] and "CheckDetection" in [s for s, _ in skills(tree)]
+
+
+# --- corrections, chatter, looks with their cases, timed searches (sentences of our own) ------------
+
+
+@pytest.mark.parametrize("prompt, expected", [
+    ("Head to the staircase, no sorry, the elevator, then come home.", ["elevator", "nrg_entrance"]),
+    ("Go to the kitchen, I mean the lab.", ["lab_entrance"]),
+    ("Drive to the lab, no wait, drive to the staircase instead, and then home.", ["staircase", "nrg_entrance"]),
+    ("Go to the elevator, wait there four seconds, then the stairs.", ["elevator", "staircase"]),
+])
+def test_a_correction_set_off_by_commas_replaces_what_it_follows(nav, gate, prompt: str, expected: list[str]) -> None:
+    assert goals(tree_of(nav, gate, prompt)) == expected
+
+
+def test_small_talk_that_names_nothing_is_chatter(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Hope your day is going well! Please drive to the vending machine.")
+    assert goals(tree) == ["vending_machine"] and any("chatter" in n for n in nav.notes), nav.notes
+
+
+def test_a_bare_not_before_a_verb_rules_the_place_out(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Go to the lab, after go to the stairs. Not go to kitchen.")
+    assert goals(tree) == ["lab_entrance", "staircase"]
+
+
+def test_a_counted_round_before_a_colon_takes_the_list_after_it(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Three loops please: the stairs, then the elevator, that's one loop.")
+    assert json.dumps(tree["root"]).count('"num_cycles": 3') == 1 and goals(tree) == ["staircase", "elevator"], tree["root"]
+
+
+def test_a_pause_said_at_a_stop_of_the_trip_is_made_there(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Run to the elevator and back twice, waiting 3 seconds at the elevator each time.")
+    names = [s for s, _ in skills(tree)]
+    assert goals(tree) == ["elevator", "nrg_entrance"] and names.index("Wait") == names.index("Navigate") + 1, skills(tree)
+
+
+def test_once_more_without_a_place_repeats_the_trip(nav, gate) -> None:
+    again = tree_of(nav, gate, "Drive to the lab and come back, and then once more.")
+    assert '"num_cycles": 2' in json.dumps(again["root"]), again["root"]
+    stop = tree_of(nav, gate, "Visit the kitchen, then the stairs, then the kitchen once more.")
+    assert goals(stop) == ["kitchen_entrance", "staircase", "kitchen_entrance"], stop["root"]
+
+
+def test_the_then_drive_of_a_case_whose_other_case_follows_is_part_of_it(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Go to the lab and wait up to 20 seconds for someone. If they come, face them, then go "
+                              "home. If nobody comes, drive to the elevator.")
+    root = json.dumps(tree["root"])
+    assert root.index("nrg_entrance") < root.index("elevator") and goals(tree)[-1] == "elevator", tree["root"]
+    assert tree["root"]["children"][-1]["type"] == "Fallback", tree["root"]
+
+
+def test_a_person_spotted_on_the_way_stops_the_drive_when_nothing_drives_on(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Make your way to the staircase. If you see somebody on the way, hold still and watch them. "
+                              "No more driving after that.")
+    assert tree["root"]["children"][0]["type"] == "ReactiveFallback", tree["root"]
+    assert "HeadingController" in [s for s, _ in skills(tree)]
+
+
+def test_a_look_for_something_takes_its_cases_from_the_conditions_after_it(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Drive to the kitchen and check for a chair. If there is one, stay. If not, go to the lab.")
+    assert goals(tree) == ["kitchen_entrance", "lab_entrance"]
+    fallback = tree["root"]["children"][-1]
+    assert fallback["type"] == "Fallback" and fallback["children"][0]["action"] == "CheckDetection", tree["root"]
+    arrival = tree_of(nav, gate, "Go to the staircase. If there is a backpack, stay there; if not, come home.")
+    assert arrival["root"]["children"][0] == {"type": "action", "action": "Navigate", "params": {"goal": "staircase"},
+                                              **{k: v for k, v in arrival["root"]["children"][0].items()
+                                                 if k not in ("type", "action", "params")}}, arrival["root"]
+
+
+@pytest.mark.parametrize("prompt", ["If you can't see anyone at the lab, go home.",
+                                    "Go to the lab. If you see nobody there, go home.",
+                                    "Go to the lab. If nobody is there, go home."])
+def test_nobody_there_is_checked_on_arrival(nav, gate, prompt: str) -> None:
+    tree = tree_of(nav, gate, prompt)
+    root = json.dumps(tree["root"])
+    assert goals(tree) == ["lab_entrance", "nrg_entrance"] and "CheckDetection" in root, tree["root"]
+    assert root.index("CheckDetection") < root.index("nrg_entrance"), tree["root"]
+
+
+def test_a_timed_search_has_a_found_and_a_not_found_case(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Turn right and look for a chair, 15 seconds at most. If you find one, go to the lab; "
+                              "if you don't, go to the kitchen.")
+    root = json.dumps(tree["root"])
+    assert '"msec": 15000' in root and root.count("Spin") == 1 and '"direction": "right"' in root, tree["root"]
+    assert root.index("lab_entrance") < root.index("kitchen_entrance") and tree["root"]["type"] == "Fallback", tree["root"]
+
+
+def test_an_adjective_the_detector_cannot_tell_is_said_back(nav, gate) -> None:
+    tree_of(nav, gate, "Go to the elevator and look for a blue backpack.")
+    assert any("'blue' is not checked" in n for n in nav.notes), nav.notes

@@ -871,3 +871,89 @@ def test_clearing_a_place_and_putting_everything_elsewhere_is_one_move(synth, ru
 def test_a_swap_of_two_things_in_one_place_is_refused(synth, runner) -> None:
     result = synth.synthesize("Swap the soda with the butter.", world=world_of(runner.backend, {}))
     assert result.tree is None and "would change nothing" in (result.refusal or ""), result
+
+
+# ---------------------------------------------------------------------------- shorthand, corrections, narrowing
+
+
+def test_texting_shorthand_and_a_skill_abbreviation(synth, runner) -> None:
+    run(synth, runner, "nav desk, grab the waste frm there, nav dumpster, drop it",
+        {"must_place_category_at": {"category": "waste", "location": "dumpster"}})
+
+
+@pytest.mark.parametrize("prompt", ["Put the butter in the fridge before it melts.",
+                                    "Take the snacks to the pantry before anybody eats them."])
+def test_a_before_clause_about_someone_else_is_when_not_a_step(synth, runner, prompt: str) -> None:
+    thing, place = ("butter", "fridge") if "butter" in prompt else ("snacks", "pantry")
+    result = run(synth, runner, prompt, {"must_place_category_at": {"category": thing, "location": place}})
+    assert any("when it should be done" in n for n in result.notes), result.notes
+
+
+def test_places_given_one_by_one_after_a_pick_of_several_make_one_errand_each(synth, runner) -> None:
+    run(synth, runner, "Fetch the bread and the butter; the butter goes on the desk and the bread on the table.",
+        {"must_place_category_at": [{"category": "butter", "location": "desk"}, {"category": "bread", "location": "table"}]})
+
+
+@pytest.mark.parametrize("prompt", ["Drop the soda on the desk, um, I mean the table.",
+                                    "Drop the soda on the desk, er, sorry, on the table."])
+def test_a_hesitation_and_a_correction_change_the_destination(synth, runner, prompt: str) -> None:
+    result = run(synth, runner, prompt, {"must_place_category_at": {"category": "soda", "location": "table"}})
+    steps = [n.get("action") for n in walk(result.tree["root"]) if n.get("type") == "action"]
+    places = [n["params"]["target_location"] for n in walk(result.tree["root"]) if n.get("action") == "navigate"]
+    assert steps.count("place") == 1 and places[-1] == "table", (steps, places)
+
+
+def test_a_remark_granting_attempts_sets_the_retries(synth, runner) -> None:
+    result = run(synth, runner, "Grab the soda from the fridge, you get two tries, and leave it on the table.",
+                 {"must_place_category_at": {"category": "soda", "location": "table"}}, variant={"fail": {"pick": 1}})
+    assert any("up to 2 times" in n for n in result.notes), result.notes
+
+
+def test_getting_stuck_on_the_way_retries_the_drives(synth, runner) -> None:
+    run(synth, runner, "Carry the bread to the desk; should you get stuck along the way, have another go.",
+        {"must_place_category_at": {"category": "bread", "location": "desk"}}, variant={"fail": {"navigate": 1}})
+
+
+def test_the_first_of_two_furniture_places_after_a_put_is_the_source(synth, runner) -> None:
+    run(synth, runner, "Put everything in the pantry on the desk, except the snacks.",
+        {"must_place_category_at": [{"category": "bread", "location": "desk"}, {"category": "snacks", "location": "pantry"}]})
+
+
+@pytest.mark.parametrize("prompt", ["Shift the food from the pantry to the table. Only the snacks.",
+                                    "Shift the food from the pantry to the table. Not the bread, just the snacks."])
+def test_just_or_not_after_an_unnamed_quantity_narrows_it(synth, runner, prompt: str) -> None:
+    run(synth, runner, prompt, {"must_place_category_at": [{"category": "snacks", "location": "table"},
+                                                           {"category": "bread", "location": "pantry"}]})
+
+
+def test_a_remark_on_the_robots_arm_and_a_retry_named_by_its_gerund(synth, runner) -> None:
+    result = run(synth, runner, "Leave the bread on the table. The gripper can be sticky, so try placing again if it fails.",
+                 {"must_place_category_at": {"category": "bread", "location": "table"}}, variant={"fail": {"place": 1}})
+    assert any("remark about the robot" in n for n in result.notes) or any("place up to" in n for n in result.notes), result.notes
+
+
+def test_a_before_that_sentence_of_joined_steps_comes_first(synth, runner) -> None:
+    result = run(synth, runner, "Bring me the snacks. Oh, but before that, take the butter out of the fridge and put it on the desk.",
+                 {"must_place_category_at": {"category": "butter", "location": "desk"}, "must_hold_category": "snacks"})
+    picks = [n["params"]["object"] for n in walk(result.tree["root"]) if n.get("action") == "pick"]
+    assert picks.index("butter") < picks.index("snacks"), picks
+
+
+@pytest.mark.parametrize("prompt", ["The soda should live in the pantry.", "The soda belongs in the pantry, and the bread on the desk."])
+def test_where_a_thing_should_live_is_where_it_goes(synth, runner, prompt: str) -> None:
+    run(synth, runner, prompt, {"must_place_category_at": {"category": "soda", "location": "pantry"}})
+
+
+def test_if_there_is_one_without_a_comma_ends_where_the_order_starts(synth, runner) -> None:
+    run(synth, runner, "Look in the fridge for a coke. If there's one bring it to the desk.",
+        {"must_place_category_at": {"category": "soda", "location": "desk"}})
+
+
+def test_for_me_is_a_courtesy_after_a_verb_that_does_not_fetch() -> None:
+    from console.agent.intent import read_intent
+    from tests.test_offline_synth import make_view as view
+    from robot.contract import load_contract
+    from robot.backends.pyrobosim import PyRoboSimBackend
+    contract = view(load_contract("pyrobosim"), PyRoboSimBackend().vocabulary(), True)
+    assert not read_intent("Could you tidy the butter into the fridge for me?", contract).to_operator
+    assert read_intent("Could you grab the butter for me?", contract).to_operator

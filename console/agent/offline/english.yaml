@@ -57,7 +57,7 @@ synonyms:
   pick:
     [touch, gather, round up]
   move:
-    [move, relocate, transfer]
+    [move, relocate, transfer, shift]
   carry:
     [transport]
   drop:
@@ -315,7 +315,7 @@ markers:
     [if so, if yes, and if so, if it does]
   if:
     [whether, to see if, to see whether, if, in case, provided, assuming, only if, but only if,
-     and only if, if and only if]
+     and only if, if and only if, should you, and should you, but should you]
   earlier:
     [before that, but before that, prior to that, before doing that, but before doing that,
      before you do that, but first, first of all, before anything else, first thing, to start with,

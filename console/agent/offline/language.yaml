@@ -207,7 +207,7 @@ connectives:
   first: [first, first of all, to start, to begin, to begin with, start by, begin by, before anything else,
           first thing, firstly, first "off"]
   if: [if, in case, provided, provided that, assuming, only if, but only if, and if, but if, whether,
-       to see if, to see whether]
+       to see if, to see whether, should you, and should you, but should you]
   otherwise: [otherwise, else, or else, failing that, if not, if that fails, if unsuccessful,
               if that does not work, if no luck, if not there, if not found, when not found,
               and if not, but if not, or if not, if there is none, if there are none, if none,

@@ -726,7 +726,8 @@ at_each: [at each, at each one, at each stop, at every stop, at each of them, at
 in_place: [in place, on the spot, on the same spot, where you are, where you stand, without moving,
            without driving, standing still, in one place, right here]
 stay_in_place: [do not drive anywhere, do not move anywhere, do not go anywhere, do not leave, do not drive,
-                do not move, no driving, stay in place, stay on the spot, do not wander off]
+                do not move, no driving, stay in place, stay on the spot, do not wander off,
+                "no (more|further) (driving|moving|motion)", "(do not|never) (drive|move|go) (any|) (further|farther)"]
 # Not going on after the reaction: "no need to carry on".
 no_resume: [no need to carry on, no need to continue, do not carry on, do not continue, do not resume,
             no need to go on, no need to keep going, do not keep going, forget the rest, do not go on,
