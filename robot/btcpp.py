@@ -40,9 +40,16 @@ EPSILON_S = 1e-6
 
 
 def halt(child: Behaviour) -> None:
-    """BT.CPP's haltChild/resetChild: stop it if running, and make it IDLE."""
-    if child.status != Status.INVALID:
+    """BT.CPP's haltChild/resetChild: halt the child if it runs (which halts what runs below it
+    and cancels a running skill), then make it IDLE.
+
+    A child that has completed only gets its own status reset, as BT.CPP's ``resetStatus()``
+    does not reach further down: the children a SequenceWithMemory remembers as succeeded keep
+    their SUCCESS after it failed and was reset, until it is halted or completes."""
+    if child.status == Status.RUNNING:
         child.stop(Status.INVALID)
+    elif child.status != Status.INVALID:
+        child.status = Status.INVALID
 
 
 def tick_child(child: Behaviour) -> StatusSteps:
@@ -71,6 +78,15 @@ class BtControl(py_trees.composites.Composite):
         for child in self.children:
             halt(child)
 
+    def stop(self, new_status: Status = Status.INVALID) -> None:
+        """BT.CPP's ``ControlNode::halt()``: reset every child (halting the running ones), then
+        forget what the node was doing."""
+        if new_status == Status.INVALID:
+            self.current_child = None
+            self.reset_children()
+        self.terminate(new_status)
+        self.status = new_status
+
     def terminate(self, new_status: Status) -> None:
         if new_status == Status.INVALID:
             self.on_halt()
@@ -93,9 +109,14 @@ class _InOrder(BtControl):
     def on_halt(self) -> None:
         self.index = 0
 
+    yields = False
+    """True for a control that hands control back (RUNNING) after a child that started and
+    completed in one tick when more children remain (BT.CPP's wake-up yield)."""
+
     def step(self) -> Iterator[Behaviour]:
         while self.index < len(self.children):
             child = self.children[self.index]
+            before = child.status
             yield from tick_child(child)
             if child.status == Status.RUNNING:
                 self.current_child = child
@@ -104,6 +125,8 @@ class _InOrder(BtControl):
                 self.decided()
                 return self.decisive
             self.index += 1
+            if self.yields and before == Status.INVALID and self.index < len(self.children):
+                return Status.RUNNING
         self.reset_children()
         self.index = 0
         return self.exhausted
@@ -122,7 +145,11 @@ class Sequence(_InOrder):
 
 class SequenceWithMemory(Sequence):
     """BT.CPP ``SequenceWithMemory``: after a failure (or a halt) it resumes at the child that
-    failed; children that succeeded are not ticked again until the whole sequence succeeds."""
+    failed; children that succeeded are not ticked again until the whole sequence succeeds. Unlike
+    ``Sequence`` it yields: a child that starts and succeeds in one tick ends that tick (RUNNING),
+    and the next child starts on the next tick (``sequence_with_memory_node.cpp``)."""
+
+    yields = True
 
     def on_halt(self) -> None:
         pass  # BT.CPP keeps current_child_idx_ across a halt
@@ -240,6 +267,14 @@ class BtDecorator(py_trees.decorators.Decorator):
 
     def reset_child(self) -> None:
         halt(self.decorated)
+
+    def stop(self, new_status: Status = Status.INVALID) -> None:
+        """BT.CPP's ``DecoratorNode::halt()``: reset the child (halting it if it runs), then
+        forget what the node was doing."""
+        if new_status == Status.INVALID:
+            self.reset_child()
+        self.terminate(new_status)
+        self.status = new_status
 
     def terminate(self, new_status: Status) -> None:
         if new_status == Status.INVALID:
@@ -377,7 +412,8 @@ class Timeout(BtDecorator):
 
 class Delay(BtDecorator):
     """BT.CPP ``Delay``: RUNNING for delay_msec milliseconds, then tick the child (and pass its
-    status through)."""
+    status through). The tick that starts the delay is always RUNNING, even for delay_msec=0:
+    BT.CPP's timer completes in its own thread, after that tick has returned."""
 
     def __init__(self, name: str, child: Behaviour, delay_msec: int, clock: Callable[[], float]) -> None:
         super().__init__(name, child)
@@ -392,6 +428,7 @@ class Delay(BtDecorator):
         now = self.clock()
         if self.due is None:
             self.due = now + self.delay_msec / 1000.0
+            return Status.RUNNING
         if now < self.due - EPSILON_S:
             return Status.RUNNING
         yield from tick_child(self.decorated)

@@ -286,9 +286,14 @@ class BuiltTree:
             self._reached[behaviour] = behaviour.status
 
     def halt(self) -> None:
-        """Stop every running node; running skill leaves cancel their robot actions."""
+        """Stop every running node; running skill leaves cancel their robot actions. Then every
+        node is IDLE, as after BT.CPP's ``haltTree()`` (a BT.CPP reset stops one level down, so
+        a SequenceWithMemory's remembered children would otherwise keep their SUCCESS)."""
         self._reached = {}
         self.root.stop(Status.INVALID)
+        for behaviour in self.root.iterate():
+            if behaviour.status != Status.INVALID:
+                behaviour.stop(Status.INVALID)
 
     def statuses(self) -> dict[str, NodeStatus]:
         """Each node's status after the last tick, or the result it reached during it."""

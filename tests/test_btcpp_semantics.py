@@ -124,14 +124,33 @@ def test_sequence_halt_forgets_its_place(log) -> None:
 def test_sequence_with_memory_resumes_at_the_failed_child(log) -> None:
     a, b, c = Leaf("A", "S", log=log), Leaf("B", "F", "S", log=log), Leaf("C", "S", log=log)
     root = btcpp.SequenceWithMemory("seqm", [a, b, c])
-    assert ticks(root, 2) == "FS"
+    # A succeeds in the tick it started: the sequence yields (R) and B starts next tick; B fails
+    # (F); B is ticked again, not A, succeeds at once: yield (R); C succeeds: S.
+    assert ticks(root, 4) == "RFRS"
     assert starts(log, "A") == 1 and starts(log, "B") == 2  # "Tick again": B, not A
+
+
+def test_sequence_with_memory_yields_after_each_instant_success_but_sequence_does_not(log) -> None:
+    memory = btcpp.SequenceWithMemory("seqm", [Leaf("A", "S", log=log), Leaf("B", "S", log=log)])
+    assert ticks(memory, 2) == "RS"
+    plain = btcpp.Sequence("seq", [Leaf("C", "S", log=log), Leaf("D", "S", log=log)])
+    assert ticks(plain, 1) == "S"
+
+
+def test_a_reset_does_not_reach_below_a_completed_child(log) -> None:
+    """BT.CPP's resetStatus() only resets the child itself: after a SequenceWithMemory failed and
+    its parent reset it, the child it remembers as succeeded still reads SUCCESS."""
+    a, b = Leaf("A", "S", log=log), Leaf("B", "F", log=log)
+    memory = btcpp.SequenceWithMemory("seqm", [a, b])
+    root = btcpp.Fallback("fb", [memory, Leaf("C", "S", log=log)])
+    assert ticks(root, 2) == "RS"
+    assert memory.status == Status.INVALID and a.status == Status.SUCCESS
 
 
 def test_sequence_with_memory_keeps_its_place_across_a_halt(log) -> None:
     a, b = Leaf("A", "S", log=log), Leaf("B", "R", "S", log=log)
     root = btcpp.SequenceWithMemory("seqm", [a, b])
-    assert ticks(root, 1) == "R"
+    assert ticks(root, 2) == "RR"  # A succeeds at once (yield), then B runs
     root.stop(Status.INVALID)
     assert log[-1] == "B:halt"
     assert ticks(root, 1) == "S"
@@ -326,3 +345,12 @@ def test_delay_halt_starts_the_delay_over(log) -> None:
     ticks(root, 2, clock)
     root.stop(Status.INVALID)
     assert ticks(root, 2, clock) == "RR"
+
+
+def test_delay_zero_still_returns_running_once(log) -> None:
+    """BT.CPP's Delay completes in its timer thread, after the tick that started it returned:
+    even delay_msec=0 is RUNNING for that tick."""
+    clock = Clock()
+    root = btcpp.Delay("delay", Leaf("A", "S", log=log), 0, clock)
+    assert ticks(root, 2, clock) == "RS"
+    assert log == ["A:start", "A:S"]
