@@ -9,17 +9,20 @@ operator, and ``docs/btcpp_semantics.md`` has the tick-by-tick sequences the tes
 
 Conventions:
 
-- BT.CPP's IDLE is py_trees' ``INVALID``; "halt a child" / "reset a child" is
-  ``child.stop(INVALID)``: a running skill is cancelled, any node becomes IDLE. As in BT.CPP, a
-  control resets its children when it completes, so after a Sequence succeeds its children read
-  IDLE again.
-- BT.CPP's loops (Retry, Repeat) re-tick a child that completed at once within the same tick,
-  but hand control back (return RUNNING and wake the tree) after a child that started and ended
-  in one tick, so that an instant child cannot spin forever inside one tick. Trees created by
-  BT.CPP's factory always have that wake-up signal; we always yield there too.
+- BT.CPP's IDLE is py_trees' ``INVALID``; "halt a child" / "reset a child" is :func:`halt`: a
+  running child is stopped (a running skill is cancelled) and becomes IDLE; a completed child only
+  has its own status reset, as BT.CPP's ``resetStatus()`` does. As in BT.CPP, a control resets
+  its children when it completes, so after a Sequence succeeds its children read IDLE again.
+- BT.CPP's loops (Retry, Repeat) re-tick a child that completed within the same tick, but hand
+  control back (return RUNNING and wake the tree) after a child that started and ended in one
+  tick, so that an instant child cannot spin forever inside one tick; SequenceWithMemory hands
+  control back the same way before its next child. Trees created by BT.CPP's factory always have
+  that wake-up signal; we always yield there too.
 - Timeout and Delay read the robot's clock (``ctx.clock``: simulated time on a simulator), not
   wall time: the deadline is checked at each tick, where BT.CPP's timer thread would have halted
   the child in between; the statuses seen tick by tick are the same.
+- ``tests/test_btcpp_diff.py`` runs random trees on this module and on BehaviorTree.CPP itself
+  (behaviortreepy) and compares them tick by tick.
 - There is no SKIPPED status: this robot runs no ``_skipIf`` scripts (the parser refuses them).
 """
 
@@ -446,7 +449,8 @@ SEMANTICS: dict[str, str] = {
     "Sequence": "Ticks children in order within one tick. RUNNING child: return RUNNING and resume at it next tick. "
                 "FAILURE: halt all, restart from the first child next time. All SUCCESS: reset, SUCCESS.",
     "SequenceWithMemory": "As Sequence, but after a FAILURE (or a halt) it resumes at the child that failed; "
-                          "succeeded children are not re-ticked until the whole sequence succeeds.",
+                          "succeeded children are not re-ticked until the whole sequence succeeds. A child that "
+                          "succeeds in the tick it started ends the tick (RUNNING); the next child starts next tick.",
     "ReactiveSequence": "Every tick restarts from the first child. A RUNNING child halts all other children "
                         "(earlier ones restart next tick). A FAILURE halts the running child and fails.",
     "Fallback": "Ticks children in order within one tick. RUNNING: resume at it next tick. SUCCESS: reset, SUCCESS. "
@@ -468,7 +472,7 @@ SEMANTICS: dict[str, str] = {
     "Timeout": "Starts a deadline of msec milliseconds (robot clock) at its first tick; a child still RUNNING at "
                "the deadline is halted and the Timeout returns FAILURE. Otherwise passes the child's status.",
     "Delay": "RUNNING for delay_msec milliseconds (robot clock) without ticking the child, then ticks the child "
-             "and passes its status through.",
+             "and passes its status through. The tick that starts the delay is RUNNING even for delay_msec=0.",
 }
 
 
