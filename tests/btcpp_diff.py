@@ -39,6 +39,7 @@ from __future__ import annotations
 import os
 import random
 import re
+import sys
 import tempfile
 import time
 from collections.abc import Callable, Iterator
@@ -71,7 +72,7 @@ TIMER_MARK = "@timer"
 _OURS: dict[Status, str] = {Status.INVALID: IDLE, Status.RUNNING: RUNNING, Status.SUCCESS: SUCCESS,
                             Status.FAILURE: FAILURE}
 
-#: BT.CPP errors that docs/btcpp_semantics.md explains (ours returns FAILURE with a message there).
+#: BT.CPP script errors that docs/btcpp_semantics.md explains (ours answers where BT.CPP throws).
 EXPLAINED_ERRORS: dict[str, re.Pattern[str]] = {
     "unset entry": re.compile(r"Variable not found"),
     "truthy non-bool": re.compile(r"Implicit casting to bool is not allowed|no known safe conversion between "
@@ -331,6 +332,9 @@ class _Leaves:
 
 
 class _ScriptedHandle(SkillHandle):
+    """One run of a scripted leaf as a robot action: each poll plays the next letter; a cancel
+    before the end is the leaf's halt."""
+
     def __init__(self, leaves: _Leaves, tag: str) -> None:
         self.leaves = leaves
         self.tag = tag
@@ -343,7 +347,10 @@ class _ScriptedHandle(SkillHandle):
     def result(self) -> SkillOutcome | None:
         if self.outcome is not None:
             return self.outcome
-        letter, self.first = (self.first, None) if self.first is not None else (self.leaves.step(self.tag), None)
+        if self.first is not None:
+            letter, self.first = self.first, None  # the letter the start drew, polled in that tick
+        else:
+            letter = self.leaves.step(self.tag)
         if letter == "R":
             return None
         run = self.leaves.current[self.tag]
@@ -586,6 +593,7 @@ def _apply(lines: list[str], transitions: _Transitions) -> None:
 def _stdout_lines() -> Iterator[Callable[[], list[str]]]:
     """Send file descriptor 1 (where BT.CPP's StdCoutLogger prints) to a file while the block runs;
     the callable returns the lines printed since its last call."""
+    sys.stdout.flush()  # what Python buffered belongs to the real stdout
     with tempfile.TemporaryFile() as sink:
         saved = os.dup(1)
         os.dup2(sink.fileno(), 1)
