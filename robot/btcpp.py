@@ -9,17 +9,20 @@ operator, and ``docs/btcpp_semantics.md`` has the tick-by-tick sequences the tes
 
 Conventions:
 
-- BT.CPP's IDLE is py_trees' ``INVALID``; "halt a child" / "reset a child" is
-  ``child.stop(INVALID)``: a running skill is cancelled, any node becomes IDLE. As in BT.CPP, a
-  control resets its children when it completes, so after a Sequence succeeds its children read
-  IDLE again.
-- BT.CPP's loops (Retry, Repeat) re-tick a child that completed at once within the same tick,
-  but hand control back (return RUNNING and wake the tree) after a child that started and ended
-  in one tick, so that an instant child cannot spin forever inside one tick. Trees created by
-  BT.CPP's factory always have that wake-up signal; we always yield there too.
+- BT.CPP's IDLE is py_trees' ``INVALID``; "halt a child" / "reset a child" is :func:`halt`: a
+  running child is stopped (a running skill is cancelled) and becomes IDLE; a completed child only
+  has its own status reset, as BT.CPP's ``resetStatus()`` does. As in BT.CPP, a control resets
+  its children when it completes, so after a Sequence succeeds its children read IDLE again.
+- BT.CPP's loops (Retry, Repeat) re-tick a child that completed within the same tick, but hand
+  control back (return RUNNING and wake the tree) after a child that started and ended in one
+  tick, so that an instant child cannot spin forever inside one tick; SequenceWithMemory hands
+  control back the same way before its next child. Trees created by BT.CPP's factory always have
+  that wake-up signal; we always yield there too.
 - Timeout and Delay read the robot's clock (``ctx.clock``: simulated time on a simulator), not
   wall time: the deadline is checked at each tick, where BT.CPP's timer thread would have halted
   the child in between; the statuses seen tick by tick are the same.
+- ``tests/test_btcpp_diff.py`` runs random trees on this module and on BehaviorTree.CPP itself
+  (behaviortreepy) and compares them tick by tick.
 - There is no SKIPPED status: this robot runs no ``_skipIf`` scripts (the parser refuses them).
 """
 
@@ -40,9 +43,16 @@ EPSILON_S = 1e-6
 
 
 def halt(child: Behaviour) -> None:
-    """BT.CPP's haltChild/resetChild: stop it if running, and make it IDLE."""
-    if child.status != Status.INVALID:
+    """BT.CPP's haltChild/resetChild: halt the child if it runs (which halts what runs below it
+    and cancels a running skill), then make it IDLE.
+
+    A child that has completed only gets its own status reset, as BT.CPP's ``resetStatus()``
+    does not reach further down: the children a SequenceWithMemory remembers as succeeded keep
+    their SUCCESS after it failed and was reset, until it is halted or completes."""
+    if child.status == Status.RUNNING:
         child.stop(Status.INVALID)
+    elif child.status != Status.INVALID:
+        child.status = Status.INVALID
 
 
 def tick_child(child: Behaviour) -> StatusSteps:
@@ -71,6 +81,15 @@ class BtControl(py_trees.composites.Composite):
         for child in self.children:
             halt(child)
 
+    def stop(self, new_status: Status = Status.INVALID) -> None:
+        """BT.CPP's ``ControlNode::halt()``: reset every child (halting the running ones), then
+        forget what the node was doing."""
+        if new_status == Status.INVALID:
+            self.current_child = None
+            self.reset_children()
+        self.terminate(new_status)
+        self.status = new_status
+
     def terminate(self, new_status: Status) -> None:
         if new_status == Status.INVALID:
             self.on_halt()
@@ -93,9 +112,14 @@ class _InOrder(BtControl):
     def on_halt(self) -> None:
         self.index = 0
 
+    yields = False
+    """True for a control that hands control back (RUNNING) after a child that started and
+    completed in one tick when more children remain (BT.CPP's wake-up yield)."""
+
     def step(self) -> Iterator[Behaviour]:
         while self.index < len(self.children):
             child = self.children[self.index]
+            before = child.status
             yield from tick_child(child)
             if child.status == Status.RUNNING:
                 self.current_child = child
@@ -104,6 +128,8 @@ class _InOrder(BtControl):
                 self.decided()
                 return self.decisive
             self.index += 1
+            if self.yields and before == Status.INVALID and self.index < len(self.children):
+                return Status.RUNNING
         self.reset_children()
         self.index = 0
         return self.exhausted
@@ -122,7 +148,11 @@ class Sequence(_InOrder):
 
 class SequenceWithMemory(Sequence):
     """BT.CPP ``SequenceWithMemory``: after a failure (or a halt) it resumes at the child that
-    failed; children that succeeded are not ticked again until the whole sequence succeeds."""
+    failed; children that succeeded are not ticked again until the whole sequence succeeds. Unlike
+    ``Sequence`` it yields: a child that starts and succeeds in one tick ends that tick (RUNNING),
+    and the next child starts on the next tick (``sequence_with_memory_node.cpp``)."""
+
+    yields = True
 
     def on_halt(self) -> None:
         pass  # BT.CPP keeps current_child_idx_ across a halt
@@ -240,6 +270,14 @@ class BtDecorator(py_trees.decorators.Decorator):
 
     def reset_child(self) -> None:
         halt(self.decorated)
+
+    def stop(self, new_status: Status = Status.INVALID) -> None:
+        """BT.CPP's ``DecoratorNode::halt()``: reset the child (halting it if it runs), then
+        forget what the node was doing."""
+        if new_status == Status.INVALID:
+            self.reset_child()
+        self.terminate(new_status)
+        self.status = new_status
 
     def terminate(self, new_status: Status) -> None:
         if new_status == Status.INVALID:
@@ -377,7 +415,8 @@ class Timeout(BtDecorator):
 
 class Delay(BtDecorator):
     """BT.CPP ``Delay``: RUNNING for delay_msec milliseconds, then tick the child (and pass its
-    status through)."""
+    status through). The tick that starts the delay is always RUNNING, even for delay_msec=0:
+    BT.CPP's timer completes in its own thread, after that tick has returned."""
 
     def __init__(self, name: str, child: Behaviour, delay_msec: int, clock: Callable[[], float]) -> None:
         super().__init__(name, child)
@@ -392,6 +431,7 @@ class Delay(BtDecorator):
         now = self.clock()
         if self.due is None:
             self.due = now + self.delay_msec / 1000.0
+            return Status.RUNNING
         if now < self.due - EPSILON_S:
             return Status.RUNNING
         yield from tick_child(self.decorated)
@@ -409,7 +449,8 @@ SEMANTICS: dict[str, str] = {
     "Sequence": "Ticks children in order within one tick. RUNNING child: return RUNNING and resume at it next tick. "
                 "FAILURE: halt all, restart from the first child next time. All SUCCESS: reset, SUCCESS.",
     "SequenceWithMemory": "As Sequence, but after a FAILURE (or a halt) it resumes at the child that failed; "
-                          "succeeded children are not re-ticked until the whole sequence succeeds.",
+                          "succeeded children are not re-ticked until the whole sequence succeeds. A child that "
+                          "succeeds in the tick it started ends the tick (RUNNING); the next child starts next tick.",
     "ReactiveSequence": "Every tick restarts from the first child. A RUNNING child halts all other children "
                         "(earlier ones restart next tick). A FAILURE halts the running child and fails.",
     "Fallback": "Ticks children in order within one tick. RUNNING: resume at it next tick. SUCCESS: reset, SUCCESS. "
@@ -431,7 +472,7 @@ SEMANTICS: dict[str, str] = {
     "Timeout": "Starts a deadline of msec milliseconds (robot clock) at its first tick; a child still RUNNING at "
                "the deadline is halted and the Timeout returns FAILURE. Otherwise passes the child's status.",
     "Delay": "RUNNING for delay_msec milliseconds (robot clock) without ticking the child, then ticks the child "
-             "and passes its status through.",
+             "and passes its status through. The tick that starts the delay is RUNNING even for delay_msec=0.",
 }
 
 
