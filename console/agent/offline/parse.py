@@ -346,6 +346,20 @@ class ClauseParser:
             if moved != body.tokens or _goal_as_goes(body.tokens) != body.tokens or set(body.tokens) & GOAL_VERBS:
                 self.notes.append(f"read '{' '.join(heading.tokens)}' as the heading of what follows it")
                 return Sentence(moved, question=body.question)
+        place = self._heading_place(heading.tokens)
+        if place is not None and not self.names_in(body.tokens) & set(self.grounder.vocab.locations):
+            body_things = [t for t in body.tokens if t not in ("+", "&")]
+            listed = self._list_names(body_things) or ([n for n in self.names_in(body_things)]
+                                                       if self._whole(_strip_det(body_things), place=False) else [])
+            if listed and self.lex.match_verb(body.tokens, 0) is None:
+                self.notes.append(f"read '{' '.join(heading.tokens)}:' as where the things after it go")
+                return Sentence(["put", *body_things, "on", *place], question=body.question)  # "desk: snacks + butter"
+            if set(body.tokens) & GOAL_VERBS and self.names_in(body.tokens):
+                words = list(body.tokens)
+                while words and words[-1] in ("in", "inside", "there", "on", "too", "both", "please", "."):
+                    words.pop()  # "the bread and the snacks both go in"
+                self.notes.append(f"read '{' '.join(heading.tokens)}:' as where the things after it go")
+                return Sentence([*words, "in", *place], question=body.question)  # "Load the fridge: ... go in"
         head = [t for t in heading.tokens if t not in DETERMINERS]
         thing = self.grounder.longest(head, 0) if head else None
         if thing is not None and thing[0] == len(head) and any(e.kind in THING for e in thing[1]) \
@@ -361,6 +375,18 @@ class ClauseParser:
             end += 1  # "everything edible", "these things"
         listed = [w for k, n in enumerate(names) for w in ([",", n] if k and k < len(names) - 1 else (["and", n] if k else [n]))]
         return Sentence([*heading.tokens[:vague], *listed, *heading.tokens[end:]], question=body.question)
+
+    def _heading_place(self, tokens: list[str]) -> list[str] | None:
+        """The place words of a heading that names one piece of furniture and nothing else of the world
+        ("desk:", "load the fridge:"), or None. A verb before it may be one no skill has ("load")."""
+        words = [t for t in tokens if t not in FILLER_WORDS and t not in DETERMINERS and t != ","]
+        for start in range(min(2, len(words))):
+            hit = self.grounder.longest(words[start:], 0)
+            if hit is not None and hit[0] == len(words) - start and any(
+                    e.is_place and e.name in self.grounder.vocab.locations for e in hit[1]) \
+                    and (start == 0 or self.lex.match_verb(words, 0) is None and not self.names_in(words[:start])):
+                return words[start:]
+        return None
 
     def _list_names(self, tokens: list[str]) -> list[str]:
         """The thing names of a clause that is only a list of things, else []."""
@@ -407,11 +433,20 @@ class ClauseParser:
             if names and not self.has_command(tokens) and clauses and self._opinion(tokens):
                 self.notes.append(f"read '{text}' as a remark")  # "ugh, the kitchen is a disaster"
                 continue
+            if names and names <= named and not self.has_command(tokens) and clauses \
+                    and set(tokens) & {"all", "both", "everything", "each"} and not set(tokens) & NEGATING:
+                self.notes.append(f"read '{text}' as a summary of the steps before")  # "All three on the table, please."
+                continue
             if names and names <= named and not self.has_command(tokens) and clauses and self._statement_like(tokens):
                 self.notes.append(f"read '{text}' as a remark: the rest of the command says what to do "
                                   f"with {', '.join(sorted(names))}")
                 continue
             if str(refusal).startswith("no skill for") and self.has_command(tokens, contract_only=False):
+                lead = _skip_lead_ins(tokens, 0)
+                if not self.has_command(tokens[lead:lead + 1], contract_only=False) and not self.names_in(tokens) \
+                        and clauses and not any(t in NEGATING or t.isdigit() for t in tokens):
+                    self.notes.append(f"ignored '{text}': no order in it")  # "Long shift, I can't get up."
+                    continue
                 raise refusal
             raise Refusal(f"I did not understand '{text}' ({refusal})")
 
@@ -672,8 +707,12 @@ class ClauseParser:
         if not rest or not (marked or comma):
             return False
         start = _skip_lead_ins(current, 0)
-        if start >= len(current) or self.lex.match_verb(current, start) is None:
+        if start >= len(current):
             return False
+        if self.lex.match_verb(current, start) is None:
+            head = self.grounder.longest(_strip_det(current[start:]), 0)  # "..., then the bread also on the table,
+            if head is None or not any(e.kind in THING for e in head[1]):  # and the soda also": gapped twice
+                return False
         if not any(_match_prep(current, k) and _match_prep(current, k)[0] in ("to", "at") for k in range(start + 1, len(current))):
             return False
         hit = self.grounder.longest(rest, 0)
