@@ -676,8 +676,10 @@ class IntentReader:
             name, kind = entity
             words = " ".join(tokens[span.start : span.end])
             if kind in THING_KINDS and self._in_condition(tokens, span, segments) \
-                    and not _told_placing(tokens[span.end : span.end + 3]):  # not "whether *someone* left a bag"
-                # ("someone" there is who did it, not what is looked for)
+                    and not (_told_placing(tokens[span.end : span.end + 1]) and tokens[span.end + 1 : span.end + 2]
+                             in (["a"], ["an"], ["the"], ["their"], ["his"], ["her"], ["my"], ["some"])):
+                # not "whether *someone* left a bag" (who did it, not what is looked for), but "no butter
+                # left" is a condition on butter
                 # "if the bread is gone, ...", "if there is no soda, ...": the tree has to look for it
                 intent.objects.append(Mention(name=name, kind=kind, words=words, role="condition"))
                 if span.start not in absent:

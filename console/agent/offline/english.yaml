@@ -244,7 +244,7 @@ lead_ins:
    "(my|your|our|the) (mom|mum|dad|boss|manager|wife|husband|partner|friend|sister|brother|colleague|roommate|flatmate|kid|son|daughter|nurse|doctor|teacher) (says|said|wants you to|asked you to|would like you to|needs you to|told me to tell you to)",
    do me a favor and, do me a favour and, do not forget to, do you mind, erm, feel free to, finally,
    first, go ahead and, good afternoon, good evening, good morning, hello, hey, hey robot, hey there,
-   hi, i need, i need you to, i want, i want you to,
+   hi, i need, i need you to, i want, i want you to, "(i|we) (want|would like|need|wanna|would love) to",
    "(i was wondering|i am wondering|i wonder|wondering) if you (could|would|can|might)",
    i will need you to, "i would (appreciate|love) it if you (could|would|can|)", i would like,
    i would like you to, i would love for you to,

@@ -22,6 +22,7 @@ from rapidfuzz.distance import OSA
 
 from console.agent.offline.grounding import DETERMINERS, GENERIC_HEADS as GENERIC_WORDS, Entity, Grounder
 from console.agent.offline.english import (
+    SYNONYMS,
     BULK_LEADS,
     ENUMERATORS,
     GIVE_UP,
@@ -289,6 +290,8 @@ class ClauseParser:
         _corrected(clauses, self.notes)
         _scratched(clauses, self.notes)
         _put_away(clauses, self.notes)
+        _had_already(clauses, self.notes)
+        _kept_holding(clauses, self.notes)
         clauses[:] = _distributed(clauses, self.notes)
         _check_whether(clauses)
         _announcements(clauses)
@@ -645,6 +648,10 @@ class ClauseParser:
                 current.tokens.append(token)
                 i += 1
                 continue
+            if token == "i" and i + 1 < len(tokens) and tokens[i + 1] in RUN_ON_AFTER_I and len(current.tokens) > 2 \
+                    and self.has_command(current.tokens):
+                chunks.append(current)  # "dont put it down i want to hold it": a new clause, the comma left out
+                current = Chunk({"and"}, [])
             opening_so = token == "so" and _skip_lead_ins(current.tokens, 0) >= len(current.tokens)  # "ok so I'm ..."
             if hit and hit[0] in STRONG and tokens[i : i + 2] != ["next", "to"] and not (hit[0] == "reason" and opening_so):
                 j, tags = self._skip_markers(tokens, i)
@@ -2193,6 +2200,8 @@ NEGATING = frozenset({"not", "never", "no", "except", "without", "neither", "nor
 """Words that deny or rule out: never chatter, never a leftover to ignore."""
 CONDITION_MARKERS = frozenset({"if", "unless", "if_so", "while", "if_needed"})
 """Connective tags of a clause the rest of the command depends on: never set aside as a remark."""
+RUN_ON_AFTER_I = frozenset({"want", "need", "would", "am", "will", "wanna", "have", "just", "think", "mean"})
+"""Words after "I" that start a clause of their own in a run-on sentence ("... put it down i want to hold it")."""
 HESITATIONS = frozenset({"um", "uh", "uhm", "er", "erm", "hmm", "hm", "ah", "eh"})
 _OTHERS = frozenset({"it", "they", "he", "she", "someone", "somebody", "anyone", "anybody", "everyone",
                      "everybody", "nobody", "people"})
@@ -2656,6 +2665,39 @@ def _put_away(clauses: list[Clause], notes: list[str]) -> None:
         if things and things <= placed:
             clause.role = "noop"
             notes.append(f"read '{clause.text}' as the step before")
+
+
+def _had_already(clauses: list[Clause], notes: list[str]) -> None:
+    """"Find the snacks. ... put them on the desk once you've got them": having what an earlier
+    clause already finds or picks is the point the command has reached, not a step to do first."""
+    for i, clause in enumerate(clauses):
+        if clause.role != "hold" or "after" not in clause.markers:
+            continue
+        things = {n for m in clause.direct if m.kind == "thing" for n in m.names}
+        got = {n for c in clauses[:i] if c.role in ("detect", "pick") and not c.negated
+               for m in c.direct if m.kind == "thing" for n in m.names}
+        if things and things <= got:
+            clause.role = "noop"
+            notes.append(f"read '{clause.text}' as once the {', '.join(sorted(things))} is found")
+
+
+def _kept_holding(clauses: list[Clause], notes: list[str]) -> None:
+    """"Bring the soda to the desk. Don't put it down, just hold on to it there": holding on to what an
+    earlier clause picked and nothing put down since is keeping it, not a second pick."""
+    for i, clause in enumerate(clauses):
+        if clause.role != "pick" or clause.negated or clause.verb is None or SYNONYMS.get(clause.verb.text) != "grasp":
+            continue
+        things = {n for m in clause.direct if m.kind == "thing" for n in m.names}
+        held: set[str] = set()
+        for c in clauses[:i]:
+            names = {n for m in c.direct if m.kind == "thing" for n in m.names}
+            if c.role == "pick" and not c.negated:
+                held = names
+            elif c.role == "place" and not c.negated:
+                held -= names or held
+        if things and things <= held:
+            clause.role = "noop"
+            notes.append(f"keeps holding the {', '.join(sorted(things))}, as you said")
 
 
 def _distributed(clauses: list[Clause], notes: list[str]) -> list[Clause]:
