@@ -178,11 +178,21 @@ class Composer:
         if root is not None and self.retries:
             root = self._with_retries(root)
         if root is not None and self.time_limit:
-            root = {"type": "decorator", "decorator": "timeout", "name": f"all within {self.time_limit:g} s",
-                    "duration": self.time_limit, "child": root}
+            if len(parts) == 1 and isinstance(parts[0], Branch) and root.get("name") == "otherwise" \
+                    and len(root.get("children", [])) == 2:
+                # "you have a minute to ...; if you can't manage it, go to the charger": the limit is on
+                # the attempt, and running out of time leads to the alternative
+                primary, fallback = root["children"]
+                root = {**root, "children": [self._timeout(primary), fallback]}
+            else:
+                root = self._timeout(root)
         if root is None:
             raise Refusal("I found nothing for the robot to do in that command")
         return {"root": root}
+
+    def _timeout(self, node: Node) -> Node:
+        return {"type": "decorator", "decorator": "timeout", "name": f"all within {self.time_limit:g} s",
+                "duration": self.time_limit, "child": node}
 
     # ------------------------------------------------------------------ parts
 

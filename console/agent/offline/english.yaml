@@ -338,7 +338,8 @@ markers:
      if not so, if not available, if unavailable, if it is not available, if it is unavailable,
      if that is not available, if none is available, if there is none available, otherwise, else, or else, failing that, if not, if that fails, if unsuccessful,
      if that does not work, if no luck, no luck there, no luck, if no luck there, if it is not,
-     if it is not there, if not there, if not found, when not found, and if not]
+     if it is not there, if not there, if not found, when not found, and if not,
+     "(if|and if|but if) you (can not|could not|do not|did not|fail to) (manage|make it|do it|finish|get it done) (it|that|) (in|within|) (that|the|) (time|)"]
   always:
     [either way, in any case, in either case, regardless, no matter what, whatever happens,
      in all cases, whether or not, even if, anyway, anyhow, no matter whether, regardless of whether,

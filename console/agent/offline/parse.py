@@ -554,7 +554,7 @@ class ClauseParser:
         self.sentence_tokens = tokens
         out: list[Clause] = []
         previous: Clause | None = None
-        tokens = self._comma_after_existence(_unsure(tokens))
+        tokens = self._comma_after_existence(_unsure(self._arrow_chain(tokens)))
         tokens = _on_the_way(_trailing_else(_first_then_tail(_drop_idle_clauses(_interjected_corrections(
             _enumerator(self._empty_handed_already(tokens)))))))
         for chunk in self.split_clauses(_bulk_goals_as_moves(_inverted_condition(_goal_as_goes(tokens)))):
@@ -1920,6 +1920,29 @@ class ClauseParser:
         self.notes.append(f"the robot tries each {role} up to {self.retries[role]} times")
         return True
 
+    def _arrow_chain(self, tokens: list[str]) -> list[str]:
+        """"fridge -> open -> detect soda -> pick soda -> table -> place": three or more short steps
+        joined by arrows (read as "to" by the normalizer) are steps in order; a place alone is going there."""
+        items: list[list[str]] = [[]]
+        for token in tokens:
+            if token == "to":
+                items.append([])
+            else:
+                items[-1].append(token)
+        items = [[t for t in item if t not in DETERMINERS] for item in items]
+        if len(items) < 4 or any(not item or len(item) > 3 for item in items):
+            return tokens
+        steps: list[list[str]] = []
+        for item in items:
+            if self.lex.match_verb(item, 0) is not None:
+                steps.append(item)
+            elif self._whole(item, place=True):
+                steps.append(["go", "to", *item])
+            else:
+                return tokens
+        self.notes.append("read the arrows as steps in order")
+        return [w for k, step in enumerate(steps) for w in ([",", "then", *step] if k else step)]
+
     def _comma_after_existence(self, tokens: list[str]) -> list[str]:
         """"if there is one put it on the table": the condition ends where a command verb starts (the
         comma left out)."""
@@ -1995,7 +2018,10 @@ class ClauseParser:
             seconds = amount * TIME_UNITS[tokens[unit_at]]
             self.time_limit = min(seconds, self.time_limit or seconds)
             self.notes.append(f"the whole task stops after {seconds:g} s, as you asked")
-            return _trim_commas(tokens[:i] + tokens[unit_at + 1 :])
+            rest = tokens[unit_at + 1 :]
+            if rest[:1] == ["to"] and self.lex.match_verb(rest, 1) is not None and not tokens[:i]:
+                rest = rest[1:]  # "you have one minute to get the bread onto the table": that is the order
+            return _trim_commas(tokens[:i] + rest)
         return tokens
 
     def _scan_list(self, tokens: list[str]) -> None:
