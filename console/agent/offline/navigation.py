@@ -203,6 +203,28 @@ class NavigationSynthesizer:
                         *self._place_for_thing(tokens[place.end + 1 :])]
         return tokens
 
+    def _after_each_try(self, tokens: list[str]) -> list[str]:
+        """"backing up a bit after each failed try": each time (not a clause of its own after "after");
+        "if it doesn't work the first time": on the first try (not the connective "first")."""
+        out: list[str] = []
+        i = 0
+        while i < len(tokens):
+            if out[-1:] and out[-1] in ("work", "succeed", "fails", "failed", "fail") and tokens[i : i + 3] in (
+                    ["the", "first", "time"], ["on", "the", "first"]):
+                k = i + 3 + (tokens[i + 3 : i + 4] in (["try"], ["go"], ["attempt"]))
+                out.append("the+first+time")
+                i = k
+                continue
+            if tokens[i] == "after" and tokens[i + 1 : i + 2] in (["each"], ["every"]):
+                k = i + 2 + (tokens[i + 2 : i + 3] in (["failed"], ["unsuccessful"], ["bad"]))
+                if tokens[k : k + 1] in (["try"], ["attempt"], ["go"], ["failure"], ["fail"]):
+                    out += ["each", "time"]
+                    i = k + 1
+                    continue
+            out.append(tokens[i])
+            i += 1
+        return out
+
     def _bare_not(self, tokens: list[str]) -> list[str]:
         """"Not go to vending machine": a clause that starts with "not" and a verb is "do not" that verb;
         one that starts with "forward" and a distance ("then forward 3 m") drives forward."""
@@ -247,7 +269,7 @@ class NavigationSynthesizer:
     def _prepare(self, tokens: list[str]) -> list[str]:
         """"than" typed for "then"; "the next visitor", "the second lap" kept in one piece; "the west
         and east ends of the hallway" said as both ends."""
-        tokens = self._duration_passes(self._purpose_of_visitor(_both_ends(self._heading(self._taken_back(self._bare_not(self._can_see(self._place_for_thing(tokens))))))))
+        tokens = self._duration_passes(self._purpose_of_visitor(_both_ends(self._heading(self._taken_back(self._bare_not(self._can_see(self._place_for_thing(self._after_each_try(tokens)))))))))
         out: list[str] = []
         confusables = self.lexicon.data.get("confusables", {})
         for i, token in enumerate(tokens):

@@ -84,6 +84,7 @@ modal_prefixes:
 
 # More chatter that carries no task content (language.yaml's `filler` is read too).
 filler:
+  - "(and|) let (them|him|her|the person|people|it) (pass|go by|get by|through|past|go past)"
   - though
   - instead
   - straight
@@ -190,6 +191,8 @@ verbs:
   cruise: go
   zip: go
   get to: go
+  been to: visit
+  been at: visit
   get over to: go
   get yourself to: go
   reach: go
@@ -254,6 +257,8 @@ verbs:
   stand guard: watch for
   wait around for: wait for
   keep an eye on: face
+  "give (them|him|her) a (quick|short|brief|good|) (look|glance)": face
+  "(take|have) a (quick|short|brief|good|) look at": face
   keep your eyes on: face
   keep your eye on: face
   keep looking at: face
@@ -626,6 +631,7 @@ place_heads: [end, ends, side, sides, one, ones, part, area, spot, point, waypoi
 part_heads: [end, ends, one]
 # Words for the robot's start: "come back to where you started".
 start_refs:
+  - "(the|that) (place|spot|point|position) (where|) you (are|are now|were|started|began|start|are standing|are standing now)"
   - where you started
   - where you start
   - where you began
@@ -909,7 +915,8 @@ fail:
   - run out of time
   - "(the|) time (runs|ran|is) (out|up)"
   - "(fail|fails|failed|fails again|still fails|keeps failing|keeps on failing|continues to fail|goes on failing)"
-  - "(does not|did not|do not|will not|still will not|still does not|still did not) (work|go through|succeed|pan out)"
+  - "(does not|did not|do not|will not|still will not|still does not|still did not) (work|go through|succeed|pan out) (the+first+time|first time|at first|)"
+  - "(fails|failed) (the+first+time|first time|at first)"
   - "(is|are|get|gets|got|become|becomes|is still|are still|get|end up) (blocked|stuck|obstructed|jammed|in trouble|aborted|cancelled|canceled|interrupted)"
   - "(aborts|is aborted|gets aborted|errors out|times out|gives up)"
   - "(is|is still) (not reachable|unreachable|not accessible|inaccessible|no good|closed off)"
@@ -1004,6 +1011,7 @@ total: [in total, in all, all together, altogether, total, all told, overall]
 more: [more, again, extra, additional, another]
 # "backing up each time": a recovery after every failed attempt.
 each_time: [each time, every time, after each failure, after every failure, between tries, between attempts,
+            "whenever it fails", "each time it fails",
             in between]
 # How an activity repeats while it waits for a detection.
 periodic: [every so often, periodically, from time to time, now and then, now and again, every now and then,

@@ -396,6 +396,14 @@ class ClauseReader:
                 and self.lx.verb_at(tokens, i + 1) is not None:
             # "after you get to the staircase, ...": that is done first
             return Cond("earlier" if words[-1] == "after" else "later", words[-1]), i + 1
+        aux = i + 1
+        while aux < len(tokens) and tokens[aux] in ("have", "had", "are", "were"):
+            aux += 1
+        done = self.lx.verb_at(tokens, aux) if verb is None and tokens[i : i + 1] == ["you"] else None
+        if done is not None and aux > i + 1 and words and words[-1] in ("after", "once") \
+                and done[0].role == "navigate":
+            # "once you've been to the elevator, ...": that visit comes first
+            return Cond("earlier", "after"), aux
         if words and words[-1] in ("after", "before") and verb is not None and verb[2]:
             # "return home after visiting the kitchen": that is done first
             return Cond("earlier" if words[-1] == "after" else "later", words[-1]), i
@@ -847,6 +855,9 @@ class ClauseReader:
     def _definition_verb(self, tokens: list[str], i: int, start: int, claim: bool = False) -> int:
         """"each round *goes* A, then B", "one lap *is* ...", "the route *covers* ...": the verb of a definition."""
         k = self._at(tokens, i, self.definition_verbs)
+        if k and not any(isinstance(getattr(self.entities.mention(tokens, m), "entity", None), Place)
+                         for m in range(i + k, len(tokens))):
+            return 0  # "the route has been flaky lately": about the route, not what it is
         n = i - 1
         while n > start and n > i - 4 and tokens[n] in ("for", "today", "tonight", "this", "morning", "afternoon",
                                                          "evening", "now", "usually", "normally"):
