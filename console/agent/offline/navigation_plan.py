@@ -1884,6 +1884,13 @@ class Planner:
             else:
                 container.extend(rest)
             return container
+        timed_stay = float(previous.params["seconds"]) if isinstance(previous, Motion) and previous.role == "wait" \
+            else previous.timeout if isinstance(previous, Stay) and previous.timeout else None
+        if repeat and timed_stay and not any(f.span is not None and "then" in f.span.tags for f in frames):
+            # "for the next minute, stay here and face each person who walks in": greeting for that long
+            container[-1] = Timed([Loop([WaitFor(klass)] + [s for s in reaction if not isinstance(s, Stay)], -1)],
+                                  timed_stay)
+            return container
         if isinstance(previous, WaitFor) and previous.timeout is None and previous.klass == klass:
             previous = Stay(watch=True, klass=klass)  # "watch for visitors and face each one"
             container[-1] = previous
