@@ -1061,6 +1061,9 @@ def _taken_back_at(tokens: list[str]) -> int | None:
     for i in range(len(tokens)):
         if any(tuple(tokens[i : i + len(p)]) == p for p in _TAKE_BACK):
             return i
+        if i > 0 and tokens[i - 1] in (".", "!", "?", ";") and any(
+                tokens[k : k + 2] == [",", "not"] for k in range(i + 1, min(i + 5, len(tokens)))):
+            return i  # "... in the bin. The big bin, not the little one.": which one was meant
         if (i == 0 or tokens[i - 1] in (",", ".", "!", "?", ";")) and tokens[i] in _INTERJECTED \
                 and i + 1 < len(tokens) and tokens[i + 1] == "," and i > 0:
             return i

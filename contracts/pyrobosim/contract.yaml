@@ -46,6 +46,11 @@ aliases:
   garbage can: bin
   garbage bin: bin
   garbage: dumpster
+  big bin: dumpster
+  large bin: dumpster
+  outside bin: dumpster
+  little bin: bin
+  small bin: bin
   office desk: desk
   desk top: desk_desktop
   charging station: charger

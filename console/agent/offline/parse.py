@@ -554,7 +554,7 @@ class ClauseParser:
         self.sentence_tokens = tokens
         out: list[Clause] = []
         previous: Clause | None = None
-        tokens = self._comma_after_existence(_unsure(self._arrow_chain(tokens)))
+        tokens = self._comma_after_existence(_unsure(self._arrow_chain(self._place_not_place(self._place_as_verb(tokens)))))
         tokens = _on_the_way(_trailing_else(_first_then_tail(_drop_idle_clauses(_interjected_corrections(
             _enumerator(self._empty_handed_already(tokens)))))))
         for chunk in self.split_clauses(_bulk_goals_as_moves(_inverted_condition(_goal_as_goes(tokens)))):
@@ -638,6 +638,7 @@ class ClauseParser:
             if token == "," or (hit and hit[0] in ("and", "or")):
                 j, tags = self._skip_markers(tokens, i)
                 if (tags & STRONG) or self.begins_clause(tokens, j) or self._gapped(current.tokens, tokens, j) \
+                        or self._second_statement(current.tokens, tokens, j) \
                         or (token == "," and self._verbless_transfer(tokens[j:]) is not None) \
                         or self._ellipsis(current.tokens, tokens, j, comma=token == "," or "," in tokens[i:j]):
                     if current.tokens or current.markers:
@@ -702,6 +703,17 @@ class ClauseParser:
             return False
         k += hit[0]
         return k < len(tokens) and _match_prep(tokens, k) is not None
+
+    def _second_statement(self, current: list[str], tokens: list[str], j: int) -> bool:
+        """"The bread is on the table and the snacks are on my desk": a statement after a complete one
+        (not "the bread and the snacks are on the desk", whose first half has no verb)."""
+        if not set(current) & (COPULAS | {"lying", "sitting", "standing"}) or j >= len(tokens):
+            return False
+        k = j + (tokens[j] in DETERMINERS)
+        name = self.grounder.longest(tokens, k)
+        after = k + (name[0] if name else 0)
+        return name is not None and any(e.kind in THING for e in name[1]) and after < len(tokens) \
+            and tokens[after] in COPULAS
 
     def _ellipsis(self, current: list[str], tokens: list[str], j: int, comma: bool) -> bool:
         """"Take the bread to the table, and the butter too": a thing alone after a clause that has
@@ -1919,6 +1931,29 @@ class ClauseParser:
         self.retries[role] = max(attempts, 2)
         self.notes.append(f"the robot tries each {role} up to {self.retries[role]} times")
         return True
+
+    def _place_as_verb(self, tokens: list[str]) -> list[str]:
+        """"take the soda off the table and bin it": a piece of furniture used as a verb, before "it" or
+        "them", is putting it there."""
+        for i in range(len(tokens) - 1):
+            if tokens[i + 1] in ("it", "them", "that", "those", "this") and (i == 0 or tokens[i - 1] in ("and", ",", "then", "just", "please")) \
+                    and tokens[i] in self.grounder.vocab.locations and self.lex.match_verb(tokens, i) is None:
+                self.notes.append(f"read '{tokens[i]} {tokens[i + 1]}' as putting {tokens[i + 1]} in the {tokens[i]}")
+                return [*tokens[:i], "put", tokens[i + 1], "in", "the", tokens[i], *tokens[i + 2 :]]
+        return tokens
+
+    def _place_not_place(self, tokens: list[str]) -> list[str]:
+        """"... put it in the bin. The big bin, not the little one in the office.": a sentence of a place
+        and what it is not, after an order with a destination, says which place was meant (a correction)."""
+        if "," not in tokens or self.last_verbal is None or not (self.last_verbal.args.get("to") or self.last_verbal.args.get("at")):
+            return tokens
+        comma = tokens.index(",")
+        head = [t for t in tokens[:comma] if t not in FILLER_WORDS]
+        if tokens[comma + 1 : comma + 2] != ["not"] or not head or not self._whole(_strip_det(head), place=True) \
+                or self.has_command(tokens):
+            return tokens
+        self.notes.append(f"read '{' '.join(tokens)}' as which place you meant")
+        return ["no", "wait", *head]
 
     def _arrow_chain(self, tokens: list[str]) -> list[str]:
         """"fridge -> open -> detect soda -> pick soda -> table -> place": three or more short steps
