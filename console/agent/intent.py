@@ -649,11 +649,26 @@ class IntentReader:
             return
         name, kind = entity
         skills = self.verb_skills.get(verb[0], set()) if verb else set()
+        if kind in PLACE_KINDS and words.split()[:1] in (["anywhere"], ["everywhere"], ["anyplace"], ["somewhere"]) \
+                and self.release_skills and self._puts_before(tokens, span.start):
+            skills = set(self.release_skills)  # "put the bread somewhere in the kitchen, anywhere but the pantry":
+            # not put down there (it may still be fetched from there)
         if kind in PLACE_KINDS and skills and not (skills & self.nav_skills):
             for skill in sorted(skills):  # "do not open the fridge": that skill there, not the place
                 intent.excluded.append(Excluded(name=name, kind=kind, skill=skill, words=words))
             return
         intent.excluded.append(Excluded(name=name, kind=kind, words=words))
+
+    def _puts_before(self, tokens: list[str], i: int) -> bool:
+        """Whether a verb that puts things down comes before ``tokens[i]`` in its sentence."""
+        verbs = set(self.words["release_verbs_extra"]) | {v for v, sk in self.verb_skills.items() if len(v) == 1
+                                                         for v in [v[0]] if sk & self.release_skills}
+        j = i - 1
+        while j >= 0 and tokens[j] not in (".", "!", "?", ";"):
+            if tokens[j] in verbs:
+                return True
+            j -= 1
+        return False
 
     # ------------------------------------------------------------------ places and things
 

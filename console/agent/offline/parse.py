@@ -654,6 +654,8 @@ class ClauseParser:
                 chunks.append(current)  # "dont put it down i want to hold it": a new clause, the comma left out
                 current = Chunk({"and"}, [])
             opening_so = token == "so" and _skip_lead_ins(current.tokens, 0) >= len(current.tokens)  # "ok so I'm ..."
+            if token == "else" and current.tokens and current.tokens[-1] in ELSE_NOUNS:
+                hit = None  # "somewhere else in the kitchen": other than it, not "otherwise"
             if hit and hit[0] in STRONG and tokens[i : i + 2] != ["next", "to"] and not (hit[0] == "reason" and opening_so):
                 j, tags = self._skip_markers(tokens, i)
                 if current.tokens or current.markers:
@@ -1360,6 +1362,8 @@ class ClauseParser:
             hit = _match_prep(tokens, i)
             if hit is not None and not (hit[0] == "at" and tokens[i] == "by" and i + 1 < len(tokens)
                                         and tokens[i + 1] == "way"):
+                if current[-2:] in (["somewhere", "else"], ["anywhere", "else"]):
+                    current = current[:-1]  # "somewhere else in the kitchen": other than where it is
                 somewhere = bool(current) and current[-1] in ("somewhere", "anywhere") and hit[0] == "at"
                 if somewhere:  # "take the bread somewhere in the office": a destination
                     current, clause.somewhere = current[:-1], True
@@ -2261,6 +2265,9 @@ NEGATING = frozenset({"not", "never", "no", "except", "without", "neither", "nor
 """Words that deny or rule out: never chatter, never a leftover to ignore."""
 CONDITION_MARKERS = frozenset({"if", "unless", "if_so", "while", "if_needed"})
 """Connective tags of a clause the rest of the command depends on: never set aside as a remark."""
+ELSE_NOUNS = frozenset({"somewhere", "anywhere", "everywhere", "nowhere", "something", "anything", "everything",
+                        "nothing", "someone", "anyone", "everyone", "somebody", "anybody", "what", "who"})
+"""Words after which "else" means "other" ("somewhere else"), not "otherwise"."""
 RUN_ON_AFTER_I = frozenset({"want", "need", "would", "am", "will", "wanna", "have", "just", "think", "mean"})
 """Words after "I" that start a clause of their own in a run-on sentence ("... put it down i want to hold it")."""
 HESITATIONS = frozenset({"um", "uh", "uhm", "er", "erm", "hmm", "hm", "ah", "eh"})

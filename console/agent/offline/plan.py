@@ -982,7 +982,9 @@ class Planner:
         spots = set(self.vocab.spawns) | set(self.spawn_locations)
         if where not in spots and c.somewhere and where in self.vocab.rooms:
             ruled_out = set(self._places([m for m in c.mentions("except") if m.kind == "place"], c))
-            self.avoid |= ruled_out  # "somewhere in the office, anywhere but the bin": not there at all
+            where_now = set(self.beliefs.get(thing, [])) | set(self.robot.places_of(thing, self.vocab.spawn_parents))
+            self.avoid |= ruled_out - where_now  # "somewhere in the office, anywhere but the bin": not there at all
+            # (but "somewhere else in the kitchen, anywhere but the pantry" still fetches it from the pantry)
             excluded = ruled_out | self.avoid
             inside = [p for p in self.vocab.locations if self.vocab.location_rooms.get(p) == where
                       and p not in excluded and p in self.spawn_locations]
