@@ -437,8 +437,18 @@ class IntentReader:
     def _best(self, tokens: list[str], span: _Span) -> tuple[str, str] | None:
         """Place or thing, by the word in front ("to the trash" is a place, "grab the trash" a thing)."""
         before = self._word_before(tokens, span.start)
-        prefer_place = before is not None and (before in {"to", "into", "onto", "in", "at", "from", "towards", "toward",
-                                                          "via", "through", "past", "inside", "visit", "reach"})
+        place_words = {"to", "into", "onto", "in", "at", "from", "towards", "toward", "via", "through", "past", "inside",
+                       "visit", "reach"}
+        prefer_place = before is not None and before in place_words
+        if before in (",", "and", "or"):  # "circle through the kitchen, the office, the closet, trash": still places
+            j = span.start - 1
+            while j >= max(0, span.start - 12) and tokens[j] not in (".", "!", "?", ";"):
+                if tokens[j] in place_words:
+                    prefer_place = True
+                    break
+                if tokens[j] in self.words["grasp_verbs_extra"] or tokens[j] in self.words["release_verbs_extra"]:
+                    break
+                j -= 1
         order = (PLACE_KINDS + THING_KINDS) if prefer_place else (THING_KINDS + PLACE_KINDS)
         return self._entity(span, order)
 

@@ -20,7 +20,7 @@ from robot.formats.template import expand
 
 from console.agent.offline.lexicon import Lexicon
 from console.agent.offline.parse import Refusal
-from console.agent.offline.plan import Always, Branch, Deliver, Door, Goto, Item, Search
+from console.agent.offline.plan import Always, Branch, Deliver, Door, Goto, Item, Repeat, Search
 from console.agent.offline.robot_state import RobotState
 from console.contract_view import ContractView, RootstockView
 
@@ -59,6 +59,8 @@ def normalize(items: list[Item]) -> list[Part]:
             parts.append(Branch(primary, normalize(item.fallback)))  # type: ignore[arg-type]
         elif isinstance(item, Always):
             parts.append(_always(Always(normalize(item.primary), normalize(item.after))))  # type: ignore[arg-type]
+        elif isinstance(item, Repeat):
+            parts.append(Repeat(normalize(item.body), item.count))  # type: ignore[arg-type]
         else:
             parts.append(item)
     parts = _absorb_gotos(parts)
@@ -212,6 +214,14 @@ class Composer:
             if primary is None or fallback is None:
                 return primary or fallback
             return self._sel("otherwise", [primary, fallback])
+        if isinstance(part, Repeat):
+            body = self._list("round", part.body)
+            if body is None:
+                return None
+            if "repeat" not in self.contract.operators:
+                raise Refusal("this robot does not permit the 'repeat' operator, which this task needs")
+            return {"type": "decorator", "decorator": "repeat", "name": f"{part.count} times",
+                    "num_success": part.count, "child": body}
         if isinstance(part, Always):
             after = self._nodes(part.after)
             primary = self._nodes(part.primary)
@@ -382,3 +392,4 @@ def _shape(node: Any) -> Any:
     if isinstance(node, list):
         return [_shape(v) for v in node]
     return node
+

@@ -14,7 +14,9 @@ synonyms:
      wait next to, wait near, stay by, "wait for (me|us) (in|at|by|near|next to)", "hang out (at|by|in|near)", "hang around (at|by|in|near)", wait in, go wait in, go wait at, go and wait in,
      go and wait at, wait inside]
   visit:
-    [tour]
+    [tour, patrol, "circle (through|around|round|)", "loop (through|around|round)", "do (a|the) (round|rounds|loop|lap|tour) of",
+     "make (a|the) (round|rounds) of", "go (round|around)", "go back and forth between", "shuttle between",
+     "patrol between", "drive between", "go between"]
   go back:
     [circle back, get back, head back, make it back]
   end up:
@@ -210,8 +212,6 @@ out_of_contract:
     [kick]
   guarding:
     [guard]
-  patrolling:
-    [patrol]
   monitoring:
     [monitor]
   remembering:

@@ -280,6 +280,10 @@ ordinals: {first: 0, former: 0, second: 1, third: 2, fourth: 3, fifth: 4, last: 
 numbers: {one: 1, two: 2, three: 3, four: 4, five: 5, six: 6, seven: 7, eight: 8, nine: 9, ten: 10,
           once: 1, twice: 2, thrice: 3, a couple: 2, a few: 3, couple: 2, several: 3}
 
+# Words after a count that make it the number of times the whole trip is made ("three times",
+# "twice", "5 rounds"); "once", "twice", "thrice" need none.
+repeat_nouns: [times, time, rounds, round, laps, lap, loops, loop, circuits, tours]
+
 # Trying a step again: "if the grab fails just try again (two or three goes is fine)".
 retry_phrases: [try again, retry, try once more, try it again, have another go, give it another go,
                 another go, another try, have another try, keep trying, try a second time, redo it,

@@ -202,6 +202,8 @@ class Clause:
     """"bring the bread with you": carried along on the trip the clause before describes."""
     inherited: bool = False
     """The clause had no verb of its own and repeats the previous one ("then the office")."""
+    repeats: int | None = None
+    """"patrol the kitchen and the office three times": how many times this clause's trip is made."""
 
     def mentions(self, *preps: str) -> list[Mention]:
         out: list[Mention] = []
@@ -264,6 +266,7 @@ class ClauseParser:
         self.last_verbal: Clause | None = None
         self.retries: dict[str, int] = {}
         self.time_limit: float | None = None
+        self.pending_repeats: int | None = None
         self.pending_markers: set[str] = set()
         self.retry_role: str | None = None
         self.next_aside: list[str] = []
@@ -563,7 +566,7 @@ class ClauseParser:
             if self._retry(chunk):
                 continue
             self._scan_list(chunk.tokens)
-            chunk.tokens = self._time_limit(chunk.tokens)
+            chunk.tokens = self._repeat_count(self._time_limit(chunk.tokens))
             if not chunk.tokens:
                 continue
             if self.pending_markers:
@@ -599,6 +602,10 @@ class ClauseParser:
                 self.unread.append((chunk.tokens, refusal, set(chunk.markers)))
                 self._salient_thing(chunk.tokens)
                 continue
+            if self.pending_repeats:  # "..., then the closet, three times": the sentence's trip so far
+                for clause in [*out, *parsed]:
+                    clause.repeats = self.pending_repeats
+                self.pending_repeats = None
             for clause in parsed:
                 out.append(clause)
                 self._note_moves(clause)
@@ -639,7 +646,8 @@ class ClauseParser:
                 j, tags = self._skip_markers(tokens, i)
                 if (tags & STRONG) or self.begins_clause(tokens, j) or self._gapped(current.tokens, tokens, j) \
                         or self._second_statement(current.tokens, tokens, j) \
-                        or (token == "," and self._verbless_transfer(tokens[j:]) is not None) \
+                        or (token == "," and self._verbless_transfer(tokens[j:]) is not None
+                            and not self._list_goes_on(current.tokens)) \
                         or self._ellipsis(current.tokens, tokens, j, comma=token == "," or "," in tokens[i:j]):
                     if current.tokens or current.markers:
                         chunks.append(current)
@@ -705,6 +713,16 @@ class ClauseParser:
             return False
         k += hit[0]
         return k < len(tokens) and _match_prep(tokens, k) is not None
+
+    def _list_goes_on(self, current: list[str]) -> bool:
+        """"take the bread, the butter and the soda to the table": after a verb and a thing with no
+        place yet, a comma continues the list of things (not a new verbless order)."""
+        start = _skip_lead_ins(current, 0)
+        if start >= len(current) or self.lex.match_verb(current, start) is None:
+            return False
+        if any(_match_prep(current, k) for k in range(start + 1, len(current))):
+            return False
+        return bool(self.names_in(current[start:]))
 
     def _second_statement(self, current: list[str], tokens: list[str], j: int) -> bool:
         """"The bread is on the table and the snacks are on my desk": a statement after a complete one
@@ -2063,6 +2081,25 @@ class ClauseParser:
             return _trim_commas(tokens[:i] + rest)
         return tokens
 
+    def _repeat_count(self, tokens: list[str]) -> list[str]:
+        """Take "three times", "twice", "5 rounds" at the end of a clause out as the number of times the
+        whole command is done (``self.repeats``); a count of attempts ("try three times") is not one."""
+        for i in range(len(tokens) - 1, -1, -1):
+            if tokens[i] in (",", ".", "please", "in", "total", "all", "a", "row"):
+                continue
+            if tokens[i] in ("twice", "thrice"):
+                start, n = i, NUMBERS[tokens[i]]
+            elif tokens[i] in REPEAT_NOUNS and i > 0 and (_number(tokens[i - 1]) or 0) > 1:
+                start, n = i - 1, _number(tokens[i - 1]) or 1
+            else:
+                return tokens
+            if {"try", "attempt", "tries", "attempts"} & set(tokens[:start]) or self.retries:
+                return tokens
+            self.pending_repeats = n
+            self.notes.append(f"the robot makes that trip {n} times, as you said")
+            return _trim_commas([*tokens[:start], *tokens[i + 1 :]])
+        return tokens
+
     def _scan_list(self, tokens: list[str]) -> None:
         """Remember the names of any "A and B" / "A, B or C" in the words, whatever the clause turns
         out to be ("I'll want the butter and the bread later. Leave the second one ...")."""
@@ -2212,6 +2249,7 @@ KEEP_TRYING = 5
 FAILURE_WORDS = [tuple(p.split()) for p in LANGUAGE["failure_words"]]
 ATTEMPT_WORDS = frozenset(LANGUAGE["attempt_words"])
 ATTEMPT_GRANTS = frozenset(LANGUAGE["attempt_grants"])
+REPEAT_NOUNS = frozenset(LANGUAGE["repeat_nouns"])
 DRIVE_FAILURES = [tuple(p.split()) for p in LANGUAGE["drive_failures"]]
 ROBOT_PARTS = frozenset(LANGUAGE["robot_parts"])
 

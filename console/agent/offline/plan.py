@@ -88,7 +88,15 @@ class Unnamed:
     text: str = ""
 
 
-Item = Goto | Search | Deliver | Door | Branch | Always | Unnamed
+@dataclass
+class Repeat:
+    """The trip of ``body`` made ``count`` times ("patrol the kitchen and the office three times")."""
+
+    body: list[Item]
+    count: int
+
+
+Item = Goto | Search | Deliver | Door | Branch | Always | Unnamed | Repeat
 
 GROUP_TAGS = frozenset({"then", "if", "unless", "otherwise", "always", "if_needed", "after", "before"})
 
@@ -261,15 +269,33 @@ class Planner:
             if clause.role == "operator_at":
                 self._role_operator_at(clause)
             self._operator_in(clause)
+        repeat_from: tuple[int, int] | None = None  # (where the repeated clauses' items start, how many times)
         for clause in clauses:
             if clause.sentence != self.sentence:
                 self._new_sentence(clause)
+            if repeat_from is not None and clause.repeats != repeat_from[1]:
+                self._repeat(*repeat_from)
+                repeat_from = None
+            if clause.repeats and repeat_from is None and self.branch is None:
+                repeat_from = (len(self.items), clause.repeats)
             self._clause(clause)
+        if repeat_from is not None:
+            self._repeat(*repeat_from)
         self._close_branch()
         self._finish()
         if not self.items:
             raise Refusal("I found nothing for the robot to do in that command")
         return self.items
+
+    def _repeat(self, start: int, count: int) -> None:
+        """The items planned since ``start`` made ``count`` times: only trips (a thing put down is not
+        where the next round would look for it)."""
+        body = self.items[start:]
+        if not body:
+            return
+        if not all(isinstance(i, Goto) for i in body):
+            raise Refusal(f"I can make a trip several times, not an errand that moves things ({count} times)")
+        self.items[start:] = [Repeat(body, count)]
 
     def _new_sentence(self, clause: Clause) -> None:
         self.sentence = clause.sentence
