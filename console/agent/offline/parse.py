@@ -557,7 +557,7 @@ class ClauseParser:
         self.sentence_tokens = tokens
         out: list[Clause] = []
         previous: Clause | None = None
-        tokens = self._comma_after_existence(_unsure(self._arrow_chain(self._place_not_place(self._place_as_verb(tokens)))))
+        tokens = self._comma_after_existence(_unsure(self._arrow_chain(self._place_not_place(self._place_as_verb(self._left_over(tokens))))))
         tokens = _on_the_way(_trailing_else(_first_then_tail(_drop_idle_clauses(_interjected_corrections(
             _enumerator(self._empty_handed_already(tokens)))))))
         for chunk in self.split_clauses(_bulk_goals_as_moves(_inverted_condition(_goal_as_goes(tokens)))):
@@ -911,6 +911,7 @@ class ClauseParser:
         left_out = words[1 : keep_at] if words[0] == "not" else []
         kept = words[keep_at + 1 :] if keep_at is not None else []
         found: dict[str, list[Mention]] = {}
+        antecedent = (list(self.discourse.things), list(self.discourse.thing_kinds), self.discourse.unnamed)
         for key, part in (("left out", left_out), ("kept", kept)):
             part = [t for t in part if t != ","]
             if not part:
@@ -932,6 +933,8 @@ class ClauseParser:
             previous.direct = found["kept"]
         else:
             vague.exclude += [n for m in found["left out"] for n in m.names]
+            # what is left out is not what "it" means next ("..., not the soda, and leave *it* on the desk")
+            self.discourse.things, self.discourse.thing_kinds, self.discourse.unnamed = antecedent
         clause.role = "noop"
         self.notes.append(f"read '{clause.text}' as which of them you meant")
         return True
@@ -1929,12 +1932,13 @@ class ClauseParser:
                 and _has_phrase(self.sentence_tokens, FAILURE_WORDS) and not self.has_command(tokens) \
                 and not self.names_in(tokens):
             return True  # "keep trying *if it does not work the first time*": when to retry, said with the retry
-        if "if" in chunk.markers and _has_phrase(tokens, DRIVE_FAILURES) and not self.names_in(tokens):
+        if "if" in chunk.markers and _has_phrase(tokens, DRIVE_FAILURES) and not self.names_in(tokens) \
+                and (_has_phrase(self.sentence_tokens, RETRY_PHRASES) or self._gerund_retry(self.sentence_tokens)):
             self.retry_role = "navigate"  # "if you get stuck on the way (somewhere)"
             if not _has_phrase(tokens, RETRY_PHRASES):
                 return True
         elif "if" in chunk.markers and _has_phrase(tokens, FAILURE_WORDS):
-            role = self._role_named(tokens)
+            role = self._role_named(_drop_phrases(tokens, FAILURE_WORDS + RETRY_PHRASES))  # ("keep trying": not "keep")
             if role is None and _has_phrase(self.sentence_tokens, RETRY_PHRASES) and self.last_verbal is not None:
                 role = self.last_verbal.role  # "keep trying if it does not work the first time"
             if role is not None:
@@ -1953,6 +1957,17 @@ class ClauseParser:
         self.retries[role] = max(attempts, 2)
         self.notes.append(f"the robot tries each {role} up to {self.retries[role]} times")
         return True
+
+    def _left_over(self, tokens: list[str]) -> list[str]:
+        """"if there's any butter left in the fridge": "left" after the thing a "there is" asks about is
+        what remains, not the verb "leave"."""
+        for i in range(2, len(tokens)):
+            if tokens[i] != "left" or "there" not in tokens[max(0, i - 6) : i]:
+                continue
+            hit = self.grounder.ground([tokens[i - 1]], THING)
+            if hit.entity is not None and not hit.entity.is_place:
+                return [*tokens[:i], *tokens[i + 1 :]]
+        return tokens
 
     def _place_as_verb(self, tokens: list[str]) -> list[str]:
         """"take the soda off the table and bin it": a piece of furniture used as a verb, before "it" or
@@ -2006,10 +2021,10 @@ class ClauseParser:
         for i in range(len(tokens) - 3):
             if tokens[i] != "if" or tokens[i + 1 : i + 3] not in (["there", "is"], ["there", "are"]):
                 continue
-            for j in range(i + 4, min(len(tokens), i + 9)):
+            for j in range(i + 3, min(len(tokens), i + 9)):  # ("if there is bring it here": one, left out)
                 if tokens[j] in (",", ".", ";"):
                     break
-                if self.lex.match_verb(tokens, j) is not None and not _after_auxiliary(tokens, j):
+                if self.lex.match_verb(tokens, j) is not None and (j == i + 3 or not _after_auxiliary(tokens, j)):
                     return [*tokens[:j], ",", *tokens[j:]]
         return tokens
 

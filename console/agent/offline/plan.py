@@ -916,7 +916,10 @@ class Planner:
         where the robot just went, else every place that can hold objects (the destination last)."""
         if sources:
             return Search(thing, sources, pick=True)
-        if self._here_searchable() and self.target and isinstance(self.target[-1], (Goto, Door)):
+        seen = self.robot.places_of(thing, self.vocab.spawn_parents)
+        if self._here_searchable() and self.target and isinstance(self.target[-1], (Goto, Door)) \
+                and (not seen or self.state.here in seen):
+            # ("stop by the charger, then take the snacks": not there when the robot saw them elsewhere)
             return Search(thing, [self.state.here], pick=True)  # type: ignore[list-item]
         if thing in self.beliefs:
             return Search(thing, list(self.beliefs[thing]), pick=True)
