@@ -429,6 +429,10 @@ class NavigationSynthesizer:
         nxt = tokens[k + 1] if k + 1 < len(tokens) else ""
         if word == "back":
             return nxt in ("up", "off", "away")
+        place = self.entities.mention(tokens, k)
+        if place is not None and isinstance(place.entity, Place) and j >= 2 and tokens[j - 1] == "," \
+                and tokens[j - 2] in self.units:
+            return True  # "kitchen entrance, wait 15 s, vending machine, ...": the next stop
         if word in ("each", "every", "any") and nxt == "time" or word in ("should", "whenever"):
             return True
         if word in ("i", "we", "they", "he", "she", "it") and (nxt in self.reader.statement_verbs or nxt.endswith(

@@ -191,6 +191,8 @@ class Planner:
         self.used_values: set[float] = set()
         """Numbers honoured in ways the final plan does not show (laps unrolled)."""
         self.pending: PendingTour | None = None
+        self.frame_at = {}
+        """Where each frame's steps start (by the frame's place in the command): what "before that" refers to."""
         self.next_cond: Cond | None = None
         self.stays_after = False
         """The next sentence only says not to drive on ("Don't drive any further after that")."""
@@ -441,9 +443,13 @@ class Planner:
     def _one_search(self, frames: list[Frame]) -> list[Frame]:
         """"Have a look around for someone, turning to your left, but don't spend more than twenty seconds
         on it": the clauses after a search that only say how it turns or how long it may take are that
-        search's direction and time limit."""
+        search's direction and time limit; "turn and face them" is facing them."""
         out: list[Frame] = []
         for frame in frames:
+            bare_turn = out[-1] if out and out[-1].acts == ["spin"] and out[-1].radians is None and out[-1].seconds is None \
+                and out[-1].count is None and not out[-1].direction and out[-1].cond is None and not out[-1].things else None
+            if bare_turn is not None and "and" in frame.span.tags and set(frame.acts) & {"face", "greet"}:
+                out.pop()  # "turn and face them": the turn is how it faces them
             search = out[-1] if out and "search" in out[-1].acts and out[-1].things and out[-1].cond is None else None
             if search is not None and frame.cond is None and not frame.destinations \
                     and all(t.kind == "pronoun" for _, t in frame.things):
@@ -732,13 +738,21 @@ class Planner:
             self.last_frame = (container, before)
             return
         lead = " ".join(w for w in frame.span.lead if w not in ("and", ","))
+        said = [k for k in self.frame_at if k < frame.span.index]  # "that": the step said last, wherever it went
+        target = self.frame_at[max(said)] if said else self.last_frame
         if lead in ("but first", "before that", "before you do that", "but before that", "first") \
-                and self.last_frame is not None and self.last_frame[0] is container:
-            index = self.last_frame[1]
+                and target is not None and target[0] is container:
+            index = target[1]
             container[index:index] = steps
+            for key, (where, start) in self.frame_at.items():
+                if where is container and start >= index:
+                    self.frame_at[key] = (where, start + len(steps))
         else:
             container.extend(steps)
-        self.last_frame = (container, before)
+        self.last_frame = (container, before if not (lead and target is not None and target[0] is container
+                                                    and lead in ("but first", "before that", "before you do that",
+                                                                 "but before that", "first")) else target[1])
+        self.frame_at[frame.span.index] = self.last_frame
 
     def _at_each(self, frame: Frame, steps: list[Step], container: list[Step]) -> None:
         """"doing a full turn at each": the steps after every stop of the tour just before them."""
@@ -758,6 +772,7 @@ class Planner:
             container.extend(copy.deepcopy(actions))
 
     last_frame: tuple[list[Step], int] | None = None
+    frame_at: dict[int, tuple[list[Step], int]]
     _in_reaction = False
     sentence_begin = 0
     previous_begin = 0
@@ -1360,7 +1375,9 @@ class Planner:
             raise Refusal(f"I did not understand what to repeat in '{frame.text}'")
         if frame.has("next_one") or frame.has("forever") or (frame.count is None and "again" not in frame.words
                                                             and frame.has("repeat") and not frame.count_over
-                                                            and "for" in frame.words):
+                                                            and ("for" in frame.words or "keep" in frame.words
+                                                                 or "continue" in frame.words)):
+            # ("keep doing that (until ...)": for as long as nothing ends it)
             count = -1
         elif frame.count is not None:
             count = frame.count + (1 if frame.count_more else 0)
