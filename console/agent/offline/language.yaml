@@ -212,7 +212,8 @@ connectives:
               if that does not work, if no luck, if not there, if not found, when not found,
               and if not, but if not, or if not, if there is none, if there are none, if none,
               and otherwise, but otherwise, if you can not, if you do not, if it is not there,
-              if they are not there, no luck there, if nothing, in case it is not there]
+              if they are not there, no luck there, if nothing, in case it is not there, if nobody, if no one,
+              if noone, if nobody does, if no one does, if nobody shows, if nobody comes]
   always: [either way, in any case, in either case, regardless, no matter what, whatever happens,
            in all cases, whether or not, even if, no matter whether, regardless of whether,
            whatever the outcome, in every case, both ways]

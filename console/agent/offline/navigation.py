@@ -80,6 +80,9 @@ class NavigationSynthesizer:
         self.units = frozenset(w for words in self.lexicon.data["units"].values() for w in words)
         self.duration_passes = PhraseSet(tuple(p.split()) for p in self.lexicon.data["duration_passes"])
         self.search_verbs = frozenset(self.lexicon.data["search_place_verbs"])
+        self.robot_name = contract.robot.lower()
+        self.turn_words = frozenset(("spin", "turn", "rotate", "pivot"))
+        self.angle_units = frozenset(("degrees", "degree", "deg", "radians", "rad", "°"))
         self.social = PhraseSet(tuple(p.split()) for p in language()["social_leads"])
         self.notes: list[str] = []
         self.rootstock: str | None = None
@@ -209,6 +212,37 @@ class NavigationSynthesizer:
         out: list[str] = []
         i = 0
         while i < len(tokens):
+            if tokens[i] == "if" and (tokens[i + 1 : i + 2] in (["so"], ["yes"]) and tokens[i + 2 : i + 3] in ([","], [])
+                                      or tokens[i + 1 : i + 3] in (["there", "is"], ["there", "are"])
+                                      and tokens[i + 3 : i + 4] in ([","], [], ["."])):
+                out += ["if", "you", "see", "one"]  # "If there is, face them" / "if so, ...": the one looked for
+                i += 2 if tokens[i + 1] in ("so", "yes") else 3
+                continue
+            if tokens[i] == "go" and i + 1 < len(tokens):
+                k = i + 1 + (tokens[i + 1] == "and")
+                verb = self.lexicon.verb_at(tokens, k)
+                if verb is not None and verb[0].role in ("check", "watch", "search", "face", "spin") and not (
+                        tokens[k] in ("check",) and tokens[k + 1 : k + 2] in (["on"], ["out"])):
+                    i = k  # "could you go check whether anyone is at the elevator": the check says where
+                    continue
+            if tokens[i : i + 5] == ["as", "long", "as", "it", "takes"]:
+                i += 5  # "wait as long as it takes for someone": no time limit (not the connective "as long as")
+                if out[-1:] == ["for"]:
+                    out.pop()
+                continue
+            if tokens[i] in ("hey", "hi", "hello", "ok", "okay", "yo") and tokens[i + 1 : i + 2] == [self.robot_name]:
+                out.append(tokens[i])  # "Hey Panther, ...": the robot's own name
+                i += 2
+                continue
+            if tokens[i] in self.turn_words and i + 1 < len(tokens) and tokens[i + 1] in ("45", "90", "135", "180", "270", "360", "720") \
+                    and (i + 2 >= len(tokens) or tokens[i + 2] not in self.angle_units):
+                out += [tokens[i], tokens[i + 1], "degrees"]  # "spin 180": degrees
+                i += 2
+                continue
+            if tokens[i] == "during" and tokens[i + 1 : i + 3] in (["that", "time"], ["the", "wait"], ["that", "wait"]):
+                out += ["in", "that", "time"]  # "if you see a chair during that time": within the wait
+                i += 3
+                continue
             if out[-1:] and out[-1] in ("work", "succeed", "fails", "failed", "fail") and tokens[i : i + 3] in (
                     ["the", "first", "time"], ["on", "the", "first"]):
                 k = i + 3 + (tokens[i + 3 : i + 4] in (["try"], ["go"], ["attempt"]))

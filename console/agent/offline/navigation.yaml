@@ -257,8 +257,9 @@ verbs:
   stand guard: watch for
   wait around for: wait for
   keep an eye on: face
+  "(look at|face|watch|turn to face|turn towards|look towards) (me|us)": face
   "give (them|him|her) a (quick|short|brief|good|) (look|glance)": face
-  "(take|have) a (quick|short|brief|good|) look at": face
+  "(take|have) a (quick|short|brief|good|) look at (him|her|them)": face
   keep your eyes on: face
   keep your eye on: face
   keep looking at: face
@@ -921,7 +922,7 @@ fail:
   - "(aborts|is aborted|gets aborted|errors out|times out|gives up)"
   - "(is|is still) (not reachable|unreachable|not accessible|inaccessible|no good|closed off)"
   - "can not be (reached|accessed)"
-  - "(all fail|they all fail|all of them fail)"
+  - "(all fail|they all fail|all of them fail|both fail|they both fail|both of them fail|both attempts fail|both tries fail)"
   - get through
   - make it
   - get there

@@ -476,7 +476,7 @@ class ClauseReader:
                 return Cond("pro", lead, repeat=repeat), j + 2
             k = self._at(w, j2, self.fail)
             if k and (neg or w[j2] in ("fail", "fails", "failed") or "not" in w[j:j2 + k]
-                      or {"stuck", "blocked"} & set(w[j2 : j2 + k])):  # "if you get stuck"
+                      or {"stuck", "blocked", "time"} & set(w[j2 : j2 + k])):  # "if you get stuck", "run out of time"
                 return Cond("failed", lead), j2 + k
             k = self._at(w, j2, self.see)
             if k:
@@ -527,6 +527,12 @@ class ClauseReader:
             k = self._at(w, end, self.leave)
             if k:
                 return Cond("gone", lead, thing), end + k
+            if end + 2 < len(w) and w[end] in ("is", "are") and w[end + 1] in ("at", "by", "near", "in"):
+                mention = self.entities.mention(w, end + 2)  # "whether anyone is at the elevator": seen there
+                if mention is not None and isinstance(mention.entity, Place) and mention.entity.kind == "waypoint":
+                    cond = Cond("unseen" if thing.negated else "seen", lead, thing, repeat=repeat,
+                                place=mention.entity.name)
+                    return cond, mention.end
         return None, j
 
     def _ordinal_one(self, tokens: list[str], i: int) -> tuple[int, int] | None:

@@ -310,9 +310,15 @@ class Planner:
             self.pending = None if frame.verbs else self.pending
             nxt = frames[i + 1] if i + 1 < len(frames) else None
             if frame.acts == ["check"] and not frame.things and not frame.destinations and nxt is not None \
-                    and nxt.cond is not None and nxt.cond.lead in ("whether", "if") and nxt.things:
+                    and nxt.cond is not None and nxt.cond.lead in ("whether", "if") and (
+                        nxt.things or nxt.cond.thing is not None and nxt.cond.thing.kind == "class"):
                 # "check whether someone left a backpack there": what is looked for is in the clause after
-                frame.things = [max(nxt.things, key=lambda pair: (pair[1].kind == "class", pair[0]))]
+                frame.things = [max(nxt.things, key=lambda pair: (pair[1].kind == "class", pair[0]))] if nxt.things \
+                    else [(0, nxt.cond.thing)]
+                if nxt.cond.place:  # "check whether anyone is at the elevator": go there, then look
+                    last_go = self._last_go(container)
+                    if last_go is None or last_go.place != nxt.cond.place or container[-1] is not last_go:
+                        container.append(Go(nxt.cond.place))
                 frames = [*frames[: i + 1], *frames[i + 2 :]]
                 nxt = frames[i + 1] if i + 1 < len(frames) else None
             if frame.acts == ["spin"] and not frame.things and frame.radians is None and frame.seconds is None \
@@ -1424,6 +1430,12 @@ class Planner:
         """A condition and what to do then (the rest of its sentence)."""
         cond = cond_frame.cond
         assert cond is not None
+        last = container[-1] if container else None
+        that_time = cond_frame.has("in_that_time") or (cond.within is not None and cond.within < 0)
+        if cond.kind in ("seen", "unseen") and that_time and isinstance(last, Motion) \
+                and last.role == "wait" and cond.thing is not None:
+            # "wait there 30 s. If you see a chair in that time, ...": the wait is a watch for one
+            container[-1] = WaitFor(self._thing(cond.thing), float(last.params["seconds"]))
         if cond.kind in ("seen", "unseen") and not cond_frame.verbs:
             # "go to the vending machine; if you see somebody there, ...": looked for where the robot is
             cond_frame.places = [(pos, prep, p) for pos, prep, p in cond_frame.places if p.kind != "there"]
