@@ -130,8 +130,16 @@ class NavigationSynthesizer:
         if len(sentences) < 2:
             return spans
         kept: list[Span] = []
+        said: set[str] = set()
         for group in sentences.values():
             words = [t for span in group for t in [*span.lead, *span.body]]
+            named = {m.entity.name for i in range(len(words)) if (m := self.entities.mention(words, i)) is not None
+                     and isinstance(m.entity, Place) and m.entity.kind == "waypoint"}
+            if words[:1] and words[0] in ("yeah", "yes", "yep", "yup", "right", "exactly", "correct") and named \
+                    and named <= said and len(words) <= 5:
+                self.notes.append(f"read '{' '.join(words)}' as agreeing with what was said")  # "... the kitchen. Yeah, kitchen."
+                continue
+            said |= named
             if self.social.match(words, 0) is not None and not any(
                     self.entities.mention(words, i) is not None or self.lexicon.data["numbers"].get(w) is not None
                     or w.isdigit() for i, w in enumerate(words)):
@@ -225,6 +233,11 @@ class NavigationSynthesizer:
                         tokens[k] in ("check",) and tokens[k + 1 : k + 2] in (["on"], ["out"])):
                     i = k  # "could you go check whether anyone is at the elevator": the check says where
                     continue
+            if tokens[i : i + 2] in (["the", "first"], ["that", "first"]) and tokens[i + 2 : i + 3] in (
+                    ["place"], ["stop"], ["waypoint"], ["spot"], ["one"], ["location"]) and out[-1:] in (["to"], ["at"]):
+                out.append("+".join(tokens[i : i + 3]))  # "back to the first place": the first stop, not "first"
+                i += 3
+                continue
             if tokens[i : i + 5] == ["as", "long", "as", "it", "takes"]:
                 i += 5  # "wait as long as it takes for someone": no time limit (not the connective "as long as")
                 if out[-1:] == ["for"]:
@@ -278,14 +291,15 @@ class NavigationSynthesizer:
         after a place replaces that place with the one after it; followed by a new order ("..., no
         wait, go to the kitchen") it replaces the order before it. Said back in a note."""
         for i in range(1, len(tokens)):
-            if tokens[i - 1] != "," or not (tokens[i] in INTERJECTIONS or tokens[i : i + 2] == ["i", "mean"]):
-                continue
+            if tokens[i - 1] not in (",", ".", "!", ";") or not (tokens[i] in INTERJECTIONS or tokens[i : i + 2] == ["i", "mean"]):
+                continue  # (", no sorry, the kitchen", ". No wait, the kitchen.")
             j = i
             while j < len(tokens) and (tokens[j] in INTERJECTIONS or tokens[j] == "," or tokens[j : j + 2] == ["i", "mean"]
                                        or tokens[j] == "mean" and tokens[j - 1] == "i"):
                 j += 1
             run = tokens[i:j]
-            if not ("," in run and set(run) & SELF_CORRECTING or "mean" in run) or j >= len(tokens):
+            if not (("," in run or tokens[i - 1] != ",") and set(run) & SELF_CORRECTING or "mean" in run) or j >= len(tokens) \
+                    or tokens[i - 1] != "," and "," not in run and not (set(run) & {"no", "nope", "sorry", "oops"}):
                 continue
             before = next((m for k in range(max(0, i - 8), i - 1) if (m := self.entities.mention(tokens, k))
                            is not None and m.end == i - 1), None)

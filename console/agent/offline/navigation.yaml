@@ -656,6 +656,8 @@ start_refs:
 # Words for the place before the current one in the plan.
 previous_refs: [the previous stop, the previous waypoint, the previous place, the last stop, the last place,
                 the last waypoint, where you were before, the one before]
+# Words for the first stop of the plan: "then back to the first place".
+first_refs: ["(the|that) first (place|stop|waypoint|spot|one|location)", the place you went first, where you went first]
 # "there": the place last named.
 there_refs: [there, over there, that place, that spot, the same place, the same spot]
 # The bare destination "back": where the trip began.

@@ -36,7 +36,8 @@ class Place:
     """A destination as said: a waypoint, several, or a reference the plan resolves."""
 
     kind: str
-    """waypoint | group | all | start | back | there | previous | unclear (one of ``members``, not said which)"""
+    """waypoint | group | all | start | back | there | previous | first (the plan's first stop) | unclear (one
+    of ``members``, not said which)"""
     name: str = ""
     members: tuple[str, ...] = ()
     said: str = ""
@@ -125,7 +126,8 @@ class EntityIndex:
         self.part_heads = frozenset(lexicon.words("part_heads"))
         self.longest = max((len(p) for p in [*self.places, *self.things]), default=1)
         self.refs: dict[Phrase, Place] = {}
-        for key, kind in (("start_refs", "start"), ("previous_refs", "previous"), ("there_refs", "there")):
+        for key, kind in (("start_refs", "start"), ("previous_refs", "previous"), ("there_refs", "there"),
+                          ("first_refs", "first")):
             for phrase in lexicon.words(key):
                 self.refs.setdefault(tuple(phrase.split()), Place(kind, said=phrase))
         for phrase in lexicon.words("everywhere"):

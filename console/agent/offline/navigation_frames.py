@@ -442,6 +442,11 @@ class ClauseReader:
                               or w[j] == "the" and w[j + 1 : j + 2] in (["moment"], ["minute"], ["second"])) \
                 and not self._subject_here(w, j):
             j += 1
+        if w[j : j + 2] in (["it", "takes"], ["that", "takes"]) and w[j + 2 : j + 3] in (["longer"], ["more"]) \
+                and w[j + 3 : j + 4] == ["than"]:
+            quantity = self._quantity(w, j + 4)  # "if it takes longer than 40 seconds": the drive had that long
+            if quantity is not None and quantity[0] == "seconds":
+                return Cond("failed", lead, within=quantity[1]), quantity[2]
         k = self._at(w, j, self.succeed)
         if k and lead == "until":
             return Cond("succeed", lead), j + k

@@ -684,6 +684,11 @@ class Planner:
             if not self.places_said:
                 raise Refusal(f"I did not understand where '{place.said}' is; name the waypoint")
             return [self.places_said[-1]]
+        if place.kind == "first":
+            visited = self._visited()  # "then back to the first place": the first stop of the plan
+            if not visited:
+                raise Refusal(f"there is no '{place.said}' yet in the plan")
+            return [visited[0]]
         if place.kind == "previous":
             visited = self._visited()
             if len(visited) < 2:
@@ -1469,6 +1474,8 @@ class Planner:
                 return self._fill(check.otherwise, frames)
             branch = self._open_wait(container, cond)
             return self._fill(branch.otherwise, frames)
+        if cond.kind == "failed" and cond.within and cond.within > 0 and container and isinstance(container[-1], Go):
+            container[-1] = Timed([container[-1]], cond.within, deadline=True)  # "if it takes longer than 40 s, ..."
         if cond.kind in ("otherwise", "failed") and container and isinstance(container[-1], Timed) \
                 and container[-1].deadline and not container[-1].otherwise:
             return self._fill(container[-1].otherwise, frames)  # "... within 15 s; if you're not there by then, ..."
