@@ -957,3 +957,78 @@ def test_for_me_is_a_courtesy_after_a_verb_that_does_not_fetch() -> None:
     contract = view(load_contract("pyrobosim"), PyRoboSimBackend().vocabulary(), True)
     assert not read_intent("Could you tidy the butter into the fridge for me?", contract).to_operator
     assert read_intent("Could you grab the butter for me?", contract).to_operator
+
+
+# ---------------------------------------------------------------------------- headings, repeats, statements
+
+
+@pytest.mark.parametrize("prompt", ["table: bread + snacks.", "Stock the pantry: the soda and the butter both go in."])
+def test_a_heading_naming_one_piece_of_furniture_is_where_the_things_go(synth, runner, prompt: str) -> None:
+    if prompt.startswith("table"):
+        run(synth, runner, prompt, {"must_place_category_at": [{"category": "bread", "location": "table"},
+                                                               {"category": "snacks", "location": "table"}]})
+    else:
+        run(synth, runner, prompt, {"must_place_category_at": [{"category": "soda", "location": "pantry"},
+                                                               {"category": "butter", "location": "pantry"}]})
+
+
+def test_steps_joined_by_arrows_are_done_in_order(synth, runner) -> None:
+    run(synth, runner, "pantry -> pick snacks -> desk -> place. then dock",
+        {"must_place_category_at": {"category": "snacks", "location": "desk"}, "robot_at": "charger"})
+
+
+def test_a_time_limit_with_an_alternative_limits_the_attempt_only(synth) -> None:
+    tree = synth.synthesize("You've got two minutes to put the snacks on the desk. If you can't manage it in "
+                            "that time, just go to the closet.").tree
+    root = tree["root"]
+    assert root["type"] == "selector" and root["children"][0].get("decorator") == "timeout", root
+    assert root["children"][1]["params"]["target_location"] == "closet", root
+
+
+@pytest.mark.parametrize("prompt, times", [("Patrol the office and the kitchen twice.", 2),
+                                           ("Shuttle between the desk and the charger four times, then go to the closet.", 4)])
+def test_a_trip_made_several_times_is_repeated(synth, runner, prompt: str, times: int) -> None:
+    result = synth.synthesize(prompt)
+    repeats = [n for n in walk(result.tree["root"]) if n.get("decorator") == "repeat"]
+    assert len(repeats) == 1 and repeats[0]["num_success"] == times, result.tree
+    trips = [n["params"]["target_location"] for n in walk(repeats[0]) if n.get("action") == "navigate"]
+    assert "closet" not in trips, trips
+    assert "moves things" in (synth.synthesize("Put the butter on the desk three times.").refusal or "")
+
+
+def test_two_statements_joined_by_and_are_two_beliefs(synth, runner) -> None:
+    variant = {"move": {"butter": "desk_desktop", "soda": "table_tabletop"}}
+    run(synth, runner, "The butter is sitting on the desk and the soda is on the table; both belong in the fridge.",
+        {"must_place_category_at": [{"category": "butter", "location": "fridge"}, {"category": "soda", "location": "fridge"}]},
+        variant=variant)
+
+
+def test_a_place_as_a_verb_and_which_place_was_meant(synth, runner) -> None:
+    run(synth, runner, "Grab the waste from the desk and bin it.", {"must_place_category_at": {"category": "waste", "location": "bin", "count": 2}})
+    run(synth, runner, "Take the bread and put it in the bin. The big bin, not the little one.",
+        {"must_place_category_at": {"category": "bread", "location": "dumpster"}})
+
+
+def test_a_list_of_three_things_to_one_place(synth, runner) -> None:
+    run(synth, runner, "Carry the snacks, the bread and the butter to the desk.",
+        {"must_place_category_at": [{"category": c, "location": "desk"} for c in ("snacks", "bread", "butter")]})
+
+
+def test_holding_on_and_wanting_to_hold_keep_what_was_picked(synth, runner) -> None:
+    run(synth, runner, "Fetch me the snacks. don't set them down i want to hold them", {"must_hold_category": "snacks"})
+
+
+def test_a_thing_that_remains_is_not_a_put(synth) -> None:
+    tree = synth.synthesize("Check whether there is any soda left in the fridge.").tree
+    actions = [n["action"] for n in walk(tree["root"]) if n.get("type") == "action"]
+    assert "place" not in actions and "detect" in actions, actions
+
+
+def test_a_failed_drive_without_a_retry_is_the_fallback(synth) -> None:
+    root = synth.synthesize("Head to the closet. If you can't get there, go to the office instead.").tree["root"]
+    assert root["type"] == "selector" and len(root["children"]) == 2, root
+
+
+def test_somewhere_else_in_a_room_keeps_fetching_from_where_it_is(synth, runner) -> None:
+    run(synth, runner, "Put the soda somewhere else in the kitchen, anywhere but the fridge.",
+        {"must_place_category_at": {"category": "soda", "location": "pantry"}})

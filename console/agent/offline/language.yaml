@@ -309,7 +309,8 @@ attempt_grants: [give, it, you, yourself, get, have, allow, allowed, up, to, at,
 
 # A time limit on the whole task: "within two minutes", "give up after 90 seconds".
 time_limit_leads: [do not spend more than, spend no more than, not spend more than, not more than, within, in under, in less than, no more than, at most, under, inside, before,
-                   give up after, stop after, you have, take no longer than, taking no longer than,
+                   give up after, stop after, you have, you have got, you only have, you have only got, you get,
+                   you have only, take no longer than, taking no longer than,
                    no longer than, in no more than, a maximum of, max]
 time_units: {second: 1, seconds: 1, sec: 1, secs: 1, s: 1, minute: 60, minutes: 60, min: 60, mins: 60,
              hour: 3600, hours: 3600}

@@ -1068,6 +1068,13 @@ class ClauseParser:
                     self._transfer_sense() if tokens[k + 1] in PRONOUNS | PLURAL_PRONOUNS else None)) is not None:
                 clause.verb, clause.role = sense, sense.role
                 return reordered
+        bare_words = _strip_det([t for t in tokens if t not in FILLER_WORDS and t not in (",", "the")])
+        if previous is not None and previous.verb is not None and previous.role in ("place", "pick") \
+                and (previous.role == "place" or previous.args.get("to")) and not previous.negated \
+                and "correction" not in clause.markers \
+                and bare_words and self._whole(bare_words, place=True) and (sense := self._go_sense()) is not None:
+            clause.verb, clause.role = sense, "navigate"  # "take the soda to the desk. then the charger": go there
+            return ["to", *bare_words]
         if previous is not None and previous.verb is not None:
             clause.verb, clause.role, clause.inherited = previous.verb, previous.role, True
             return tokens
@@ -1084,6 +1091,11 @@ class ClauseParser:
                 self.notes.append(f"read '{' '.join(bare)}' as what the command is about")
                 clause.role = "noop"
                 return []
+            last = self.last_verbal
+            delivered = last is not None and last.role == "place" and not last.negated and "correction" not in clause.markers
+            if delivered and (sense := self._go_sense()) is not None:
+                clause.verb, clause.role = sense, "navigate"  # "... desk -> place. then dock": go there
+                return ["to", *bare]
             if self.discourse.things and (sense := self._transfer_sense()) is not None:
                 thing = self.discourse.things[0]  # "... Table, please.": where that thing goes
                 self.notes.append(f"read '{' '.join(tokens)}' as where to take the {thing}")
