@@ -2,8 +2,9 @@
 
 Live, the app owns one warm :class:`RobotSession` (the embedded PyRoboSim server over stdio by
 default), runs the agent loop and executions in workers, and turns everything that happens into
-events: ``emit(kind, data)`` appends the event to the session log and hands it to the main
-screen's reducer (``MainScreen.apply``). Replay hands the same reducer the events of a log.
+events: ``emit(event)`` (a model of console/events.py) appends the event to the session log and
+hands it to the main screen's reducer (``MainScreen.apply``). Replay hands the same reducer the
+events of a log.
 
 Nothing moves without Execute: a valid tree becomes a *plan* shown in the confirmation modal, and
 only the operator's Execute starts ``execute_bt``.
@@ -29,6 +30,11 @@ from textual.theme import Theme
 from console.agent.loop import Agent, TreeSynthesizerAgent, run_agent
 from console.commands import PROVIDERS, for_the_console, synth_unavailable
 from console.contract_view import ContractView
+from console.events import (AttemptErrors, AttemptSubmitted, AttemptValid, CancelRequested, Command, CommandQueued,
+                            ConnectionFailed, ContractPublished, Decision, ExecutionFinished, ExecutionStarted, Exported,
+                            Geometry, ModelChanged, Notice, Plan, Refused, RootstocksChanged, ScenarioChanged,
+                            SessionEnded, SessionEvent, SessionStarted, SynthChanged, SynthesisFinished, Tick,
+                            WorldChanged, WorldReset, WorldState)
 from console.export import EXPORTERS, NATIVE, export_tree
 from console.log import LogEvent, SessionLog
 from console.screens.confirm import ConfirmScreen
@@ -129,7 +135,7 @@ class GraftApp(App[None]):
         if self.live and write_log:
             self.session_log = SessionLog(log_path, on_failure=self._log_failed)
         self.log_path: Path | None = self.session_log.path if self.session_log else None
-        self._log_queue: queue.Queue[tuple[str, dict[str, Any]] | None] | None = None
+        self._log_queue: queue.Queue[SessionEvent | None] | None = None
         self._log_thread: threading.Thread | None = None
         if self.session_log is not None:
             self._log_queue = queue.Queue()
@@ -143,7 +149,7 @@ class GraftApp(App[None]):
         self.history = load_history(self.settings.history_size) if self.live else []
         self._errlog: TextIO | None = None
         self._shutting_down = False
-        self._pending: list[tuple[str, dict[str, Any]]] = []
+        self._pending: list[SessionEvent] = []
         self._screen_ready = False
         #: A command typed while the robot was still connecting: it runs once connected.
         self.queued: str | None = None
@@ -167,27 +173,27 @@ class GraftApp(App[None]):
             self.set_keymap(self.settings.keymap)
         if self.live:
             self.main = MainScreen(history=self.history)
-            self.emit("session_started", self._session_info())
+            self.emit(self._session_info())
             for problem in self.settings.problems:  # a config file that could not be (fully) used
-                self.emit("notice", {"level": "warning", "message": f"settings: {problem}"})
+                self.emit(Notice(level="warning", message=f"settings: {problem}"))
             missing = None if self._agent is not None else synth_unavailable(self.synth_name)
             if missing:
-                self.emit("notice", {"level": "warning", "message": f"synth {self.synth_name}: {missing}"})
+                self.emit(Notice(level="warning", message=f"synth {self.synth_name}: {missing}"))
             self.connect()  # spawn the robot while the screen is being built (events wait for it)
             await self.push_screen(self.main)
-            for kind, data in self._pending:
-                self.main.apply(kind, data)
+            for event in self._pending:
+                self.main.apply(event)
             self._pending, self._screen_ready = [], True
         else:
             self.main = ReplayScreen(self.replay_events or [], speed=self.speed, name=self.replay_name, paused=self.paused)
             await self.push_screen(self.main)
             self._screen_ready = True
 
-    def _session_info(self) -> dict[str, Any]:
-        return {"target": self.target.describe(), "robot": self.target.robot, "transport": self.target.transport,
-                "synth": self.synth_name, "rootstocks": self.target.rootstocks, "scenario": self.target.scenario,
-                "rootstocks_remembered": self._rootstocks_remembered(),
-                "log": str(self.session_log.path) if self.session_log else None}
+    def _session_info(self) -> SessionStarted:
+        return SessionStarted(target=self.target.describe(), robot=self.target.robot, transport=self.target.transport,
+                              synth=self.synth_name, rootstocks=self.target.rootstocks, scenario=self.target.scenario,
+                              rootstocks_remembered=self._rootstocks_remembered(),
+                              log=str(self.session_log.path) if self.session_log else None)
 
     def _rootstocks_remembered(self) -> bool:
         """The config file holds rootstocks = false: every later `graft` opens in B1 too."""
@@ -207,8 +213,8 @@ class GraftApp(App[None]):
                 path.parent.mkdir(parents=True, exist_ok=True)
                 self._errlog = path.open("a", encoding="utf-8")
             except OSError as exc:  # the robot runs all the same; its own log is what is lost
-                self.emit("notice", {"level": "warning",
-                                     "message": f"the robot server log {path} cannot be written ({exc.strerror or exc})"})
+                self.emit(Notice(level="warning",
+                                 message=f"the robot server log {path} cannot be written ({exc.strerror or exc})"))
                 self._errlog = open(os.devnull, "w", encoding="utf-8")  # noqa: SIM115 - closed with the app
         session = RobotSession(self.target, on_event=self._session_event, errlog=self._errlog)
         try:
@@ -216,21 +222,21 @@ class GraftApp(App[None]):
         except (RobotError, OSError, ValueError) as exc:
             # an event, not a widget write: it reaches the screen after session_started, in order
             self.not_connected = str(exc)
-            self.emit("connection_failed", {"message": str(exc), "refused": isinstance(exc, ConnectionRefused),
-                                            "status": getattr(exc, "status", None)})
+            self.emit(ConnectionFailed(message=str(exc), refused=isinstance(exc, ConnectionRefused),
+                                       status=getattr(exc, "status", None)))
             self._give_back_queued()
             return
         self.session = session
         self.not_connected = None
-        self.emit("contract", {"view": contract.model_dump(mode="json")})
-        self.emit("geometry", {"geometry": await self._geometry()})
+        self.emit(ContractPublished(view=contract.model_dump(mode="json")))
+        self.emit(Geometry(geometry=await self._geometry()))
         await self._start_scenario()
         await self.refresh_world()
         self.ready.set()
         self.heartbeat()
         if self.queued is not None:
             prompt, self.queued = self.queued, None
-            self.emit("notice", {"level": "info", "message": f"connected: running the queued command « {prompt} »"})
+            self.emit(Notice(level="info", message=f"connected: running the queued command « {prompt} »"))
             self._run_command(prompt)
 
     def _give_back_queued(self) -> None:
@@ -238,8 +244,8 @@ class GraftApp(App[None]):
         if self.queued is None:
             return
         prompt, self.queued = self.queued, None
-        self.emit("notice", {"level": "error", "message": f"not connected: the queued command « {prompt} » did not "
-                                                         "run; it is back in the command line"})
+        self.emit(Notice(level="error", message=f"not connected: the queued command « {prompt} » did not "
+                                                 "run; it is back in the command line"))
         if self.main is not None and self._screen_ready:
             self.main.command.restore(prompt)
 
@@ -266,7 +272,7 @@ class GraftApp(App[None]):
             self.scenarios = (await session.call("get_scenarios")).get("scenarios") or []
             await session.start_scenario()
         except RobotError as exc:
-            self.emit("notice", {"level": "error", "message": f"scenario {self.target.scenario}: {exc}"})
+            self.emit(Notice(level="error", message=f"scenario {self.target.scenario}: {exc}"))
 
     async def _geometry(self) -> dict[str, Any]:
         session = self.session
@@ -283,7 +289,7 @@ class GraftApp(App[None]):
         try:
             state = await self.session.call("get_world_state")
         except RobotError as exc:
-            self.emit("notice", {"level": "warning", "message": f"get_world_state: {exc}"})
+            self.emit(Notice(level="warning", message=f"get_world_state: {exc}"))
             return None
         self._world(state)
         return state
@@ -297,29 +303,28 @@ class GraftApp(App[None]):
         previous, self.last_world = self.last_world, state
         changes = world_delta(previous, state) if isinstance(state, dict) else None
         if changes is None:
-            self.emit("world", {"state": state})
+            self.emit(WorldState(state=state))
         else:
-            self.emit("world_changed", {"changes": changes}, log=not only_the_clock(previous, state))
+            self.emit(WorldChanged(changes=changes), log=not only_the_clock(previous, state))
 
-    def _session_event(self, kind: str, data: dict[str, Any]) -> None:
-        if kind == "refused":  # the server refused a reconnect (its token changed): it stops trying
-            self.not_connected = str(data.get("message"))
+    def _session_event(self, event: SessionEvent) -> None:
+        if isinstance(event, Refused):  # the server refused a reconnect (its token changed): it stops trying
+            self.not_connected = str(event.message)
             self.ready.clear()
         if not self._shutting_down:
-            self.emit(kind, data)
+            self.emit(event)
 
     # --- the event stream ----------------------------------------------------------------
 
-    def emit(self, kind: str, data: dict[str, Any] | None = None, log: bool = True) -> None:
+    def emit(self, event: SessionEvent, log: bool = True) -> None:
         """Log one event and apply it to the main screen: the only way the screen changes.
         ``log=False``: shown, not written (the simulator's clock alone moving)."""
-        data = data or {}
         if self._screen_ready and self.main is not None:
-            self.main.apply(kind, data)  # the screen first: a tick must not wait for the disk
+            self.main.apply(event)  # the screen first: a tick must not wait for the disk
         elif self.live:
-            self._pending.append((kind, data))  # the screen is still being built: in order, later
+            self._pending.append(event)  # the screen is still being built: in order, later
         if self._log_queue is not None and log:
-            self._log_queue.put((kind, data))
+            self._log_queue.put(event)
 
     def _write_log(self) -> None:
         """The log writer thread: appends (and fsyncs) in order, off the event loop, so a slow
@@ -330,7 +335,7 @@ class GraftApp(App[None]):
             if item is None:
                 return
             try:
-                self.session_log.append(*item)
+                self.session_log.append(item)
             except (OSError, ValueError):
                 pass
 
@@ -340,7 +345,7 @@ class GraftApp(App[None]):
         path = self.session_log.path if self.session_log else "?"
         message = f"the session log {path} cannot be written ({exc.strerror or exc}); the session goes on without it"
         try:
-            self.call_from_thread(self.emit, "notice", {"level": "warning", "message": message}, False)
+            self.call_from_thread(self.emit, Notice(level="warning", message=message), False)
         except RuntimeError:  # the app is closing: nothing left to tell
             pass
 
@@ -360,11 +365,11 @@ class GraftApp(App[None]):
             if self.not_connected is not None:  # the session stopped trying: say why, keep the command
                 if self.main is not None:
                     self.main.command.restore(message.prompt)
-                self.emit("notice", {"level": "error", "message": f"not connected: {self.not_connected} "
-                                                                 "(ctrl+p robot: reconnect tries again)"})
+                self.emit(Notice(level="error", message=f"not connected: {self.not_connected} "
+                                                         "(ctrl+p robot: reconnect tries again)"))
                 return
             self.queued = message.prompt  # still connecting: it runs once the robot is there
-            self.emit("command_queued", {"prompt": message.prompt})
+            self.emit(CommandQueued(prompt=message.prompt))
             return
         if self.executing or (self.main is not None and self.main.synthesizing):
             if self.main is not None:
@@ -379,7 +384,7 @@ class GraftApp(App[None]):
         if missing:  # nothing is tried: the command stays in the line, the reason is said
             if self.main is not None:
                 self.main.command.restore(prompt)
-            self.emit("notice", {"level": "error", "message": f"not sent: {missing}"})
+            self.emit(Notice(level="error", message=f"not sent: {missing}"))
             return
         if self.remember and self.main is not None:
             save_history(self.main.command.history, self.settings.history_size)
@@ -399,13 +404,13 @@ class GraftApp(App[None]):
     async def synthesize(self, prompt: str) -> None:
         assert self.session is not None
         self.plan = None
-        self.emit("command", {"prompt": prompt, "synth": self.synth_name})
+        self.emit(Command(prompt=prompt, synth=self.synth_name))
         try:
             agent = self.make_agent()
         except Exception as exc:  # noqa: BLE001 - a synthesizer that cannot start is reported, not fatal
             reason = for_the_console(str(exc))
-            self.emit("notice", {"level": "error", "message": f"synthesizer {self.synth_name}: {reason}"})
-            self.emit("synthesis_finished", {"kind": "not_started", "attempts": 0, "reason": reason})
+            self.emit(Notice(level="error", message=f"synthesizer {self.synth_name}: {reason}"))
+            self.emit(SynthesisFinished(outcome="not_started", attempts=0, reason=reason))
             return
         outcome = await run_agent(self.session, agent, prompt, max_retries=self.settings.synth.max_retries,
                                   on_event=self.emit, intent_check="warn" if self.settings.synth.intent_check else "off")
@@ -428,13 +433,13 @@ class GraftApp(App[None]):
         self.plan = {"tree": tree, "tree_id": tree_id, "summary": summarize(tree, self.contract),
                      "notes": notes, "warnings": list(warnings or []), "synth": self.synth_name,
                      "attempts": attempts, "intent": list(intent or [])}
-        self.emit("plan", self.plan)
+        self.emit(Plan(**self.plan))
 
     def decide(self, choice: str) -> None:
         """The operator's answer to the confirmation modal."""
         if self.plan is None:
             return
-        self.emit("decision", {"choice": choice, "tree_id": self.plan.get("tree_id")})
+        self.emit(Decision(choice=choice, tree_id=self.plan.get("tree_id")))
         if choice == "execute":
             self.execute(self.plan)
         elif choice == "edit":
@@ -445,15 +450,15 @@ class GraftApp(App[None]):
         assert self.session is not None
         n = len(self.main.attempts.attempts) + 1 if self.main else 1
         fmt = self.contract.format if self.contract else "json"
-        self.emit("attempt_submitted", {"n": n, "tool": "validate_bt", "tree": tree, "format": fmt, "by": "operator"})
+        self.emit(AttemptSubmitted(n=n, tool="validate_bt", tree=tree, format=fmt, by="operator"))
         try:
             verdict = await self.session.call("validate_bt", {"bt": tree, "format": fmt})
         except RobotError as exc:
             verdict = {"valid": False, "errors": [{"code": "error", "node": "root", "message": str(exc)}]}
         if verdict.get("valid"):
-            self.emit("attempt_valid", {"n": n, "tree_id": verdict.get("tree_id"), "warnings": verdict.get("warnings", [])})
+            self.emit(AttemptValid(n=n, tree_id=verdict.get("tree_id"), warnings=verdict.get("warnings", [])))
         else:
-            self.emit("attempt_errors", {"n": n, "errors": verdict.get("errors", [])})
+            self.emit(AttemptErrors(n=n, errors=verdict.get("errors", [])))
         verdict["n"] = n
         return verdict
 
@@ -472,7 +477,7 @@ class GraftApp(App[None]):
     async def execute(self, plan: dict[str, Any]) -> None:
         assert self.session is not None
         self.executing = True
-        self.emit("execution_started", {"tree_id": plan.get("tree_id")})
+        self.emit(ExecutionStarted(tree_id=plan.get("tree_id")))
         before = self.last_world
         poller = asyncio.create_task(self._poll_world())
         arguments: dict[str, Any] = {"tree_id": plan.get("tree_id")}
@@ -488,11 +493,11 @@ class GraftApp(App[None]):
         after = result.get("world_after")
         if after:
             self._world(after)
-        self.emit("execution_finished", {
-            "status": result.get("status"), "message": result.get("message", ""), "ticks": result.get("ticks"),
-            "runtime_ms": result.get("runtime_ms"), "statuses": result.get("statuses") or {},
-            "world_before": result.get("world_before") or before, "world_after": after,
-            "execution_id": result.get("execution_id")})
+        self.emit(ExecutionFinished(
+            status=result.get("status"), message=result.get("message", ""), ticks=result.get("ticks"),
+            runtime_ms=result.get("runtime_ms"), statuses=result.get("statuses") or {},
+            world_before=result.get("world_before") or before, world_after=after,
+            execution_id=result.get("execution_id")))
         if not after:
             await self.refresh_world()
 
@@ -509,9 +514,8 @@ class GraftApp(App[None]):
         statuses = snapshot.get("statuses") or {}
         if not statuses:
             return
-        self.emit("tick", {"tick": snapshot.get("tick"), "elapsed_ms": snapshot.get("elapsed_ms"),
-                           "statuses": statuses, "full": snapshot.get("full", False),
-                           "blackboard": snapshot.get("blackboard") or {}})
+        self.emit(Tick(tick=snapshot.get("tick"), elapsed_ms=snapshot.get("elapsed_ms"), statuses=statuses,
+                       full=snapshot.get("full", False), blackboard=snapshot.get("blackboard") or {}))
         self.tick_latencies_ms.append((time.perf_counter() - started) * 1000)
 
     async def _poll_world(self) -> None:
@@ -543,13 +547,13 @@ class GraftApp(App[None]):
     async def cancel_run(self) -> None:
         if self.session is None:
             return
-        self.emit("cancel_requested", {})
+        self.emit(CancelRequested())
         try:
             report = await self.session.call("cancel_execution")
         except RobotError as exc:
-            self.emit("notice", {"level": "error", "message": f"cancel_execution: {exc}"})
+            self.emit(Notice(level="error", message=f"cancel_execution: {exc}"))
             return
-        self.emit("notice", {"level": "warning", "message": f"cancel: {report.get('message', '')}"})
+        self.emit(Notice(level="warning", message=f"cancel: {report.get('message', '')}"))
 
     # --- palette commands ------------------------------------------------------------------
 
@@ -568,11 +572,11 @@ class GraftApp(App[None]):
             report = await self.session.call("reset_world", {"variant": {"scenario": http_scenario}}
                                              if http_scenario else {})
         except RobotError as exc:
-            self.emit("notice", {"level": "error", "message": f"reset_world: {exc}"})
+            self.emit(Notice(level="error", message=f"reset_world: {exc}"))
             return
         state = report.get("world") or {}
         self.last_world = state
-        self.emit("world_reset", {"state": state, "message": report.get("message", "")})
+        self.emit(WorldReset(state=state, message=report.get("message", "")))
 
     def toggle_rootstocks(self) -> None:
         if not self.live:
@@ -581,7 +585,7 @@ class GraftApp(App[None]):
         self._remember("robot", "rootstocks", self.settings.robot.rootstocks)
         if self.target.transport == "stdio":
             self.target = target_from_settings(self.settings)
-        self.emit("rootstocks_changed", {"rootstocks": self.settings.robot.rootstocks, "remembered": self.remember})
+        self.emit(RootstocksChanged(rootstocks=self.settings.robot.rootstocks, remembered=self.remember))
         self.restart_session()
 
     def reconnect(self) -> None:
@@ -597,7 +601,7 @@ class GraftApp(App[None]):
             self._shutting_down = True
             await old.close()
             self._shutting_down = False
-        self.emit("session_started", self._session_info())
+        self.emit(self._session_info())
         self.connect()
 
     def set_scenario(self, name: str | None) -> None:
@@ -609,7 +613,7 @@ class GraftApp(App[None]):
             self.notify("the robot is executing a tree; esc cancels it first", severity="warning")
             return
         self.settings.robot.scenario = name
-        self.emit("scenario_changed", {"scenario": name})
+        self.emit(ScenarioChanged(scenario=name))
         if self.target.transport == "stdio":
             self.target = target_from_settings(self.settings)
             self.restart_session()
@@ -622,14 +626,14 @@ class GraftApp(App[None]):
         if missing:  # said at once, in the palette's words; the synthesizer in use stays
             self.notify(f"{missing}; still using {self.synth_name}", title=f"synth: {name} is not available",
                         severity="warning", timeout=10)
-            self.emit("notice", {"level": "warning", "message": f"synth {name} not available: {missing}"})
+            self.emit(Notice(level="warning", message=f"synth {name} not available: {missing}"))
             return
         changed = name != self.synth_name
         self.synth_name = name
         self._agent = None
         self.settings.synth.name = name
         self._remember("synth", "name", name)
-        self.emit("synth_changed", {"synth": name})
+        self.emit(SynthChanged(synth=name))
         if changed and self.settings.synth.model is not None:  # a model is one synthesizer's: back to the default
             self.set_model(None)
 
@@ -637,7 +641,7 @@ class GraftApp(App[None]):
         """The model the synthesizer asks from the next command (None: its default); remembered."""
         self.settings.synth.model = model
         self._remember("synth", "model", model)
-        self.emit("model_changed", {"synth": self.synth_name, "model": model})
+        self.emit(ModelChanged(synth=self.synth_name, model=model))
 
     def set_theme(self, name: str) -> None:
         self.theme = name
@@ -689,7 +693,7 @@ class GraftApp(App[None]):
         except (OSError, ValueError) as exc:
             self.notify(f"could not export {format}: {exc}", severity="error", markup=False)
             return
-        self.emit("exported", {"format": format, "path": str(path)})
+        self.emit(Exported(format=format, path=str(path)))
         self.notify(f"exported {EXPORTERS[format].name} to {path}", markup=False)
 
     def open_replay(self, path: Path) -> None:
@@ -743,7 +747,7 @@ class GraftApp(App[None]):
                     pass
             await session.close()
         if self.session_log is not None and self._log_queue is not None and self._log_thread is not None:
-            self._log_queue.put(("session_ended", {}))
+            self._log_queue.put(SessionEnded())
             self._log_queue.put(None)
             await asyncio.to_thread(self._log_thread.join, 10)
             self.session_log.close()

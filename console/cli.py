@@ -30,6 +30,7 @@ from console.log import LogUnwritable, SessionLog, sessions_dir
 
 if TYPE_CHECKING:
     from console.agent.loop import AgentOutcome
+    from console.events import EventSink, SessionEvent
     from console.session import Progress, RobotSession, RobotTarget
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_REFUSED, EXIT_NEVER_VALID, EXIT_DECLINED = 0, 1, 2, 3, 4, 5
@@ -366,6 +367,8 @@ CANCEL_WAIT_S = 10.0
 async def run_command(args: argparse.Namespace) -> int:
     from console.agent.loop import run_agent
     from console.agent.tooluse import AgentError
+    from console.events import (AttemptSubmitted, Command, Decision, Error, ExecutionFinished, ModelReply,
+                                SessionStarted)
     from console.session import RobotError, RobotSession
 
     out = Console(stderr=args.json, highlight=False, soft_wrap=True)
@@ -388,19 +391,19 @@ async def run_command(args: argparse.Namespace) -> int:
     errlog = _server_errlog(log, err)
     show = _event_printer(out, quiet)
 
-    def emit(kind: str, data: dict[str, Any]) -> None:
+    def emit(event: SessionEvent) -> None:
         if log is not None:
-            log.append(kind, data)
-        if kind == "model_reply":  # kept as it comes, so an error or Ctrl-C still reports what was spent
-            record["usage"] = dict(data.get("total") or {})
-        elif kind == "attempt_submitted":
-            record["attempts"] = max(record["attempts"], int(data.get("n") or 0))
-        show(kind, data)
+            log.append(event)
+        if isinstance(event, ModelReply):  # kept as it comes, so an error or Ctrl-C still reports what was spent
+            record["usage"] = dict(event.total)
+        elif isinstance(event, AttemptSubmitted):
+            record["attempts"] = max(record["attempts"], event.n)
+        show(event)
 
     try:
         target = target_from(args)
-        emit("session_started", {"target": target.describe(), "robot": target.robot, "rootstocks": target.rootstocks,
-                                 "scenario": target.scenario, "mode": "run"})
+        emit(SessionStarted(target=target.describe(), robot=target.robot, rootstocks=target.rootstocks,
+                            scenario=target.scenario, mode="run"))
         from console.agent.backends import default_synth, make_agent, preload_sdk
 
         synth = args.synth or default_synth()
@@ -411,7 +414,7 @@ async def run_command(args: argparse.Namespace) -> int:
             await session.start_scenario()
             await preload
             record["synth"] = synth
-            emit("command", {"prompt": args.prompt, "synth": synth})
+            emit(Command(prompt=args.prompt, synth=synth))
             agent = make_agent(synth, session.contract, **model_options(args, synth))
             outcome = await run_agent(session, agent, args.prompt, max_retries=args.retries, on_event=emit,
                                       intent_check="off" if args.no_intent_check else "refuse")
@@ -428,11 +431,11 @@ async def run_command(args: argparse.Namespace) -> int:
                 _show_plan(out, outcome, session, await _horizon(session))
             if not args.yes and not _confirm(out, err):
                 record["outcome"] = "declined"
-                emit("decision", {"decision": "cancel", "tree_id": outcome.tree_id})
+                emit(Decision(choice="cancel", tree_id=outcome.tree_id))
                 return _emit(args, record, EXIT_DECLINED, err, "declined: nothing moved")
-            emit("decision", {"decision": "execute", "tree_id": outcome.tree_id, "confirmed_by": "--yes" if args.yes else "operator"})
+            emit(Decision(choice="execute", tree_id=outcome.tree_id, confirmed_by="--yes" if args.yes else "operator"))
             result = await _execute(session, outcome, args, emit)
-            emit("result", {k: v for k, v in result.items() if k != "blackboard"})
+            emit(ExecutionFinished(**{k: v for k, v in result.items() if k not in ("blackboard", "kind")}))
             record["outcome"] = "interrupted" if result.get("interrupted") else "executed"
             record["result"] = {k: result.get(k) for k in ("status", "message", "ticks", "runtime_ms")}
             world = result.get("world_after") or {}
@@ -448,7 +451,7 @@ async def run_command(args: argparse.Namespace) -> int:
     except (RobotError, AgentError, OSError, ValueError) as exc:
         record["outcome"] = "error"
         record["reason"] = str(exc)
-        emit("error", {"message": str(exc)})
+        emit(Error(message=str(exc)))
         return _emit(args, record, EXIT_USAGE, err, f"error: {exc}")
     finally:
         errlog.close()
@@ -522,12 +525,14 @@ def _confirm(out: Console, err: Console) -> bool:
     return answer in ("y", "yes")
 
 
-async def _execute(session: RobotSession, outcome: AgentOutcome, args: argparse.Namespace, emit: Any) -> dict[str, Any]:
+async def _execute(session: RobotSession, outcome: AgentOutcome, args: argparse.Namespace,
+                   emit: EventSink) -> dict[str, Any]:
     """Execute the validated tree; every progress snapshot becomes a ``tick`` event."""
+    from console.events import Tick
 
     async def progress(update: Progress) -> None:
         if update.snapshot:
-            emit("tick", update.snapshot)
+            emit(Tick(**update.snapshot))
 
     arguments: dict[str, Any] = {"tree_id": outcome.tree_id}
     if args.timeout is not None:
@@ -538,12 +543,14 @@ async def _execute(session: RobotSession, outcome: AgentOutcome, args: argparse.
         return {**await _stop_robot(session, emit), "interrupted": True}
 
 
-async def _stop_robot(session: RobotSession, emit: Any) -> dict[str, Any]:
+async def _stop_robot(session: RobotSession, emit: EventSink) -> dict[str, Any]:
     """Tell the robot to stop and return how the run ended. Cancelling the request already makes
     the server halt the tree; cancel_execution makes sure of it over any transport."""
     from console.session import RobotError
 
-    emit("cancel_requested", {"reason": "interrupted by the operator (Ctrl-C)"})
+    from console.events import CancelRequested
+
+    emit(CancelRequested(reason="interrupted by the operator (Ctrl-C)"))
     try:
         report = await asyncio.wait_for(session.call("cancel_execution"), CANCEL_WAIT_S)
         result = report.get("result")
@@ -576,42 +583,51 @@ def _emit(args: argparse.Namespace, record: dict[str, Any], code: int, out: Cons
     return code
 
 
-#: The events ``graft run`` prints as they happen, and their colour (the session log holds them all).
-_SHOWN = {"attempt_errors": "red", "attempt_valid": "green", "disconnected": "yellow", "reconnected": "green",
-          "tick": "", "result": "", "model_call": "dim", "model_retry": "yellow", "model_truncated": "yellow"}
-
-
-def _event_printer(out: Console, quiet: bool):
+def _event_printer(out: Console, quiet: bool) -> EventSink:
     """The live output of ``graft run``: the words of ``describe_event``, coloured, with the hints of a
-    rejected attempt, only the nodes that changed on a tick, and the world after the result."""
+    rejected attempt, only the nodes that changed on a tick, and the world after the result. The
+    events it prints, and their colour, are :data:`SHOWN` (the session log holds them all)."""
+    from console.events import AttemptErrors, ExecutionFinished, Tick
     from console.replay import describe_event, error_lines, hint_markup
 
+    shown = _shown()
     last: dict[str, str] = {}
 
-    def show(kind: str, data: dict[str, Any]) -> None:
-        if quiet or kind not in _SHOWN:
+    def show(event: SessionEvent) -> None:
+        if quiet or type(event) not in shown:
             return
-        if kind == "tick":  # only the nodes whose status changed since the last snapshot
-            statuses = data.get("statuses") or {}
-            data = {**data, "statuses": {node: s for node, s in statuses.items() if last.get(node) != s}}
+        if isinstance(event, Tick):  # only the nodes whose status changed since the last snapshot
+            statuses = event.statuses
+            event = event.model_copy(update={"statuses": {node: s for node, s in statuses.items()
+                                                          if last.get(node) != s}})
             last.update(statuses)
-        line = describe_event(kind, data)
+        line = describe_event(event)
         if line is None:
             return
-        colour = ("green" if data.get("status") == "SUCCESS" else "red") if kind == "result" else _SHOWN[kind]
+        colour = event.tone() if isinstance(event, ExecutionFinished) else shown[type(event)]
+        colour = {"success": "green", "error": "red"}.get(colour or "", colour)
         text = f"[{colour}]{_plain(line)}[/]" if colour else _plain(line)
-        if kind == "attempt_errors":
-            errors = error_lines(data)
+        if isinstance(event, AttemptErrors):
+            errors = error_lines(event)
             out.print(text + hint_markup(errors[0][1] if errors else ""))
             for words, hint in errors[1:]:
                 out.print(f"    [red]{_plain(words)}[/]{hint_markup(hint)}")
-        elif kind == "tick":
+        elif isinstance(event, Tick):
             out.print("  " + text)
         else:
             out.print(text)
-        if kind == "result":
-            out.print(_plain(robot_whereabouts(data.get("world_after") or {})))
+        if isinstance(event, ExecutionFinished):
+            out.print(_plain(robot_whereabouts(event.world_after or {})))
     return show
+
+
+def _shown() -> dict[type, str]:
+    """The events ``graft run`` prints as they happen, and their colour (a result's is its status')."""
+    from console.events import (AttemptErrors, AttemptValid, Disconnected, ExecutionFinished, ModelCall, ModelRetry,
+                                ModelTruncated, Reconnected, Tick)
+
+    return {AttemptErrors: "red", AttemptValid: "green", Disconnected: "yellow", Reconnected: "green", Tick: "",
+            ExecutionFinished: "", ModelCall: "dim", ModelRetry: "yellow", ModelTruncated: "yellow"}
 
 
 def robot_whereabouts(world: dict[str, Any]) -> str:

@@ -1,6 +1,8 @@
 """The session log: every event of a console session, one JSON line each, on disk at once.
 
-Each line is ``{"seq", "t" (unix time), "kind", "data"}``. A line is written, flushed and synced
+Each line is ``{"v", "seq", "t" (unix time), "kind", "data"}``: ``kind`` and ``data`` are one event of
+the union in console/events.py, ``v`` the version of that union (a line without one is of the
+first version, which :func:`console.events.event_from` still reads). A line is written, flushed and synced
 before ``append`` returns, so a crash (even ``kill -9``) loses at most the line being written;
 :func:`read_events` stops cleanly at a torn last line. Replay reads these files and never talks to
 a robot.
@@ -25,16 +27,25 @@ from typing import Any
 from platformdirs import user_data_dir
 from pydantic import BaseModel, Field
 
+from console.events import SCHEMA_VERSION, SessionEvent, event_from
+
 
 class LogEvent(BaseModel):
-    """One logged event."""
+    """One logged event, as the line holds it (:meth:`typed` is the event it records)."""
 
+    #: The schema version of the line (1: written before the events were typed, without ``"v"``).
+    v: int = 1
     seq: int
     t: float
     kind: str
     data: dict[str, Any] = Field(default_factory=dict)
     #: The line of the file it was read from (not written: a log line does not name itself).
     line: int | None = Field(default=None, exclude=True)
+
+    def typed(self) -> SessionEvent:
+        """The event this line records (old names translated); raises ValidationError when its
+        data is not the shape of its kind."""
+        return event_from(self.kind, self.data)
 
 
 class BadLine(BaseModel):
@@ -79,11 +90,14 @@ class SessionLog:
         self._lock = threading.Lock()
         self._seq = 0
 
-    def append(self, kind: str, data: dict[str, Any] | None = None) -> LogEvent:
+    def append(self, event: SessionEvent) -> LogEvent:
         """Write one event (flushed and synced); never raises for the disk's sake."""
+        return self._write(event.kind, event.data())
+
+    def _write(self, kind: str, data: dict[str, Any]) -> LogEvent:
         with self._lock:
             self._seq += 1
-            event = LogEvent(seq=self._seq, t=time.time(), kind=kind, data=data or {})
+            event = LogEvent(v=SCHEMA_VERSION, seq=self._seq, t=time.time(), kind=kind, data=data)
             if self.failure is not None:
                 return event
             line = json.dumps(event.model_dump(), ensure_ascii=False, default=str)

@@ -33,6 +33,7 @@ from pydantic import BaseModel, Field
 
 from console.backoff import Backoff
 from console.contract_view import ContractView
+from console.events import Connected, ContractFetched, Disconnected, EventSink, Reconnected, Refused, ignore
 
 #: Contract tools and what each contributes to the ContractView.
 #: The request ``_meta`` key naming the client's session to the robot (the server's protocol):
@@ -61,7 +62,6 @@ class Progress:
 
 
 ProgressCallback = Callable[[Progress], Awaitable[None]]
-EventSink = Callable[[str, dict[str, Any]], None]
 
 
 class RobotTarget(BaseModel):
@@ -139,7 +139,7 @@ class RobotSession:
         #: Where a spawned server's stderr goes (a file for the console, so its logging cannot
         #: write over the screen); None: this process's stderr.
         self.errlog = errlog
-        self.on_event = on_event or (lambda kind, data: None)
+        self.on_event = on_event or ignore
         self.connect_timeout_s = connect_timeout_s
         #: This client's session id, sent with every call (kept across reconnects: a dropped
         #: connection does not start a new episode or a fresh attempt count).
@@ -246,8 +246,8 @@ class RobotSession:
                     self.tools = (await client.list_tools()).tools
                     self.connected = True
                     self._drop.clear()
-                    self.on_event("connected" if attempt == 0 else "reconnected",
-                                  {"target": self.target.describe(), "attempt": attempt})
+                    connected = Connected if attempt == 0 else Reconnected
+                    self.on_event(connected(target=self.target.describe(), attempt=attempt))
                     self._ready.set()
                     self.reconnect_backoff.reset()
                     attempt += 1
@@ -259,15 +259,15 @@ class RobotSession:
                     self.refused = ConnectionRefused(
                         refusal_message(status, self.target.url, bool(self.target.token)), status)
                     if attempt:  # a reconnect refused; a first connection is reported by start()
-                        self.on_event("refused", {"target": self.target.describe(), "status": status,
-                                                  "message": str(self.refused)})
+                        self.on_event(Refused(target=self.target.describe(), status=status,
+                                              message=str(self.refused)))
                     return
                 if not self._ready.is_set() and attempt == 0:
                     return  # the first connection failed: start() reports it
             finally:
                 was_connected, self.connected, self._client = self.connected, False, None
                 if was_connected and not self._stop.is_set():
-                    self.on_event("disconnected", {"target": self.target.describe()})
+                    self.on_event(Disconnected(target=self.target.describe()))
             if not self._stop.is_set():
                 self._ready.clear()
                 await self._pause(self.reconnect_backoff.next_wait())  # do not hammer a server that is down
@@ -357,9 +357,9 @@ class RobotSession:
         started = time.perf_counter()
         skills, operators, rootstocks, vocabulary = [await self.call(tool) for tool in CONTRACT_TOOLS]
         view = contract_view_from(skills, operators, rootstocks, vocabulary)
-        self.on_event("contract_fetched", {"robot": view.robot, "skills": sorted(view.skills),
-                                           "operators": sorted(view.operators), "rootstocks": sorted(view.rootstocks),
-                                           "ms": round((time.perf_counter() - started) * 1000, 2)})
+        self.on_event(ContractFetched(robot=view.robot, skills=sorted(view.skills), operators=sorted(view.operators),
+                                      rootstocks=sorted(view.rootstocks),
+                                      ms=round((time.perf_counter() - started) * 1000, 2)))
         return view
 
 

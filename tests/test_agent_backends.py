@@ -23,6 +23,7 @@ from console.agent.claude import ClaudeAgent
 from console.agent.loop import AGENT_TOOLS, run_agent
 from console.agent.ollama import OllamaAgent, ollama_parameters
 from console.agent.tooluse import AgentError, final_reply, task_prompt
+from console.events import ignore
 from console.session import RobotSession
 from tests.llm_servers import AnthropicServer, OllamaServer, chat, message, text, tool_use
 from tests.trees import act, pick_from, seq
@@ -69,7 +70,7 @@ async def test_claude_reads_the_contract_repairs_from_the_gate_and_stops_when_va
     events: list[tuple[str, dict[str, Any]]] = []
     with AnthropicServer(script, api_key=KEY) as server:
         outcome = await run_agent(fresh, claude(server), PROMPT, max_retries=5,
-                                  on_event=lambda kind, data: events.append((kind, data)))
+                                  on_event=lambda event: events.append((event.kind, event.data())))
     assert outcome.kind == "valid", outcome
     assert (outcome.synth, outcome.attempts, outcome.valid_at_1) == ("claude", 2, False)
     assert outcome.tree == GOOD and outcome.tree_id
@@ -424,7 +425,7 @@ async def test_claude_code_endpoint_requires_its_token(fresh: RobotSession) -> N
     from console.agent.loop import RobotTools
     from console.agent.tooluse import agent_tools
 
-    tools = RobotTools(fresh, max_attempts=1, on_event=lambda kind, data: None)
+    tools = RobotTools(fresh, max_attempts=1, on_event=ignore)
     async with serve_tools(tools, agent_tools(tools)) as (url, token):
         async with httpx2.AsyncClient() as http:
             denied = await http.post(url, json={"jsonrpc": "2.0", "id": 1, "method": "tools/list"})

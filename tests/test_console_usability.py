@@ -16,6 +16,7 @@ import pytest
 
 from app_helpers import PROMPT, console_settings, isolated_dirs, ready, wait_until  # noqa: F401
 from console.app import make_app
+from console.events import Command, Notice, SessionStarted
 from console.log import LogEvent, read_events
 from console.screens.confirm import ConfirmScreen
 from console.screens.contract import ContractScreen
@@ -94,8 +95,8 @@ def test_a_crash_in_the_console_exits_non_zero(tmp_path: Path, monkeypatch: pyte
     from graft.cli import main
 
     with SessionLog(tmp_path / "one.jsonl") as log:
-        log.append("session_started", {"robot": "pyrobosim"})
-        log.append("command", {"prompt": "go"})
+        log.append(SessionStarted(robot="pyrobosim"))
+        log.append(Command(prompt="go"))
 
     def crash(self: ReplayScreen) -> None:
         raise RuntimeError("a defect in a screen")
@@ -521,7 +522,7 @@ async def test_at_80x24_one_panel_at_a_time_fits_with_its_borders() -> None:
             await pilot.pause()
         assert main.view == "tree"
         for _ in range(3):  # lines that arrive while the events are hidden are wrapped to the panel once shown
-            app.emit("notice", {"level": "info", "message": "a line long enough to be wrapped at ten columns " * 2})
+            app.emit(Notice(level="info", message="a line long enough to be wrapped at ten columns " * 2))
         await pilot.press("f4", "f4")
         await pilot.pause()
         assert main.view == "events"

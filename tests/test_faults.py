@@ -27,6 +27,7 @@ import anyio
 import pytest
 from mcp import Client
 
+from console.events import SessionEvent, Tick
 from console.log import SessionLog, read_events
 from console.session import ConnectionLost, Progress, RobotError, RobotSession, RobotTarget
 from robot.backends.base import ThreadSkillHandle
@@ -420,9 +421,9 @@ async def test_a_server_killed_mid_execution_is_reported_and_the_session_reconne
     log = SessionLog(tmp_path / "session.jsonl")
     events: list[tuple[str, dict[str, Any]]] = []
 
-    def on_event(kind: str, data: dict[str, Any]) -> None:
-        events.append((kind, data))
-        log.append(kind, data)
+    def on_event(event: SessionEvent) -> None:
+        events.append((event.kind, event.data()))
+        log.append(event)
 
     errpath = tmp_path / "server.log"
     target = RobotTarget(command=[sys.executable, "-m", "graft", "serve", "--realtime", "--log-level", "info"])
@@ -435,7 +436,7 @@ async def test_a_server_killed_mid_execution_is_reported_and_the_session_reconne
             ticked = asyncio.Event()
 
             async def on_progress(progress: Progress) -> None:
-                on_event("tick", progress.snapshot or {})
+                on_event(Tick(**(progress.snapshot or {})))
                 if progress.value >= 5:
                     ticked.set()
 

@@ -16,6 +16,7 @@ from rich.console import Console
 
 from console.cli import _event_printer, robot_whereabouts
 from console.log import read_events
+from console.events import event_from
 from console.replay import describe_event, headless
 from polling import process_gone, wait_for
 
@@ -40,7 +41,7 @@ def test_pick_and_return_ends_in_dining_holding_bread(flags: list[str], tmp_path
     assert ("search for bread" in tree_text) and ("selector" in tree_text)
     kinds = [event.kind for event in read_events(tmp_path / "session.jsonl")]
     for expected in ("session_started", "connected", "contract_fetched", "command", "attempt_submitted",
-                     "attempt_valid", "decision", "tick", "result"):
+                     "attempt_valid", "decision", "tick", "execution_finished"):
         assert expected in kinds, expected
     assert kinds.index("decision") < kinds.index("tick")
 
@@ -57,8 +58,8 @@ def test_without_a_terminal_or_yes_nothing_moves(tmp_path: Path) -> None:
     code, record = graft_run("Go to the office.", log=tmp_path / "session.jsonl")
     assert code == 5 and record["outcome"] == "declined"
     events = list(read_events(tmp_path / "session.jsonl"))
-    assert [e.data["decision"] for e in events if e.kind == "decision"] == ["cancel"]
-    assert not [e for e in events if e.kind in ("tick", "result")]
+    assert [e.data["choice"] for e in events if e.kind == "decision"] == ["cancel"]
+    assert not [e for e in events if e.kind in ("tick", "execution_finished")]
 
 
 def test_unreachable_robot_is_a_clear_error() -> None:
@@ -94,7 +95,7 @@ def test_ctrl_c_while_the_robot_moves_stops_it_and_says_how_it_ended(tmp_path: P
     assert record["outcome"] == "interrupted"
     assert record["result"]["status"] == "CANCELLED" and record["result"]["ticks"] > 0
     kinds = [e.kind for e in read_events(log)]
-    assert kinds.index("cancel_requested") < kinds.index("result")
+    assert kinds.index("cancel_requested") < kinds.index("execution_finished")
     assert servers and all(wait_for(lambda pid=pid: process_gone(pid), timeout=10, what="the server to exit") for pid in servers)
 
 
@@ -107,26 +108,27 @@ def test_the_live_output_speaks_the_words_of_the_event_log(tmp_path: Path) -> No
     lines = done.stdout.splitlines()
     events = list(read_events(log))
     valid = next(e for e in events if e.kind == "attempt_valid")
-    result = next(e for e in events if e.kind == "result")
-    assert describe_event("attempt_valid", valid.data) in lines
-    assert describe_event("result", result.data) in lines
-    assert describe_event("result", result.data).startswith("result: SUCCESS: ")
+    result = next(e for e in events if e.kind == "execution_finished")
+    assert describe_event(valid.typed()) in lines
+    assert describe_event(result.typed()) in lines
+    assert str(describe_event(result.typed())).startswith("result: SUCCESS: ")
     assert "The robot will:" in lines and "robot in dining, holding bread0" in lines
     ticks = [line for line in lines if line.startswith("  tick ")]
     assert ticks and ticks[0].startswith("  tick 1: ") and "root=RUNNING" in ticks[0]
     assert ticks[-1].startswith("  tick ") and "root=SUCCESS" in ticks[-1]
     replayed = io.StringIO()  # and the log of a graft run replays in the same words
     assert headless(log, out=replayed) == 0
-    for expected in ("» " + PICK_AND_RETURN, describe_event("attempt_valid", valid.data), "operator: Execute",
-                     describe_event("result", result.data), "holding: bread0 (bread)", "changed: holding nothing → bread0"):
+    for expected in ("» " + PICK_AND_RETURN, describe_event(valid.typed()), "operator: Execute",
+                     describe_event(result.typed()), "holding: bread0 (bread)", "changed: holding nothing → bread0"):
         assert expected in replayed.getvalue(), expected
 
 
 def printed(events: list[tuple[str, dict]], quiet: bool = False) -> list[str]:
+    """What the printer prints of these events, given as a log holds them (old names included)."""
     out = Console(file=io.StringIO(), width=200, highlight=False, soft_wrap=True, force_terminal=False)
     show = _event_printer(out, quiet)
     for kind, data in events:
-        show(kind, data)
+        show(event_from(kind, data))
     return out.file.getvalue().splitlines()
 
 

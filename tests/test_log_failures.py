@@ -16,6 +16,7 @@ import pytest
 
 from app_helpers import console_settings, ready, wait_until
 from console.app import make_app
+from console.events import Tick
 from console.log import LogUnwritable, SessionLog
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -69,7 +70,7 @@ def test_a_failed_write_stops_the_log_without_raising(tmp_path: Path) -> None:
     failures: list[OSError] = []
     log = SessionLog(FULL, on_failure=failures.append)
     for n in range(3):
-        assert log.append("tick", {"tick": n}).seq == n + 1
+        assert log.append(Tick(tick=n)).seq == n + 1
     log.close()
     assert len(failures) == 1 and log.failure is failures[0]
     (tmp_path / "file").write_text("")

@@ -61,7 +61,7 @@ def ollama(server: OllamaServer, limits: ModelSettings = FAST, **options: Any) -
 
 async def run(fresh: RobotSession, agent: Any, events: list[tuple[str, dict[str, Any]]] | None = None,
               prompt: str = PROMPT) -> AgentOutcome:
-    sink = (lambda kind, data: events.append((kind, data))) if events is not None else None
+    sink = (lambda event: events.append((event.kind, event.data()))) if events is not None else None
     return await run_agent(fresh, agent, prompt, max_retries=3, on_event=sink, intent_check="off")
 
 

@@ -199,9 +199,14 @@ def test_graft_run_prints_robot_strings_as_written() -> None:
     from rich.console import Console
 
     from console.cli import _event_printer
+    from console.events import event_from
 
     stream = io.StringIO()
-    show = _event_printer(Console(file=stream, force_terminal=True, width=200), quiet=False)
+    printer = _event_printer(Console(file=stream, force_terminal=True, width=200), quiet=False)
+
+    def show(kind: str, data: dict) -> None:
+        printer(event_from(kind, data))
+
     show("attempt_errors", {"n": 1, "errors": [{"code": "bad_character", "node": "root/0", "message": "[/]x\x1b]0;t\x07",
                                                 "hint": "[red]h"}]})
     show("result", {"status": "SUCCESS", "message": "[/]done", "ticks": 1, "runtime_ms": 5,

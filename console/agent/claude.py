@@ -17,6 +17,7 @@ from typing import Any
 from console.agent.loop import USAGE_KEYS, AgentReply, RobotTools
 from console.agent.modelcall import (ModelError, ModelFailure, ServiceTrouble, call_model, check_request_size,
                                      unexpected, with_overrides)
+from console.events import ModelCall, ModelTruncated
 from console.agent.tooluse import (AgentError, agent_tools, call_tool, final_reply, over_the_cap, should_stop,
                                    system_prompt, task_prompt, truncation_note, turn_limit)
 from console.settings import ModelSettings
@@ -71,8 +72,7 @@ class ClaudeAgent:
             for turn in range(1, self.max_turns + 1):
                 extra: dict[str, Any] = {} if self.temperature is None else {"temperature": self.temperature}
                 check_request_size(messages, self.limits, self.service)
-                tools.on_event("model_call", {"synth": self.name, "model": self.model, "turn": turn,
-                                              "max_tokens": room})
+                tools.on_event(ModelCall(synth=self.name, model=self.model, turn=turn, max_tokens=room))
 
                 async def create(room: int = room, extra: dict[str, Any] = extra) -> Any:
                     return await client.messages.create(model=self.model, max_tokens=room, system=system,
@@ -89,12 +89,11 @@ class ClaudeAgent:
                 if stop_reason == "max_tokens" or stop_reason == "model_context_window_exceeded":
                     if stop_reason == "max_tokens" and not widened and room < MAX_OUTPUT_TOKENS:
                         bigger = min(room * 2, MAX_OUTPUT_TOKENS)  # once, with more room; the model is told
-                        tools.on_event("model_truncated", {"turn": turn, "limit": room, "room": bigger, "retry": True})
+                        tools.on_event(ModelTruncated(turn=turn, limit=room, room=bigger, retry=True))
                         _tell(messages, truncation_note(room, bigger))
                         room, widened = bigger, True
                         continue
-                    tools.on_event("model_truncated", {"turn": turn, "limit": room, "retry": False,
-                                                       "stop_reason": stop_reason})
+                    tools.on_event(ModelTruncated(turn=turn, limit=room, retry=False, stop_reason=stop_reason))
                     return AgentReply(text=f"the reply was cut off ({stop_reason}, {room} tokens)"
                                       + (f": {said}" if said else ""), ending="truncated")
                 messages.append({"role": "assistant", "content": blocks or [{"type": "text", "text": "(no reply)"}]})

@@ -32,6 +32,7 @@ from console.agent.loop import AgentReply, RobotTools
 from console.agent.tooluse import (AgentError, ToolSpec, agent_tools, final_reply, system_prompt, task_prompt,
                                    turn_limit)
 from console.agent.modelcall import ModelError, ModelFailure
+from console.events import ModelCall
 from console.session import RobotError
 from console.settings import ModelSettings
 
@@ -89,8 +90,7 @@ class ClaudeCodeAgent:
                 sandbox = Path(workdir) / "cwd"
                 sandbox.mkdir()
                 command = self.command(prompt, tools, specs, config)
-                tools.on_event("model_call", {"synth": self.name, "model": self.model or "claude code default",
-                                              "turn": 1})
+                tools.on_event(ModelCall(synth=self.name, model=self.model or "claude code default", turn=1))
                 stdout, stderr, code = await self._run(command, sandbox)
         return self._reply(stdout, stderr, code, tools)
 

@@ -30,7 +30,6 @@ from __future__ import annotations
 
 import asyncio
 import time
-from collections.abc import Callable
 from typing import Any, Literal, Protocol
 
 from pydantic import BaseModel, Field
@@ -38,9 +37,10 @@ from pydantic import BaseModel, Field
 from console.agent.intent import IntentReport, cross_check
 from console.agent.modelcall import ModelError, ModelFailure, cap_text, cost_of, unexpected
 from console.contract_view import ContractView
+from console.events import (AttemptErrors, AttemptNotGated, AttemptSubmitted, AttemptValid, EventSink, IntentChecked,
+                            ModelReply, SynthesisFinished, SynthesisStarted, ToolCall, ignore)
 from console.session import RobotError, RobotSession
 
-EventSink = Callable[[str, dict[str, Any]], None]
 IntentMode = Literal["refuse", "warn", "off"]
 Ending = Literal["done", "refused", "chat_only", "truncated", "turn_limit", "model_error", "timeout", "error"]
 """How an agent stopped: ``done`` (a tree was accepted, or it gave up after trying), or why not
@@ -170,7 +170,7 @@ class RobotTools:
         if usage is None:
             entry["note"] = "the reply carried no usage"
         self.turns.append(entry)
-        self.on_event("model_reply", {**entry, "total": dict(self.usage)})
+        self.on_event(ModelReply(**entry, total=dict(self.usage)))
 
     async def submit(self, tree: Any, format: str = "json") -> Attempt:
         """Submit a tree to the gate (validate_bt: a dry run, nothing moves)."""
@@ -191,7 +191,7 @@ class RobotTools:
             raise RobotError(f"{name} is not available while synthesizing; tools: {', '.join(AGENT_TOOLS)}")
         if name in SUBMIT_TOOLS:
             return await self._submit(name, arguments)
-        self.on_event("tool_call", {"tool": name, "arguments": arguments})
+        self.on_event(ToolCall(tool=name, arguments=arguments))
         return await self.session.call(name, arguments)
 
     async def _submit(self, name: str, arguments: dict[str, Any]) -> dict[str, Any]:
@@ -204,12 +204,12 @@ class RobotTools:
             arguments["execute"] = False  # the operator confirms before anything moves
         n = len(self.attempts) + 1
         tree, fmt = arguments.get("bt"), str(arguments.get("format", self.contract.format))
-        self.on_event("attempt_submitted", {"n": n, "tool": name, "tree": tree, "format": fmt})
+        self.on_event(AttemptSubmitted(n=n, tool=name, tree=tree, format=fmt))
         started = time.perf_counter()
         try:
             result = await self.session.call(name, {**arguments, "format": fmt})
         except RobotError as exc:  # refused before the gate (no bt, a bad format): not an attempt, n is reused
-            self.on_event("attempt_not_gated", {"n": n, "message": str(exc)})
+            self.on_event(AttemptNotGated(n=n, message=str(exc)))
             raise
         verdict = result.get("validation", result)
         attempt = Attempt(n=n, tree=tree, format=fmt, valid=bool(verdict.get("valid")),
@@ -219,11 +219,10 @@ class RobotTools:
         self._unattributed = {}
         self.attempts.append(attempt)
         if attempt.valid:
-            self.on_event("attempt_valid", {"n": n, "tree_id": attempt.tree_id, "warnings": attempt.warnings,
-                                            "ms": attempt.ms, "usage": attempt.usage})
+            self.on_event(AttemptValid(n=n, tree_id=attempt.tree_id, warnings=attempt.warnings, ms=attempt.ms,
+                                       usage=attempt.usage))
         else:
-            self.on_event("attempt_errors", {"n": n, "errors": attempt.errors, "ms": attempt.ms,
-                                             "usage": attempt.usage})
+            self.on_event(AttemptErrors(n=n, errors=attempt.errors, ms=attempt.ms, usage=attempt.usage))
         return result
 
 
@@ -279,11 +278,11 @@ async def run_agent(session: RobotSession, agent: Agent, prompt: str, max_retrie
     (default: the agent's ``limits.synthesis_timeout_s``, when it has limits) bounds the whole
     synthesis. Ctrl-C (a cancellation) still ends it, after ``synthesis_finished`` is logged with
     the tokens and attempts spent so far."""
-    sink = on_event or (lambda kind, data: None)
+    sink = on_event or ignore
     if session.contract is None:
         session.contract = await session.fetch_contract()
     tools = RobotTools(session, max_attempts=1 + max_retries, on_event=sink)
-    sink("synthesis_started", {"prompt": prompt, "synth": agent.name, "max_attempts": tools.max_attempts})
+    sink(SynthesisStarted(prompt=prompt, synth=agent.name, max_attempts=tools.max_attempts))
     limits = getattr(agent, "limits", None)
     deadline = synthesis_timeout_s if synthesis_timeout_s is not None else getattr(limits, "synthesis_timeout_s", None)
     text_cap = int(getattr(limits, "text_cap", 2000) or 2000)
@@ -292,19 +291,18 @@ async def run_agent(session: RobotSession, agent: Agent, prompt: str, max_retrie
         reply = await _run_bounded(agent, prompt, tools, deadline)
     except asyncio.CancelledError:
         elapsed = round((time.perf_counter() - started) * 1000, 2)
-        sink("synthesis_finished", {"kind": "interrupted", "attempts": len(tools.attempts), "tree_id": None,
-                                    "valid_at_1": bool(tools.attempts and tools.attempts[0].valid),
-                                    "reason": "interrupted by the operator", "ms": elapsed,
-                                    "usage": dict(tools.usage), "notes": []})
+        sink(SynthesisFinished(outcome="interrupted", attempts=len(tools.attempts), tree_id=None,
+                               valid_at_1=bool(tools.attempts and tools.attempts[0].valid),
+                               reason="interrupted by the operator", ms=elapsed, usage=dict(tools.usage), notes=[]))
         raise
     elapsed = round((time.perf_counter() - started) * 1000, 2)
     outcome = _outcome(prompt, agent.name, tools, reply, elapsed, text_cap, getattr(agent, "model", None))
     if outcome.kind == "valid" and intent_check != "off":
         outcome = await check_outcome(outcome, tools, intent_check, sink)
-    sink("synthesis_finished", {"kind": outcome.kind, "attempts": outcome.attempts, "tree_id": outcome.tree_id,
-                                "valid_at_1": outcome.valid_at_1, "reason": outcome.reason, "ms": elapsed,
-                                "usage": outcome.usage, "cost_usd": outcome.cost_usd, "notes": outcome.notes,
-                                "model_error": outcome.model_error.model_dump() if outcome.model_error else None})
+    sink(SynthesisFinished(outcome=outcome.kind, attempts=outcome.attempts, tree_id=outcome.tree_id,
+                           valid_at_1=outcome.valid_at_1, reason=outcome.reason, ms=elapsed, usage=outcome.usage,
+                           cost_usd=outcome.cost_usd, notes=outcome.notes,
+                           model_error=outcome.model_error.model_dump() if outcome.model_error else None))
     return outcome
 
 
@@ -342,8 +340,8 @@ async def check_outcome(outcome: AgentOutcome, tools: RobotTools, mode: IntentMo
     tree_id dropped so that nothing executes it."""
     world = await tools.world_state()
     report = cross_check(outcome.prompt, tools.contract, outcome.normalized or outcome.tree, world)
-    sink("intent_checked", {"cross_checked": report.cross_checked, "mismatches": [m.message for m in report.mismatches],
-                            "unread": report.unread, "reason": report.reason, "mode": mode})
+    sink(IntentChecked(cross_checked=report.cross_checked, mismatches=[m.message for m in report.mismatches],
+                       unread=report.unread, reason=report.reason, mode=mode))
     update: dict[str, Any] = {"intent": report}
     if report.mismatches and mode == "refuse":
         update.update(kind="refused", reason=report.refusal(), tree_id=None)

@@ -27,10 +27,10 @@ import yaml
 from pydantic import BaseModel
 
 from console.backoff import backoff_s as jittered_backoff_s
+from console.events import EventSink, ModelRetry
 from console.settings import ModelSettings
 
 T = TypeVar("T")
-EventSink = Callable[[str, dict[str, Any]], None]
 FailureKind = Literal["model_error", "timeout"]
 WORDING_FILE = Path(__file__).with_name("modelcall.yaml")
 
@@ -148,11 +148,10 @@ async def call_model(attempt: Callable[[], Awaitable[T]], *, service: str, polic
         if time.monotonic() + wait >= deadline:
             error.message += str(wording()["no_time"]).format(seconds=f"{limit:g}", tries=n)
             raise ModelFailure("model_error", error)
-        on_event("model_retry", {"service": service, "status": trouble.status, "error_type": trouble.error_type,
-                                 "message": trouble.message, "wait_s": round(wait, 2), "attempt": n + 1,
-                                 "attempts": tries,
-                                 "line": retry_line(service, trouble_word(trouble.status, trouble.error_type),
-                                                    wait, n + 1, tries)})
+        on_event(ModelRetry(service=service, status=trouble.status, error_type=trouble.error_type,
+                            message=trouble.message, wait_s=round(wait, 2), attempt=n + 1, attempts=tries,
+                            line=retry_line(service, trouble_word(trouble.status, trouble.error_type),
+                                            wait, n + 1, tries)))
         await asyncio.sleep(wait)
     raise AssertionError("unreachable: the last try returns or raises")
 

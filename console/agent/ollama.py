@@ -19,6 +19,7 @@ from typing import Any
 from console.agent.loop import AgentReply, RobotTools
 from console.agent.modelcall import (ModelError, ModelFailure, ServiceTrouble, call_model, check_request_size,
                                      unexpected, with_overrides)
+from console.events import ModelCall, ModelTruncated
 from console.agent.tooluse import (agent_tools, call_tool, final_reply, over_the_cap, should_stop, system_prompt,
                                    task_prompt, truncation_note, turn_limit)
 from console.settings import ModelSettings
@@ -80,7 +81,7 @@ class OllamaAgent:
         try:
             for turn in range(1, self.max_turns + 1):
                 check_request_size(messages, self.limits, self.service)
-                tools.on_event("model_call", {"synth": self.name, "model": self.model, "turn": turn})
+                tools.on_event(ModelCall(synth=self.name, model=self.model, turn=turn))
                 reply = await self._chat(client, messages, offered, num_ctx, tools)
                 message = reply.get("message") if isinstance(reply.get("message"), dict) else None
                 done_reason = reply.get("done_reason")
@@ -94,11 +95,11 @@ class OllamaAgent:
                 if done_reason == "length":
                     if not widened:  # once, with twice the context; the model is told
                         room = (num_ctx or DEFAULT_NUM_CTX) * 2
-                        tools.on_event("model_truncated", {"turn": turn, "limit": num_ctx, "room": room, "retry": True})
+                        tools.on_event(ModelTruncated(turn=turn, limit=num_ctx, room=room, retry=True))
                         messages.append({"role": "user", "content": truncation_note(num_ctx or DEFAULT_NUM_CTX, room)})
                         num_ctx, widened = room, True
                         continue
-                    tools.on_event("model_truncated", {"turn": turn, "limit": num_ctx, "retry": False})
+                    tools.on_event(ModelTruncated(turn=turn, limit=num_ctx, retry=False))
                     return AgentReply(text=f"the reply was cut off (done_reason length, num_ctx {num_ctx})"
                                       + (f": {said}" if said else ""), ending="truncated")
                 text = said or text

@@ -30,6 +30,7 @@ from pydantic import BaseModel, Field
 from console.agent.loop import MODEL_FAILURES, AgentOutcome, Attempt, RobotTools, check_outcome, run_agent
 from console.evaluation.checks import structure_checks, unmet_conditions
 from console.evaluation.suite import Suite, Task
+from console.events import ignore
 from console.session import RobotError, RobotSession, RobotTarget
 
 Failure = Literal["never_valid", "runtime_failure", "goal_mismatch", "wrongly_refused", "not_refused",
@@ -231,7 +232,7 @@ class TaskRunner:
         if path is None:
             return AgentOutcome(prompt=item.task.task_prompt, synth="file", kind="refused",
                                 reason="no tree file for this task (a refusal)")
-        tools = RobotTools(self.session, max_attempts=1, on_event=lambda kind, data: None)
+        tools = RobotTools(self.session, max_attempts=1, on_event=ignore)
         text = path.read_text(encoding="utf-8", errors="replace")
         fmt = "xml" if path.suffix.lower() == ".xml" else "json"
         started = time.perf_counter()
@@ -243,7 +244,7 @@ class TaskRunner:
             outcome = AgentOutcome(kind="valid", tree=attempt.tree, normalized=attempt.normalized,
                                    tree_id=attempt.tree_id, **common)
             if self.config.checks_intent:
-                outcome = await check_outcome(outcome, tools, "refuse", lambda kind, data: None)
+                outcome = await check_outcome(outcome, tools, "refuse", ignore)
             return outcome
         return AgentOutcome(kind="never_valid", tree=attempt.tree, errors=attempt.errors, **common)
 

@@ -1,9 +1,10 @@
 """The main screen, and its reducer: the screen state is a function of the event stream.
 
-``MainScreen.apply(kind, data)`` is the one place events change what the operator sees. Live, the
-app feeds it events from the robot session, the agent loop and the execution (and logs each one);
-replay feeds it the same events from a session log. Nothing else writes to these widgets, so a
-replayed log reproduces the live screens.
+``MainScreen.apply(event)`` is the one place events change what the operator sees: each event
+type (console/events.py) has its handler, registered on ``show`` by its annotation, so a kind
+is dispatched by its model, not by its name. Live, the app feeds it events from the robot session,
+the agent loop and the execution (and logs each one); replay feeds it the same events from a
+session log. Nothing else writes to these widgets, so a replayed log reproduces the live screens.
 
 Below NARROW_BELOW columns the two columns do not fit: the screen (Textual's responsive
 breakpoints give it the class ``-narrow``) shows one panel at a time — tree and attempts, world,
@@ -14,6 +15,7 @@ lower. The layout itself is in console/styles/app.tcss.
 
 from __future__ import annotations
 
+from functools import singledispatchmethod
 from typing import Any
 
 from textual import events
@@ -24,7 +26,11 @@ from textual.screen import Screen
 from textual.widgets import Label, Tab, Tabs
 
 from console.contract_view import ContractView
-from console.replay import duration
+from console.events import (AttemptErrors, AttemptSubmitted, AttemptValid, CancelRequested, Command, CommandQueued,
+                            Connected, ConnectionFailed, ContractPublished, Decision, Disconnected, ExecutionFinished,
+                            ExecutionStarted, Geometry, ModelCall, ModelRetry, Notice, Plan, Reconnected, Refused,
+                            RootstocksChanged, SessionEvent, SessionStarted, SynthChanged, SynthesisFinished,
+                            SynthesisStarted, Tick, WorldChanged, WorldReset, WorldState, duration)
 from console.widgets.attempts import AttemptsPanel
 from console.widgets.command_input import CommandInput, example_command
 from console.widgets.event_log import EventLog
@@ -170,52 +176,66 @@ class MainScreen(Screen[None]):
 
     # --- the reducer ---------------------------------------------------------------------
 
-    def apply(self, kind: str, data: dict[str, Any], t: float | None = None) -> None:
+    def apply(self, event: SessionEvent, t: float | None = None) -> None:
         """Apply one event to the screen (live or replayed)."""
-        handler = getattr(self, f"_on_{kind}", None)
-        if handler is not None:
-            handler(data)
-        self.event_log.add(kind, data, t)
+        self.show(event)
+        self.event_log.add(event, t)
         if self.narrow:  # one panel at a time: bring the one this event is about
-            if kind in ("command", "plan", "execution_started"):
+            if isinstance(event, (Command, Plan, ExecutionStarted)):
                 self.show_view("tree")
-            elif kind in ("connection_failed", "refused", "command_queued") or (
-                    kind == "notice" and data.get("level") == "error"):
+            elif isinstance(event, (ConnectionFailed, Refused, CommandQueued)) or (
+                    isinstance(event, Notice) and event.level == "error"):
                 self.show_view("events")
 
-    def _on_session_started(self, d: dict[str, Any]) -> None:
+    @singledispatchmethod
+    def show(self, event: SessionEvent) -> None:
+        """What an event changes in the panels, by its type; a kind with no handler here changes
+        only the event log."""
+
+    @show.register
+    def _on_session_started(self, d: SessionStarted) -> None:
         status = self.status
-        status.robot = str(d.get("robot") or status.robot)
-        status.transport = str(d.get("transport") or status.transport)
-        status.synth = str(d.get("synth") or status.synth)
-        status.rootstocks = bool(d.get("rootstocks", True))
-        status.rootstocks_remembered = bool(d.get("rootstocks_remembered"))
+        status.robot = str(d.robot or status.robot)
+        status.transport = str(d.transport or status.transport)
+        status.synth = str(d.synth or status.synth)
+        status.rootstocks = d.rootstocks
+        status.rootstocks_remembered = d.rootstocks_remembered
         status.connection = "connecting" if self.live else "replay"
 
-    def _on_connected(self, d: dict[str, Any]) -> None:
+    @show.register
+    def _on_connected(self, d: Connected) -> None:
         self.status.connection = "connected" if self.live else "replay (connected)"
 
-    def _on_reconnected(self, d: dict[str, Any]) -> None:
+    @show.register
+    def _on_reconnected(self, d: Reconnected) -> None:
         self.status.connection = "connected (reconnected)" if self.live else "replay (reconnected)"
 
-    def _on_disconnected(self, d: dict[str, Any]) -> None:
+    @show.register
+    def _on_disconnected(self, d: Disconnected) -> None:
         self.status.connection = "reconnecting" if self.live else "replay (disconnected)"
 
-    def _on_connection_failed(self, d: dict[str, Any]) -> None:
+    @show.register
+    def _on_connection_failed(self, d: ConnectionFailed) -> None:
         """The session stopped trying: the header says so (never "connecting" after that)."""
-        state = f"refused ({d['status']})" if d.get("refused") and d.get("status") else "not connected"
+        self._not_connected(d.refused, d.status)
+
+    @show.register
+    def _on_refused(self, d: Refused) -> None:
+        self._not_connected(True, d.status)
+
+    def _not_connected(self, refused: bool, status: int | None) -> None:
+        state = f"refused ({status})" if refused and status else "not connected"
         self.status.connection = state if self.live else f"replay ({state})"
         if self.status.activity.startswith("queued"):
             self.status.activity = ""
 
-    def _on_refused(self, d: dict[str, Any]) -> None:
-        self._on_connection_failed({**d, "refused": True})
-
-    def _on_command_queued(self, d: dict[str, Any]) -> None:
+    @show.register
+    def _on_command_queued(self, d: CommandQueued) -> None:
         self.status.activity = "queued: runs once connected"
 
-    def _on_contract(self, d: dict[str, Any]) -> None:
-        self.contract = ContractView.model_validate(d.get("view") or {})
+    @show.register
+    def _on_contract(self, d: ContractPublished) -> None:
+        self.contract = ContractView.model_validate(d.view)
         vocabulary = self.contract.vocabulary
         words = [*vocabulary.rooms, *vocabulary.locations, *vocabulary.objects, *vocabulary.categories,
                  *vocabulary.spawns, *vocabulary.hallways, *vocabulary.aliases]
@@ -224,91 +244,106 @@ class MainScreen(Screen[None]):
         self.status.robot = self.contract.robot or self.status.robot
         self.status.rootstocks = self.contract.has_rootstocks
 
-    def _on_geometry(self, d: dict[str, Any]) -> None:
-        self.world.set_geometry(d.get("geometry") or {})
+    @show.register
+    def _on_geometry(self, d: Geometry) -> None:
+        self.world.set_geometry(d.geometry or {})
 
-    def _on_world(self, d: dict[str, Any]) -> None:
+    @show.register
+    def _on_world(self, d: WorldState) -> None:
+        self._show_world(d.state)
+
+    def _show_world(self, state: dict[str, Any] | None) -> None:
         first = self.world.state is None
-        self.world.set_state(d.get("state"))
+        self.world.set_state(state)
         if first and self.contract is not None:  # the example names an object where it is
             self.command.set_example(example_command(self.contract.vocabulary, self.world.state))
-        self._show_scenario(d.get("state"))
+        self._show_scenario(state)
 
-    def _on_world_changed(self, d: dict[str, Any]) -> None:
+    @show.register
+    def _on_world_changed(self, d: WorldChanged) -> None:
         """Some fields of the world changed (the robot moved): merged into what is shown."""
         if self.world.state is not None:
-            self._on_world({"state": {**self.world.state, **(d.get("changes") or {})}})
+            self._show_world({**self.world.state, **(d.changes or {})})
 
-    def _on_world_reset(self, d: dict[str, Any]) -> None:
+    @show.register
+    def _on_world_reset(self, d: WorldReset) -> None:
         self.world.set_change([])
-        if d.get("state"):
-            self.world.set_state(d["state"])
-            self._show_scenario(d["state"])
+        if d.state:
+            self.world.set_state(d.state)
+            self._show_scenario(d.state)
 
     def _show_scenario(self, state: dict[str, Any] | None) -> None:
         """The header names the episode the robot reports (a base's scenario), as it is now."""
         self.status.scenario = str(((state or {}).get("mobile_base") or {}).get("scenario") or "")
 
-    def _on_synth_changed(self, d: dict[str, Any]) -> None:
-        self.status.synth = str(d.get("synth"))
+    @show.register
+    def _on_synth_changed(self, d: SynthChanged) -> None:
+        self.status.synth = str(d.synth)
 
-    def _on_rootstocks_changed(self, d: dict[str, Any]) -> None:
-        self.status.rootstocks = bool(d.get("rootstocks"))
-        self.status.rootstocks_remembered = bool(d.get("remembered")) and not d.get("rootstocks")
+    @show.register
+    def _on_rootstocks_changed(self, d: RootstocksChanged) -> None:
+        self.status.rootstocks = d.rootstocks
+        self.status.rootstocks_remembered = d.remembered and not d.rootstocks
 
-    def _on_command(self, d: dict[str, Any]) -> None:
+    @show.register
+    def _on_command(self, d: Command) -> None:
         self.plan = None
-        self.attempts.start(str(d.get("prompt", "")), str(d.get("synth") or self.status.synth))
+        self.attempts.start(d.prompt, str(d.synth or self.status.synth))
         self.bt.show_tree(None)
         self.bt.border_subtitle = ""  # the last command's tree_id or result is not this one's
         self.world.set_change([])
 
-    def _on_synthesis_started(self, d: dict[str, Any]) -> None:
+    @show.register
+    def _on_synthesis_started(self, d: SynthesisStarted) -> None:
         self.synthesizing = True
-        self.status.activity = f"synthesizing ({d.get('synth')})…"
+        self.status.activity = f"synthesizing ({d.synth})…"
         if not self.attempts.prompt:
-            self.attempts.start(str(d.get("prompt", "")), str(d.get("synth", "")))
+            self.attempts.start(d.prompt, str(d.synth or ""))
 
-    def _on_attempt_submitted(self, d: dict[str, Any]) -> None:
-        n = int(d.get("n", 0))
-        self.attempts.submitted(n, d.get("tree"), by=str(d.get("by") or "agent"))
-        self.bt.show_tree(d.get("tree"), caption=f"attempt {n}")
-        self.bt.border_subtitle = f"attempt {n}"
+    @show.register
+    def _on_attempt_submitted(self, d: AttemptSubmitted) -> None:
+        self.attempts.submitted(d.n, d.tree, by=str(d.by or "agent"))
+        self.bt.show_tree(d.tree, caption=f"attempt {d.n}")
+        self.bt.border_subtitle = f"attempt {d.n}"
 
-    def _on_attempt_errors(self, d: dict[str, Any]) -> None:
-        n = int(d.get("n", 0))
-        errors = list(d.get("errors") or [])
-        self.attempts.rejected(n, errors)
+    @show.register
+    def _on_attempt_errors(self, d: AttemptErrors) -> None:
+        errors = list(d.errors)
+        self.attempts.rejected(d.n, errors)
         self.bt.mark_errors(errors)
-        self.bt.border_subtitle = f"attempt {n}: rejected"
+        self.bt.border_subtitle = f"attempt {d.n}: rejected"
 
-    def _on_attempt_valid(self, d: dict[str, Any]) -> None:
-        n = int(d.get("n", 0))
-        self.attempts.accepted(n, d.get("tree_id"), list(d.get("warnings") or []))
+    @show.register
+    def _on_attempt_valid(self, d: AttemptValid) -> None:
+        self.attempts.accepted(d.n, d.tree_id, list(d.warnings))
         self.bt.mark_errors([])
-        self.bt.border_subtitle = f"attempt {n}: valid"
+        self.bt.border_subtitle = f"attempt {d.n}: valid"
 
-    def _on_model_call(self, d: dict[str, Any]) -> None:
-        self.status.activity = f"waiting for {d.get('model')} (turn {d.get('turn')})…"
+    @show.register
+    def _on_model_call(self, d: ModelCall) -> None:
+        self.status.activity = f"waiting for {d.model} (turn {d.turn})…"
 
-    def _on_model_retry(self, d: dict[str, Any]) -> None:
-        self.status.activity = str(d.get("line") or "retrying the model call…")
+    @show.register
+    def _on_model_retry(self, d: ModelRetry) -> None:
+        self.status.activity = str(d.line or "retrying the model call…")
 
-    def _on_synthesis_finished(self, d: dict[str, Any]) -> None:
+    @show.register
+    def _on_synthesis_finished(self, d: SynthesisFinished) -> None:
         self.synthesizing = False
         self.status.activity = ""
-        kind = str(d.get("kind"))
-        self.attempts.finished(kind, d.get("reason"))
-        if kind in ENDED_WITHOUT_A_PLAN:
-            self.bt.border_subtitle = ENDED_WITHOUT_A_PLAN[kind]
+        outcome = str(d.outcome)
+        self.attempts.finished(outcome, d.reason)
+        if outcome in ENDED_WITHOUT_A_PLAN:
+            self.bt.border_subtitle = ENDED_WITHOUT_A_PLAN[outcome]
 
-    def _on_plan(self, d: dict[str, Any]) -> None:
+    @show.register
+    def _on_plan(self, d: Plan) -> None:
         from console.screens.confirm import ConfirmScreen
 
-        self.plan = dict(d)
-        if d.get("tree") is not None:
-            self.bt.show_tree(d["tree"], caption="plan")
-            self.bt.border_subtitle = f"tree_id {str(d.get('tree_id'))[:12]}"
+        self.plan = d.data()
+        if d.tree is not None:
+            self.bt.show_tree(d.tree, caption="plan")
+            self.bt.border_subtitle = f"tree_id {str(d.tree_id)[:12]}"
         self.status.activity = "confirm: Execute / Edit / Cancel"
         if not any(isinstance(s, ConfirmScreen) for s in self.app.screen_stack):
             self.app.push_screen(ConfirmScreen(self.plan, interactive=self.live), callback=self._decided)
@@ -317,20 +352,21 @@ class MainScreen(Screen[None]):
         if self.live and choice:
             self.app.decide(choice)  # type: ignore[attr-defined]
 
-    def _on_decision(self, d: dict[str, Any]) -> None:
+    @show.register
+    def _on_decision(self, d: Decision) -> None:
         from console.screens.confirm import ConfirmScreen
 
         self.status.activity = ""
         if isinstance(self.app.screen, ConfirmScreen):
             self.app.screen.dismiss(None)
-        choice = d.get("choice", d.get("decision"))
-        if choice == "edit":
+        if d.choice == "edit":
             self.status.activity = "editing the tree"
-        elif choice == "cancel":  # the plan is kept on screen, marked as declined
+        elif d.choice == "cancel":  # the plan is kept on screen, marked as declined
             self.attempts.declined()
-            self.bt.border_subtitle = f"tree_id {str(d.get('tree_id'))[:12]} · declined"
+            self.bt.border_subtitle = f"tree_id {str(d.tree_id)[:12]} · declined"
 
-    def _on_execution_started(self, d: dict[str, Any]) -> None:
+    @show.register
+    def _on_execution_started(self, d: ExecutionStarted) -> None:
         self.executing = True
         self.bt.reset_statuses()
         self.attempts.set_result("")
@@ -339,25 +375,28 @@ class MainScreen(Screen[None]):
         self.status.activity = "executing — esc cancels"
         self.bt.border_subtitle = "executing"
 
-    def _on_tick(self, d: dict[str, Any]) -> None:
-        self.bt.apply_statuses(d.get("statuses") or {})
+    @show.register
+    def _on_tick(self, d: Tick) -> None:
+        self.bt.apply_statuses(d.statuses)
 
-    def _on_cancel_requested(self, d: dict[str, Any]) -> None:
+    @show.register
+    def _on_cancel_requested(self, d: CancelRequested) -> None:
         self.status.activity = "cancelling…"
 
-    def _on_execution_finished(self, d: dict[str, Any]) -> None:
+    @show.register
+    def _on_execution_finished(self, d: ExecutionFinished) -> None:
         self.executing = False
         self.status.activity = ""
-        if d.get("statuses"):
-            self.bt.apply_statuses(d["statuses"])
-        status = str(d.get("status"))
-        message = f" — {d['message']}" if d.get("message") else ""
-        self.attempts.set_result(f"{status}{message} ({d.get('ticks')} ticks, {duration(d.get('runtime_ms'))})")
+        if d.statuses:
+            self.bt.apply_statuses(d.statuses)
+        status = str(d.status)
+        message = f" — {d.message}" if d.message else ""
+        self.attempts.set_result(f"{status}{message} ({d.ticks} ticks, {duration(d.runtime_ms)})")
         self.bt.border_subtitle = status
-        after = d.get("world_after")
+        after = d.world_after
         if after:
             self.world.set_state(after)
-        self.world.set_change(world_change(d.get("world_before") or self.world_before, after))
+        self.world.set_change(world_change(d.world_before or self.world_before, after))
 
     # --- snapshots of the state (tests, replay comparison) ---------------------------------
 

@@ -15,6 +15,7 @@ from typing import Any
 from textual import work
 from textual.binding import Binding
 
+from console.events import Notice, SessionEvent
 from console.log import LogEvent
 from console.replay import recorded_gap
 from console.screens.main import MainScreen
@@ -75,10 +76,10 @@ class ReplayScreen(MainScreen):
         """Apply one logged event; one the views cannot show (a crafted log the shapes did not
         foresee) is said in the event log and skipped, and the replay goes on."""
         try:
-            self.apply(event.kind, event.data, event.t)
+            self.apply(event.typed(), event.t)
         except Exception as exc:  # noqa: BLE001 - a file must not take the console down
-            self.apply("notice", {"level": "warning",
-                                  "message": f"log line {event.line} could not be shown ({type(exc).__name__}); skipped"})
+            self.apply(Notice(level="warning",
+                              message=f"log line {event.line} could not be shown ({type(exc).__name__}); skipped"))
 
     async def _wait(self, gap: float) -> None:
         await asyncio.sleep(0)  # always yield: a key (esc, space) is seen between any two events
@@ -92,10 +93,10 @@ class ReplayScreen(MainScreen):
         if self._steps:
             self._steps -= 1
 
-    def apply(self, kind: str, data: dict[str, Any], t: float | None = None) -> None:
+    def apply(self, event: SessionEvent, t: float | None = None) -> None:
         if self.closing or not self.is_attached:
             return
-        super().apply(kind, data, t)
+        super().apply(event, t)
 
     def action_close_replay(self) -> None:
         self.close()

@@ -13,11 +13,8 @@ from rich.text import Text
 from textual import events
 from textual.widgets import RichLog
 
+from console.events import SessionEvent
 from console.replay import describe_event
-
-_LEVEL = {"disconnected": "warning", "attempt_errors": "error", "notice": "warning", "cancel_requested": "warning",
-          "reconnected": "success", "attempt_valid": "success", "connected": "success",
-          "connection_failed": "error", "refused": "error", "command_queued": "warning"}
 
 
 MAX_LINES = 2000
@@ -34,14 +31,13 @@ class EventLog(RichLog):
         self._texts: list[Text] = []
         self._flow_width = 0
 
-    def add(self, kind: str, data: dict[str, Any], t: float | None = None) -> None:
-        line = describe_event(kind, data)
+    def add(self, event: SessionEvent, t: float | None = None) -> None:
+        """One line for the event, in the colour of its tone."""
+        line = describe_event(event)
         if line is None:
             return
         self.entries.append(line)
-        level = data.get("level") if kind == "notice" else _LEVEL.get(kind)
-        if kind == "execution_finished":
-            level = "success" if data.get("status") == "SUCCESS" else "error"
+        level = event.tone()
         theme = self.app.current_theme
         colour = {"warning": theme.warning, "error": theme.error, "success": theme.success}.get(str(level), "")
         clock = getattr(self.app, "clock", time.time)
