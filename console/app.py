@@ -47,7 +47,7 @@ from console.settings import Settings, data_dir, load_history, load_settings, sa
 from console.summary import runs_until_stopped, summarize, until_stopped_line
 from console.textual_fixes import install as install_textual_fixes
 from console.widgets.command_input import CommandInput
-from console.widgets.world import only_the_clock, world_delta
+from console.world_words import only_the_clock, world_delta
 
 
 def _themes_dir() -> Path:

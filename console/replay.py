@@ -131,7 +131,7 @@ def headless(path: Path, out: TextIO | None = None, speed: float | None = None) 
 def _print_event(console: Any, logged: LogEvent, tree: Any, statuses: dict[str, str]) -> tuple[Any, dict[str, str]]:
     """Print one event of a headless replay; returns the tree and statuses shown so far."""
     from console.render import parse_tree, rich_tree
-    from console.widgets.world import world_change, world_lines
+    from console.world_words import world_change, world_lines
 
     typed = logged.typed()
     line = describe_event(typed)

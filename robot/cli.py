@@ -102,7 +102,7 @@ def validate_command(args: argparse.Namespace) -> int:
     from robot.contract import load_contract
 
     if args.tree_nodes_model:
-        from robot.formats.btcpp_xml import tree_nodes_model
+        from robot.btcpp_contract import tree_nodes_model
 
         sys.stdout.write(tree_nodes_model(load_contract(args.robot or DEFAULT_ROBOT)))
         return EXIT_VALID

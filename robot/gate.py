@@ -25,6 +25,7 @@ from typing import Any
 from rapidfuzz import fuzz, process
 from rapidfuzz.utils import default_process
 
+from robot.btcpp_contract import BINDERS
 from robot.contract import Contract, FieldSpec, ParamSpec, SkillSpec
 from robot.formats import FORMATS
 from robot.ir import Action, Composite, Condition, Decorator, Node, Param, Tree
@@ -146,7 +147,7 @@ class Gate:
         try:
             with _collector_paused():
                 tree, problems = parser.parse(bt, self.contract.limits)
-                binder = getattr(parser, "bind", None)
+                binder = BINDERS.get(fmt)
                 if tree is not None and binder is not None:
                     # Contract-dependent normalization a format needs before the checks (BT.CPP
                     # XML: port strings converted by the declared type, output ports split off).

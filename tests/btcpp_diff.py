@@ -760,7 +760,7 @@ def without_skill_ports(xml: str, contract: Any) -> tuple[str, list[str]]:
     """``xml`` with the ports of every skill node removed, so BT.CPP can load it with port-less
     skills, and the problems BT.CPP would have raised with the real port declarations: a removed
     attribute that is neither a parameter nor an output of that skill in the contract (what the
-    Groot2 model, ``btcpp_xml.tree_nodes_model``, declares)."""
+    Groot2 model, ``btcpp_contract.tree_nodes_model``, declares)."""
     import xml.etree.ElementTree as writer  # defusedxml reads; the standard library writes
 
     from defusedxml import ElementTree

@@ -12,6 +12,7 @@ from pathlib import Path
 import defusedxml.ElementTree as SafeET
 import pytest
 
+from robot import btcpp_contract
 from robot.backends.panther import PantherBackend
 from robot.contract import load_contract
 from robot.formats import EXTENSIONS, FORMATS, btcpp_xml, json_spec
@@ -85,7 +86,7 @@ def test_bind_converts_port_text_by_declared_type_and_splits_output_ports(contra
       <WaitForDetection class="person" timeout="10" bearing="{b}" distance="{d}"/>
       <Parallel success_count="1"><Wait seconds="1"/><Wait seconds="2"/></Parallel>
     </Sequence>"""))
-    assert btcpp_xml.bind(tree, contract) == []
+    assert btcpp_contract.bind(tree, contract) == []
     spin, retry, wait, parallel = tree.root.nodes
     assert spin.params["angle"].value == -1.5 and spin.params["speed"].value == 0.3
     assert retry.fields == {"num_attempts": 3}
@@ -328,7 +329,7 @@ def test_a_pytrees_tree_exports_to_its_btcpp_counterparts() -> None:
 
 
 def test_tree_nodes_model_lists_every_skill_with_typed_ports(contract) -> None:
-    text = btcpp_xml.tree_nodes_model(contract)
+    text = btcpp_contract.tree_nodes_model(contract)
     root = SafeET.fromstring(text.encode())
     assert root.tag == "root" and root.attrib["BTCPP_format"] == "4"
     model = root.find("TreeNodesModel")

@@ -473,7 +473,7 @@ async def test_a_session_log_holds_status_changes_and_world_changes_not_every_ti
 
 
 def test_world_changes_are_logged_as_deltas_and_a_waiting_base_logs_nothing() -> None:
-    from console.widgets.world import only_the_clock, world_delta
+    from console.world_words import only_the_clock, world_delta
 
     base = {"robot_location": "elevator", "robot_pose": {"x": 1.0, "y": 0.0, "yaw": 0.0},
             "mobile_base": {"sim_time": 3.0, "distance_m": 2.0, "visited": ["elevator"]}}

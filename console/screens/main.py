@@ -37,7 +37,8 @@ from console.widgets.event_log import EventLog
 from console.widgets.footer import Footer
 from console.widgets.status_line import StatusLine
 from console.widgets.tree_view import BTView
-from console.widgets.world import WorldPanel, world_change
+from console.widgets.world import WorldPanel
+from console.world_words import world_change
 
 
 #: Narrower than this (columns), or lower than that (rows), the panels are laid out for a small terminal.

@@ -1,7 +1,7 @@
 """Tree formats: each module parses text into the IR (``parse``) and serializes it (``to_dict``/``dumps``).
 
-A format may also define ``bind(tree, contract)``: normalization that needs the contract (BT.CPP
-XML converts port strings by their declared types); the gate calls it between parse and check.
+A format knows no contract. What a format needs of the contract before the gate's checks (BT.CPP
+XML converts port strings by their declared types) is the robot's: robot/btcpp_contract.py.
 """
 
 from robot.formats import btcpp_xml, json_spec

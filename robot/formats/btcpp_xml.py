@@ -1,4 +1,4 @@
-"""BehaviorTree.CPP v4 XML: parse into the IR, bind ports to the contract, serialize back.
+"""BehaviorTree.CPP v4 XML: parse into the IR, serialize back.
 
 The format a BT.CPP robot (a Nav2 stack) loads with ``BehaviorTreeFactory::createTreeFromText``::
 
@@ -32,16 +32,14 @@ Mapping onto the IR (``robot.ir``):
 
 Which attribute of a skill is an output port, and what type a port string converts to, is the
 contract's knowledge, not the document's (as in BT.CPP, where the factory's port declarations
-decide). :func:`bind` does that step for the gate: strings become numbers, integers and bools by
-the declared type (a string that does not convert is left for the gate's ``bad_type``), and
-``{key}`` attributes naming a skill output move to ``Action.outputs``.
+decide). That step, and the Groot2 node model of a contract, are the robot's: robot/btcpp_contract.py;
+this module gives them :func:`from_string` (BT.CPP's convertFromString) and :func:`value_text`.
 
 Parsing is hardened: defusedxml's SAX parser with DTDs, entity declarations and external
 references forbidden (billion laughs and XXE stop at the ``<!DOCTYPE``), the byte limit checked
 before parsing, and the depth and element limits checked while the document streams in, so a
 100,000-deep nesting is refused at element 67 without building anything. Every problem carries
-``line N``. This module imports neither the contract loader nor the gate (the console may use it
-to export trees); :func:`bind` and :func:`tree_nodes_model` read the contract by attribute.
+``line N``. This module knows the format only, never a contract (the console uses it to read and export trees).
 """
 
 from __future__ import annotations
@@ -53,7 +51,7 @@ import xml.sax
 from dataclasses import dataclass, field
 from typing import Any
 from xml.sax.handler import ContentHandler
-from xml.sax.saxutils import escape, quoteattr
+from xml.sax.saxutils import quoteattr
 
 import defusedxml.sax
 from defusedxml.common import DTDForbidden, EntitiesForbidden, ExternalReferenceForbidden
@@ -483,74 +481,6 @@ def from_string(text: str, type_name: str) -> Any:
     return text
 
 
-def bind(tree: Tree, contract: Any) -> list[Problem]:
-    """Contract-dependent normalization before the gate's checks (see the module docstring).
-
-    ``contract`` is a :class:`robot.contract.Contract` (read by attribute: this module does not
-    import the loader). Changes the tree in place; returns the problems only this step can see.
-    """
-    if tree.format != "xml":
-        return []
-    problems: list[Problem] = []
-    names = contract.operator_names
-    for node in tree.walk():
-        if isinstance(node, Action):
-            _bind_action(node, contract, problems)
-        elif isinstance(node, Composite | Decorator):
-            canonical = names.get(node.operator)
-            spec = contract.operators.get(canonical) if canonical else None
-            if spec is None:
-                continue
-            for key, value in list(node.fields.items()):
-                field_spec = spec.fields.get(key)
-                if field_spec is not None and isinstance(value, str):
-                    node.fields[key] = from_string(value, field_spec.type)
-            _check_counts(node, canonical, problems)
-    return problems
-
-
-def _bind_action(node: Action, contract: Any, problems: list[Problem]) -> None:
-    skill = contract.skills.get(node.skill)
-    if skill is None:
-        return
-    for port in list(node.params):
-        param = node.params[port]
-        if port not in skill.params and port in skill.outputs:
-            del node.params[port]
-            if param.source != "blackboard" or not param.key:
-                problems.append(Problem(code="bad_value", node=node.id, pointer=node.source,
-                                        message=f"{node.skill} output port {port!r} must name a blackboard entry ({node.source})",
-                                        hint=f'Write {port}="{{{port}}}" to keep the value under the key {port}.'))
-                continue
-            node.outputs[port] = param.key
-            continue
-        spec = skill.params.get(port)
-        if spec is not None and param.source == "literal" and isinstance(param.value, str):
-            param.value = from_string(param.value, spec.type)
-
-
-def _check_counts(node: Composite | Decorator, canonical: str, problems: list[Problem]) -> None:
-    """Values BT.CPP itself would throw on when the tree is created."""
-    for key in ("num_attempts", "num_cycles"):
-        value = node.fields.get(key)
-        if isinstance(value, int) and not isinstance(value, bool) and value == 0:
-            problems.append(Problem(code="bad_value", node=node.id, pointer=node.source,
-                                    message=f"{canonical} {key}=0 would never run its child ({node.source})",
-                                    hint=f"{key} is a positive count, or -1 for forever."))
-    if canonical != "Parallel" or not isinstance(node, Composite):
-        return
-    count = len(node.nodes)
-    for key, default, what in (("success_count", -1, "succeed"), ("failure_count", 1, "fail")):
-        value = node.fields.get(key, default)
-        if not isinstance(value, int) or isinstance(value, bool):
-            continue  # the gate reports the type
-        threshold = max(count + value + 1, 0) if value < 0 else value
-        if threshold > count or threshold == 0:
-            problems.append(Problem(code="bad_value", node=node.id, pointer=node.source,
-                                    message=f"Parallel {key}={value} with {count} children: it can never {what} ({node.source})",
-                                    hint=f"{key} is at most the number of children; negative counts from the end (-1: all)."))
-
-
 # --- writing --------------------------------------------------------------------------------
 
 #: py_trees JSON operators -> their BT.CPP counterparts, for exporting PyTrees trees.
@@ -614,7 +544,7 @@ def _element_for(node: Node) -> tuple[str, list[tuple[str, str]]]:
     fields = dict(node.fields)
     if tag != node.operator:
         fields = _pytrees_fields(node.operator, node, fields)
-    return tag, attrs + [(key, _value_text(value)) for key, value in fields.items()]
+    return tag, attrs + [(key, value_text(value)) for key, value in fields.items()]
 
 
 def _pytrees_fields(operator: str, node: Node, fields: dict[str, Any]) -> dict[str, Any]:
@@ -634,10 +564,11 @@ def _pytrees_fields(operator: str, node: Node, fields: dict[str, Any]) -> dict[s
 def _port_text(param: Param) -> str:
     if param.source == "blackboard":
         return f"{{{param.key}}}"
-    return _value_text(param.value)
+    return value_text(param.value)
 
 
-def _value_text(value: Any) -> str:
+def value_text(value: Any) -> str:
+    """A value as BT.CPP port text: bools in lower case, a pose as x;y;yaw, the rest as JSON."""
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, int | float | str):
@@ -658,41 +589,3 @@ def _script_code(node: Condition) -> str:
     else:
         literal = json.dumps(value, ensure_ascii=False)
     return f"{node.key} {node.comparison} {literal}"
-
-
-# --- Groot2 node model -------------------------------------------------------------------------
-
-#: Contract parameter types -> the C++ type names Groot2 shows for a port.
-PORT_TYPES = {"string": "std::string", "number": "double", "integer": "int", "bool": "bool",
-              "pose": "geometry_msgs::msg::PoseStamped", "path": "nav_msgs::msg::Path", "list": "std::vector<std::string>"}
-
-
-def tree_nodes_model(contract: Any) -> str:
-    """A ``<TreeNodesModel>`` of the contract's skills, so Groot2 can open and edit the robot's trees.
-
-    One ``<Action>`` (or ``<Condition>``) per skill, its parameters as ``input_port`` and its
-    outputs as ``output_port`` elements, with the C++ type and the description."""
-    lines = ['<?xml version="1.0" encoding="UTF-8"?>', '<root BTCPP_format="4">', "  <TreeNodesModel>"]
-    for name, skill in contract.skills.items():
-        kind = "Condition" if getattr(skill, "node_type", "action") == "condition" else "Action"
-        lines.append(f"    <{kind} ID={quoteattr(name)}>")
-        for port, spec in skill.params.items():
-            attrs = f"name={quoteattr(port)} type={quoteattr(PORT_TYPES.get(spec.type, 'std::string'))}"
-            if getattr(spec, "default", None) is not None:
-                attrs += f" default={quoteattr(_value_text(spec.default))}"
-            lines.append(f"      <input_port {attrs}>{escape(_port_doc(spec))}</input_port>")
-        for port, spec in skill.outputs.items():
-            if port in skill.params:
-                continue
-            attrs = f"name={quoteattr(port)} type={quoteattr(PORT_TYPES.get(spec.type, 'std::string'))}"
-            lines.append(f"      <output_port {attrs}>{escape(spec.description)}</output_port>")
-        lines.append(f"    </{kind}>")
-    lines += ["  </TreeNodesModel>", "</root>", ""]
-    return "\n".join(lines)
-
-
-def _port_doc(spec: Any) -> str:
-    text = spec.description or ""
-    if spec.required:
-        text = f"(required) {text}"
-    return " ".join(text.split())

@@ -25,6 +25,7 @@ from mcp_types import ToolAnnotations
 from pydantic import BaseModel, Field
 
 from robot.backends.base import RobotBackend
+from robot.btcpp_contract import tree_nodes_model
 from robot.contract import Contract, TreeFormat, load_contract
 from robot.formats import FORMATS, btcpp_xml, json_spec
 from robot.gate import COMPARISONS, Gate, Verdict
@@ -259,7 +260,7 @@ def _fill_cache(state: ServerState) -> None:
                                            openable=v.openable, spawn_parents=v.spawn_parents, location_rooms=v.location_rooms,
                                            aliases=dict(contract.aliases), waypoints=v.waypoints,
                                            detection_classes=v.detection_classes)
-    state.cache["tree_nodes_model"] = TreeNodesModel(robot=contract.robot, xml=btcpp_xml.tree_nodes_model(contract))
+    state.cache["tree_nodes_model"] = TreeNodesModel(robot=contract.robot, xml=tree_nodes_model(contract))
 
 
 def _add_contract_tools(server: MCPServer[ServerState]) -> None:
@@ -528,7 +529,7 @@ def _add_resources(server: MCPServer[ServerState], contract: Contract, settings:
     @server.resource("graft://contract/tree_nodes_model", name="tree_nodes_model", mime_type="application/xml",
                      description="The skills as a BT.CPP/Groot2 TreeNodesModel (same as get_tree_nodes_model).")
     def tree_nodes_model_resource() -> str:
-        return btcpp_xml.tree_nodes_model(contract)
+        return tree_nodes_model(contract)
 
     @server.resource("graft://contract/rootstocks", name="rootstocks", mime_type="application/json",
                      description="The rootstocks, or none with a note when hidden (same as get_rootstocks).")
