@@ -17,7 +17,6 @@ import os
 import queue
 import threading
 import time
-import tomllib
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -44,53 +43,15 @@ from console.screens.main import MainScreen
 from console.screens.replay import ReplayScreen
 from console.session import ConnectionRefused, Progress, RobotError, RobotSession, RobotTarget
 from console.settings import Settings, data_dir, load_history, load_settings, save_history, save_settings
+from console.target import target_from_settings
 from console.summary import runs_until_stopped, summarize, until_stopped_line
 from console.textual_fixes import install as install_textual_fixes
+from console.theming import load_themes
 from console.widgets.command_input import CommandInput
 from console.world_words import only_the_clock, world_delta
 
 
-def _themes_dir() -> Path:
-    """The theme files: ``themes/`` at the top of the checkout, ``console/themes/`` installed.
-
-    Designers author the themes in a top-level data folder. A wheel carries it inside this package
-    (pyproject.toml maps it there), so an installed ``graft`` finds it next to this module; a
-    checkout or an editable install runs from the source tree, where it is one level up. (The robot
-    side finds ``contracts/`` the same way, in robot/contract.py; the console does not import it.)
-    """
-    here = Path(__file__).resolve().parent
-    installed = here / "themes"
-    return installed if installed.is_dir() else here.parent / "themes"
-
-
-THEMES_DIR = _themes_dir()
 STYLES = ["styles/app.tcss"]
-
-
-def load_themes(directory: Path = THEMES_DIR) -> list[Theme]:
-    """Every theme defined as data in ``themes/*.toml``."""
-    themes = []
-    for path in sorted(directory.glob("*.toml")):
-        try:
-            data = tomllib.loads(path.read_text(encoding="utf-8"))
-            themes.append(Theme(**data))
-        except (OSError, tomllib.TOMLDecodeError, TypeError, ValueError):
-            continue
-    return themes
-
-
-def target_from_settings(settings: Settings) -> RobotTarget:
-    robot = settings.robot
-    if robot.url:
-        token = None
-        if robot.token_file:
-            token = Path(robot.token_file).expanduser().read_text(encoding="utf-8").strip()
-        return RobotTarget(transport="http", url=robot.url, token=token or os.environ.get("GRAFT_TOKEN"), robot=robot.robot,
-                           scenario=robot.scenario)
-    target = RobotTarget(robot=robot.robot, world=robot.world, rootstocks=robot.rootstocks, scenario=robot.scenario)
-    if robot.realtime:
-        target = target.model_copy(update={"command": [*target.server_command(), "--realtime"]})
-    return target
 
 
 class GraftApp(App[None]):

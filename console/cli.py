@@ -213,8 +213,9 @@ def target_from(args: argparse.Namespace) -> RobotTarget:
 
 def tui_command(args: argparse.Namespace) -> int:
     """``graft`` / ``graft tui``: the console on the configured robot, with this run's options on top."""
-    from console.app import make_app, target_from_settings
+    from console.app import make_app
     from console.settings import load_settings
+    from console.target import target_from_settings
 
     settings = load_settings()
     for problem in settings.problems:  # also on the console's screen; here it outlasts it

@@ -3,7 +3,8 @@
 ``theme: graft-light``, ``robot: reset world``, ``robot: rootstocks off (B1)``, ``synth: offline``, ``model: NAME``,
 ``scenario: person_in_hallway``, ``replay: session-….jsonl``, ``export: JSON``, ``view: contract``. Each
 provider lists its commands once (``discover`` shows them all when the palette opens) and
-fuzzy-matches them.
+fuzzy-matches them. The providers read and call the app through :class:`ConsoleControls`, so this
+module does not import the app that lists them.
 """
 
 from __future__ import annotations
@@ -13,17 +14,40 @@ import re
 import shutil
 from collections.abc import AsyncIterator, Callable
 from functools import partial
-from typing import TYPE_CHECKING, cast
+from pathlib import Path
+from typing import Any, Protocol, cast
 
 from textual.command import DiscoveryHit, Hit, Hits, Provider
 
 from console.export import EXPORTERS
 from console.log import sessions_dir
-
-if TYPE_CHECKING:
-    from console.app import GraftApp
+from console.session import RobotTarget
+from console.settings import Settings
 
 SYNTHS = ("offline", "claude", "ollama", "claude-code")
+
+
+class ConsoleControls(Protocol):
+    """What the palette reads and calls on the console (GraftApp is one)."""
+
+    settings: Settings
+    remember: bool
+    synth_name: str
+    target: RobotTarget
+    scenarios: list[dict[str, Any]]
+    log_path: Path | None
+
+    def set_theme(self, name: str) -> None: ...
+    def action_reset_world(self) -> None: ...
+    def toggle_rootstocks(self) -> None: ...
+    def reconnect(self) -> None: ...
+    def action_cancel_run(self) -> None: ...
+    def action_contract(self) -> None: ...
+    def set_synth(self, name: str) -> None: ...
+    def set_model(self, model: str | None) -> None: ...
+    def set_scenario(self, name: str | None) -> None: ...
+    def export(self, format: str) -> None: ...
+    def open_replay(self, path: Path) -> None: ...
 
 
 class _Commands(Provider):
@@ -33,8 +57,8 @@ class _Commands(Provider):
         raise NotImplementedError
 
     @property
-    def graft(self) -> GraftApp:
-        return cast("GraftApp", self.app)
+    def graft(self) -> ConsoleControls:
+        return cast(ConsoleControls, self.app)
 
     async def discover(self) -> Hits:
         for name, callback, help_text in self.items():

@@ -18,7 +18,8 @@ from textual.widgets import TextArea
 from textual.widgets._footer import FooterKey
 
 from app_helpers import PROMPT, TypoSynthesizer, console_settings, isolated_dirs, ready, wait_until  # noqa: F401
-from console.app import load_themes, make_app
+from console.app import make_app
+from console.theming import load_themes
 from console.commands import PROVIDERS
 from console.log import read_events
 from console.screens.confirm import ConfirmScreen

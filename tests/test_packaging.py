@@ -115,7 +115,8 @@ import json, sys
 from pathlib import Path
 from robot.contract import CONTRACTS_DIR, available_robots, load_contract
 from robot.backends.panther import DEFAULT_WORLD, SCENARIO_DIR, PantherBackend, Scenario, scenario_names
-from console.app import THEMES_DIR, GraftApp, load_themes
+from console.app import GraftApp
+from console.theming import THEMES_DIR, load_themes
 from console.settings import Settings
 from robot.server.app import PROMPTS_FILE, load_prompts
 from textual.css.stylesheet import Stylesheet
