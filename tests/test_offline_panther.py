@@ -1071,3 +1071,64 @@ def test_a_timed_search_has_a_found_and_a_not_found_case(nav, gate) -> None:
 def test_an_adjective_the_detector_cannot_tell_is_said_back(nav, gate) -> None:
     tree_of(nav, gate, "Go to the elevator and look for a blue backpack.")
     assert any("'blue' is not checked" in n for n in nav.notes), nav.notes
+
+
+def test_a_wait_then_a_sighting_in_that_time_is_a_watch_with_that_limit(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Drive to the staircase and wait there 20 s. If a backpack turns up during that time, "
+                              "come home; otherwise head to the lab.")
+    waits = [p for s, p in skills(tree) if s == "WaitForDetection"]
+    assert waits == [{"class": "backpack", "timeout": 20.0}] and "Wait" not in [s for s, _ in skills(tree)], skills(tree)
+
+
+def test_the_robots_name_degrees_and_no_limit(nav, gate) -> None:
+    assert goals(tree_of(nav, gate, "Hey Panther, drive to the lab.")) == ["lab_entrance"]
+    assert ("Spin", {"angle": 1.57}) in skills(tree_of(nav, gate, "turn 90 and wait"))
+    unlimited = tree_of(nav, gate, "Stay here as long as it takes for a visitor, then go to the kitchen.")
+    assert [p for s, p in skills(unlimited) if s == "WaitForDetection"] == [{"class": "person"}], skills(unlimited)
+
+
+@pytest.mark.parametrize("prompt", ["Try the kitchen twice; if both fail, go home.",
+                                    "Within a minute, visit the lab and the stairs; if you run out of time, go home.",
+                                    "Head to the elevator, but if it takes longer than 25 seconds, go to the stairs instead."])
+def test_the_failure_and_time_out_cases_have_their_alternative(nav, gate, prompt: str) -> None:
+    tree = tree_of(nav, gate, prompt)
+    assert tree["root"]["type"] == "Fallback" and goals(tree)[-1] in ("nrg_entrance", "staircase"), tree["root"]
+
+
+def test_checking_whether_someone_is_at_a_place_goes_there_and_looks(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Could you go check whether anybody is at the vending machine? If so, face them. If not, come home.")
+    assert goals(tree) == ["vending_machine", "nrg_entrance"], tree["root"]
+    names = [s for s, _ in skills(tree)]
+    assert names.index("CheckDetection") < names.index("HeadingController"), names
+
+
+def test_a_correction_in_the_next_sentence_and_an_agreeing_echo(nav, gate) -> None:
+    assert goals(tree_of(nav, gate, "Go to the elevator. No wait, the staircase. Yes, the staircase.")) == ["staircase"]
+
+
+def test_the_first_place_is_the_plans_first_stop(nav, gate) -> None:
+    assert goals(tree_of(nav, gate, "Visit the kitchen, then the elevator, then go back to the first stop.")) == [
+        "kitchen_entrance", "elevator", "kitchen_entrance"]
+
+
+def test_greeting_for_a_while_is_a_time_limited_loop(nav, gate) -> None:
+    tree = tree_of(nav, gate, "For the next two minutes, stay at the entrance and face everyone who walks in.")
+    root = json.dumps(tree["root"])
+    assert '"msec": 120000' in root and '"num_cycles": -1' in root and '"Wait"' not in root, tree["root"]
+    then = tree_of(nav, gate, "Wait 10 seconds, then face anyone who comes.")
+    assert ("Wait", {"seconds": 10.0}) in skills(then), skills(then)
+
+
+def test_before_that_is_before_the_step_said_last(nav, gate) -> None:
+    assert goals(tree_of(nav, gate, "Before going to the lab, stop at the kitchen. And before that, the stairs.")) == [
+        "staircase", "kitchen_entrance", "lab_entrance"]
+
+
+def test_keep_doing_that_until_repeats_without_a_count(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Turn a full circle, wait 3 seconds, and keep doing that until you spot a chair.")
+    assert '"num_cycles": -1' in json.dumps(tree["root"]), tree["root"]
+
+
+def test_a_stop_after_a_duration_starts_the_next_stop(nav, gate) -> None:
+    tree = tree_of(nav, gate, "Lab, wait 5 s, elevator, wait 5 s, home.")
+    assert [s for s, _ in skills(tree)] == ["Navigate", "Wait", "Navigate", "Wait", "Navigate"], skills(tree)

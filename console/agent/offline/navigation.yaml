@@ -930,7 +930,8 @@ fail:
   - get there
   - reach it
 # Subjects a failure is said of.
-fail_subjects: [it, that, this, the trip, the drive, the attempt, the attempts, they, they all, all of them,
+fail_subjects: [it, that, this, the trip, the drive, the attempt, the attempts, they, they all, all of them, both,
+                both of them, both tries, both attempts,
                 those, navigation, the navigation, you, "(the|your) (way|path|route|passage|corridor|hallway)"]
 # "until you succeed": the drive before is tried until it works.
 succeed: [you succeed, you make it, you get there, it works, you reach it, you have made it, you are there,

@@ -816,9 +816,10 @@ class ClauseReader:
                     k = len(phrase)
                     if tuple(tokens[i : i + k]) != phrase or not self._free(i, i + k):
                         continue
-                    if kind == "next_one" and self.units.get(tokens[i + k] if i + k < len(tokens) else "") in (
+                    after = i + k + (1 if i + k < len(tokens) and self._number(tokens, i + k) else 0)
+                    if kind == "next_one" and self.units.get(tokens[after] if after < len(tokens) else "") in (
                             "seconds", "minutes", "hours"):
-                        continue  # "for the next minute": a duration
+                        continue  # "for the next minute", "for the next two minutes": a duration
                     if k > best[0] or (k == best[0] and kind in ("no_resume", "stay_in_place")):
                         best = (k, kind, None)
                     break
