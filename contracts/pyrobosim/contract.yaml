@@ -47,6 +47,8 @@ aliases:
   garbage bin: bin
   garbage: dumpster
   big bin: dumpster
+  big container: dumpster
+  large container: dumpster
   large bin: dumpster
   outside bin: dumpster
   little bin: bin

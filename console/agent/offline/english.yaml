@@ -10,7 +10,7 @@
 synonyms:
   go:
     [walk, roll, run, hurry, rush, wander, make your way, swing by, stop by, drop by, pass by, come,
-     get over, reach, arrive, enter, cruise, advance, continue, park, sit, wait at, stay at, wait by,
+     get over, get to, get over to, get yourself to, reach, arrive, enter, cruise, advance, continue, park, sit, wait at, stay at, wait by,
      wait next to, wait near, stay by, "wait for (me|us) (in|at|by|near|next to)", "hang out (at|by|in|near)", "hang around (at|by|in|near)", wait in, go wait in, go wait at, go and wait in,
      go and wait at, wait inside]
   visit:
@@ -339,7 +339,8 @@ markers:
      if that is not available, if none is available, if there is none available, otherwise, else, or else, failing that, if not, if that fails, if unsuccessful,
      if that does not work, if no luck, no luck there, no luck, if no luck there, if it is not,
      if it is not there, if not there, if not found, when not found, and if not,
-     "(if|and if|but if) you (can not|could not|do not|did not|fail to) (manage|make it|do it|finish|get it done) (it|that|) (in|within|) (that|the|) (time|)"]
+     "(if|and if|but if) you (can not|could not|do not|did not|fail to) (manage|make it|do it|finish|get it done) (it|that|) (in|within|) (that|the|) (time|)",
+     "(if|and if|but if) you (can not|could not) ,", "if (that|it) is not possible", "if not possible"]
   always:
     [either way, in any case, in either case, regardless, no matter what, whatever happens,
      in all cases, whether or not, even if, anyway, anyhow, no matter whether, regardless of whether,

@@ -557,6 +557,8 @@ class ClauseParser:
         self.sentence_tokens = tokens
         out: list[Clause] = []
         previous: Clause | None = None
+        if tokens[:1] in (["need"], ["needs"]) or tokens[:2] == ["just", "need"]:
+            tokens = ["i", *tokens[tokens.index("need") if "need" in tokens[:2] else 0 :]]  # "just need a soda on the table"
         tokens = self._comma_after_existence(_unsure(self._arrow_chain(self._place_not_place(self._place_as_verb(self._left_over(tokens))))))
         tokens = _on_the_way(_trailing_else(_first_then_tail(_drop_idle_clauses(_interjected_corrections(
             _enumerator(self._empty_handed_already(tokens)))))))
@@ -581,6 +583,7 @@ class ClauseParser:
             chunk = _absence_condition(chunk)
             chunk.tokens = _same_place(_leave_alone(_drop_idle(_drop_acceptance(chunk.tokens))))
             if not chunk.tokens:
+                self.pending_markers |= chunk.markers & {"otherwise", "if_needed"}  # "if you can't, forget it and ..."
                 continue
             if self._bare_list(chunk.tokens):
                 continue  # "I'll name three spots: the desk, the charger, the table.
@@ -592,6 +595,10 @@ class ClauseParser:
             try:
                 parsed = self.parse_chunk(chunk, number, previous)
             except Refusal as refusal:
+                if chunk.markers & {"otherwise", "if_needed"} and not self.carries_meaning(chunk.tokens):
+                    self.pending_markers |= chunk.markers & {"otherwise", "if_needed"}  # "if you can't, forget it and go back"
+                    self.notes.append(f"read '{' '.join(chunk.tokens)}' as giving up, then what follows")
+                    continue
                 third_party = "you" not in chunk.tokens and not self.names_in(chunk.tokens)  # "so my brother can't find them"
                 if "reason" in chunk.markers and (third_party or not {"not", "never", "no"} & set(chunk.tokens)):
                     self.notes.append(f"read '{' '.join(chunk.tokens)}' as a reason, not a step")
@@ -657,6 +664,11 @@ class ClauseParser:
                 current.tokens.append(token)
                 i += 1
                 continue
+            if current.tokens[:1] in (["i"], ["we"]) and len(current.tokens) > 2 and (
+                    tokens[i : i + 2] in (["can", "you"], ["could", "you"], ["would", "you"], ["will", "you"])
+                    or token == "please" and self.lex.match_verb(tokens, i + 1) is not None):
+                chunks.append(current)  # "i am starving can you get me the chips": the request after the remark
+                current = Chunk({"and"}, [])
             if token == "i" and i + 1 < len(tokens) and tokens[i + 1] in RUN_ON_AFTER_I and len(current.tokens) > 2 \
                     and self.has_command(current.tokens):
                 chunks.append(current)  # "dont put it down i want to hold it": a new clause, the comma left out
@@ -1047,11 +1059,12 @@ class ClauseParser:
             clause.role = "swap"  # "swap the bread and the butter", "switch it with the snacks"
             return [t for t in tokens[1:] if t not in ("around", "round", "over", "places")]
         ooc = _ooc_verb(tokens, 0)
-        dock = self._charging_place() if ooc is not None and _lemma_in(tokens[0], {"charge", "recharge"}) else None
+        plug_in = _lemma_in(tokens[0], {"plug"}) and set(tokens[1:4]) & {"yourself", "itself"} and "in" in tokens[1:4]
+        dock = self._charging_place() if ooc is not None and (_lemma_in(tokens[0], {"charge", "recharge"}) or plug_in) else None
         if dock is not None and (sense := self._go_sense()) is not None:
             clause.verb, clause.role = sense, "navigate"  # "go charge": a robot charges by going to its dock
             clause.args["to"] = [Mention("place", [dock], text=tokens[0])]
-            return [t for t in tokens[1:] if t not in ("up", "yourself", "itself")]
+            return [t for t in tokens[1:] if t not in ("up", "yourself", "itself", "in")]
         if ooc is not None and not (ooc[1] == 1 and self.grounder.is_name_start(tokens, 0)):
             word, _, capability = ooc
             raise Refusal(f"no skill for {capability} ('{word}'): this robot can only "
@@ -1109,7 +1122,8 @@ class ClauseParser:
         destination."""
         for k in range(1, len(tokens) - 1):
             hit = _match_prep(tokens, k)
-            if hit is not None and hit[0] == "at" and tokens[k] in ("on", "in", "into", "onto") and "," not in tokens:
+            if hit is not None and hit[0] == "at" and tokens[k] in ("on", "in", "into", "onto") and (
+                    "," not in tokens or self._list_names([t for t in tokens[:k] if t not in FILLER_WORDS])):
                 head = [t for t in tokens[:k] if t not in DETERMINERS and t not in FILLER_WORDS]
                 things = self._list_names(head) or ([head] if self._whole(head, place=False) else [])
                 tail = _strip_det([t for t in tokens[k + hit[1] :] if t not in FILLER_WORDS])
@@ -2103,6 +2117,8 @@ class ClauseParser:
             self.time_limit = min(seconds, self.time_limit or seconds)
             self.notes.append(f"the whole task stops after {seconds:g} s, as you asked")
             rest = tokens[unit_at + 1 :]
+            while rest[:1] in (["total"], ["tops"], ["max"], ["maximum"], ["in", "total"][:1]) and rest[:2] != ["in", "the"]:
+                rest = rest[2:] if rest[:2] == ["in", "total"] else rest[1:]  # "three minutes total", "two minutes tops"
             if rest[:1] == ["to"] and self.lex.match_verb(rest, 1) is not None and not tokens[:i]:
                 rest = rest[1:]  # "you have one minute to get the bread onto the table": that is the order
             return _trim_commas(tokens[:i] + rest)
@@ -2897,6 +2913,9 @@ def _scratched(clauses: list[Clause], notes: list[str]) -> None:
         things = {n for m in clause.direct if m.kind == "thing" and not m.pronoun for n in m.names}
         places = [m for m in clause.direct if m.kind == "place" and not m.pronoun]
         if not things and not places:
+            later = clauses[i + 1] if i + 1 < len(clauses) else None
+            if later is not None and later.sentence == clause.sentence and clause.markers & {"otherwise", "if_needed"}:
+                later.markers |= clause.markers & {"otherwise", "if_needed"}  # "... forget it and go back": that is the else
             continue  # "if you can't, forget it": giving up, which the fallback already is
         for earlier in clauses[:i]:
             if things:
