@@ -906,6 +906,12 @@ class ClauseParser:
             self.notes.append(f"read '{clause.text}' as a correction of where to put it")
             clause.role = "noop"
             return [clause]
+        onward = tokens[:2] in (["on", "to"], ["onward", "to"], ["onwards", "to"], ["from", "there"]) or "on" in tokens[:4] \
+            and "to" in tokens[:5]
+        if clause.inherited and not clause.direct and previous is not None and previous.verb is not None \
+                and previous.verb.transfer and previous.args.get("to") and clause.args.get("to") and onward:
+            clause.direct = [m for m in previous.direct if m.kind == "thing"]  # "move the soda to the desk, then
+            clause.args["from"] = list(previous.args["to"])  # (from there) on to the table": the soda, on from the desk
         if clause.inherited and _only_pronouns(clause):
             clause.role = "noop"  # "... when you have them": nothing new to do
         return [clause] + (self.parse_chunk(Chunk({"and"}, more), sentence, clause if clause.verb else previous)
