@@ -1032,3 +1032,22 @@ def test_a_failed_drive_without_a_retry_is_the_fallback(synth) -> None:
 def test_somewhere_else_in_a_room_keeps_fetching_from_where_it_is(synth, runner) -> None:
     run(synth, runner, "Put the soda somewhere else in the kitchen, anywhere but the fridge.",
         {"must_place_category_at": {"category": "soda", "location": "pantry"}})
+
+
+@pytest.mark.parametrize("prompt", ["find me the butter", "Could you find the butter for me?"])
+def test_finding_a_thing_for_the_operator_brings_it(synth, runner, prompt: str) -> None:
+    run(synth, runner, prompt, {"must_hold_category": "butter", "robot_at": "dining"})
+
+
+def test_moving_a_thing_on_from_where_it_was_put(synth, runner) -> None:
+    run(synth, runner, "Carry the butter to the desk, and then from there on to the table.",
+        {"must_place_category_at": {"category": "butter", "location": "table"}})
+
+
+def test_a_remark_then_a_request_in_one_run_on_sentence(synth, runner) -> None:
+    run(synth, runner, "im so tired can you bring me a soda", {"must_hold_category": "soda", "robot_at": "dining"})
+
+
+def test_giving_up_then_the_alternative_after_a_time_limit(synth) -> None:
+    root = synth.synthesize("Get to the closet within 20 seconds. If you can't, forget it and come back here.").tree["root"]
+    assert root["type"] == "selector" and root["children"][0].get("decorator") == "timeout", root

@@ -888,7 +888,7 @@ class ClauseParser:
             elif previous.recipient:
                 clause.recipient = True  # "bring me the soda, and if there's none, the snacks"
         if clause.role == "detect" and clause.recipient and any(m.kind == "thing" for m in clause.direct) \
-                and not clause.negated and (sense := self._transfer_sense()) is not None:
+                and not clause.negated and (sense := self._bring_sense() or self._transfer_sense()) is not None:
             clause.verb, clause.role = sense, sense.role  # "find the bread for me": get it for me
         if clause.role == "detect" and clause.recipient and not clause.direct and (sense := self._go_sense()):
             clause.verb, clause.role = sense, "navigate"  # "come find me in the closet": go to the operator
@@ -1148,6 +1148,10 @@ class ClauseParser:
                 return None
             return self._transfer_sense()
         return None
+
+    def _bring_sense(self) -> VerbSense | None:
+        """The verb that carries a thing to whoever asked ("find me some bread": bring it)."""
+        return next((v for v in self.lex.verbs.values() if v.transfer and v.text == "bring"), None)
 
     def _transfer_sense(self) -> VerbSense | None:
         return next((v for v in self.lex.verbs.values() if v.transfer and v.text in ("move", "bring", "take")), None)
