@@ -1048,6 +1048,8 @@ def test_a_remark_then_a_request_in_one_run_on_sentence(synth, runner) -> None:
     run(synth, runner, "im so tired can you bring me a soda", {"must_hold_category": "soda", "robot_at": "dining"})
 
 
-def test_giving_up_then_the_alternative_after_a_time_limit(synth) -> None:
-    root = synth.synthesize("Get to the closet within 20 seconds. If you can't, forget it and come back here.").tree["root"]
+def test_giving_up_then_the_alternative_after_a_time_limit(synth, runner) -> None:
+    world = world_of(runner.backend, {})
+    root = synth.synthesize("Get to the closet within 20 seconds. If you can't, forget it and come back here.",
+                            world=world).tree["root"]
     assert root["type"] == "selector" and root["children"][0].get("decorator") == "timeout", root
