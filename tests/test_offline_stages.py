@@ -1053,3 +1053,8 @@ def test_giving_up_then_the_alternative_after_a_time_limit(synth, runner) -> Non
     root = synth.synthesize("Get to the closet within 20 seconds. If you can't, forget it and come back here.",
                             world=world).tree["root"]
     assert root["type"] == "selector" and root["children"][0].get("decorator") == "timeout", root
+
+
+def test_coming_back_with_no_known_start_is_refused_not_dropped(synth) -> None:
+    """Without the robot's world state the start is unknown: "come back" can not be honoured, so it is said."""
+    assert "come back to" in (synth.synthesize("Go to the closet and come back here.").refusal or "")

@@ -565,15 +565,16 @@ class Planner:
         if not places:
             if c.mentions("with") or via:
                 return
-            if any(m.kind == "here" for m in dests) and self.start is None:
-                return
+            if any(m.kind == "here" for m in dests) and self.start is None and not back:
+                raise Refusal(f"I do not know where 'here' is in '{c.text}': the robot has not said where it "
+                              "stands; name the place")
             if back and self.operator_at is not None:
                 self._goto(self.operator_at, back=True)
             elif (back or any(m.kind == "here" for m in dests)) and self.start is not None:
                 self._goto(self.start, back=True)
-            elif back:
-                self.notes.append(f"ignored '{c.text}': the contract does not say where the robot "
-                                  "started, so name the place to come back to")
+            elif back or any(m.kind == "here" for m in dests):
+                raise Refusal(f"I do not know where to come back to in '{c.text}': the robot has not said where "
+                              "it started, so name the place")
             return
         for place in places:
             self._goto(place, back=back)
@@ -1313,8 +1314,8 @@ class Planner:
                 out.append(self.operator_at)
             elif m.kind == "here" and self.start is not None and _comes_back(c):
                 out.append(self.start)  # "come back here": where the robot (and the operator) was
-            elif m.kind == "here" and self.state.here is not None:
-                out.append(self.state.here)
+            elif m.kind == "here" and self.state.here is not None and not _comes_back(c):
+                out.append(self.state.here)  # (not "come back here": where it started, which may be unknown)
         return list(dict.fromkeys(out))
 
     def _sources(self, mentions: list[Mention], c: Clause) -> list[str]:
