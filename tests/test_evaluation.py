@@ -132,6 +132,17 @@ def test_bts_matched_by_order(tmp_path: Path) -> None:
     assert [(r.id, r.success) for r in results] == [("ok_pick", True)]
 
 
+def test_a_second_suite_is_not_scored_with_the_first_suites_trees(tmp_path: Path) -> None:
+    """A folder named after one suite's tasks gives the other suite no trees (refusals), never its files by order."""
+    full = load_suite(DATA / "failure_suite.yaml")
+    first = full.model_copy(update={"tasks": full.tasks[:1]})
+    second = full.model_copy(update={"suite_name": "other", "tasks": [full.tasks[0].model_copy(update={"id": "other_01"})]})
+    (tmp_path / "ok_pick.json").write_text(json.dumps(HAND_WRITTEN["ok_pick"]))
+    results = evaluate([first, second], EvalConfig(bts=str(tmp_path)))
+    by_id = {r.id: r for r in results}
+    assert by_id["ok_pick"].success and not by_id["other_01"].success, [(r.id, r.success, r.failure) for r in results]
+
+
 def test_chart_has_a_bar_per_method_and_archetype() -> None:
     from console.evaluation.harness import TaskResult
 

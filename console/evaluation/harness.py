@@ -258,8 +258,9 @@ class TaskRunner:
 def tree_file_for(folder: Path, item: Scored) -> Path | None:
     """A task's tree file: named after its id (task_01.json / .xml), or else the index-th file.
 
-    Order matching applies only to folders where no file is named after a task of the suite, so a
-    missing file in an id-named folder counts as "no tree" (a refusal), not as the next one.
+    Order matching applies only to folders where no file is named after a task of any suite being
+    evaluated, so a missing file in an id-named folder counts as "no tree" (a refusal), not as the next
+    one, and a second suite is never scored with the first suite's trees.
     """
     for suffix in (".json", ".xml"):
         candidate = folder / f"{item.task.id}{suffix}"
@@ -274,10 +275,15 @@ def tree_file_for(folder: Path, item: Scored) -> Path | None:
 def plan(suites: Iterable[Suite], config: EvalConfig) -> list[Scored]:
     items: list[Scored] = []
     folder = Path(config.bts) if config.bts else None
+    suites = list(suites)
+    # a folder with files named after the tasks of any suite evaluated is read by name for every suite
+    # (a suite with no file of its own there has no trees), never matched to the other suite's files
+    # by position
+    by_order = folder is not None and not any(
+        (folder / f"{task.id}{suffix}").is_file() for suite in suites for task in suite.tasks
+        for suffix in (".json", ".xml"))
     for suite in suites:
         timeout = config.timeout_s or suite.runtime.timeout_s
-        by_order = folder is not None and not any(
-            (folder / f"{task.id}{suffix}").is_file() for task in suite.tasks for suffix in (".json", ".xml"))
         for index, task in enumerate(suite.tasks):
             items.append(Scored(suite=suite.suite_name, index=index, task=task, timeout_s=timeout, by_order=by_order))
     return items
