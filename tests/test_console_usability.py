@@ -58,10 +58,10 @@ async def test_closing_a_replay_from_the_palette_while_it_plays_fast_is_clean() 
         await ready(pilot)
         await run_to_the_end(pilot)
         await pilot.pause(0.3)  # the log writer catches up
-        # the same session as if the operator had taken half a second per event (a fast simulation
-        # leaves milliseconds between them): at 16x it plays for a while
+        # the same session as if the operator had taken two seconds per event (a fast simulation
+        # leaves milliseconds between them): at 16x it plays for a while, even on a busy machine
         slow = app.log_path.with_name("slow.jsonl")
-        slow.write_text("".join(json.dumps({**e.model_dump(), "t": 1000.0 + e.seq / 2}) + "\n" for e in logged(app)))
+        slow.write_text("".join(json.dumps({**e.model_dump(), "t": 1000.0 + e.seq * 2}) + "\n" for e in logged(app)))
         for _ in range(3):  # close it at several moments of its play
             app.open_replay(slow)
             replay = await wait_until(pilot, lambda: isinstance(app.screen, ReplayScreen) and app.screen)
