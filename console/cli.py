@@ -21,15 +21,14 @@ import signal
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
-
-from rich.console import Console
-from rich.markup import escape
-
-from console.log import LogUnwritable, SessionLog, sessions_dir
+from typing import TYPE_CHECKING, Any, TextIO
 
 if TYPE_CHECKING:
+    from rich.console import Console
+
     from console.agent.loop import AgentOutcome
+    from console.log import SessionLog
+    from console.prespawn import EarlyServer
     from console.session import Progress, RobotSession, RobotTarget
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_REFUSED, EXIT_NEVER_VALID, EXIT_DECLINED = 0, 1, 2, 3, 4, 5
@@ -195,7 +194,7 @@ def add_commands(commands: argparse._SubParsersAction, robots: Sequence[str] | N
 
 
 def target_from(args: argparse.Namespace) -> RobotTarget:
-    from console.session import RobotTarget
+    from console.target import RobotTarget
 
     robot = args.robot or "pyrobosim"
     if args.url:
@@ -212,6 +211,7 @@ def target_from(args: argparse.Namespace) -> RobotTarget:
 
 def tui_command(args: argparse.Namespace) -> int:
     """``graft`` / ``graft tui``: the console on the configured robot, with this run's options on top."""
+    from console.log import LogUnwritable
     from console.app import make_app, target_from_settings
     from console.settings import load_settings
 
@@ -272,6 +272,8 @@ def run_handler(args: argparse.Namespace) -> int:
 
 
 def eval_handler(args: argparse.Namespace) -> int:
+    from rich.console import Console
+
     try:
         return eval_command(args)
     except KeyboardInterrupt:
@@ -281,6 +283,8 @@ def eval_handler(args: argparse.Namespace) -> int:
 
 def eval_command(args: argparse.Namespace) -> int:
     """Run the suites (per method), print the tables, write the JSON record and the report."""
+    from rich.console import Console
+    from rich.markup import escape
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
     from console.agent.tooluse import AgentError
@@ -364,9 +368,9 @@ CANCEL_WAIT_S = 10.0
 
 
 async def run_command(args: argparse.Namespace) -> int:
-    from console.agent.loop import run_agent
-    from console.agent.tooluse import AgentError
-    from console.session import RobotError, RobotSession
+    from rich.console import Console
+
+    from console.log import LogUnwritable, SessionLog, sessions_dir
 
     out = Console(stderr=args.json, highlight=False, soft_wrap=True)
     err = Console(stderr=True, highlight=False, soft_wrap=True)
@@ -386,6 +390,12 @@ async def run_command(args: argparse.Namespace) -> int:
                   "or run with --no-log")
         return EXIT_USAGE
     errlog = _server_errlog(log, err)
+    early = _spawn_early(args, errlog)
+    # the client side's heavy imports, while the robot server boots
+    from console.agent.loop import run_agent
+    from console.agent.tooluse import AgentError
+    from console.session import RobotError, RobotSession
+
     show = _event_printer(out, quiet)
 
     def emit(kind: str, data: dict[str, Any]) -> None:
@@ -407,7 +417,7 @@ async def run_command(args: argparse.Namespace) -> int:
         if synth != "offline":  # a model synthesizer reads the settings' [synth] and [model]
             _warn_settings(err)
         preload = asyncio.ensure_future(asyncio.to_thread(preload_sdk, synth))  # while the robot starts
-        async with RobotSession(target, on_event=emit, errlog=errlog) as session:
+        async with RobotSession(target, on_event=emit, errlog=errlog, early=early) as session:
             await session.start_scenario()
             await preload
             record["synth"] = synth
@@ -451,9 +461,23 @@ async def run_command(args: argparse.Namespace) -> int:
         emit("error", {"message": str(exc)})
         return _emit(args, record, EXIT_USAGE, err, f"error: {exc}")
     finally:
+        if early is not None:
+            early.discard()  # never connected (an error before the session): not left running
         errlog.close()
         if log is not None:
             log.close()
+
+
+def _spawn_early(args: argparse.Namespace, errlog: TextIO) -> EarlyServer | None:
+    """The robot server ``graft run`` will talk to, started before the client's imports so both
+    boot at once; None for an HTTP robot or a target that cannot be built yet (the run then
+    reports that as it always has)."""
+    from console.prespawn import spawn_early
+
+    try:
+        return spawn_early(target_from(args), errlog)
+    except OSError:
+        return None
 
 
 async def _horizon(session: RobotSession) -> float | None:
@@ -500,6 +524,8 @@ def _show_plan(out: Console, outcome: AgentOutcome, session: RobotSession, horiz
 
 def _plain(text: Any) -> str:
     """Robot or model text inside a rich markup string: printable, brackets as brackets."""
+    from rich.markup import escape
+
     from robot.text import printable
 
     return escape(printable(text))

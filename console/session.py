@@ -14,13 +14,11 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import json
-import os
-import sys
 import time
 import uuid
 from collections.abc import Awaitable, Callable
 from dataclasses import dataclass
-from typing import Any, Literal, TextIO
+from typing import Any, TextIO
 
 import anyio
 import httpx2
@@ -29,10 +27,11 @@ from mcp.client.stdio import StdioServerParameters, stdio_client
 from mcp.client.streamable_http import streamable_http_client
 from mcp.shared.exceptions import MCPError
 from mcp_types import ProgressNotification
-from pydantic import BaseModel, Field
 
 from console.backoff import Backoff
 from console.contract_view import ContractView
+from console.prespawn import EarlyServer, adopting
+from console.target import RobotTarget, server_env_extra
 
 #: Contract tools and what each contributes to the ContractView.
 #: The request ``_meta`` key naming the client's session to the robot (the server's protocol):
@@ -62,36 +61,6 @@ class Progress:
 
 ProgressCallback = Callable[[Progress], Awaitable[None]]
 EventSink = Callable[[str, dict[str, Any]], None]
-
-
-class RobotTarget(BaseModel):
-    """Where the robot server is: a command to spawn (stdio) or a URL (streamable HTTP)."""
-
-    transport: Literal["stdio", "http"] = "stdio"
-    robot: str = "pyrobosim"
-    world: str | None = None
-    rootstocks: bool = True
-    scenario: str | None = Field(default=None, description="the scripted episode to start (a spawned server starts "
-                                                            "with it; an HTTP robot is reset with it once connected)")
-    command: list[str] = Field(default_factory=list, description="stdio: the server command (default: graft serve).")
-    url: str | None = Field(default=None, description="http: the server's MCP endpoint, e.g. http://127.0.0.1:8765/mcp")
-    token: str | None = Field(default=None, repr=False, description="http: bearer token (never logged).")
-    server_log_level: str = Field(default="warning", description="stdio: the spawned server's stderr log level.")
-
-    def server_command(self) -> list[str]:
-        if self.command:
-            return list(self.command)
-        command = [sys.executable, "-m", "graft", "serve", "--robot", self.robot, "--log-level", self.server_log_level]
-        if self.world:
-            command += ["--world", self.world]
-        if not self.rootstocks:
-            command.append("--no-rootstocks")
-        if self.scenario:
-            command += ["--scenario", self.scenario]
-        return command
-
-    def describe(self) -> str:
-        return f"http {self.url}" if self.transport == "http" else f"stdio ({self.robot})"
 
 
 class RobotError(RuntimeError):
@@ -131,8 +100,11 @@ class RobotSession:
 
     def __init__(self, target: RobotTarget | None = None, on_event: EventSink | None = None,
                  connect_timeout_s: float = 30.0, errlog: TextIO | None = None,
-                 reconnect_backoff: Backoff | None = None) -> None:
+                 reconnect_backoff: Backoff | None = None, early: EarlyServer | None = None) -> None:
         self.target = target or RobotTarget()
+        #: The target's server, already started (``console/prespawn.py``): the first connection
+        #: takes it instead of spawning one; stopped at close if it was never taken.
+        self._early = early
         #: The waits between reconnect tries while the server is down (restarted by a connection
         #: that holds): from 0.5 s, doubling, at most 10 s, jittered.
         self.reconnect_backoff = reconnect_backoff or Backoff(first_s=0.5, max_s=10.0)
@@ -181,6 +153,9 @@ class RobotSession:
     async def close(self) -> None:
         """Leave the session and stop the spawned server (if any)."""
         self._stop.set()
+        if self._early is not None:  # never connected: the server started for it must not linger
+            self._early.discard()
+            self._early = None
         if self._owner is not None:
             try:
                 await asyncio.wait_for(self._owner, timeout=10)
@@ -211,7 +186,7 @@ class RobotSession:
                           message_handler=self._on_message)
         command = self.target.server_command()
         params = StdioServerParameters(command=command[0], args=command[1:],
-                                       env={"PYTHONUNBUFFERED": "1", **_passthrough_env()})
+                                       env=server_env_extra())
         if self.errlog is not None:
             return Client(stdio_client(params, errlog=self.errlog), cache=None, message_handler=self._on_message)
         return Client(params, cache=None, message_handler=self._on_message)
@@ -239,19 +214,21 @@ class RobotSession:
         """Hold the connection open; on a drop, connect again until asked to stop."""
         attempt = 0
         while not self._stop.is_set():
+            early, self._early = self._early, None  # only the first connection may take it
             try:
-                async with self._make_client() as client:
-                    self._client = client
-                    self.instructions = client.instructions
-                    self.tools = (await client.list_tools()).tools
-                    self.connected = True
-                    self._drop.clear()
-                    self.on_event("connected" if attempt == 0 else "reconnected",
-                                  {"target": self.target.describe(), "attempt": attempt})
-                    self._ready.set()
-                    self.reconnect_backoff.reset()
-                    attempt += 1
-                    await _first_of(self._stop.wait(), self._drop.wait())
+                with adopting(early):
+                    async with self._make_client() as client:
+                        self._client = client
+                        self.instructions = client.instructions
+                        self.tools = (await client.list_tools()).tools
+                        self.connected = True
+                        self._drop.clear()
+                        self.on_event("connected" if attempt == 0 else "reconnected",
+                                      {"target": self.target.describe(), "attempt": attempt})
+                        self._ready.set()
+                        self.reconnect_backoff.reset()
+                        attempt += 1
+                        await _first_of(self._stop.wait(), self._drop.wait())
             except Exception as exc:  # noqa: BLE001 - a failed connection is reported, then retried
                 self._failure = exc
                 status, self._http_status = self._http_status, None
@@ -402,9 +379,3 @@ def _describe(exc: BaseException) -> str:
     if isinstance(exc, BaseExceptionGroup):
         return "; ".join(_describe(e) for e in exc.exceptions)
     return f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
-
-
-def _passthrough_env() -> dict[str, str]:
-    """Environment the spawned server needs (paths), never secrets the console holds."""
-    keep = ("PATH", "HOME", "PYTHONPATH", "VIRTUAL_ENV", "LANG", "LC_ALL", "TMPDIR", "GRAFT_LOG_LEVEL")
-    return {k: v for k, v in os.environ.items() if k in keep}

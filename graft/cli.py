@@ -36,15 +36,13 @@ def build_parser() -> argparse.ArgumentParser:
     import shtab
 
     from console import cli as console_cli
-    from graft import __version__
     from robot import cli as robot_cli
     from robot.contract import available_robots
 
     robots = available_robots()
     parser = argparse.ArgumentParser(prog="graft", description=DESCRIPTION, epilog=EPILOG,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("-V", "--version", action="version", version=f"graft {__version__}",
-                        help="print the version and exit")
+    parser.add_argument("-V", "--version", action=_VersionAction, help="print the version and exit")
     shtab.add_argument_to(parser, "--print-completion", help="print a shell completion script and exit",
                           preamble=_completion_preamble())
     commands = parser.add_subparsers(dest="command", metavar="COMMAND", title="commands")
@@ -52,6 +50,17 @@ def build_parser() -> argparse.ArgumentParser:
     robot_cli.add_commands(commands, robots)
     _mark_completions(parser, shtab)
     return parser
+
+
+class _VersionAction(argparse._VersionAction):
+    """``--version``: the installed version, looked up only when asked (see ``graft/__init__.py``)."""
+
+    def __call__(self, parser: argparse.ArgumentParser, namespace: argparse.Namespace, values: Any,
+                 option_string: str | None = None) -> None:
+        from graft import __version__
+
+        self.version = f"graft {__version__}"
+        super().__call__(parser, namespace, values, option_string)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
