@@ -17,6 +17,7 @@ import queue
 import threading
 import time
 import tomllib
+from collections import deque
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -59,6 +60,8 @@ def _themes_dir() -> Path:
 
 THEMES_DIR = _themes_dir()
 STYLES = ["styles/app.tcss"]
+#: How many tick latencies the app keeps (the newest).
+TICK_LATENCIES = 10_000
 
 
 def load_themes(directory: Path = THEMES_DIR) -> list[Theme]:
@@ -117,6 +120,8 @@ class GraftApp(App[None]):
         self.settings = settings or load_settings()
         self.target = target or target_from_settings(self.settings)
         self._agent = _as_agent(agent) if agent is not None else None
+        #: The offline synthesizer and the contract it was built for (see _offline_agent).
+        self._offline: tuple[Any, Agent] | None = None
         self.synth_name = synth or (self._agent.name if self._agent else self.settings.synth.name) or _default_synth()
         self.replay_events = replay
         self.replay_name = replay_name
@@ -139,7 +144,9 @@ class GraftApp(App[None]):
         self.ready = asyncio.Event()
         self.plan: dict[str, Any] | None = None
         self.last_world: dict[str, Any] | None = None
-        self.tick_latencies_ms: list[float] = []
+        #: The newest ticks' notification-to-screen latencies (bench/bench_console.py), bounded
+        #: so that a console running for days does not keep one float per tick.
+        self.tick_latencies_ms: deque[float] = deque(maxlen=TICK_LATENCIES)
         self.history = load_history(self.settings.history_size) if self.live else []
         self._errlog: TextIO | None = None
         self._shutting_down = False
@@ -391,9 +398,25 @@ class GraftApp(App[None]):
         assert self.session is not None and self.session.contract is not None
         from console.agent.backends import make_agent  # the synthesizers (offline, claude, ollama, ...)
 
-        options = {} if self.synth_name == "offline" else {"model": self.settings.synth.model,
-                                                             "limits": self.settings.model}
-        return _as_agent(make_agent(self.synth_name, self.session.contract, **options))
+        contract = self.session.contract
+        if self.synth_name == "offline":
+            return self._offline_agent(contract)
+        options = {"model": self.settings.synth.model, "limits": self.settings.model}
+        return _as_agent(make_agent(self.synth_name, contract, **options))
+
+    def _offline_agent(self, contract: Any) -> Agent:
+        """One offline synthesizer per contract, reused by every command: it keeps nothing from
+        one command to the next (each synthesis sets the world and the composer's state afresh),
+        while a new one per command costs its lexicon and spelling index again — and each stayed
+        alive, held by its spelling corrector's class-level ``lru_cache`` (keyed by the instance),
+        ~40 kB per command until that cache's 4096 words were filled."""
+        if self._offline is not None and self._offline[0] is contract:
+            return self._offline[1]
+        from console.agent.backends import make_agent
+
+        agent = _as_agent(make_agent("offline", contract))
+        self._offline = (contract, agent)
+        return agent
 
     @work(exclusive=True, group="synthesis")
     async def synthesize(self, prompt: str) -> None:
