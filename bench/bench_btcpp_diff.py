@@ -16,7 +16,6 @@ BT.CPP (its timers are threads on the wall clock), so they set the run time.
 from __future__ import annotations
 
 import argparse
-import collections
 import sys
 import time
 from pathlib import Path
@@ -24,7 +23,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from robot.contract import load_contract  # noqa: E402
-from tests.btcpp_diff import Reference, TimingLost, cases, differential  # noqa: E402
+from tests.btcpp_diff import Reference, Tally, cases  # noqa: E402
 
 
 def main() -> int:
@@ -39,27 +38,16 @@ def main() -> int:
 
     operators = load_contract("panther").operators
     reference = Reference()
-    explained: collections.Counter[str] = collections.Counter()
-    unexplained = []
-    late: list[str] = []
+    tally = Tally()
     nodes = timed = 0
     started = time.perf_counter()
     for case in cases(operators, args.seed, args.trees, timed_share=args.timed, explained=args.explained):
         nodes += sum(1 for _ in case.root.walk())
         timed += case.timed
-        try:
-            divergence = differential(case, reference)
-        except TimingLost as lost:
-            late.append(str(lost))
-            continue
-        if divergence is None:
-            continue
-        if divergence.explained:
-            explained[divergence.explained] += 1
-        else:
-            unexplained.append(divergence)
-            if len(unexplained) <= args.show:
-                print(divergence, file=sys.stderr)
+        divergence = tally.add(case, reference)
+        if divergence is not None and len(tally.unexplained) <= args.show:
+            print(divergence, file=sys.stderr)
+    explained, unexplained, late = tally.explained, tally.unexplained, tally.late
     elapsed = time.perf_counter() - started
     print(f"{args.trees} random trees ({timed} with Timeout/Delay, {nodes / max(args.trees, 1):.1f} nodes on average, "
           f"seed {args.seed}), {elapsed:.1f} s")

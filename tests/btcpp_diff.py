@@ -36,6 +36,7 @@ between two ticks is counted in the next tick, the one in which ours makes it.
 
 from __future__ import annotations
 
+import collections
 import os
 import random
 import re
@@ -711,6 +712,32 @@ def differential(case: Case, reference: Reference) -> Divergence | None:
         if not case.timed or theirs.late_s <= SLACK_S:
             return compare(case, xml, ours, theirs)
     raise TimingLost(f"seed {case.seed}: BT.CPP's ticks ended up to {theirs.late_s * 1000:.1f} ms late")
+
+
+@dataclass
+class Tally:
+    """The verdicts over many trees (the test and bench/bench_btcpp_diff.py count them alike)."""
+
+    unexplained: list[Divergence] = field(default_factory=list)
+    explained: collections.Counter[str] = field(default_factory=collections.Counter)
+    """Documented divergences (docs/btcpp_semantics.md), by what explains them."""
+    late: list[str] = field(default_factory=list)
+    """Timed trees not compared: a loaded machine kept BT.CPP's ticks from their slots."""
+
+    def add(self, case: Case, reference: Reference) -> Divergence | None:
+        """Compare one tree; the divergence when it is a new unexplained one."""
+        try:
+            divergence = differential(case, reference)
+        except TimingLost as lost:
+            self.late.append(str(lost))
+            return None
+        if divergence is None:
+            return None
+        if divergence.explained:
+            self.explained[divergence.explained] += 1
+            return None
+        self.unexplained.append(divergence)
+        return divergence
 
 
 def cases(operators: dict[str, Any], seed: int, count: int, *, timed_share: float = 0.15,

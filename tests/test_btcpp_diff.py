@@ -8,7 +8,6 @@ divergences that remain are the documented ones of docs/btcpp_semantics.md, each
 
 from __future__ import annotations
 
-import collections
 import json
 from pathlib import Path
 
@@ -28,7 +27,7 @@ from tests.btcpp_diff import (  # noqa: E402
     Parser,
     Reference,
     Run,
-    TimingLost,
+    Tally,
     cases,
     differential,
     run_ours,
@@ -57,22 +56,12 @@ def reference() -> Reference:
 
 def test_random_trees_tick_alike_on_both_engines(panther, reference) -> None:
     drawn = list(cases(panther.operators, SEED, TREES))
-    unexplained, explained, late = [], collections.Counter(), 0
+    tally = Tally()
     for case in drawn:
-        try:
-            divergence = differential(case, reference)
-        except TimingLost:
-            late += 1  # a loaded machine kept BT.CPP's ticks from their slots: no verdict
-            continue
-        if divergence is None:
-            continue
-        if divergence.explained:
-            explained[divergence.explained] += 1
-        else:
-            unexplained.append(divergence)
-    assert not unexplained, "\n\n".join(str(d) for d in unexplained[:3])
-    assert late <= sum(case.timed for case in drawn) // 2
-    assert set(explained) <= set(EXPLAINED_ERRORS)
+        tally.add(case, reference)
+    assert not tally.unexplained, "\n\n".join(str(d) for d in tally.unexplained[:3])
+    assert len(tally.late) <= sum(case.timed for case in drawn) // 2
+    assert set(tally.explained) <= set(EXPLAINED_ERRORS)
     # every permitted control and decorator of the contract was exercised, timed ones included
     used = {node.tag for case in drawn for node in case.root.walk()}
     operators = {n for n, s in panther.operators.items() if s.permitted and s.kind in ("composite", "decorator")}
