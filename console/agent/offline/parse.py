@@ -1087,17 +1087,14 @@ class ClauseParser:
                     self._transfer_sense() if tokens[k + 1] in PRONOUNS | PLURAL_PRONOUNS else None)) is not None:
                 clause.verb, clause.role = sense, sense.role
                 return reordered
-        bare_words = _strip_det([t for t in tokens if t not in FILLER_WORDS and t not in (",", "the")])
-        if previous is not None and previous.verb is not None and previous.role in ("place", "pick") \
-                and (previous.role == "place" or previous.args.get("to")) and not previous.negated \
-                and "correction" not in clause.markers \
-                and bare_words and self._whole(bare_words, place=True) and (sense := self._go_sense()) is not None:
+        bare = _strip_det([t for t in tokens if t not in FILLER_WORDS and t not in (",", "the")])
+        if previous is not None and self._delivered(previous, clause, transfers=True) \
+                and bare and self._whole(bare, place=True) and (sense := self._go_sense()) is not None:
             clause.verb, clause.role = sense, "navigate"  # "take the soda to the desk. then the charger": go there
-            return ["to", *bare_words]
+            return ["to", *bare]
         if previous is not None and previous.verb is not None:
             clause.verb, clause.role, clause.inherited = previous.verb, previous.role, True
             return tokens
-        bare = _strip_det([t for t in tokens if t not in FILLER_WORDS and t not in (",", "the")])
         named = self.grounder.ground(bare, THING + PLACE) if bare and len(bare) <= 4 else None
         if named is not None and named.entity is not None and not named.corrections:
             if not named.entity.is_place and clause.markers & CONDITION_MARKERS | {"otherwise"}:
@@ -1110,9 +1107,7 @@ class ClauseParser:
                 self.notes.append(f"read '{' '.join(bare)}' as what the command is about")
                 clause.role = "noop"
                 return []
-            last = self.last_verbal
-            delivered = last is not None and last.role == "place" and not last.negated and "correction" not in clause.markers
-            if delivered and (sense := self._go_sense()) is not None:
+            if self._delivered(self.last_verbal, clause, transfers=False) and (sense := self._go_sense()) is not None:
                 clause.verb, clause.role = sense, "navigate"  # "... desk -> place. then dock": go there
                 return ["to", *bare]
             if self.discourse.things and (sense := self._transfer_sense()) is not None:
@@ -1121,6 +1116,14 @@ class ClauseParser:
                 clause.verb, clause.role = sense, sense.role
                 return ["it", "to", *bare]
         raise Refusal(f"no skill for '{' '.join(tokens[:3])}': this robot can only {self._capabilities()}")
+
+    @staticmethod
+    def _delivered(done: Clause | None, clause: Clause, transfers: bool) -> bool:
+        """Whether ``done`` put its thing down (or, with ``transfers``, carried it to a place), so that a bare
+        place said next is the next stop, not where to take the thing (a correction still corrects)."""
+        if done is None or done.verb is None or done.negated or "correction" in clause.markers:
+            return False
+        return done.role == "place" or transfers and done.role == "pick" and bool(done.args.get("to"))
 
     def _verbless_transfer(self, tokens: list[str]) -> VerbSense | None:
         """Terse notes without a verb — "soda -> desk", "bread to the dining table", "the butter from
