@@ -214,9 +214,12 @@ class NavigationSynthesizer:
                         *self._place_for_thing(tokens[place.end + 1 :])]
         return tokens
 
-    def _after_each_try(self, tokens: list[str]) -> list[str]:
-        """"backing up a bit after each failed try": each time (not a clause of its own after "after");
-        "if it doesn't work the first time": on the first try (not the connective "first")."""
+    def _idioms(self, tokens: list[str]) -> list[str]:
+        """Word groups read as one before segmenting, so that a connective inside them does not cut the
+        clause: "if so" / "if there is" (the one looked for), "go check" (the check says where),
+        "the first place" (a stop, not "first"), "as long as it takes" (no limit, not "as long as"),
+        "Hey Panther" (the robot's name), "spin 180" (degrees), "during that time" (in that time),
+        "after each failed try" (each time), "if it doesn't work the first time" (on the first try)."""
         out: list[str] = []
         i = 0
         while i < len(tokens):
@@ -317,7 +320,7 @@ class NavigationSynthesizer:
     def _prepare(self, tokens: list[str]) -> list[str]:
         """"than" typed for "then"; "the next visitor", "the second lap" kept in one piece; "the west
         and east ends of the hallway" said as both ends."""
-        tokens = self._duration_passes(self._purpose_of_visitor(_both_ends(self._heading(self._taken_back(self._bare_not(self._can_see(self._place_for_thing(self._after_each_try(tokens)))))))))
+        tokens = self._duration_passes(self._purpose_of_visitor(_both_ends(self._heading(self._taken_back(self._bare_not(self._can_see(self._place_for_thing(self._idioms(tokens)))))))))
         out: list[str] = []
         confusables = self.lexicon.data.get("confusables", {})
         for i, token in enumerate(tokens):
